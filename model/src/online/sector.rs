@@ -1,0 +1,94 @@
+//! Sector selection and rotation coverage.
+//!
+//! The compensated plane is cut into four quadrants centred on 0°, 90°,
+//! 180° and 270° electrical, found from signs and |x| vs |y| (no atan2):
+//!
+//! | sector | condition                 | centre |
+//! |--------|---------------------------|--------|
+//! | 0      | x > 0 and \|x\| ≥ \|y\|     | 0°     |
+//! | 1      | y > 0 and \|y\| > \|x\|     | 90°    |
+//! | 2      | x ≤ 0 and \|x\| ≥ \|y\|     | 180°   |
+//! | 3      | y ≤ 0 and \|y\| > \|x\|     | 270°   |
+//!
+//! (The point (0, 0) falls in sector 2; the estimator never sees it, since
+//! it drops samples with a radius below the minimum amplitude.)
+//!
+//! Coverage: every move between neighbouring sectors steps an unwrapped
+//! sector position by ±1 (0→1 is +1, 0→3 is −1); a jump across two sectors
+//! is ambiguous and does not move it. Over a window the tracker keeps the
+//! lowest and highest position reached, relative to the position at the
+//! window's start. A window *covers a full electrical cycle* when
+//! `max − min ≥ 5`: five boundary crossings in one sense span more than
+//! 360°, while any motion confined to less than 360° (stand-still, a partial
+//! sweep back and forth, a stuck bridge) can reach at most 4.
+
+/// Span of unwrapped sector positions that proves a full electrical cycle.
+pub const FULL_CYCLE_SPAN: i32 = 5;
+
+/// Sector (0..=3) of a point of the compensated plane.
+///
+/// ```
+/// use amrcomp_model::online::sector::sector;
+/// assert_eq!(sector(1.0, 0.2), 0);
+/// assert_eq!(sector(0.2, 1.0), 1);
+/// assert_eq!(sector(-1.0, 0.2), 2);
+/// assert_eq!(sector(0.2, -1.0), 3);
+/// ```
+#[inline]
+pub fn sector(x: f64, y: f64) -> u8 {
+    if x.abs() >= y.abs() {
+        if x > 0.0 {
+            0
+        } else {
+            2
+        }
+    } else if y > 0.0 {
+        1
+    } else {
+        3
+    }
+}
+
+/// The unwrapped sector position tracker of one window.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Coverage {
+    last: Option<u8>,
+    pos: i32,
+    min: i32,
+    max: i32,
+}
+
+impl Coverage {
+    /// Moves to sector `s`.
+    #[inline]
+    pub fn visit(&mut self, s: u8) {
+        if let Some(l) = self.last {
+            match (s + 4 - l) % 4 {
+                1 => self.pos += 1,
+                3 => self.pos -= 1,
+                _ => {}
+            }
+            self.min = self.min.min(self.pos);
+            self.max = self.max.max(self.pos);
+        }
+        self.last = Some(s);
+    }
+
+    /// Starts a new window: the span restarts from the current position,
+    /// the last sector is kept so that a crossing at the boundary counts.
+    pub fn restart(&mut self) {
+        self.pos = 0;
+        self.min = 0;
+        self.max = 0;
+    }
+
+    /// Span of positions reached in this window.
+    pub fn span(&self) -> i32 {
+        self.max - self.min
+    }
+
+    /// True when the window covered a full electrical cycle.
+    pub fn full_cycle(&self) -> bool {
+        self.span() >= FULL_CYCLE_SPAN
+    }
+}
