@@ -1,1 +1,72 @@
-fn main(){}
+//! `amrcomp`: the command line of the AMR online-compensation project.
+//!
+//! Exit codes: 0 success, 2 bad input (file, line or field named), 1 any
+//! other failure.
+
+mod cmd_paper;
+mod cmd_run;
+mod cmd_simulate;
+mod plots;
+mod toml_file;
+mod trace_io;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// An error in what the user gave us: exit code 2.
+#[derive(Debug)]
+pub struct InputError(pub String);
+
+impl std::fmt::Display for InputError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for InputError {}
+
+#[derive(Parser)]
+#[command(name = "amrcomp", version, about = "Online digital compensation of AMR angle sensors")]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Reproduce the paper's Tables II, III, IV, VI and Figs. 5, 6.
+    Paper {
+        /// Folder for report.md and the SVG figures.
+        #[arg(long, default_value = "paper-report")]
+        out: PathBuf,
+        /// Print the results as JSON instead of tables.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Stream a trace through the online calibrator.
+    Run(cmd_run::RunArgs),
+    /// Write a simulated sensor trace.
+    Simulate(cmd_simulate::SimulateArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let res = match cli.cmd {
+        Cmd::Paper { out, json } => cmd_paper::paper(&out, json),
+        Cmd::Run(a) => cmd_run::run(&a),
+        Cmd::Simulate(a) => cmd_simulate::simulate(&a),
+    };
+    match res {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("amrcomp: error: {e:#}");
+            if e.downcast_ref::<InputError>().is_some() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::from(1)
+            }
+        }
+    }
+}

@@ -13,6 +13,7 @@ pub mod geometry;
 pub mod maxmin;
 pub mod metrics;
 pub mod online;
+pub mod paper;
 pub mod sensor;
 
 pub use adc::Adc;

@@ -1,0 +1,157 @@
+//! `amrcomp paper`: reproduces the paper's tables and figures.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use amrcomp_model::paper::{self, CaseResult, Table6, Table6Row};
+use amrcomp_model::CalibratorConfig;
+use anyhow::Context;
+use serde::Serialize;
+
+use crate::{plots, trace_io};
+
+#[derive(Serialize)]
+struct PaperOut<'a> {
+    cases: &'a [CaseResult],
+    table6: &'a Table6,
+    setup: Setup,
+}
+
+#[derive(Serialize)]
+struct Setup {
+    f_elec_hz: f64,
+    sample_rate_hz: f64,
+    batch_cycle_samples: usize,
+    online_f_elec_hz: f64,
+    online_samples: usize,
+    adc: &'static str,
+}
+
+fn uv(v: f64) -> String {
+    format!("{:.2}", v * 1e6)
+}
+fn mv(v: f64) -> String {
+    format!("{:.2}", v * 1e3)
+}
+
+/// The tables as Markdown.
+fn tables(cases: &[CaseResult], t6: &Table6) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "### Table II: offset voltages before and after compensation (batch method, one cycle)\n");
+    let _ = writeln!(s, "| case | offset1 before (mV) | after (µV) | paper after (µV) | offset2 before (mV) | after (µV) | paper after (µV) |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    for c in cases {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {} |",
+            c.case,
+            mv(c.offset_before_v[0]),
+            uv(c.offset_after_v[0]),
+            uv(c.published.offset_after_v[0]),
+            mv(c.offset_before_v[1]),
+            uv(c.offset_after_v[1]),
+            uv(c.published.offset_after_v[1])
+        );
+    }
+    let _ = writeln!(s, "\n### Table III: amplitudes of the bridge signals before and after compensation (batch method)\n");
+    let _ = writeln!(s, "| case | bridge1 before (mV) | bridge2 before (mV) | bridge1 after (mV) | bridge2 after (mV) | paper after (mV) |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|");
+    for c in cases {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:.3} | {:.3} | {} |",
+            c.case,
+            mv(c.amplitude_before_v[0]),
+            mv(c.amplitude_before_v[1]),
+            c.amplitude_after_v[0] * 1e3,
+            c.amplitude_after_v[1] * 1e3,
+            mv(c.published.amplitude_after_v[0])
+        );
+    }
+    let _ = writeln!(s, "\n### Table IV: maximum angle error (degrees)\n");
+    let _ = writeln!(s, "Error1 uncompensated, Error2 offset compensated, Error3 offset and amplitude compensated. Batch = the paper's method on one cycle; online = the streaming calibrator after it reports convergence, beside the oracle (true factors) on the same samples.\n");
+    let _ = writeln!(s, "| case | Error1 | paper | Error2 | paper | Error3 batch | paper | Error3 online | oracle | online converged at sample |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
+    for c in cases {
+        let p = &c.published;
+        let _ = writeln!(
+            s,
+            "| {} | {:.3} | {} | {:.3} | {} | {:.5} | {} | {:.5} | {:.5} | {} |",
+            c.case,
+            c.error1_deg,
+            p.error1_deg,
+            c.error2_deg,
+            p.error2_deg,
+            c.error3_deg,
+            p.error3_deg,
+            c.online.error3_deg,
+            c.online.oracle_deg,
+            c.online.converged_at.map_or("never".into(), |v| v.to_string())
+        );
+    }
+    let _ = writeln!(s, "\n### Table VI: proposed method against max/min on the simulated sensor 1 (degrees)\n");
+    let _ = writeln!(s, "Case 1: the sampled extremes are the true ones. Case 2: samples within {}° (magnetic) of each bridge's maximum were not acquired. E1 uncompensated; E2, E3 proposed method (offset; offset and amplitude); E4, E5 max/min (offset; offset and amplitude).\n", t6.miss_deg);
+    let _ = writeln!(s, "| case | | E1 | E2 | E3 | E4 | E5 |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    let row = |s: &mut String, n: u32, who: &str, r: &Table6Row| {
+        let _ = writeln!(s, "| {n} | {who} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} |", r.e1_deg, r.e2_deg, r.e3_deg, r.e4_deg, r.e5_deg);
+    };
+    row(&mut s, 1, "ours", &t6.case1);
+    row(&mut s, 1, "paper", &t6.published_case1);
+    row(&mut s, 2, "ours", &t6.case2);
+    row(&mut s, 2, "paper", &t6.published_case2);
+    let deg = |a: f64, b: f64| if a > 0.0 { b / a } else { f64::NAN };
+    let _ = writeln!(
+        s,
+        "\nDegradation from case 1 to case 2: max/min E5 ×{:.2} (paper ×{:.2}), proposed E3 ×{:.2} (paper ×{:.2}).",
+        deg(t6.case1.e5_deg, t6.case2.e5_deg),
+        deg(t6.published_case1.e5_deg, t6.published_case2.e5_deg),
+        deg(t6.case1.e3_deg, t6.case2.e3_deg),
+        deg(t6.published_case1.e3_deg, t6.published_case2.e3_deg)
+    );
+    s
+}
+
+/// Runs the command.
+///
+/// # Errors
+/// A failed write of the report or figures.
+pub fn paper(out: &Path, json: bool) -> anyhow::Result<()> {
+    let cfg = CalibratorConfig::default();
+    let cases: Vec<CaseResult> = paper::cases().iter().map(|c| paper::run_case(c, &cfg)).collect::<Result<_, _>>()?;
+    let t6 = paper::table6()?;
+    let c5 = paper::cases()[4];
+    let (spectra, liss) = paper::figures(&c5)?;
+    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create folder", out.display()))?;
+    plots::spectra_svg(&out.join("fig5_spectrum.svg"), &spectra)?;
+    plots::lissajous_svg(&out.join("fig6_lissajous.svg"), &liss)?;
+    let tables = tables(&cases, &t6);
+    let report = format!(
+        "# Reproduction of the paper's experiments\n\nGenerated by `amrcomp paper`. Set-up: electrical frequency {} Hz, sample rate {} Hz ({} samples a cycle), 16-bit ±0.1 V ADC, no noise. The batch method runs on one recorded cycle; the online calibrator on {} samples at {} Hz with its default settings. Every number below comes from this run; the paper's values are the comparison columns.\n\n{tables}\n## Fig. 5: angle-error spectrum of case 5\n\n![Fig. 5](fig5_spectrum.svg)\n\n## Fig. 6: Lissajous curves of case 5\n\n![Fig. 6](fig6_lissajous.svg)\n",
+        paper::F_ELEC_HZ,
+        paper::FS_HZ,
+        paper::CYCLE,
+        paper::ONLINE_SAMPLES,
+        paper::F_ONLINE_HZ
+    );
+    trace_io::write_atomically(&out.join("report.md"), |w| w.write_all(report.as_bytes()))?;
+    if json {
+        let o = PaperOut {
+            cases: &cases,
+            table6: &t6,
+            setup: Setup {
+                f_elec_hz: paper::F_ELEC_HZ,
+                sample_rate_hz: paper::FS_HZ,
+                batch_cycle_samples: paper::CYCLE,
+                online_f_elec_hz: paper::F_ONLINE_HZ,
+                online_samples: paper::ONLINE_SAMPLES,
+                adc: "16-bit, ±0.1 V",
+            },
+        };
+        println!("{}", serde_json::to_string(&o)?);
+    } else {
+        println!("{tables}");
+        println!("report and figures in {}/", out.display());
+    }
+    Ok(())
+}

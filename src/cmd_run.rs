@@ -1,0 +1,128 @@
+//! `amrcomp run`: streams a trace through the online calibrator.
+
+use std::path::PathBuf;
+
+use amrcomp_model::{eval, status, CalibratorConfig};
+use clap::{Args, ValueEnum};
+use serde::Serialize;
+
+use crate::{toml_file, trace_io, InputError};
+
+/// Which implementation computes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Engine {
+    /// The f64 reference calibrator.
+    Float,
+}
+
+#[derive(Args)]
+pub struct RunArgs {
+    /// Trace CSV: vout1,vout2 in volts, optional theta_deg.
+    #[arg(long)]
+    input: PathBuf,
+    #[arg(long, value_enum, default_value = "float")]
+    engine: Engine,
+    /// Calibrator settings TOML (see `examples/calibrator.toml`); default built in.
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    json: bool,
+    /// Per-sample CSV: theta_deg,vout1ca,vout2ca,status.
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+#[derive(Serialize)]
+struct ErrorsOut {
+    uncompensated: f64,
+    offset_compensated: Option<f64>,
+    compensated: Option<f64>,
+    compensated_rms: Option<f64>,
+    /// Where the errors after compensation are taken from.
+    note: String,
+}
+
+#[derive(Serialize)]
+struct Summary {
+    samples: usize,
+    updates: u64,
+    offset_v: [f64; 2],
+    t: [f64; 2],
+    mean_r_v2: f64,
+    converged_at_sample: Option<u64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error_deg: Option<ErrorsOut>,
+}
+
+/// Runs the command.
+///
+/// # Errors
+/// Bad trace or config ([`InputError`]), or a failed write.
+pub fn run(a: &RunArgs) -> anyhow::Result<()> {
+    let cfg: CalibratorConfig = match &a.config {
+        Some(p) => {
+            let c: CalibratorConfig = toml_file::load(p)?;
+            c.validate().map_err(|e| InputError(format!("{}: {e}", p.display())))?;
+            c
+        }
+        None => CalibratorConfig::default(),
+    };
+    let tr = trace_io::read_trace(&a.input)?;
+    let run = match a.engine {
+        Engine::Float => eval::run(&tr, &cfg).map_err(|e| InputError(e.to_string()))?,
+    };
+    if let Some(path) = &a.out {
+        trace_io::write_atomically(path, |w| {
+            writeln!(w, "theta_deg,vout1ca,vout2ca,status")?;
+            for o in &run.outputs {
+                writeln!(w, "{},{},{},{}", o.theta_deg, o.vout1ca, o.vout2ca, o.status)?;
+            }
+            Ok(())
+        })?;
+    }
+    let f = run.factors;
+    let error_deg = eval::errors(&tr, &run).map(|e| {
+        let conv = run.converged_at.is_some();
+        ErrorsOut {
+            uncompensated: e.uncompensated,
+            offset_compensated: conv.then_some(e.offset_compensated),
+            compensated: conv.then_some(e.compensated),
+            compensated_rms: conv.then_some(e.compensated_rms),
+            note: match run.converged_at {
+                Some(c) => format!("uncompensated over all samples; the others over samples {c}.. (from first convergence)"),
+                None => "the calibrator never reported convergence: no error after compensation".into(),
+            },
+        }
+    });
+    let s = Summary {
+        samples: tr.len(),
+        updates: run.updates,
+        offset_v: [f.offset1_v, f.offset2_v],
+        t: [f.t, f.t1],
+        mean_r_v2: f.mean_r_v2,
+        converged_at_sample: run.converged_at,
+        error_deg,
+    };
+    if a.json {
+        println!("{}", serde_json::to_string(&s)?);
+        return Ok(());
+    }
+    println!("samples       {}", s.samples);
+    println!("updates       {}", s.updates);
+    println!("offset_v      {:.4e} {:.4e}", s.offset_v[0], s.offset_v[1]);
+    println!("t, t1         {:.6} {:.6}", s.t[0], s.t[1]);
+    println!("mean_r_v2     {:.6e}", s.mean_r_v2);
+    let last = run.outputs.last().map_or(0, |o| o.status);
+    println!("final status  {} ({})", last, status::describe(last));
+    match s.converged_at_sample {
+        Some(c) => println!("converged at  sample {c}"),
+        None => println!("converged at  never"),
+    }
+    if let Some(e) = &s.error_deg {
+        let f = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.5}"));
+        println!("max angle error (deg): uncompensated {:.5}, offset-compensated {}, compensated {}", e.uncompensated, f(e.offset_compensated), f(e.compensated));
+        println!("  ({})", e.note);
+    }
+    Ok(())
+}

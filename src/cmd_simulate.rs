@@ -1,0 +1,117 @@
+//! `amrcomp simulate`: a trace from a sensor description (TOML file, flags, or both).
+
+use std::path::PathBuf;
+
+use amrcomp_model::sensor::Segment;
+use amrcomp_model::{paper, Adc, SensorSpec};
+use clap::Args;
+
+use crate::{toml_file, trace_io, InputError};
+
+/// Sensor description: a TOML file (see `examples/sensor.toml`), a paper
+/// case, or the default paper case 5; the flags override any field.
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Sensor description TOML file.
+    #[arg(long)]
+    sensor: Option<PathBuf>,
+    /// Start from the paper's case N (1..=5) of Tables II/III instead of a file.
+    #[arg(long, conflicts_with = "sensor")]
+    paper_case: Option<u32>,
+    /// Output CSV (vout1,vout2,theta_deg).
+    #[arg(long)]
+    out: PathBuf,
+    #[arg(long)]
+    offset1: Option<f64>,
+    #[arg(long)]
+    offset2: Option<f64>,
+    #[arg(long)]
+    amplitude1: Option<f64>,
+    #[arg(long)]
+    amplitude2: Option<f64>,
+    /// Phase shift α of bridge 2, electrical degrees.
+    #[arg(long)]
+    alpha_deg: Option<f64>,
+    /// White noise per bridge, V rms.
+    #[arg(long)]
+    noise_rms: Option<f64>,
+    #[arg(long)]
+    seed: Option<u64>,
+    #[arg(long)]
+    sample_rate: Option<f64>,
+    /// Replace the rotation by one constant-speed segment (electrical Hz) ...
+    #[arg(long, requires = "duration_s")]
+    speed_hz: Option<f64>,
+    /// ... lasting this long, seconds.
+    #[arg(long, requires = "speed_hz")]
+    duration_s: Option<f64>,
+    /// ADC word length (full scale as in the description, default ±0.1 V).
+    #[arg(long)]
+    adc_bits: Option<u32>,
+    /// No ADC: write the unquantised voltages.
+    #[arg(long, conflicts_with = "adc_bits")]
+    no_adc: bool,
+}
+
+/// Builds the sensor description from the file or case and the flags.
+fn spec(a: &SimulateArgs) -> Result<SensorSpec, InputError> {
+    let mut s = match (&a.sensor, a.paper_case) {
+        (Some(p), _) => toml_file::load::<SensorSpec>(p)?,
+        (None, n) => {
+            let n = n.unwrap_or(5);
+            let c = paper::cases()
+                .into_iter()
+                .find(|c| c.case == n)
+                .ok_or_else(|| InputError(format!("--paper-case: {n} is not a case of the paper (1..=5)")))?;
+            paper::case_sensor(&c, paper::F_ELEC_HZ, 100_000)
+        }
+    };
+    if let Some(v) = a.offset1 {
+        s.bridge1.offset_v = v;
+    }
+    if let Some(v) = a.offset2 {
+        s.bridge2.offset_v = v;
+    }
+    if let Some(v) = a.amplitude1 {
+        s.bridge1.amplitude_v = v;
+    }
+    if let Some(v) = a.amplitude2 {
+        s.bridge2.amplitude_v = v;
+    }
+    if let Some(v) = a.alpha_deg {
+        s.alpha_deg = v;
+    }
+    if let Some(v) = a.noise_rms {
+        s.noise_rms_v = v;
+    }
+    if let Some(v) = a.seed {
+        s.seed = v;
+    }
+    if let Some(v) = a.sample_rate {
+        s.sample_rate_hz = v;
+    }
+    if let (Some(speed_hz), Some(duration_s)) = (a.speed_hz, a.duration_s) {
+        s.rotation = vec![Segment::Constant { speed_hz, duration_s }];
+    }
+    if let Some(bits) = a.adc_bits {
+        s.adc = Some(Adc { bits, ..s.adc.unwrap_or_default() });
+    }
+    if a.no_adc {
+        s.adc = None;
+    }
+    let origin = a.sensor.as_ref().map_or("sensor description".to_string(), |p| p.display().to_string());
+    s.validate().map_err(|e| InputError(format!("{origin}: {e}")))?;
+    Ok(s)
+}
+
+/// Runs the command.
+///
+/// # Errors
+/// Bad description ([`InputError`]) or a failed write.
+pub fn simulate(a: &SimulateArgs) -> anyhow::Result<()> {
+    let s = spec(a)?;
+    let sim = s.simulate().map_err(|e| InputError(e.to_string()))?;
+    trace_io::write_trace(&a.out, &sim.trace)?;
+    eprintln!("wrote {} samples to {}", sim.trace.len(), a.out.display());
+    Ok(())
+}

@@ -1,0 +1,86 @@
+//! SVG figures (plotters, SVG backend).
+
+use std::path::Path;
+
+use amrcomp_model::paper::{Lissajous, Spectra, SpectrumLineOut};
+use plotters::prelude::*;
+
+fn err(e: impl std::fmt::Display, path: &Path) -> anyhow::Error {
+    anyhow::anyhow!("{}: cannot draw: {e}", path.display())
+}
+
+/// Fig. 5: three stacked bar spectra, amplitude (degrees) against frequency (kHz).
+///
+/// # Errors
+/// Drawing or writing failures.
+pub fn spectra_svg(path: &Path, s: &Spectra) -> anyhow::Result<()> {
+    let root = SVGBackend::new(path, (800, 900)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(e, path))?;
+    let panels = root.split_evenly((3, 1));
+    let stages: [(&str, &[SpectrumLineOut]); 3] = [
+        ("(A) uncompensated", &s.uncompensated),
+        ("(B) offset compensated", &s.offset_compensated),
+        ("(C) offset and amplitude compensated", &s.compensated),
+    ];
+    for (area, (title, lines)) in panels.iter().zip(stages) {
+        let top = lines.iter().map(|l| l.amplitude_deg).fold(1e-9, f64::max) * 1.15;
+        let fmax = lines.last().map_or(1.0, |l| l.freq_hz / 1e3) + 2.0;
+        let mut chart = ChartBuilder::on(area)
+            .caption(title, ("sans-serif", 18))
+            .margin(10)
+            .x_label_area_size(35)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0..fmax, 0.0..top)
+            .map_err(|e| err(e, path))?;
+        chart
+            .configure_mesh()
+            .x_desc("frequency (kHz)")
+            .y_desc("angle error (deg)")
+            .draw()
+            .map_err(|e| err(e, path))?;
+        chart
+            .draw_series(lines.iter().map(|l| {
+                let f = l.freq_hz / 1e3;
+                Rectangle::new([(f - 0.4, 0.0), (f + 0.4, l.amplitude_deg)], BLUE.filled())
+            }))
+            .map_err(|e| err(e, path))?;
+    }
+    root.present().map_err(|e| err(e, path))?;
+    Ok(())
+}
+
+/// Fig. 6: the three Lissajous curves side by side, in mV, equal axes.
+///
+/// # Errors
+/// Drawing or writing failures.
+pub fn lissajous_svg(path: &Path, l: &Lissajous) -> anyhow::Result<()> {
+    let root = SVGBackend::new(path, (1200, 440)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(e, path))?;
+    let panels = root.split_evenly((1, 3));
+    let stages: [(&str, &[(f64, f64)], RGBColor); 3] = [
+        ("(vout1, vout2)", &l.raw, RED),
+        ("(vout1c, vout2c)", &l.offset_compensated, BLUE),
+        ("(vout1ca, vout2ca)", &l.compensated, BLACK),
+    ];
+    let lim = stages.iter().flat_map(|s| s.1.iter()).fold(0.0f64, |m, &(x, y)| m.max(x.abs()).max(y.abs())) * 1e3 * 1.1;
+    for (area, (title, pts, color)) in panels.iter().zip(stages) {
+        let mut chart = ChartBuilder::on(area)
+            .caption(title, ("sans-serif", 18))
+            .margin(10)
+            .x_label_area_size(35)
+            .y_label_area_size(45)
+            .build_cartesian_2d(-lim..lim, -lim..lim)
+            .map_err(|e| err(e, path))?;
+        chart.configure_mesh().x_desc("mV").y_desc("mV").draw().map_err(|e| err(e, path))?;
+        let mut v: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| (x * 1e3, y * 1e3)).collect();
+        if let Some(&first) = v.first() {
+            v.push(first);
+        }
+        chart.draw_series(LineSeries::new(v, color.stroke_width(2))).map_err(|e| err(e, path))?;
+        chart
+            .draw_series(std::iter::once(Circle::new((0.0, 0.0), 3, BLACK.filled())))
+            .map_err(|e| err(e, path))?;
+    }
+    root.present().map_err(|e| err(e, path))?;
+    Ok(())
+}
