@@ -9,6 +9,7 @@ pub mod adc;
 pub mod batch;
 pub mod error;
 pub mod eval;
+pub mod evalset;
 pub mod geometry;
 pub mod maxmin;
 pub mod metrics;

@@ -124,9 +124,9 @@ impl Default for CalibratorConfig {
         CalibratorConfig {
             window_len: 1024,
             max_window_ticks: 16,
-            smoothing_shift: 2,
-            conv_tol_log2: 10,
-            conv_windows: 24,
+            smoothing_shift: 3,
+            conv_tol_log2: 8,
+            conv_windows: 48,
             min_amplitude_v: 0.01,
             adc: Some(Adc::default()),
             initial: Factors::default(),
