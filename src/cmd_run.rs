@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use amrcomp_model::{eval, status, CalibratorConfig};
+use amrcomp_model::{eval, metrics, status, CalibratorConfig};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
@@ -39,6 +39,10 @@ struct ErrorsOut {
     offset_compensated: Option<f64>,
     compensated: Option<f64>,
     compensated_rms: Option<f64>,
+    /// The oracle (true factors of each sample) over the same samples as
+    /// `compensated`, when the trace carries the true parameters.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    oracle: Option<f64>,
     /// Where the errors after compensation are taken from.
     note: String,
 }
@@ -68,7 +72,7 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         }
         None => CalibratorConfig::default(),
     };
-    let tr = trace_io::read_trace(&a.input)?;
+    let (tr, truth) = trace_io::read_trace(&a.input)?;
     let run = match a.engine {
         Engine::Float => eval::run(&tr, &cfg).map_err(|e| InputError(e.to_string()))?,
     };
@@ -89,6 +93,10 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
             offset_compensated: conv.then_some(e.offset_compensated),
             compensated: conv.then_some(e.compensated),
             compensated_rms: conv.then_some(e.compensated_rms),
+            oracle: truth.as_ref().filter(|_| conv).map(|t| {
+                let th = eval::oracle_theta(&tr, t);
+                metrics::max_abs_err_deg(&th, tr.theta_deg.as_deref().unwrap_or(&[]), e.from_sample)
+            }),
             note: match run.converged_at {
                 Some(c) => format!("uncompensated over all samples; the others over samples {c}.. (from first convergence)"),
                 None => "the calibrator never reported convergence: no error after compensation".into(),
@@ -121,7 +129,13 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     }
     if let Some(e) = &s.error_deg {
         let f = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.5}"));
-        println!("max angle error (deg): uncompensated {:.5}, offset-compensated {}, compensated {}", e.uncompensated, f(e.offset_compensated), f(e.compensated));
+        println!(
+            "max angle error (deg): uncompensated {:.5}, offset-compensated {}, compensated {}{}",
+            e.uncompensated,
+            f(e.offset_compensated),
+            f(e.compensated),
+            e.oracle.map_or(String::new(), |o| format!(", oracle {o:.5}"))
+        );
         println!("  ({})", e.note);
     }
     Ok(())

@@ -18,7 +18,7 @@ pub struct SimulateArgs {
     /// Start from the paper's case N (1..=5) of Tables II/III instead of a file.
     #[arg(long, conflicts_with = "sensor")]
     paper_case: Option<u32>,
-    /// Output CSV (vout1,vout2,theta_deg).
+    /// Output CSV: vout1,vout2,theta_deg and the true parameters of each sample.
     #[arg(long)]
     out: PathBuf,
     #[arg(long)]
@@ -111,7 +111,7 @@ fn spec(a: &SimulateArgs) -> Result<SensorSpec, InputError> {
 pub fn simulate(a: &SimulateArgs) -> anyhow::Result<()> {
     let s = spec(a)?;
     let sim = s.simulate().map_err(|e| InputError(e.to_string()))?;
-    trace_io::write_trace(&a.out, &sim.trace)?;
+    trace_io::write_trace(&a.out, &sim.trace, Some(&sim.truth))?;
     eprintln!("wrote {} samples to {}", sim.trace.len(), a.out.display());
     Ok(())
 }

@@ -52,14 +52,14 @@ pub struct Bridge {
     pub harmonics: Vec<Harmonic>,
 }
 
-/// Shape of the aging curve, `f(0) = 0`, `f(T) ≈ 1` for linear.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase", tag = "model")]
-pub enum DriftShape {
-    /// `f(t) = t / T` over the whole trace of duration T.
+/// Shape of the aging curve `f(t)`, with `f(0) = 0`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DriftModel {
+    /// `f(t) = t / T` over the whole trace of duration T (f(T) = 1).
     Linear,
     /// `f(t) = 1 − exp(−t / tau_s)`: fast early aging that settles.
-    Exponential { tau_s: f64 },
+    Exponential,
 }
 
 /// Drift of offsets and amplitudes over the trace.
@@ -69,8 +69,10 @@ pub enum DriftShape {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Drift {
-    #[serde(flatten)]
-    pub shape: DriftShape,
+    pub model: DriftModel,
+    /// Time constant of the exponential model, s (ignored by linear).
+    #[serde(default)]
+    pub tau_s: f64,
     #[serde(default)]
     pub offset1_v: f64,
     #[serde(default)]
@@ -264,10 +266,8 @@ impl SensorSpec {
             }
         }
         if let Some(d) = &self.drift {
-            if let DriftShape::Exponential { tau_s } = d.shape {
-                if !(tau_s.is_finite() && tau_s > 0.0) {
-                    return Err(ModelError::field("drift.tau_s", "must be > 0"));
-                }
+            if d.model == DriftModel::Exponential && !(d.tau_s.is_finite() && d.tau_s > 0.0) {
+                return Err(ModelError::field("drift.tau_s", "must be > 0 for the exponential model"));
             }
             fin("drift.offset1_v", d.offset1_v)?;
             fin("drift.offset2_v", d.offset2_v)?;
@@ -406,15 +406,15 @@ impl SensorSpec {
         match &self.drift {
             None => (b1.offset_v, b2.offset_v, b1.amplitude_v, b2.amplitude_v),
             Some(d) => {
-                let f = match d.shape {
-                    DriftShape::Linear => {
+                let f = match d.model {
+                    DriftModel::Linear => {
                         if duration > 0.0 {
                             t / duration
                         } else {
                             0.0
                         }
                     }
-                    DriftShape::Exponential { tau_s } => 1.0 - (-t / tau_s).exp(),
+                    DriftModel::Exponential => 1.0 - (-t / d.tau_s).exp(),
                 };
                 (
                     b1.offset_v + d.offset1_v * f,

@@ -92,3 +92,38 @@ impl Coverage {
         self.span() >= FULL_CYCLE_SPAN
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn span_of(deg: impl Iterator<Item = f64>) -> i32 {
+        let mut c = Coverage::default();
+        for d in deg {
+            let p = d.to_radians();
+            c.visit(sector(p.cos(), p.sin()));
+        }
+        c.span()
+    }
+
+    #[test]
+    fn full_turn_in_either_sense_covers() {
+        assert!(span_of((0..=400).map(|d| d as f64)) >= FULL_CYCLE_SPAN);
+        assert!(span_of((0..=400).map(|d| -(d as f64))) >= FULL_CYCLE_SPAN);
+    }
+
+    #[test]
+    fn less_than_a_turn_never_covers_even_with_chatter() {
+        for start in (0..360).step_by(7) {
+            // Back and forth over 359°, with ±1° chatter at every step.
+            let path = (0..3).flat_map(|_| (0..359).chain((0..359).rev())).flat_map(|d| [d as f64 - 1.0, d as f64 + 1.0, d as f64]);
+            let s = span_of(path.map(|d| d + start as f64));
+            assert!(s < FULL_CYCLE_SPAN, "start {start}: span {s}");
+        }
+    }
+
+    #[test]
+    fn jumps_across_two_sectors_do_not_count() {
+        assert_eq!(span_of([0.0, 180.0, 0.0, 180.0].into_iter()), 0);
+    }
+}
