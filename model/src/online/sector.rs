@@ -107,9 +107,15 @@ mod tests {
     }
 
     #[test]
-    fn full_turn_in_either_sense_covers() {
-        assert!(span_of((0..=400).map(|d| d as f64)) >= FULL_CYCLE_SPAN);
-        assert!(span_of((0..=400).map(|d| -(d as f64))) >= FULL_CYCLE_SPAN);
+    fn a_turn_and_a_quarter_in_either_sense_covers() {
+        // Five crossings take at most a hair over 450°; from a sector centre, 406°.
+        for start in (0..360).step_by(5) {
+            let s0 = start as f64;
+            assert!(span_of((0..=452).map(|d| s0 + d as f64)) >= FULL_CYCLE_SPAN, "start {start}");
+            assert!(span_of((0..=452).map(|d| s0 - d as f64)) >= FULL_CYCLE_SPAN, "start {start}");
+        }
+        assert!(span_of((0..=406).map(|d| d as f64)) >= FULL_CYCLE_SPAN);
+        assert!(span_of((0..=400).map(|d| d as f64)) < FULL_CYCLE_SPAN);
     }
 
     #[test]
