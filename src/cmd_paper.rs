@@ -53,7 +53,8 @@ fn tables(cases: &[CaseResult], t6: &Table6) -> String {
             uv(c.published.offset_after_v[1])
         );
     }
-    let _ = writeln!(s, "\n### Table III: amplitudes of the bridge signals before and after compensation (batch method)\n");
+    let _ =
+        writeln!(s, "\n### Table III: amplitudes of the bridge signals before and after compensation (batch method)\n");
     let _ = writeln!(s, "| case | bridge1 before (mV) | bridge2 before (mV) | bridge1 after (mV) | bridge2 after (mV) | paper after (mV) |");
     let _ = writeln!(s, "|---|---|---|---|---|---|");
     for c in cases {
@@ -94,7 +95,11 @@ fn tables(cases: &[CaseResult], t6: &Table6) -> String {
     let _ = writeln!(s, "| case | | E1 | E2 | E3 | E4 | E5 |");
     let _ = writeln!(s, "|---|---|---|---|---|---|---|");
     let row = |s: &mut String, n: u32, who: &str, r: &Table6Row| {
-        let _ = writeln!(s, "| {n} | {who} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} |", r.e1_deg, r.e2_deg, r.e3_deg, r.e4_deg, r.e5_deg);
+        let _ = writeln!(
+            s,
+            "| {n} | {who} | {:.4} | {:.4} | {:.4} | {:.4} | {:.4} |",
+            r.e1_deg, r.e2_deg, r.e3_deg, r.e4_deg, r.e5_deg
+        );
     };
     row(&mut s, 1, "ours", &t6.case1);
     row(&mut s, 1, "paper", &t6.published_case1);

@@ -98,7 +98,9 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
                 metrics::max_abs_err_deg(&th, tr.theta_deg.as_deref().unwrap_or(&[]), e.from_sample)
             }),
             note: match run.converged_at {
-                Some(c) => format!("uncompensated over all samples; the others over samples {c}.. (from first convergence)"),
+                Some(c) => {
+                    format!("uncompensated over all samples; the others over samples {c}.. (from first convergence)")
+                }
                 None => "the calibrator never reported convergence: no error after compensation".into(),
             },
         }

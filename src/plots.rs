@@ -49,6 +49,9 @@ pub fn spectra_svg(path: &Path, s: &Spectra) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// A panel of Fig. 6: title, points, colour.
+type Stage<'a> = (&'a str, &'a [(f64, f64)], RGBColor);
+
 /// Fig. 6: the three Lissajous curves side by side, in mV, equal axes.
 ///
 /// # Errors
@@ -57,7 +60,7 @@ pub fn lissajous_svg(path: &Path, l: &Lissajous) -> anyhow::Result<()> {
     let root = SVGBackend::new(path, (1200, 440)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(e, path))?;
     let panels = root.split_evenly((1, 3));
-    let stages: [(&str, &[(f64, f64)], RGBColor); 3] = [
+    let stages: [Stage; 3] = [
         ("(vout1, vout2)", &l.raw, RED),
         ("(vout1c, vout2c)", &l.offset_compensated, BLUE),
         ("(vout1ca, vout2ca)", &l.compensated, BLACK),
@@ -77,9 +80,7 @@ pub fn lissajous_svg(path: &Path, l: &Lissajous) -> anyhow::Result<()> {
             v.push(first);
         }
         chart.draw_series(LineSeries::new(v, color.stroke_width(2))).map_err(|e| err(e, path))?;
-        chart
-            .draw_series(std::iter::once(Circle::new((0.0, 0.0), 3, BLACK.filled())))
-            .map_err(|e| err(e, path))?;
+        chart.draw_series(std::iter::once(Circle::new((0.0, 0.0), 3, BLACK.filled()))).map_err(|e| err(e, path))?;
     }
     root.present().map_err(|e| err(e, path))?;
     Ok(())

@@ -33,7 +33,10 @@ pub fn read_trace(path: &Path) -> Result<(Trace, Option<TrueParams>), InputError
     let col = |name: &str| headers.iter().position(|h| h == name);
     let need = |name: &str| {
         col(name).ok_or_else(|| {
-            InputError(format!("{shown}: line 1: missing column `{name}` (header is `{}`)", headers.iter().collect::<Vec<_>>().join(",")))
+            InputError(format!(
+                "{shown}: line 1: missing column `{name}` (header is `{}`)",
+                headers.iter().collect::<Vec<_>>().join(",")
+            ))
         })
     };
     let (c1, c2) = (need("vout1")?, need("vout2")?);
@@ -57,8 +60,9 @@ pub fn read_trace(path: &Path) -> Result<(Trace, Option<TrueParams>), InputError
         }
         let field = |c: usize, name: &str| -> Result<f64, InputError> {
             let s = rec.get(c).ok_or_else(|| InputError(format!("{shown}: line {line}: missing field `{name}`")))?;
-            let v: f64 =
-                s.parse().map_err(|_| InputError(format!("{shown}: line {line}: column `{name}`: `{s}` is not a number")))?;
+            let v: f64 = s
+                .parse()
+                .map_err(|_| InputError(format!("{shown}: line {line}: column `{name}`: `{s}` is not a number")))?;
             if !v.is_finite() {
                 return Err(InputError(format!("{shown}: line {line}: column `{name}`: `{s}` is not a finite number")));
             }

@@ -74,7 +74,8 @@ fn missing_file() {
 fn bad_sensor_description_names_line_and_field() {
     let dir = tempfile::tempdir().unwrap();
     let s = write(dir.path(), "s.toml", "sample_rate_hz = 1e6\n[bridge1]\namplitude_v = 0.07\nbogus = 1\n");
-    let o = amrcomp(&["simulate", "--sensor", s.to_str().unwrap(), "--out", dir.path().join("t.csv").to_str().unwrap()]);
+    let o =
+        amrcomp(&["simulate", "--sensor", s.to_str().unwrap(), "--out", dir.path().join("t.csv").to_str().unwrap()]);
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{e}");
     assert!(e.contains("s.toml") && e.contains("line 4") && e.contains("bogus"), "{e}");
@@ -83,7 +84,8 @@ fn bad_sensor_description_names_line_and_field() {
         "r.toml",
         "sample_rate_hz = 1e6\n[bridge1]\namplitude_v = 0.07\n[bridge2]\namplitude_v = -1\n[[rotation]]\nkind = \"hold\"\nduration_s = 0.01\n",
     );
-    let o = amrcomp(&["simulate", "--sensor", s.to_str().unwrap(), "--out", dir.path().join("t.csv").to_str().unwrap()]);
+    let o =
+        amrcomp(&["simulate", "--sensor", s.to_str().unwrap(), "--out", dir.path().join("t.csv").to_str().unwrap()]);
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{e}");
     assert!(e.contains("bridge2.amplitude_v"), "{e}");
@@ -105,10 +107,29 @@ fn bad_calibrator_config_names_field() {
 fn simulate_then_run_json() {
     let dir = tempfile::tempdir().unwrap();
     let t = dir.path().join("t.csv");
-    let o = amrcomp(&["simulate", "--paper-case", "2", "--speed-hz", "1997", "--duration-s", "0.2", "--out", t.to_str().unwrap()]);
+    let o = amrcomp(&[
+        "simulate",
+        "--paper-case",
+        "2",
+        "--speed-hz",
+        "1997",
+        "--duration-s",
+        "0.2",
+        "--out",
+        t.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = dir.path().join("o.csv");
-    let o = amrcomp(&["run", "--input", t.to_str().unwrap(), "--json", "--out", out.to_str().unwrap(), "--config", "examples/calibrator.toml"]);
+    let o = amrcomp(&[
+        "run",
+        "--input",
+        t.to_str().unwrap(),
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+        "--config",
+        "examples/calibrator.toml",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     for k in ["samples", "updates", "offset_v", "t", "mean_r_v2", "error_deg"] {
@@ -121,7 +142,17 @@ fn simulate_then_run_json() {
     let csv = std::fs::read_to_string(&out).unwrap();
     assert!(csv.starts_with("theta_deg,vout1ca,vout2ca,status\n"));
     assert_eq!(csv.lines().count(), 200_001);
-    let o = amrcomp(&["simulate", "--sensor", "examples/sensor.toml", "--duration-s", "0.01", "--speed-hz", "100", "--out", t.to_str().unwrap()]);
+    let o = amrcomp(&[
+        "simulate",
+        "--sensor",
+        "examples/sensor.toml",
+        "--duration-s",
+        "0.01",
+        "--speed-hz",
+        "100",
+        "--out",
+        t.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
@@ -133,7 +164,16 @@ fn paper_json_has_tables() {
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let cases = v["cases"].as_array().unwrap();
     assert_eq!(cases.len(), 5);
-    for k in ["case", "offset_before_v", "offset_after_v", "amplitude_before_v", "amplitude_after_v", "error1_deg", "error2_deg", "error3_deg"] {
+    for k in [
+        "case",
+        "offset_before_v",
+        "offset_after_v",
+        "amplitude_before_v",
+        "amplitude_after_v",
+        "error1_deg",
+        "error2_deg",
+        "error3_deg",
+    ] {
         assert!(cases[0].get(k).is_some(), "missing {k}");
     }
     assert!(v["table6"].is_object());
@@ -158,7 +198,7 @@ mod corrupted {
             let names = ["vout1", "vout2", "theta_deg"];
             let mut text = String::from("vout1,vout2,theta_deg\n");
             for r in 0..rows {
-                let mut f = vec![format!("{}", 0.01 * r as f64), "-0.02".to_string(), format!("{r}")];
+                let mut f = [format!("{}", 0.01 * r as f64), "-0.02".to_string(), format!("{r}")];
                 if r == at {
                     f[col] = junk.to_string();
                 }

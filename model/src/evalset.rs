@@ -40,7 +40,14 @@ pub fn stress_set() -> Vec<(&'static str, SensorSpec)> {
                 [70.0e-3, 52.5e-3],
                 20e-6,
                 1,
-                Some(Drift { model: DriftModel::Linear, tau_s: 0.0, offset1_v: 0.1e-3, offset2_v: -0.05e-3, amplitude1_rel: -0.002, amplitude2_rel: 0.001 }),
+                Some(Drift {
+                    model: DriftModel::Linear,
+                    tau_s: 0.0,
+                    offset1_v: 0.1e-3,
+                    offset2_v: -0.05e-3,
+                    amplitude1_rel: -0.002,
+                    amplitude2_rel: 0.001,
+                }),
                 vec![
                     Wobble { mean_hz: 1500.0, depth_hz: 800.0, mod_hz: 7.0, duration_s: 0.3 },
                     Ramp { from_hz: 1500.0, to_hz: -1200.0, duration_s: 0.1 },
@@ -59,7 +66,14 @@ pub fn stress_set() -> Vec<(&'static str, SensorSpec)> {
                 [66.0e-3, 69.0e-3],
                 10e-6,
                 2,
-                Some(Drift { model: DriftModel::Exponential, tau_s: 0.5, offset1_v: 0.2e-3, offset2_v: 0.1e-3, amplitude1_rel: -0.003, amplitude2_rel: 0.0 }),
+                Some(Drift {
+                    model: DriftModel::Exponential,
+                    tau_s: 0.5,
+                    offset1_v: 0.2e-3,
+                    offset2_v: 0.1e-3,
+                    amplitude1_rel: -0.003,
+                    amplitude2_rel: 0.0,
+                }),
                 vec![Constant { speed_hz: -1300.0, duration_s: 1.0 }],
             ),
         ),
@@ -71,7 +85,11 @@ pub fn stress_set() -> Vec<(&'static str, SensorSpec)> {
                 20e-6,
                 3,
                 None,
-                vec![Constant { speed_hz: 250.0, duration_s: 0.6 }, Hold { duration_s: 0.1 }, Constant { speed_hz: -300.0, duration_s: 0.4 }],
+                vec![
+                    Constant { speed_hz: 250.0, duration_s: 0.6 },
+                    Hold { duration_s: 0.1 },
+                    Constant { speed_hz: -300.0, duration_s: 0.4 },
+                ],
             ),
         ),
         (
@@ -81,9 +99,22 @@ pub fn stress_set() -> Vec<(&'static str, SensorSpec)> {
                 [68.0e-3, 64.0e-3],
                 20e-6,
                 4,
-                Some(Drift { model: DriftModel::Linear, tau_s: 0.0, offset1_v: -0.05e-3, offset2_v: 0.05e-3, amplitude1_rel: 0.001, amplitude2_rel: -0.001 }),
+                Some(Drift {
+                    model: DriftModel::Linear,
+                    tau_s: 0.0,
+                    offset1_v: -0.05e-3,
+                    offset2_v: 0.05e-3,
+                    amplitude1_rel: 0.001,
+                    amplitude2_rel: -0.001,
+                }),
                 (0..4)
-                    .flat_map(|_| [Ramp { from_hz: 2500.0, to_hz: -2500.0, duration_s: 0.1 }, Hold { duration_s: 0.01 }, Ramp { from_hz: -2500.0, to_hz: 2500.0, duration_s: 0.1 }])
+                    .flat_map(|_| {
+                        [
+                            Ramp { from_hz: 2500.0, to_hz: -2500.0, duration_s: 0.1 },
+                            Hold { duration_s: 0.01 },
+                            Ramp { from_hz: -2500.0, to_hz: 2500.0, duration_s: 0.1 },
+                        ]
+                    })
                     .collect(),
             ),
         ),

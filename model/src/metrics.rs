@@ -33,11 +33,7 @@ pub fn wrap_err_deg(a: f64, b: f64) -> f64 {
 
 /// Largest |wrapped error| over the samples from `start`, degrees; 0 for none.
 pub fn max_abs_err_deg(est: &[f64], truth: &[f64], start: usize) -> f64 {
-    est.iter()
-        .zip(truth)
-        .skip(start)
-        .map(|(&e, &t)| wrap_err_deg(e, t).abs())
-        .fold(0.0, f64::max)
+    est.iter().zip(truth).skip(start).map(|(&e, &t)| wrap_err_deg(e, t).abs()).fold(0.0, f64::max)
 }
 
 /// RMS of the wrapped error over the samples from `start`, degrees.

@@ -158,7 +158,11 @@ fn thetas(tr: &Trace, f: impl Fn(f64, f64) -> (f64, f64)) -> Vec<f64> {
 pub fn stage_errors(tr: &Trace, bf: &BatchFactors) -> [Vec<f64>; 3] {
     let truth = tr.theta_deg.as_deref().unwrap_or(&[]);
     let err = |th: Vec<f64>| th.iter().zip(truth).map(|(&e, &t)| wrap_err_deg(e, t)).collect::<Vec<f64>>();
-    [err(thetas(tr, |a, b| (a, b))), err(thetas(tr, |a, b| bf.offset_only(a, b))), err(thetas(tr, |a, b| bf.compensate(a, b)))]
+    [
+        err(thetas(tr, |a, b| (a, b))),
+        err(thetas(tr, |a, b| bf.offset_only(a, b))),
+        err(thetas(tr, |a, b| bf.compensate(a, b))),
+    ]
 }
 
 fn max_abs(v: &[f64]) -> f64 {
@@ -238,7 +242,11 @@ pub struct SpectrumLineOut {
 
 fn out(v: Vec<SpectrumLine>) -> Vec<SpectrumLineOut> {
     v.into_iter()
-        .map(|l| SpectrumLineOut { harmonic: l.harmonic, freq_hz: l.harmonic as f64 * F_ELEC_HZ, amplitude_deg: l.amplitude_deg })
+        .map(|l| SpectrumLineOut {
+            harmonic: l.harmonic,
+            freq_hz: l.harmonic as f64 * F_ELEC_HZ,
+            amplitude_deg: l.amplitude_deg,
+        })
         .collect()
 }
 

@@ -256,10 +256,7 @@ impl SensorSpec {
             }
             for (i, h) in b.harmonics.iter().enumerate() {
                 if !(2..=64).contains(&h.order) {
-                    return Err(ModelError::field(
-                        &format!("{name}.harmonics[{i}].order"),
-                        "must be in 2..=64",
-                    ));
+                    return Err(ModelError::field(&format!("{name}.harmonics[{i}].order"), "must be in 2..=64"));
                 }
                 fin(&format!("{name}.harmonics[{i}].rel_amplitude"), h.rel_amplitude)?;
                 fin(&format!("{name}.harmonics[{i}].phase_deg"), h.phase_deg)?;
@@ -377,11 +374,8 @@ impl SensorSpec {
             for h in &self.bridge2.harmonics {
                 s2 += h.rel_amplitude * (h.order as f64 * phi + h.phase_deg.to_radians()).sin();
             }
-            let (n1, n2) = if self.noise_rms_v > 0.0 {
-                (noise.sample(&mut rng), noise.sample(&mut rng))
-            } else {
-                (0.0, 0.0)
-            };
+            let (n1, n2) =
+                if self.noise_rms_v > 0.0 { (noise.sample(&mut rng), noise.sample(&mut rng)) } else { (0.0, 0.0) };
             let mut v1 = o1 + a1 * s1 + n1;
             let mut v2 = o2 + a2 * s2 + n2;
             if let Some(adc) = &self.adc {

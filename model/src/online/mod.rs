@@ -211,7 +211,10 @@ impl Calibrator {
     pub fn new(cfg: CalibratorConfig) -> Result<Self, ModelError> {
         cfg.validate()?;
         Ok(Calibrator {
-            solver: SolverParams { smoothing_shift: cfg.smoothing_shift, conv_tol: (-(cfg.conv_tol_log2 as f64)).exp2() },
+            solver: SolverParams {
+                smoothing_shift: cfg.smoothing_shift,
+                conv_tol: (-(cfg.conv_tol_log2 as f64)).exp2(),
+            },
             min_r2: cfg.min_amplitude_v * cfg.min_amplitude_v,
             active: ActiveFactors::new(cfg.initial),
             n: 0,
@@ -262,7 +265,8 @@ impl Calibrator {
             Some(Ok(sol)) => {
                 self.active = ActiveFactors::new(sol.factors);
                 self.updates += 1;
-                self.state &= !(status::HOLD | status::NO_COVERAGE | status::SINGULAR | status::INITIAL | status::CONVERGED);
+                self.state &=
+                    !(status::HOLD | status::NO_COVERAGE | status::SINGULAR | status::INITIAL | status::CONVERGED);
                 self.settled = if sol.within_tol { (self.settled + 1).min(self.cfg.conv_windows) } else { 0 };
                 if self.settled >= self.cfg.conv_windows {
                     self.state |= status::CONVERGED;
@@ -304,7 +308,7 @@ impl Calibrator {
         let r2 = c.vout1ca * c.vout1ca + c.vout2ca * c.vout2ca;
         if saturated {
             st |= status::SATURATED;
-        } else if !(r2 >= self.min_r2) || !r2.is_finite() {
+        } else if !r2.is_finite() || r2 < self.min_r2 {
             st |= status::WEAK;
         } else {
             let s = sector(c.vout1ca, c.vout2ca);

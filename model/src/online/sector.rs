@@ -122,7 +122,9 @@ mod tests {
     fn less_than_a_turn_never_covers_even_with_chatter() {
         for start in (0..360).step_by(7) {
             // Back and forth over 359°, with ±1° chatter at every step.
-            let path = (0..3).flat_map(|_| (0..359).chain((0..359).rev())).flat_map(|d| [d as f64 - 1.0, d as f64 + 1.0, d as f64]);
+            let path = (0..3)
+                .flat_map(|_| (0..359).chain((0..359).rev()))
+                .flat_map(|d| [d as f64 - 1.0, d as f64 + 1.0, d as f64]);
             let s = span_of(path.map(|d| d + start as f64));
             assert!(s < FULL_CYCLE_SPAN, "start {start}: span {s}");
         }

@@ -53,7 +53,14 @@ pub struct SolverParams {
 }
 
 /// Solves one window (steps 1–6 above).
-pub fn solve(sums: &Sums, covered: bool, w: &Factors, b: &Factors, first: bool, p: &SolverParams) -> Result<Solution, Reject> {
+pub fn solve(
+    sums: &Sums,
+    covered: bool,
+    w: &Factors,
+    b: &Factors,
+    first: bool,
+    p: &SolverParams,
+) -> Result<Solution, Reject> {
     if !covered {
         return Err(Reject::NoCoverage);
     }
@@ -78,7 +85,8 @@ pub fn solve(sums: &Sums, covered: bool, w: &Factors, b: &Factors, first: bool, 
     let n_a1 = b1 + (a1 - b1) * k;
     let n_a2 = b2 + (a2 - b2) * k;
     let r = 0.5 * (n_a1 + n_a2);
-    let factors = Factors { offset1_v: n_o1, offset2_v: n_o2, t: (n_a1 / r).sqrt(), t1: (n_a2 / r).sqrt(), mean_r_v2: r };
+    let factors =
+        Factors { offset1_v: n_o1, offset2_v: n_o2, t: (n_a1 / r).sqrt(), t1: (n_a2 / r).sqrt(), mean_r_v2: r };
     if !factors.is_valid() {
         return Err(Reject::Singular);
     }
