@@ -173,6 +173,9 @@ pub struct BiasRow {
     pub offset_bias_v: [f64; 2],
     /// Final (A1/A2 implied by t/t1) over the true A1/A2, minus 1.
     pub ratio_bias: f64,
+    /// First sample flagged converged; when never, the errors are taken
+    /// over the second half of the trace.
+    pub converged_at: Option<u64>,
     /// Max error after convergence, calibrator and oracle, degrees.
     pub max_deg: f64,
     pub oracle_max_deg: f64,
@@ -209,7 +212,7 @@ pub fn bias_study(cfg: &CalibratorConfig) -> Result<Vec<BiasRow>, ModelError> {
             let sim = s.simulate()?;
             let run = eval::run(&sim.trace, cfg)?;
             let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
-            let from = run.converged_at.map_or(sim.trace.len(), |c| c as usize);
+            let from = run.converged_at.map_or(sim.trace.len() / 2, |c| c as usize);
             let th: Vec<f64> = run.outputs.iter().map(|o| o.theta_deg).collect();
             let or = eval::oracle_theta(&sim.trace, &sim.truth);
             let f = run.factors;
@@ -218,6 +221,7 @@ pub fn bias_study(cfg: &CalibratorConfig) -> Result<Vec<BiasRow>, ModelError> {
                 name,
                 offset_bias_v: [f.offset1_v - s.bridge1.offset_v, f.offset2_v - s.bridge2.offset_v],
                 ratio_bias: (a1 / a2) / (s.bridge1.amplitude_v / s.bridge2.amplitude_v) - 1.0,
+                converged_at: run.converged_at,
                 max_deg: max_abs_err_deg(&th, truth, from),
                 oracle_max_deg: max_abs_err_deg(&or, truth, from),
             })

@@ -27,7 +27,7 @@ pub const FS_HZ: f64 = 1.0e6;
 /// Samples in one recorded cycle (FS / F).
 pub const CYCLE: usize = 500;
 /// Electrical frequency of the online runs, Hz.
-pub const F_ONLINE_HZ: f64 = 1997.0;
+pub const F_ONLINE_HZ: f64 = 2000.0;
 /// Samples of each online run.
 pub const ONLINE_SAMPLES: usize = 300_000;
 

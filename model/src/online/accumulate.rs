@@ -26,10 +26,30 @@
 
 use crate::geometry::{pair_terms, triple_terms, Point};
 
-/// The latest usable sample of each sector.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// A recent usable sample of each sector.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SectorRegs {
     regs: [Option<Point>; 4],
+    lfsr: u16,
+    mask: u16,
+}
+
+impl SectorRegs {
+    /// Empty registers; a sample replaces a valid register only when the
+    /// low `decimation_log2` bits of the LFSR are all zero.
+    pub fn new(decimation_log2: u32) -> Self {
+        SectorRegs { regs: [None; 4], lfsr: LFSR_SEED, mask: ((1u32 << decimation_log2) - 1) as u16 }
+    }
+}
+
+/// Reset value of the anchor LFSR.
+pub const LFSR_SEED: u16 = 0xACE1;
+
+/// One step of the 16-bit Galois LFSR x^16 + x^14 + x^13 + x^11 + 1
+/// (taps 0xB400, period 65535).
+#[inline]
+pub fn lfsr_step(x: u16) -> u16 {
+    (x >> 1) ^ (0u16.wrapping_sub(x & 1) & 0xB400)
 }
 
 /// The sums of one window.
@@ -80,6 +100,9 @@ impl SectorRegs {
             sums.pair_den8 += d8.abs();
             sums.pairs += 1;
         }
-        self.regs[s] = Some(p);
+        self.lfsr = lfsr_step(self.lfsr);
+        if self.regs[s].is_none() || self.lfsr & self.mask == 0 {
+            self.regs[s] = Some(p);
+        }
     }
 }

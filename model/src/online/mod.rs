@@ -111,6 +111,9 @@ pub struct CalibratorConfig {
     pub conv_tol_log2: u32,
     /// Consecutive windows within tolerance before CONVERGED is set; 1..=255.
     pub conv_windows: u32,
+    /// A usable sample replaces its sector's (valid) register with
+    /// probability `2^−anchor_decimation_log2`, drawn from an LFSR; 0..=8.
+    pub anchor_decimation_log2: u32,
     /// Samples whose compensated radius is below this are not used, V.
     pub min_amplitude_v: f64,
     /// The ADC the samples came from: samples at its full scale are not used.
@@ -127,6 +130,7 @@ impl Default for CalibratorConfig {
             smoothing_shift: 3,
             conv_tol_log2: 8,
             conv_windows: 48,
+            anchor_decimation_log2: 3,
             min_amplitude_v: 0.01,
             adc: Some(Adc::default()),
             initial: Factors::default(),
@@ -154,6 +158,9 @@ impl CalibratorConfig {
         }
         if !(1..=255).contains(&self.conv_windows) {
             return Err(ModelError::field("conv_windows", "must be in 1..=255"));
+        }
+        if self.anchor_decimation_log2 > 8 {
+            return Err(ModelError::field("anchor_decimation_log2", "must be in 0..=8"));
         }
         if !(self.min_amplitude_v.is_finite() && self.min_amplitude_v >= 0.0) {
             return Err(ModelError::field("min_amplitude_v", "must be >= 0"));
@@ -220,7 +227,7 @@ impl Calibrator {
             n: 0,
             pos: 0,
             ticks: 0,
-            regs: SectorRegs::default(),
+            regs: SectorRegs::new(cfg.anchor_decimation_log2),
             sums: Sums::default(),
             coverage: Coverage::default(),
             pending: None,
