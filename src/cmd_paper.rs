@@ -3,8 +3,8 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use amrcomp_model::paper::{self, CaseResult, Table6, Table6Row};
 use amrcomp_model::evalset::{self, BiasRow, Score};
+use amrcomp_model::paper::{self, CaseResult, Table6, Table6Row};
 use amrcomp_model::CalibratorConfig;
 use anyhow::Context;
 use serde::Serialize;
@@ -125,7 +125,10 @@ fn beyond(stress: &[Score], bias: &[BiasRow]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "### Online calibrator on the stress set (16-bit ADC, noise, varying speed, reversals, stand-stills, drift, imbalance)\n");
     let _ = writeln!(s, "Max and rms angle error after the calibrator first reports convergence, beside the oracle (each sample compensated with the true offsets and amplitudes of that instant) over the same samples.\n");
-    let _ = writeln!(s, "| trace | samples | updates | converged at | max (deg) | oracle max | ratio | rms (deg) | oracle rms |");
+    let _ = writeln!(
+        s,
+        "| trace | samples | updates | converged at | max (deg) | oracle max | ratio | rms (deg) | oracle rms |"
+    );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
     for r in stress {
         let _ = writeln!(

@@ -132,3 +132,56 @@ fn stand_still_after_convergence_keeps_factors() {
     }
     assert!(before.is_some());
 }
+
+/// Samples at the ADC's full scale are flagged and never used: a bridge
+/// driven far past full scale leaves the factors alone; peaks that are only
+/// clipped still calibrate from the samples in range.
+#[test]
+fn saturated_codes_are_flagged_and_not_used() {
+    let run_amp = |amp: f64| {
+        let s = SensorSpec::simple(3e-3, -2e-3, amp, amp * 0.9, 1997.0, 1e6, 300_000);
+        let tr = s.simulate().unwrap().trace;
+        eval::run(&tr, &CalibratorConfig::default()).unwrap()
+    };
+    let hard = run_amp(0.15);
+    assert_eq!(hard.updates, 0);
+    assert_eq!(hard.factors, CalibratorConfig::default().initial);
+    assert!(hard.outputs.iter().filter(|o| o.status & status::SATURATED != 0).count() > 290_000);
+    let clipped = run_amp(0.11);
+    assert!(clipped.outputs.iter().any(|o| o.status & status::SATURATED != 0));
+    let f = clipped.factors;
+    let (a1, a2) = f.amplitudes_v();
+    assert!((f.offset1_v - 3e-3).abs() < 1e-6 && (f.offset2_v + 2e-3).abs() < 1e-6, "{f:?}");
+    assert!(((a1 / a2) * 0.9 - 1.0).abs() < 1e-4, "{f:?}");
+}
+
+/// Constant input, alternating extremes and a dead sensor (noise only):
+/// the factors stay as they were and the status says why.
+#[test]
+fn degenerate_streams_keep_factors() {
+    let streams: Vec<(&str, Vec<(f64, f64)>)> = vec![
+        ("constant", vec![(0.03, -0.02); 50_000]),
+        ("alternating extremes", (0..50_000).map(|i| if i % 2 == 0 { (0.1, 0.1) } else { (-0.1, -0.1) }).collect()),
+        (
+            "dead",
+            (0..50_000)
+                .map(|i| (1e-4 * ((i * 7919 % 13) as f64 - 6.0), 1e-4 * ((i * 104_729 % 11) as f64 - 5.0)))
+                .collect(),
+        ),
+    ];
+    for (name, s) in streams {
+        let cfg = CalibratorConfig::default();
+        let mut cal = Calibrator::new(cfg.clone()).unwrap();
+        let mut seen = 0;
+        for (a, b) in s {
+            seen |= cal.step(a, b).status;
+        }
+        assert_eq!(cal.factors(), cfg.initial, "{name}");
+        assert_eq!(cal.updates(), 0, "{name}");
+        assert!(
+            seen & status::HOLD != 0 || seen & (status::WEAK | status::SATURATED) != 0,
+            "{name}: {}",
+            status::describe(seen)
+        );
+    }
+}
