@@ -14,8 +14,13 @@
 //! it drops samples with a radius below the minimum amplitude.)
 //!
 //! Coverage: every move between neighbouring sectors steps an unwrapped
-//! sector position by ±1 (0→1 is +1, 0→3 is −1); a jump across two sectors
-//! is ambiguous and does not move it. Over a window the tracker keeps the
+//! sector position by ±1 (0→1 is +1, 0→3 is −1). A jump across two sectors
+//! is ambiguous (it happens when samples in between were skipped, or when
+//! the input turns by more than 90° electrical per sample) and breaks the
+//! count: a window with such a jump never counts as covering a cycle.
+//! (Ignoring the jump instead would let a bridge stuck near zero, whose
+//! samples go 0→1→2 and back 2→0 across the skipped weak centre, climb by
+//! two sectors every half cycle.) Over a window the tracker keeps the
 //! lowest and highest position reached, relative to the position at the
 //! window's start. A window *covers a full electrical cycle* when
 //! `max − min ≥ 5`: five boundary crossings in one sense span more than
@@ -56,6 +61,7 @@ pub struct Coverage {
     pos: i32,
     min: i32,
     max: i32,
+    broken: bool,
 }
 
 impl Coverage {
@@ -66,6 +72,7 @@ impl Coverage {
             match (s + 4 - l) % 4 {
                 1 => self.pos += 1,
                 3 => self.pos -= 1,
+                2 => self.broken = true,
                 _ => {}
             }
             self.min = self.min.min(self.pos);
@@ -80,6 +87,7 @@ impl Coverage {
         self.pos = 0;
         self.min = 0;
         self.max = 0;
+        self.broken = false;
     }
 
     /// Span of positions reached in this window.
@@ -87,9 +95,14 @@ impl Coverage {
         self.max - self.min
     }
 
-    /// True when the window covered a full electrical cycle.
+    /// True when the window saw a jump across two sectors.
+    pub fn broken(&self) -> bool {
+        self.broken
+    }
+
+    /// True when the window covered a full electrical cycle without a jump.
     pub fn full_cycle(&self) -> bool {
-        self.span() >= FULL_CYCLE_SPAN
+        !self.broken && self.span() >= FULL_CYCLE_SPAN
     }
 }
 
@@ -131,7 +144,18 @@ mod tests {
     }
 
     #[test]
-    fn jumps_across_two_sectors_do_not_count() {
+    fn jumps_across_two_sectors_break_the_window() {
         assert_eq!(span_of([0.0, 180.0, 0.0, 180.0].into_iter()), 0);
+        // 0→1→2, jump back to 0, repeated: would climb without the rule.
+        let mut c = Coverage::default();
+        for _ in 0..10 {
+            for d in [0.0f64, 60.0, 120.0, 170.0] {
+                let p = d.to_radians();
+                c.visit(sector(p.cos(), p.sin()));
+            }
+        }
+        assert!(c.broken() && !c.full_cycle());
+        c.restart();
+        assert!(!c.broken());
     }
 }
