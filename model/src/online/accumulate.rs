@@ -26,19 +26,39 @@
 
 use crate::geometry::{pair_terms, triple_terms, Point};
 
-/// A recent usable sample of each sector.
+/// A recent usable sample of each sector, generic over the number type
+/// (f64 here, integers in the fixed-point model).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SectorRegs {
-    regs: [Option<Point>; 4],
+pub struct SectorRegs<T> {
+    regs: [Option<(T, T)>; 4],
     lfsr: u16,
     mask: u16,
 }
 
-impl SectorRegs {
+impl<T: Copy> SectorRegs<T> {
     /// Empty registers; a sample replaces a valid register only when the
     /// low `decimation_log2` bits of the LFSR are all zero.
     pub fn new(decimation_log2: u32) -> Self {
         SectorRegs { regs: [None; 4], lfsr: LFSR_SEED, mask: ((1u32 << decimation_log2) - 1) as u16 }
+    }
+
+    /// The anchors of a new sample in sector `s`: the registers of sectors
+    /// `s+1` and `s+2` (mod 4).
+    #[inline]
+    pub fn anchors(&self, s: u8) -> (Option<(T, T)>, Option<(T, T)>) {
+        let s = s as usize;
+        (self.regs[(s + 1) % 4], self.regs[(s + 2) % 4])
+    }
+
+    /// Steps the LFSR once and stores `p` in sector `s` if the register is
+    /// empty or the LFSR's low bits are zero.
+    #[inline]
+    pub fn store(&mut self, s: u8, p: (T, T)) {
+        self.lfsr = lfsr_step(self.lfsr);
+        let r = &mut self.regs[s as usize];
+        if r.is_none() || self.lfsr & self.mask == 0 {
+            *r = Some(p);
+        }
     }
 }
 
@@ -77,32 +97,25 @@ fn signed(num: f64, den: f64) -> f64 {
     }
 }
 
-impl SectorRegs {
-    /// Adds the terms of the usable sample `p` in sector `s` to `sums`, then
-    /// stores it.
-    #[inline]
-    pub fn accept(&mut self, s: u8, p: Point, sums: &mut Sums) {
-        let s = s as usize;
-        let next = self.regs[(s + 1) % 4];
-        let after = self.regs[(s + 2) % 4];
-        if let (Some(b), Some(c)) = (next, after) {
-            let (n1, n2, den) = triple_terms(p, b, c);
-            sums.tri_num1 += signed(n1, den);
-            sums.tri_num2 += signed(n2, den);
-            sums.tri_den += den.abs();
-            sums.triples += 1;
-        }
-        if let Some(b) = next {
-            let (num, d7, d8) = pair_terms(p, b);
-            sums.pair_num7 += signed(num, d7);
-            sums.pair_den7 += d7.abs();
-            sums.pair_num8 += signed(num, d8);
-            sums.pair_den8 += d8.abs();
-            sums.pairs += 1;
-        }
-        self.lfsr = lfsr_step(self.lfsr);
-        if self.regs[s].is_none() || self.lfsr & self.mask == 0 {
-            self.regs[s] = Some(p);
-        }
+/// Adds the terms of the usable sample `p` in sector `s` to `sums`, then
+/// stores it (steps 1–3 of the module doc).
+#[inline]
+pub fn accumulate(regs: &mut SectorRegs<f64>, s: u8, p: Point, sums: &mut Sums) {
+    let (next, after) = regs.anchors(s);
+    if let (Some(b), Some(c)) = (next, after) {
+        let (n1, n2, den) = triple_terms(p, b, c);
+        sums.tri_num1 += signed(n1, den);
+        sums.tri_num2 += signed(n2, den);
+        sums.tri_den += den.abs();
+        sums.triples += 1;
     }
+    if let Some(b) = next {
+        let (num, d7, d8) = pair_terms(p, b);
+        sums.pair_num7 += signed(num, d7);
+        sums.pair_den7 += d7.abs();
+        sums.pair_num8 += signed(num, d8);
+        sums.pair_den8 += d8.abs();
+        sums.pairs += 1;
+    }
+    regs.store(s, p);
 }

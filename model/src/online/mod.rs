@@ -41,6 +41,7 @@ pub mod accumulate;
 pub mod compensate;
 pub mod factors;
 pub mod sector;
+pub mod sequencer;
 pub mod solver;
 
 use serde::{Deserialize, Serialize};
@@ -48,11 +49,12 @@ use serde::{Deserialize, Serialize};
 use crate::adc::Adc;
 use crate::error::ModelError;
 use crate::metrics::theta_deg;
-use accumulate::{SectorRegs, Sums};
+use accumulate::{accumulate, SectorRegs, Sums};
 use compensate::compensate;
 use factors::{ActiveFactors, Factors};
-use sector::{sector, Coverage};
-use solver::{solve, Reject, Solution, SolverParams};
+use sector::sector;
+use sequencer::Sequencer;
+use solver::{solve, SolverParams};
 
 /// Status bits of an [`Output`].
 pub mod status {
@@ -197,17 +199,9 @@ pub struct Calibrator {
     solver: SolverParams,
     min_r2: f64,
     active: ActiveFactors,
-    n: u64,
-    pos: u32,
-    ticks: u32,
-    regs: SectorRegs,
+    regs: SectorRegs<f64>,
     sums: Sums,
-    coverage: Coverage,
-    pending: Option<Result<Solution, Reject>>,
-    settled: u32,
-    state: u16,
-    updates: u64,
-    first_converged: Option<u64>,
+    seq: Sequencer<Factors>,
 }
 
 impl Calibrator {
@@ -224,17 +218,9 @@ impl Calibrator {
             },
             min_r2: cfg.min_amplitude_v * cfg.min_amplitude_v,
             active: ActiveFactors::new(cfg.initial),
-            n: 0,
-            pos: 0,
-            ticks: 0,
             regs: SectorRegs::new(cfg.anchor_decimation_log2),
             sums: Sums::default(),
-            coverage: Coverage::default(),
-            pending: None,
-            settled: 0,
-            state: status::INITIAL,
-            updates: 0,
-            first_converged: None,
+            seq: Sequencer::new(cfg.window_len, cfg.max_window_ticks, cfg.conv_windows),
             cfg,
         })
     }
@@ -246,94 +232,55 @@ impl Calibrator {
 
     /// Number of accepted factor updates so far.
     pub fn updates(&self) -> u64 {
-        self.updates
+        self.seq.updates()
     }
 
     /// Index of the first sample that carried [`status::CONVERGED`].
     pub fn first_converged(&self) -> Option<u64> {
-        self.first_converged
+        self.seq.first_converged()
     }
 
     /// Samples consumed so far.
     pub fn samples(&self) -> u64 {
-        self.n
-    }
-
-    /// Tick boundary: steps 1.1–1.4 of the module's order of events.
-    fn tick(&mut self) {
-        self.ticks += 1;
-        let covered = self.coverage.full_cycle();
-        let close = covered || self.ticks >= self.cfg.max_window_ticks;
-        // 1.1: the factors the closing window's last samples were compensated with.
-        let window_factors = self.active.f;
-        let mut flags = 0;
-        // 1.2: the outcome solved during the last tick takes effect.
-        match self.pending.take() {
-            Some(Ok(sol)) => {
-                self.active = ActiveFactors::new(sol.factors);
-                self.updates += 1;
-                self.state &=
-                    !(status::HOLD | status::NO_COVERAGE | status::SINGULAR | status::INITIAL | status::CONVERGED);
-                self.settled = if sol.within_tol { (self.settled + 1).min(self.cfg.conv_windows) } else { 0 };
-                if self.settled >= self.cfg.conv_windows {
-                    self.state |= status::CONVERGED;
-                }
-                flags = status::UPDATED;
-            }
-            Some(Err(r)) => {
-                self.state &= !(status::NO_COVERAGE | status::SINGULAR);
-                self.state |= status::HOLD
-                    | match r {
-                        Reject::NoCoverage => status::NO_COVERAGE,
-                        Reject::Singular => status::SINGULAR,
-                    };
-            }
-            None => {}
-        }
-        self.state = (self.state & !status::UPDATED) | flags;
-        if close {
-            // 1.3 and 1.4: solve the closed window, open the next one.
-            let first = self.state & status::INITIAL != 0;
-            self.pending = Some(solve(&self.sums, covered, &window_factors, &self.active.f, first, &self.solver));
-            self.sums = Sums::default();
-            self.coverage.restart();
-            self.ticks = 0;
-        }
+        self.seq.samples()
     }
 
     /// Consumes one sample (volts) and gives its compensated output.
     pub fn step(&mut self, v1: f64, v2: f64) -> Output {
-        if self.pos == self.cfg.window_len {
-            self.pos = 0;
-            self.tick();
-        } else {
-            self.state &= !status::UPDATED;
+        if let Some(tick) = self.seq.begin_sample() {
+            // 1.1: the factors the closing window's last samples used.
+            let window_factors = self.active.f;
+            // 1.2: the swap.
+            if let Some(f) = tick.swap_in {
+                self.active = ActiveFactors::new(f);
+            }
+            // 1.3, 1.4: solve the closed window, open the next.
+            if let Some(covered) = tick.close {
+                let first = self.seq.is_initial();
+                self.seq.set_pending(solve(&self.sums, covered, &window_factors, &self.active.f, first, &self.solver));
+                self.sums = Sums::default();
+            }
         }
         let c = compensate(v1, v2, &self.active);
-        let mut st = self.state;
         let saturated = self.cfg.adc.is_some_and(|a| a.is_saturated(v1) || a.is_saturated(v2));
         let r2 = c.vout1ca * c.vout1ca + c.vout2ca * c.vout2ca;
-        if saturated {
-            st |= status::SATURATED;
+        let flags = if saturated {
+            status::SATURATED
         } else if !r2.is_finite() || r2 < self.min_r2 {
-            st |= status::WEAK;
+            status::WEAK
         } else {
             let s = sector(c.vout1ca, c.vout2ca);
-            self.coverage.visit(s);
-            self.regs.accept(s, (c.vout1ca, c.vout2ca), &mut self.sums);
-        }
-        if st & status::CONVERGED != 0 && self.first_converged.is_none() {
-            self.first_converged = Some(self.n);
-        }
-        self.n += 1;
-        self.pos += 1;
+            self.seq.coverage.visit(s);
+            accumulate(&mut self.regs, s, (c.vout1ca, c.vout2ca), &mut self.sums);
+            0
+        };
         Output {
             vout1ca: c.vout1ca,
             vout2ca: c.vout2ca,
             vout1c: c.vout1c,
             vout2c: c.vout2c,
             theta_deg: theta_deg(c.vout1ca, c.vout2ca),
-            status: st,
+            status: self.seq.end_sample(flags),
         }
     }
 }

@@ -27,6 +27,8 @@
 //! 360°, while any motion confined to less than 360° (stand-still, a partial
 //! sweep back and forth, a stuck bridge) can reach at most 4.
 
+use num_traits::Signed;
+
 /// Span of unwrapped sector positions that proves a full electrical cycle.
 pub const FULL_CYCLE_SPAN: i32 = 5;
 
@@ -38,16 +40,17 @@ pub const FULL_CYCLE_SPAN: i32 = 5;
 /// assert_eq!(sector(0.2, 1.0), 1);
 /// assert_eq!(sector(-1.0, 0.2), 2);
 /// assert_eq!(sector(0.2, -1.0), 3);
+/// assert_eq!(sector(-7i64, 7), 2);
 /// ```
 #[inline]
-pub fn sector(x: f64, y: f64) -> u8 {
+pub fn sector<T: Signed + PartialOrd + Copy>(x: T, y: T) -> u8 {
     if x.abs() >= y.abs() {
-        if x > 0.0 {
+        if x > T::zero() {
             0
         } else {
             2
         }
-    } else if y > 0.0 {
+    } else if y > T::zero() {
         1
     } else {
         3

@@ -28,22 +28,9 @@
 use super::accumulate::Sums;
 use super::factors::Factors;
 
-/// Why a window gave no new factors.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Reject {
-    /// The window did not cover a full electrical cycle.
-    NoCoverage,
-    /// Degenerate sums: no triangle area, or a non-positive squared semi-axis.
-    Singular,
-}
-
-/// A solved window.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Solution {
-    pub factors: Factors,
-    /// Every estimate was within the convergence tolerance of the base.
-    pub within_tol: bool,
-}
+/// A solved window of the f64 calibrator.
+pub type Solution = super::sequencer::Solution<Factors>;
+pub use super::sequencer::Reject;
 
 /// Solver settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
