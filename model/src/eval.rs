@@ -68,3 +68,68 @@ pub fn oracle_theta(trace: &Trace, truth: &TrueParams) -> Vec<f64> {
         })
         .collect()
 }
+
+/// A run of the fixed-point model: the same [`Run`] (outputs converted to
+/// volts and degrees, exactly) plus the raw integer outputs and factors.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FxRun {
+    pub run: Run,
+    pub raw: Vec<crate::fxp::FxOutput>,
+    pub raw_factors: crate::fxp::FxFactors,
+    /// Factor registers after each accepted update, with the index of the
+    /// first sample that uses them (the reset values at sample 0 first).
+    pub updates: Vec<(u64, crate::fxp::FxFactors)>,
+}
+
+/// Converts one raw output to volts and degrees.
+pub fn fx_output_volts(cfg: &crate::fxp::PipelineConfig, o: &crate::fxp::FxOutput) -> Output {
+    let lsb = cfg.lsb_v();
+    let c = lsb * (-(cfg.comp_frac_bits as f64)).exp2();
+    let x = lsb * (-(cfg.offset_frac_bits as f64)).exp2();
+    Output {
+        vout1ca: o.xca as f64 * c,
+        vout2ca: o.yca as f64 * c,
+        vout1c: o.xc as f64 * x,
+        vout2c: o.yc as f64 * x,
+        theta_deg: crate::fxp::factors::theta_code_deg(cfg, o.theta),
+        status: o.status,
+    }
+}
+
+/// Streams a trace (volts, converted to codes by the config's ADC) through
+/// a fresh fixed-point calibrator.
+///
+/// # Errors
+/// The first invalid field of `cfg`.
+pub fn run_fixed(trace: &Trace, cfg: &crate::fxp::PipelineConfig) -> Result<FxRun, ModelError> {
+    let codes: Vec<(i64, i64)> = {
+        let adc = cfg.adc();
+        trace.vout1.iter().zip(&trace.vout2).map(|(&a, &b)| (adc.code(a), adc.code(b))).collect()
+    };
+    run_codes(&codes, cfg)
+}
+
+/// Streams ADC codes through a fresh fixed-point calibrator.
+///
+/// # Errors
+/// The first invalid field of `cfg`.
+pub fn run_codes(codes: &[(i64, i64)], cfg: &crate::fxp::PipelineConfig) -> Result<FxRun, ModelError> {
+    let mut cal = crate::fxp::FxCalibrator::new(cfg.clone())?;
+    let mut raw = Vec::with_capacity(codes.len());
+    let mut updates = vec![(0, cal.factors())];
+    for (i, &(x, y)) in codes.iter().enumerate() {
+        let o = cal.step(x, y);
+        if o.status & crate::status::UPDATED != 0 {
+            updates.push((i as u64, cal.factors()));
+        }
+        raw.push(o);
+    }
+    let outputs = raw.iter().map(|o| fx_output_volts(cfg, o)).collect();
+    let f = cal.factors();
+    Ok(FxRun {
+        run: Run { outputs, factors: f.to_volts(cfg), updates: cal.updates(), converged_at: cal.first_converged() },
+        raw,
+        raw_factors: f,
+        updates,
+    })
+}

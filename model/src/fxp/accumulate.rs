@@ -1,0 +1,86 @@
+//! The window accumulators of the fixed-point pipeline: the same triple
+//! and pair terms as the f64 calibrator ([`crate::online::accumulate`]),
+//! exact on integers.
+//!
+//! Points `p` are signed `Formats::point`-bit words (|p| ≤ 2^(P−1)). Term
+//! bounds, which set the widths in [`super::config::Formats`]:
+//!
+//! * `A = |b|² − |a|²`, `B`: |·| ≤ 2^(2P−1); `C … F`: |·| ≤ 2^P;
+//! * `num1 = A·C − B·D`, `num2 = B·E − A·F`: |·| ≤ 2^(3P), so 3P + 1 bits;
+//! * `den = 2(C·E − D·F)`: |·| ≤ 2^(2P+2), so 2P + 3 bits;
+//! * pair `num = (x_b·y_a)² − (x_a·y_b)²`: |·| ≤ 2^(4P−4), 4P − 2 bits is
+//!   ample; `den7 = y_a² − y_b²`, `den8 = x_b² − x_a²`: |·| ≤ 2^(2P−2), 2P bits.
+//!
+//! A window adds at most `window_len · max_window_ticks` terms of each
+//! kind, so each accumulator gets `bit_len` of that count on top of its
+//! term width: no input stream can overflow it (`tests/fxp_properties.rs`
+//! drives whole windows of all-maximum and alternating codes through the
+//! bound).
+
+use crate::online::accumulate::SectorRegs;
+
+/// The sums of one window (signed sums and unsigned magnitudes, i128).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FxSums {
+    pub tri_num1: i128,
+    pub tri_num2: i128,
+    pub tri_den: i128,
+    pub pair_num7: i128,
+    pub pair_den7: i128,
+    pub pair_num8: i128,
+    pub pair_den8: i128,
+}
+
+type P = (i64, i64);
+
+/// `triple_terms` on integers: `(num1, num2, den)`.
+#[inline]
+pub fn triple_terms(a: P, b: P, c: P) -> (i128, i128, i128) {
+    let sq = |p: P| (p.0 as i128) * (p.0 as i128) + (p.1 as i128) * (p.1 as i128);
+    let ra = sq(a);
+    let ta = sq(b) - ra;
+    let tb = sq(c) - ra;
+    let tc = (c.1 - a.1) as i128;
+    let td = (b.1 - a.1) as i128;
+    let te = (b.0 - a.0) as i128;
+    let tf = (c.0 - a.0) as i128;
+    (ta * tc - tb * td, tb * te - ta * tf, 2 * (tc * te - td * tf))
+}
+
+/// `pair_terms` on integers: `(num, den7, den8)`.
+#[inline]
+pub fn pair_terms(a: P, b: P) -> (i128, i128, i128) {
+    let p = b.0 as i128 * a.1 as i128;
+    let q = a.0 as i128 * b.1 as i128;
+    let (ya, yb, xa, xb) = (a.1 as i128, b.1 as i128, a.0 as i128, b.0 as i128);
+    (p * p - q * q, ya * ya - yb * yb, xb * xb - xa * xa)
+}
+
+#[inline]
+fn signed(num: i128, den: i128) -> i128 {
+    if den < 0 {
+        -num
+    } else {
+        num
+    }
+}
+
+/// Adds the terms of the usable point `p` in sector `s`, then stores it.
+#[inline]
+pub fn accumulate(regs: &mut SectorRegs<i64>, s: u8, p: P, sums: &mut FxSums) {
+    let (next, after) = regs.anchors(s);
+    if let (Some(b), Some(c)) = (next, after) {
+        let (n1, n2, den) = triple_terms(p, b, c);
+        sums.tri_num1 += signed(n1, den);
+        sums.tri_num2 += signed(n2, den);
+        sums.tri_den += den.abs();
+    }
+    if let Some(b) = next {
+        let (num, d7, d8) = pair_terms(p, b);
+        sums.pair_num7 += signed(num, d7);
+        sums.pair_den7 += d7.abs();
+        sums.pair_num8 += signed(num, d8);
+        sums.pair_den8 += d8.abs();
+    }
+    regs.store(s, p);
+}

@@ -1,0 +1,315 @@
+//! `PipelineConfig`: every word length and count of the fixed-point
+//! pipeline, the single source of truth from which the model, the Verilog
+//! parameters and the golden vectors take their widths.
+//!
+//! Every field is an integer with a documented range; [`PipelineConfig::formats`]
+//! derives every other width (the rule for each is in [`Formats`]).
+//! Units: `LSB` is one ADC code; a value "in LSB·2^−F" is an integer with F
+//! fractional bits.
+
+use serde::{Deserialize, Serialize};
+
+use super::arith::bit_len;
+use crate::error::ModelError;
+
+/// The configuration. See the field docs for ranges; `Default` is the
+/// design point documented in `docs/fixed-point.md`.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PipelineConfig {
+    /// ADC word length, signed two's complement; 8..=24.
+    pub adc_bits: u32,
+    /// ADC full scale in µV (code −2^(adc_bits−1) is −full scale), for
+    /// conversions to and from volts only; 1..=10_000_000.
+    pub full_scale_uv: u32,
+    /// Fractional bits of the offset registers (LSB·2^−F); 0..=16.
+    pub offset_frac_bits: u32,
+    /// Fractional bits of the compensated signals vout1ca, vout2ca; 0..=8.
+    pub comp_frac_bits: u32,
+    /// Fractional bits of the reciprocal gains g = 1/t (unsigned, 2 integer bits); 8..=30.
+    pub gain_frac_bits: u32,
+    /// Fractional bits of t, t1 (unsigned, 2 integer bits); 8..=30.
+    pub t_frac_bits: u32,
+    /// Fractional bits of A1², A2² and mean(R) (unsigned, LSB²·2^−F); 0..=8.
+    pub r_frac_bits: u32,
+    /// Fractional bits the estimator drops from the compensated signals
+    /// (rounded) before forming triples and pairs; 0..=comp_frac_bits+8.
+    pub est_drop_bits: u32,
+    /// Fractional bits of the residual-centre quotients (estimator point units); 4..=24.
+    pub div_frac_bits: u32,
+    /// Fractional bits of the squared semi-axis quotients (point² units); 0..=16.
+    pub axis_frac_bits: u32,
+    /// CORDIC iterations; 4..=32.
+    pub cordic_iterations: u32,
+    /// CORDIC guard bits (angle and data); 0..=8.
+    pub cordic_guard_bits: u32,
+    /// θ output width: `2^angle_bits` codes per 180°; 8..=28.
+    pub angle_bits: u32,
+    /// Samples per tick (the solver's time budget); 64..=1_048_576.
+    pub window_len: u32,
+    /// Most ticks a window may span; 1..=256.
+    pub max_window_ticks: u32,
+    /// Smoothing shift of the factor updates; 0..=8.
+    pub smoothing_shift: u32,
+    /// Anchor replacement probability 2^−n (LFSR); 0..=8.
+    pub anchor_decimation_log2: u32,
+    /// Convergence tolerance 2^−n; 4..=30.
+    pub conv_tol_log2: u32,
+    /// Settled windows in a row before CONVERGED; 1..=255.
+    pub conv_windows: u32,
+    /// Minimum compensated radius of a usable sample, LSB; 0..=2^(adc_bits−1).
+    pub min_amplitude_lsb: u32,
+    /// Amplitude assumed by the factors after reset (t = t1 = 1), LSB; 1..=2^(adc_bits−1).
+    pub initial_amplitude_lsb: u32,
+}
+
+impl Default for PipelineConfig {
+    fn default() -> Self {
+        PipelineConfig {
+            adc_bits: 16,
+            full_scale_uv: 100_000,
+            offset_frac_bits: 8,
+            comp_frac_bits: 4,
+            gain_frac_bits: 20,
+            t_frac_bits: 20,
+            r_frac_bits: 2,
+            est_drop_bits: 2,
+            div_frac_bits: 16,
+            axis_frac_bits: 4,
+            cordic_iterations: 22,
+            cordic_guard_bits: 5,
+            angle_bits: 20,
+            window_len: 1024,
+            max_window_ticks: 16,
+            smoothing_shift: 3,
+            anchor_decimation_log2: 3,
+            conv_tol_log2: 8,
+            conv_windows: 48,
+            min_amplitude_lsb: 3277,
+            initial_amplitude_lsb: 22282,
+        }
+    }
+}
+
+/// Every derived width, in bits. Signed words are two's complement.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Formats {
+    /// ADC codes: signed `adc_bits`.
+    pub x: u32,
+    /// Offsets, signed, LSB·2^−OF: `adc_bits + OF` (±full scale).
+    pub offset: u32,
+    /// Offset-compensated signal `x·2^OF − o`, signed: `adc_bits + OF + 1`
+    /// (exact: |x·2^OF − o| < 2^(adc_bits+OF)).
+    pub xc: u32,
+    /// Reciprocal gain g, unsigned, 2 integer bits: `GF + 2` (g < 4).
+    pub gain: u32,
+    /// t, t1, unsigned, 2 integer bits: `TF + 2`.
+    pub t: u32,
+    /// A1², A2², mean(R), unsigned LSB²·2^−RF: `2·adc_bits + RF`
+    /// (amplitudes below 2^adc_bits LSB, twice full scale).
+    pub r: u32,
+    /// Compensated signals, signed LSB·2^−CF, saturated: `adc_bits + 1 + CF` (±2 full scales).
+    pub comp: u32,
+    /// Estimator points, signed, LSB·2^(ED−CF), saturated: `comp − ED`.
+    pub point: u32,
+    /// Triple numerators num1, num2: `3·P + 1`; denominator 2(CE−DF): `2·P + 3` (P = point).
+    pub tri_num: u32,
+    pub tri_den: u32,
+    /// Pair numerator (x_b·y_a)² − (x_a·y_b)²: `4·P − 2`; denominators: `2·P`.
+    pub pair_num: u32,
+    pub pair_den: u32,
+    /// Most samples in a window: `window_len · max_window_ticks`.
+    pub max_window_samples: u64,
+    /// Accumulators: term width + `bit_len(max_window_samples)`, so that
+    /// N terms of the largest magnitude cannot overflow.
+    pub acc_tri_num: u32,
+    pub acc_tri_den: u32,
+    pub acc_pair_num: u32,
+    pub acc_pair_den: u32,
+    /// Quotient magnitudes: centre `P + DF`, squared semi-axis `2P − 2 + AF`,
+    /// A²/R `2·TF + 1`, g `GF + 2`.
+    pub q_centre: u32,
+    pub q_axis: u32,
+    pub q_ratio: u32,
+    pub q_gain: u32,
+    /// Square-root result bits: `TF + 1` (t < √2).
+    pub sqrt: u32,
+    /// CORDIC x/y registers: `comp + 3 + guard`.
+    pub cordic_xy: u32,
+    /// θ output, unsigned: `angle_bits`.
+    pub angle: u32,
+    /// Status word: 8.
+    pub status: u32,
+    /// Point LSB exponent relative to the ADC LSB: `ED − CF`.
+    pub point_exp: i32,
+    /// Solver rescaling shifts (right shifts, rounded): centre·t → offset
+    /// `DF + TF + CF − ED − OF`; s·t² → A² `AF + 2TF + 2CF − 2ED − RF`.
+    pub shift_offset: i32,
+    pub shift_a2: i32,
+}
+
+fn range(name: &str, v: u32, lo: u32, hi: u32) -> Result<(), ModelError> {
+    if (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        Err(ModelError::field(name, &format!("is {v}, must be in {lo}..={hi}")))
+    }
+}
+
+impl PipelineConfig {
+    /// The derived widths (valid only for a validated config).
+    pub fn formats(&self) -> Formats {
+        let (a, of, cf, ed) = (self.adc_bits, self.offset_frac_bits, self.comp_frac_bits, self.est_drop_bits);
+        let comp = a + 1 + cf;
+        let point = comp - ed;
+        let n = self.window_len as u64 * self.max_window_ticks as u64;
+        let nb = bit_len(n as u128);
+        let (tri_num, tri_den, pair_num, pair_den) = (3 * point + 1, 2 * point + 3, 4 * point - 2, 2 * point);
+        let point_exp = ed as i32 - cf as i32;
+        Formats {
+            x: a,
+            offset: a + of,
+            xc: a + of + 1,
+            gain: self.gain_frac_bits + 2,
+            t: self.t_frac_bits + 2,
+            r: 2 * a + self.r_frac_bits,
+            comp,
+            point,
+            tri_num,
+            tri_den,
+            pair_num,
+            pair_den,
+            max_window_samples: n,
+            acc_tri_num: tri_num + nb,
+            acc_tri_den: tri_den + nb,
+            acc_pair_num: pair_num + nb,
+            acc_pair_den: pair_den + nb,
+            q_centre: point + self.div_frac_bits,
+            q_axis: 2 * point - 2 + self.axis_frac_bits,
+            q_ratio: 2 * self.t_frac_bits + 1,
+            q_gain: self.gain_frac_bits + 2,
+            sqrt: self.t_frac_bits + 1,
+            cordic_xy: comp + 3 + self.cordic_guard_bits,
+            angle: self.angle_bits,
+            status: 8,
+            point_exp,
+            shift_offset: (self.div_frac_bits + self.t_frac_bits) as i32 - point_exp - of as i32,
+            shift_a2: (self.axis_frac_bits + 2 * self.t_frac_bits) as i32 - 2 * point_exp - self.r_frac_bits as i32,
+        }
+    }
+
+    /// Checks every field and every derived width against what the model
+    /// (i128 arithmetic) and the solver (one tick) can hold.
+    ///
+    /// # Errors
+    /// [`ModelError::Field`] naming the field and the bound it breaks.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        range("adc_bits", self.adc_bits, 8, 24)?;
+        range("full_scale_uv", self.full_scale_uv, 1, 10_000_000)?;
+        range("offset_frac_bits", self.offset_frac_bits, 0, 16)?;
+        range("comp_frac_bits", self.comp_frac_bits, 0, 8)?;
+        range("gain_frac_bits", self.gain_frac_bits, 8, 30)?;
+        range("t_frac_bits", self.t_frac_bits, 8, 30)?;
+        range("r_frac_bits", self.r_frac_bits, 0, 8)?;
+        range("est_drop_bits", self.est_drop_bits, 0, self.comp_frac_bits + 8)?;
+        range("div_frac_bits", self.div_frac_bits, 4, 24)?;
+        range("axis_frac_bits", self.axis_frac_bits, 0, 16)?;
+        range("cordic_iterations", self.cordic_iterations, 4, 32)?;
+        range("cordic_guard_bits", self.cordic_guard_bits, 0, 8)?;
+        range("angle_bits", self.angle_bits, 8, 28)?;
+        range("window_len", self.window_len, 64, 1 << 20)?;
+        range("max_window_ticks", self.max_window_ticks, 1, 256)?;
+        range("smoothing_shift", self.smoothing_shift, 0, 8)?;
+        range("anchor_decimation_log2", self.anchor_decimation_log2, 0, 8)?;
+        range("conv_tol_log2", self.conv_tol_log2, 4, 30)?;
+        range("conv_windows", self.conv_windows, 1, 255)?;
+        let half = 1u32 << (self.adc_bits - 1);
+        range("min_amplitude_lsb", self.min_amplitude_lsb, 0, half)?;
+        range("initial_amplitude_lsb", self.initial_amplitude_lsb, 1, half)?;
+        let f = self.formats();
+        if f.point < 6 {
+            return Err(ModelError::field(
+                "est_drop_bits",
+                &format!("leaves {}-bit estimator points; at least 6 bits are needed", f.point),
+            ));
+        }
+        if self.offset_frac_bits + self.gain_frac_bits < self.comp_frac_bits {
+            return Err(ModelError::field("comp_frac_bits", "must not exceed offset_frac_bits + gain_frac_bits"));
+        }
+        // i128 holds every accumulator, every solver numerator and product.
+        let widest = [
+            ("est_drop_bits", f.acc_pair_num, "the pair accumulator"),
+            ("est_drop_bits", f.acc_tri_num + self.div_frac_bits + 1, "the centre divider's numerator"),
+            ("axis_frac_bits", f.acc_pair_num + self.axis_frac_bits + 1, "the semi-axis divider's numerator"),
+            ("t_frac_bits", f.r + 2 * self.t_frac_bits + 1, "the A²/R divider's numerator"),
+            ("axis_frac_bits", f.q_axis + 2 * f.t, "the s·t² product"),
+        ];
+        for (field, bits, what) in widest {
+            if bits > 126 {
+                return Err(ModelError::field(field, &format!("{what} would need {bits} bits; the limit is 126")));
+            }
+        }
+        if f.shift_offset < 0 {
+            return Err(ModelError::field(
+                "offset_frac_bits",
+                "must not exceed div_frac_bits + t_frac_bits + comp_frac_bits − est_drop_bits",
+            ));
+        }
+        if f.shift_a2 < 0 {
+            return Err(ModelError::field(
+                "r_frac_bits",
+                "must not exceed axis_frac_bits + 2·t_frac_bits + 2·(comp_frac_bits − est_drop_bits)",
+            ));
+        }
+        if self.angle_bits + self.cordic_guard_bits > 40 || f.cordic_xy > 62 {
+            return Err(ModelError::field("cordic_guard_bits", "CORDIC registers would exceed 62 bits"));
+        }
+        // The solver's cycle count must fit in one tick (sequential divider
+        // and square root, one bit per clock, one sample per clock).
+        let cycles = self.solver_cycles();
+        if cycles > self.window_len as u64 {
+            return Err(ModelError::field(
+                "window_len",
+                &format!("is {}, shorter than the {cycles} clocks the solver needs", self.window_len),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Clocks the solver needs with one sequential divider and one
+    /// bit-serial square root (one bit per clock, plus one clock of set-up
+    /// per operation): 2 centre and 2 semi-axis divisions, 2 A²/R
+    /// divisions, 2 square roots, 2 gain divisions.
+    pub fn solver_cycles(&self) -> u64 {
+        let f = self.formats();
+        let div = |q: u32| q as u64 + 2;
+        2 * div(f.q_centre) + 2 * div(f.q_axis) + 2 * div(f.q_ratio) + 2 * (f.sqrt as u64 + 1) + 2 * div(f.q_gain) + 8
+    }
+
+    /// One ADC LSB in volts.
+    pub fn lsb_v(&self) -> f64 {
+        self.full_scale_uv as f64 * 1e-6 / (1u64 << (self.adc_bits - 1)) as f64
+    }
+
+    /// The ADC of this pipeline.
+    pub fn adc(&self) -> crate::Adc {
+        crate::Adc { bits: self.adc_bits, full_scale_v: self.full_scale_uv as f64 * 1e-6 }
+    }
+
+    /// The f64 calibrator with the same settings (window, smoothing,
+    /// convergence, thresholds, ADC, initial factors).
+    pub fn calibrator_config(&self) -> crate::CalibratorConfig {
+        let a = self.initial_amplitude_lsb as f64 * self.lsb_v();
+        crate::CalibratorConfig {
+            window_len: self.window_len,
+            max_window_ticks: self.max_window_ticks,
+            smoothing_shift: self.smoothing_shift,
+            conv_tol_log2: self.conv_tol_log2,
+            conv_windows: self.conv_windows,
+            anchor_decimation_log2: self.anchor_decimation_log2,
+            min_amplitude_v: self.min_amplitude_lsb as f64 * self.lsb_v(),
+            adc: Some(self.adc()),
+            initial: crate::Factors { offset1_v: 0.0, offset2_v: 0.0, t: 1.0, t1: 1.0, mean_r_v2: a * a },
+        }
+    }
+}

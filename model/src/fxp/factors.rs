@@ -1,0 +1,105 @@
+//! The factor registers of the fixed-point pipeline, and their conversions
+//! to volts and to `fixed` types.
+
+use fixed::types::extra::{LeEqU64, Unsigned};
+use fixed::{FixedI64, FixedU64};
+use serde::Serialize;
+
+use super::config::PipelineConfig;
+use crate::error::ModelError;
+use crate::Factors;
+
+/// Raw factor registers. Formats: offsets signed LSB·2^−OF; gains g = 1/t
+/// unsigned 2.GF; t, t1 unsigned 2.TF; A1², A2², mean(R) unsigned
+/// LSB²·2^−RF.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct FxFactors {
+    pub offset1: i64,
+    pub offset2: i64,
+    pub g1: u64,
+    pub g2: u64,
+    pub t: u64,
+    pub t1: u64,
+    pub a1sq: u64,
+    pub a2sq: u64,
+    pub mean_r: u64,
+}
+
+impl FxFactors {
+    /// The factors after reset: no offset, t = t1 = g1 = g2 = 1,
+    /// A1² = A2² = mean(R) = initial_amplitude².
+    pub fn initial(cfg: &PipelineConfig) -> Self {
+        let a = cfg.initial_amplitude_lsb as u64;
+        let r = (a * a) << cfg.r_frac_bits;
+        FxFactors {
+            offset1: 0,
+            offset2: 0,
+            g1: 1 << cfg.gain_frac_bits,
+            g2: 1 << cfg.gain_frac_bits,
+            t: 1 << cfg.t_frac_bits,
+            t1: 1 << cfg.t_frac_bits,
+            a1sq: r,
+            a2sq: r,
+            mean_r: r,
+        }
+    }
+
+    /// The same factors in volts (exact conversions of the integers).
+    pub fn to_volts(&self, cfg: &PipelineConfig) -> Factors {
+        let lsb = cfg.lsb_v();
+        let p = |v: i64, f: u32| v as f64 * (-(f as f64)).exp2();
+        Factors {
+            offset1_v: p(self.offset1, cfg.offset_frac_bits) * lsb,
+            offset2_v: p(self.offset2, cfg.offset_frac_bits) * lsb,
+            t: p(self.t as i64, cfg.t_frac_bits),
+            t1: p(self.t1 as i64, cfg.t_frac_bits),
+            mean_r_v2: p(self.mean_r as i64, cfg.r_frac_bits) * lsb * lsb,
+        }
+    }
+
+    /// Offset `i` (1 or 2) as a `fixed` number of ADC LSBs, when `F` is
+    /// the configured `offset_frac_bits`.
+    ///
+    /// # Errors
+    /// [`ModelError::Field`] when `F` differs from the configuration.
+    pub fn offset_fixed<F: LeEqU64>(&self, cfg: &PipelineConfig, i: u8) -> Result<FixedI64<F>, ModelError> {
+        check_frac::<F>("offset_frac_bits", cfg.offset_frac_bits)?;
+        Ok(FixedI64::from_bits(if i == 1 { self.offset1 } else { self.offset2 }))
+    }
+
+    /// Gain `g_i` (1 or 2) as a `fixed` number, when `F` is the configured
+    /// `gain_frac_bits`.
+    ///
+    /// # Errors
+    /// [`ModelError::Field`] when `F` differs from the configuration.
+    pub fn gain_fixed<F: LeEqU64>(&self, cfg: &PipelineConfig, i: u8) -> Result<FixedU64<F>, ModelError> {
+        check_frac::<F>("gain_frac_bits", cfg.gain_frac_bits)?;
+        Ok(FixedU64::from_bits(if i == 1 { self.g1 } else { self.g2 }))
+    }
+}
+
+/// Checks that a `fixed` type's fractional bits match a config field.
+///
+/// # Errors
+/// [`ModelError::Field`] naming the field.
+pub fn check_frac<F: Unsigned>(field: &str, bits: u32) -> Result<(), ModelError> {
+    if F::U32 == bits {
+        Ok(())
+    } else {
+        Err(ModelError::field(field, &format!("is {bits}, the fixed type has {} fractional bits", F::U32)))
+    }
+}
+
+/// A θ code as a `fixed` fraction of 180° (`F` must be `angle_bits`).
+///
+/// # Errors
+/// [`ModelError::Field`] when `F` differs from `angle_bits`.
+pub fn theta_fixed<F: LeEqU64>(cfg: &PipelineConfig, code: u32) -> Result<FixedU64<F>, ModelError> {
+    check_frac::<F>("angle_bits", cfg.angle_bits)?;
+    Ok(FixedU64::from_bits(code as u64))
+}
+
+/// A θ code in degrees.
+pub fn theta_code_deg(cfg: &PipelineConfig, code: u32) -> f64 {
+    code as f64 * 180.0 / (1u64 << cfg.angle_bits) as f64
+}

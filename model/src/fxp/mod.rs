@@ -1,0 +1,161 @@
+//! The bit-accurate fixed-point model of the calibrator pipeline: the
+//! golden reference for the Verilog.
+//!
+//! Same algorithm and the same order of events as the f64 calibrator
+//! ([`crate::online`], whose [`Sequencer`] both use), on integers whose
+//! every width comes from one [`PipelineConfig`]. Per sample:
+//!
+//! 1. tick boundary (if any): close, swap, solve, clear, exactly as
+//!    [`crate::online`] documents;
+//! 2. [`compensate::offset_sub`] then [`compensate::gain_mul`] with the
+//!    active factors;
+//! 3. usable test: not saturated (a code at the ADC's min or max) and
+//!    `xca² + yca² ≥ (min_amplitude_lsb · 2^CF)²`; then the sector of
+//!    (xca, yca), coverage, and [`accumulate::accumulate`] on the point
+//!    `round_sat_shr(xca, ED)`;
+//! 4. θ = [`cordic::CordicTable::vector`] of (xca, yca).
+//!
+//! The rounding and saturation steps are the named functions of
+//! [`arith`]; `docs/fixed-point.md` has the formats and the error budget.
+
+pub mod accumulate;
+pub mod arith;
+pub mod compensate;
+pub mod config;
+pub mod cordic;
+pub mod divider;
+pub mod factors;
+pub mod solver;
+pub mod sqrt;
+
+use accumulate::{accumulate, FxSums};
+use arith::round_sat_shr;
+use compensate::{gain_mul, offset_sub};
+pub use config::{Formats, PipelineConfig};
+use cordic::CordicTable;
+pub use factors::FxFactors;
+
+use crate::error::ModelError;
+use crate::online::accumulate::SectorRegs;
+use crate::online::sector::sector;
+use crate::online::sequencer::Sequencer;
+use crate::status;
+
+/// Every output of the pipeline for one sample.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FxOutput {
+    /// θ code, unsigned `angle_bits`: `2^angle_bits` = 180°.
+    pub theta: u32,
+    /// Compensated signals, signed LSB·2^−CF (`Formats::comp` bits).
+    pub xca: i64,
+    pub yca: i64,
+    /// Offset-compensated signals, signed LSB·2^−OF (`Formats::xc` bits).
+    pub xc: i64,
+    pub yc: i64,
+    /// Status bits ([`crate::status`]).
+    pub status: u16,
+}
+
+/// The fixed-point calibrator.
+#[derive(Clone, Debug)]
+pub struct FxCalibrator {
+    cfg: PipelineConfig,
+    f: Formats,
+    cordic: CordicTable,
+    gain_shift: u32,
+    min_r2: i128,
+    code_min: i64,
+    code_max: i64,
+    active: FxFactors,
+    regs: SectorRegs<i64>,
+    sums: FxSums,
+    seq: Sequencer<FxFactors>,
+}
+
+impl FxCalibrator {
+    /// A calibrator after reset.
+    ///
+    /// # Errors
+    /// The first invalid field of `cfg`.
+    pub fn new(cfg: PipelineConfig) -> Result<Self, ModelError> {
+        cfg.validate()?;
+        let f = cfg.formats();
+        let m = (cfg.min_amplitude_lsb as i128) << cfg.comp_frac_bits;
+        Ok(FxCalibrator {
+            cordic: CordicTable::new(cfg.cordic_iterations, cfg.angle_bits, cfg.cordic_guard_bits),
+            gain_shift: cfg.offset_frac_bits + cfg.gain_frac_bits - cfg.comp_frac_bits,
+            min_r2: m * m,
+            code_min: -(1i64 << (cfg.adc_bits - 1)),
+            code_max: (1i64 << (cfg.adc_bits - 1)) - 1,
+            active: FxFactors::initial(&cfg),
+            regs: SectorRegs::new(cfg.anchor_decimation_log2),
+            sums: FxSums::default(),
+            seq: Sequencer::new(cfg.window_len, cfg.max_window_ticks, cfg.conv_windows),
+            f,
+            cfg,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &PipelineConfig {
+        &self.cfg
+    }
+
+    /// The factor registers in force.
+    pub fn factors(&self) -> FxFactors {
+        self.active
+    }
+
+    /// Accepted factor updates so far.
+    pub fn updates(&self) -> u64 {
+        self.seq.updates()
+    }
+
+    /// First sample flagged converged.
+    pub fn first_converged(&self) -> Option<u64> {
+        self.seq.first_converged()
+    }
+
+    /// Consumes one sample: two ADC codes (values outside the ADC's range
+    /// are saturated to it first).
+    pub fn step(&mut self, x: i64, y: i64) -> FxOutput {
+        if let Some(tick) = self.seq.begin_sample() {
+            let window = self.active;
+            if let Some(nf) = tick.swap_in {
+                self.active = nf;
+            }
+            if let Some(covered) = tick.close {
+                let first = self.seq.is_initial();
+                let out = solver::solve(&self.sums, covered, &window, &self.active, first, &self.cfg, &self.f);
+                self.seq.set_pending(out);
+                self.sums = FxSums::default();
+            }
+        }
+        let x = x.clamp(self.code_min, self.code_max);
+        let y = y.clamp(self.code_min, self.code_max);
+        let a = &self.active;
+        let of = self.cfg.offset_frac_bits;
+        let xc = offset_sub(x, a.offset1, of);
+        let yc = offset_sub(y, a.offset2, of);
+        let xca = gain_mul(xc, a.g1, self.gain_shift, &self.f);
+        let yca = gain_mul(yc, a.g2, self.gain_shift, &self.f);
+        let saturated = x == self.code_min || x == self.code_max || y == self.code_min || y == self.code_max;
+        let r2 = xca as i128 * xca as i128 + yca as i128 * yca as i128;
+        let flags = if saturated {
+            status::SATURATED
+        } else if r2 < self.min_r2 {
+            status::WEAK
+        } else {
+            let s = sector(xca, yca);
+            self.seq.coverage.visit(s);
+            let ed = self.cfg.est_drop_bits;
+            let p = (
+                round_sat_shr(xca as i128, ed, self.f.point) as i64,
+                round_sat_shr(yca as i128, ed, self.f.point) as i64,
+            );
+            accumulate(&mut self.regs, s, p, &mut self.sums);
+            0
+        };
+        FxOutput { theta: self.cordic.vector(xca, yca), xca, yca, xc, yc, status: self.seq.end_sample(flags) }
+    }
+}
