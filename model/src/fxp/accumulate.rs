@@ -31,6 +31,21 @@ pub struct FxSums {
     pub pair_den8: i128,
 }
 
+impl FxSums {
+    /// True when every sum lies within its accumulator width.
+    pub fn fits(&self, f: &super::config::Formats) -> bool {
+        use super::arith::{smax, smin};
+        let ok = |v: i128, b: u32| v >= smin(b) && v <= smax(b);
+        ok(self.tri_num1, f.acc_tri_num)
+            && ok(self.tri_num2, f.acc_tri_num)
+            && ok(self.tri_den, f.acc_tri_den)
+            && ok(self.pair_num7, f.acc_pair_num)
+            && ok(self.pair_num8, f.acc_pair_num)
+            && ok(self.pair_den7, f.acc_pair_den)
+            && ok(self.pair_den8, f.acc_pair_den)
+    }
+}
+
 type P = (i64, i64);
 
 /// `triple_terms` on integers: `(num1, num2, den)`.

@@ -5,6 +5,7 @@ use fixed::types::extra::{LeEqU64, Unsigned};
 use fixed::{FixedI64, FixedU64};
 use serde::Serialize;
 
+use super::arith::{smax, smin, umax};
 use super::config::PipelineConfig;
 use crate::error::ModelError;
 use crate::Factors;
@@ -41,6 +42,31 @@ impl FxFactors {
             a1sq: r,
             a2sq: r,
             mean_r: r,
+        }
+    }
+
+    /// Checks every register against its format.
+    ///
+    /// # Errors
+    /// [`ModelError::Field`] naming the register.
+    pub fn check(&self, cfg: &PipelineConfig) -> Result<(), ModelError> {
+        let f = cfg.formats();
+        let s_ok = |v: i64, b: u32| (v as i128) >= smin(b) && (v as i128) <= smax(b);
+        let u_ok = |v: u64, b: u32| (v as i128) <= umax(b);
+        let checks = [
+            ("offset1", s_ok(self.offset1, f.offset)),
+            ("offset2", s_ok(self.offset2, f.offset)),
+            ("g1", u_ok(self.g1, f.gain)),
+            ("g2", u_ok(self.g2, f.gain)),
+            ("t", u_ok(self.t, f.t)),
+            ("t1", u_ok(self.t1, f.t)),
+            ("a1sq", u_ok(self.a1sq, f.r)),
+            ("a2sq", u_ok(self.a2sq, f.r)),
+            ("mean_r", u_ok(self.mean_r, f.r)),
+        ];
+        match checks.iter().find(|c| !c.1) {
+            Some((name, _)) => Err(ModelError::field(name, "outside its register format")),
+            None => Ok(()),
         }
     }
 

@@ -73,12 +73,24 @@ pub struct FxCalibrator {
 }
 
 impl FxCalibrator {
-    /// A calibrator after reset.
+    /// A calibrator after reset, with the neutral initial factors
+    /// ([`FxFactors::initial`]).
     ///
     /// # Errors
     /// The first invalid field of `cfg`.
     pub fn new(cfg: PipelineConfig) -> Result<Self, ModelError> {
+        let init = FxFactors::initial(&cfg);
+        Self::with_factors(cfg, init)
+    }
+
+    /// A calibrator after reset whose factor registers start at `init`
+    /// (for instance factory calibration values).
+    ///
+    /// # Errors
+    /// The first invalid field of `cfg`, or a factor outside its format.
+    pub fn with_factors(cfg: PipelineConfig, init: FxFactors) -> Result<Self, ModelError> {
         cfg.validate()?;
+        init.check(&cfg)?;
         let f = cfg.formats();
         let m = (cfg.min_amplitude_lsb as i128) << cfg.comp_frac_bits;
         Ok(FxCalibrator {
@@ -87,7 +99,7 @@ impl FxCalibrator {
             min_r2: m * m,
             code_min: -(1i64 << (cfg.adc_bits - 1)),
             code_max: (1i64 << (cfg.adc_bits - 1)) - 1,
-            active: FxFactors::initial(&cfg),
+            active: init,
             regs: SectorRegs::new(cfg.anchor_decimation_log2),
             sums: FxSums::default(),
             seq: Sequencer::new(cfg.window_len, cfg.max_window_ticks, cfg.conv_windows),
@@ -104,6 +116,16 @@ impl FxCalibrator {
     /// The factor registers in force.
     pub fn factors(&self) -> FxFactors {
         self.active
+    }
+
+    /// The sums of the open window.
+    pub fn sums(&self) -> &FxSums {
+        &self.sums
+    }
+
+    /// The derived widths.
+    pub fn formats(&self) -> &Formats {
+        &self.f
     }
 
     /// Accepted factor updates so far.

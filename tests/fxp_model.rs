@@ -1,0 +1,207 @@
+//! The fixed-point model against the f64 calibrator, within the bounds of
+//! the error budget in docs/fixed-point.md, and its robustness: no overflow
+//! and no panic for any input stream and any valid configuration (this
+//! file runs with overflow checks on, in the test profile).
+
+use amrcomp_model::fxp::compensate::{gain_mul, offset_sub};
+use amrcomp_model::fxp::cordic::CordicTable;
+use amrcomp_model::fxp::{FxCalibrator, FxFactors, PipelineConfig};
+use amrcomp_model::metrics::theta_deg;
+use amrcomp_model::{eval, status, SensorSpec};
+use proptest::prelude::*;
+
+fn cfg(cases: u32) -> ProptestConfig {
+    ProptestConfig { cases, failure_persistence: None, ..ProptestConfig::default() }
+}
+
+/// Any valid configuration: every field drawn from its range, then
+/// validated (invalid combinations are rejected and redrawn).
+fn any_config() -> impl Strategy<Value = PipelineConfig> {
+    (
+        (10u32..=20, 0u32..=12, 0u32..=6, 12u32..=26, 12u32..=26, 0u32..=6, 0u32..=6),
+        (6u32..=20, 0u32..=10, 8u32..=28, 0u32..=6, 10u32..=24),
+        (64u32..=2048, 1u32..=32, 0u32..=6, 0u32..=5, 4u32..=14, 1u32..=60),
+    )
+        .prop_map(|((adc, of, cf, gf, tf, rf, ed), (df, af, ni, cg, ab), (w, mt, sh, dec, tol, cw))| {
+            let half = 1u32 << (adc - 1);
+            PipelineConfig {
+                adc_bits: adc,
+                offset_frac_bits: of,
+                comp_frac_bits: cf,
+                gain_frac_bits: gf,
+                t_frac_bits: tf,
+                r_frac_bits: rf,
+                est_drop_bits: ed.min(cf + 8),
+                div_frac_bits: df,
+                axis_frac_bits: af,
+                cordic_iterations: ni,
+                cordic_guard_bits: cg,
+                angle_bits: ab,
+                window_len: w,
+                max_window_ticks: mt,
+                smoothing_shift: sh,
+                anchor_decimation_log2: dec,
+                conv_tol_log2: tol,
+                conv_windows: cw,
+                min_amplitude_lsb: half / 8,
+                initial_amplitude_lsb: half * 2 / 3,
+                ..PipelineConfig::default()
+            }
+        })
+        .prop_filter("valid", |c| c.validate().is_ok())
+}
+
+/// Streams that stress the datapath: full-scale saturated codes, constant
+/// input, alternating extremes, random codes, a near-full-scale circle.
+fn stream(kind: u8, adc: u32, n: usize, seed: u64) -> Vec<(i64, i64)> {
+    let max = (1i64 << (adc - 1)) - 1;
+    let min = -(1i64 << (adc - 1));
+    let mut s = seed | 1;
+    let mut rnd = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        s
+    };
+    (0..n)
+        .map(|i| match kind {
+            0 => (max, min),
+            1 => (max - 1, -(max - 1)),
+            2 => {
+                if i % 2 == 0 {
+                    (max - 1, max - 1)
+                } else {
+                    (min + 1, min + 1)
+                }
+            }
+            3 => ((rnd() as i64).rem_euclid(max - min + 1) + min, (rnd() as i64).rem_euclid(max - min + 1) + min),
+            _ => {
+                let ph = i as f64 * 0.0123;
+                (((max - 1) as f64 * ph.cos()) as i64, ((max - 1) as f64 * ph.sin()) as i64)
+            }
+        })
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(cfg(40))]
+
+    /// No panic, no overflow (checked arithmetic in this profile), every
+    /// accumulator within its derived width after every sample, every factor
+    /// register within its format.
+    #[test]
+    fn any_stream_any_config_stays_in_range(c in any_config(), kind in 0u8..5, seed: u64) {
+        let mut cal = FxCalibrator::new(c.clone()).unwrap();
+        let f = *cal.formats();
+        for (x, y) in stream(kind, c.adc_bits, 6000, seed) {
+            let o = cal.step(x, y);
+            prop_assert!(cal.sums().fits(&f), "sums {:?} exceed {:?}", cal.sums(), f);
+            prop_assert!(o.theta < (1u32 << c.angle_bits));
+            prop_assert!(cal.factors().check(&c).is_ok());
+        }
+    }
+
+    /// θ of the fixed datapath within 2 LSB of the f64 datapath given the
+    /// same factors (exactly representable ones), for compensated radii
+    /// from the minimum amplitude up to full scale.
+    #[test]
+    fn theta_within_two_lsb_of_f64(phase in 0.0f64..std::f64::consts::TAU, r in 3300.0f64..30000.0,
+                                   o1 in -2000i64..2000, o2 in -2000i64..2000, g1 in 0.8f64..1.25, g2 in 0.8f64..1.25) {
+        let c = PipelineConfig::default();
+        let f = c.formats();
+        let g1 = (g1 * (1u64 << c.gain_frac_bits) as f64) as u64;
+        let g2 = (g2 * (1u64 << c.gain_frac_bits) as f64) as u64;
+        let (o1, o2) = (o1 << c.offset_frac_bits, o2 << c.offset_frac_bits);
+        let x = (r * phase.cos()).round() as i64 + (o1 >> c.offset_frac_bits);
+        let y = (r * phase.sin()).round() as i64 + (o2 >> c.offset_frac_bits);
+        let sh = c.offset_frac_bits + c.gain_frac_bits - c.comp_frac_bits;
+        let xca = gain_mul(offset_sub(x, o1, c.offset_frac_bits), g1, sh, &f);
+        let yca = gain_mul(offset_sub(y, o2, c.offset_frac_bits), g2, sh, &f);
+        let code = CordicTable::new(c.cordic_iterations, c.angle_bits, c.cordic_guard_bits).vector(xca, yca) as f64;
+        let gf = (1u64 << c.gain_frac_bits) as f64;
+        let of = (1u64 << c.offset_frac_bits) as f64;
+        let xf = (x as f64 - o1 as f64 / of) * g1 as f64 / gf;
+        let yf = (y as f64 - o2 as f64 / of) * g2 as f64 / gf;
+        let turn = (1u64 << c.angle_bits) as f64;
+        let want = theta_deg(xf, yf) / 180.0 * turn;
+        let mut d = (code - want).abs();
+        d = d.min(turn - d);
+        prop_assert!(d <= 2.0, "θ differs by {} LSB", d);
+    }
+}
+
+proptest! {
+    #![proptest_config(cfg(12))]
+
+    /// On the same quantised trace the fixed model's final factors stay
+    /// within the documented bounds of the f64 calibrator's: offsets within
+    /// 0.25 LSB, amplitudes within 0.25 LSB (relative 0.25 / A).
+    #[test]
+    fn factors_close_to_f64(a1 in 0.04f64..0.09, ratio in 0.8f64..1.2, o1 in -5e-3f64..5e-3, o2 in -5e-3f64..5e-3,
+                            speed in 1200.0f64..3500.0, reverse: bool, start in 0.0f64..180.0) {
+        let c = PipelineConfig::default();
+        let speed = if reverse { -speed } else { speed };
+        let mut s = SensorSpec::simple(o1, o2, a1, a1 * ratio, speed, 1e6, 300_000);
+        s.start_deg = start;
+        let tr = s.simulate().unwrap().trace;
+        let fl = eval::run(&tr, &c.calibrator_config()).unwrap();
+        let fx = eval::run_fixed(&tr, &c).unwrap();
+        let lsb = c.lsb_v();
+        let (ff, xf) = (fl.factors, fx.run.factors);
+        let (fa1, fa2) = ff.amplitudes_v();
+        let (xa1, xa2) = xf.amplitudes_v();
+        for (what, d) in [("offset1", ff.offset1_v - xf.offset1_v), ("offset2", ff.offset2_v - xf.offset2_v),
+                          ("A1", fa1 - xa1), ("A2", fa2 - xa2)] {
+            prop_assert!((d / lsb).abs() <= 0.25, "{} differs by {} LSB", what, d / lsb);
+        }
+        prop_assert!(fx.run.converged_at.is_some());
+    }
+}
+
+/// The accumulator bound at extreme inputs: gains at their maximum push
+/// every compensated value to the saturation limit, the points swing
+/// between three corners (never a full cycle, so the window runs its full
+/// `window_len · max_window_ticks` samples), and every sum stays inside
+/// its derived width; all-maximum codes are saturated and add nothing.
+#[test]
+fn accumulators_hold_whole_windows_of_extreme_input() {
+    let c = PipelineConfig { window_len: 512, max_window_ticks: 256, ..PipelineConfig::default() };
+    let f = c.formats();
+    let mut init = FxFactors::initial(&c);
+    init.g1 = (1 << f.gain) - 1;
+    init.g2 = (1 << f.gain) - 1;
+    let mut cal = FxCalibrator::with_factors(c.clone(), init).unwrap();
+    let m = (1i64 << (c.adc_bits - 1)) - 2;
+    let corners = [(m, m / 3), (m / 3, m), (-m, m / 3), (-m, -m / 3), (-m, m / 3), (m / 3, m)];
+    let mut peak = [0i128; 2];
+    for i in 0..(512 * 256 * 2) {
+        let (x, y) = corners[i % corners.len()];
+        let o = cal.step(x, y);
+        assert_eq!(o.status & status::UPDATED, 0);
+        let s = cal.sums();
+        assert!(s.fits(&f), "sample {i}: {s:?}");
+        peak[0] = peak[0].max(s.pair_num7.abs()).max(s.pair_num8.abs());
+        peak[1] = peak[1].max(s.tri_num1.abs()).max(s.tri_num2.abs());
+    }
+    // The bound is used, not just respected: within 8 bits of the top.
+    assert!(peak[0] > 1i128 << (f.acc_pair_num - 9), "pair peak {}", peak[0]);
+    let mut cal = FxCalibrator::new(c.clone()).unwrap();
+    let full = 1i64 << (c.adc_bits - 1);
+    for _ in 0..(512 * 256) {
+        let o = cal.step(full - 1, -full);
+        assert!(o.status & status::SATURATED != 0);
+    }
+    assert_eq!(*cal.sums(), Default::default());
+}
+
+/// The fixed model meets the accuracy target on the paper's cases too.
+#[test]
+fn paper_cases_within_target() {
+    let c = PipelineConfig::default();
+    for case in amrcomp_model::paper::cases() {
+        let tr = amrcomp_model::paper::case_sensor(&case, 2000.0, 300_000).simulate().unwrap().trace;
+        let fx = eval::run_fixed(&tr, &c).unwrap();
+        let e = eval::errors(&tr, &fx.run).unwrap();
+        assert!(e.compensated <= 0.0015, "case {}: {}", case.case, e.compensated);
+    }
+}
