@@ -6,13 +6,15 @@ use amrcomp_model::{eval, metrics, status, CalibratorConfig};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
-use crate::{toml_file, trace_io, InputError};
+use crate::{load_pipeline_config, toml_file, trace_io, InputError};
 
 /// Which implementation computes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Engine {
     /// The f64 reference calibrator.
     Float,
+    /// The bit-accurate fixed-point model (the RTL's golden reference).
+    Fixed,
 }
 
 #[derive(Args)]
@@ -22,7 +24,8 @@ pub struct RunArgs {
     input: PathBuf,
     #[arg(long, value_enum, default_value = "float")]
     engine: Engine,
-    /// Calibrator settings TOML (see `examples/calibrator.toml`); default built in.
+    /// Settings TOML: for `float` the calibrator settings (`examples/calibrator.toml`),
+    /// for `fixed` the pipeline configuration (`amrcomp config --default`); default built in.
     #[arg(long)]
     config: Option<PathBuf>,
     /// Print the summary as JSON.
@@ -57,6 +60,9 @@ struct Summary {
     converged_at_sample: Option<u64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     error_deg: Option<ErrorsOut>,
+    /// The fixed engine's factor registers, raw integers (formats in docs/fixed-point.md).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    raw_factors: Option<amrcomp_model::fxp::FxFactors>,
 }
 
 /// Runs the command.
@@ -64,17 +70,25 @@ struct Summary {
 /// # Errors
 /// Bad trace or config ([`InputError`]), or a failed write.
 pub fn run(a: &RunArgs) -> anyhow::Result<()> {
-    let cfg: CalibratorConfig = match &a.config {
-        Some(p) => {
-            let c: CalibratorConfig = toml_file::load(p)?;
-            c.validate().map_err(|e| InputError(format!("{}: {e}", p.display())))?;
-            c
+    let ((run, raw_factors), tr, truth) = match a.engine {
+        Engine::Float => {
+            let cfg: CalibratorConfig = match &a.config {
+                Some(p) => {
+                    let c: CalibratorConfig = toml_file::load(p)?;
+                    c.validate().map_err(|e| InputError(format!("{}: {e}", p.display())))?;
+                    c
+                }
+                None => CalibratorConfig::default(),
+            };
+            let (tr, truth) = trace_io::read_trace(&a.input)?;
+            ((eval::run(&tr, &cfg).map_err(|e| InputError(e.to_string()))?, None), tr, truth)
         }
-        None => CalibratorConfig::default(),
-    };
-    let (tr, truth) = trace_io::read_trace(&a.input)?;
-    let run = match a.engine {
-        Engine::Float => eval::run(&tr, &cfg).map_err(|e| InputError(e.to_string()))?,
+        Engine::Fixed => {
+            let cfg = load_pipeline_config(a.config.as_deref())?;
+            let (tr, truth) = trace_io::read_trace(&a.input)?;
+            let fx = eval::run_fixed(&tr, &cfg).map_err(|e| InputError(e.to_string()))?;
+            ((fx.run, Some(fx.raw_factors)), tr, truth)
+        }
     };
     if let Some(path) = &a.out {
         trace_io::write_atomically(path, |w| {
@@ -113,6 +127,7 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         mean_r_v2: f.mean_r_v2,
         converged_at_sample: run.converged_at,
         error_deg,
+        raw_factors,
     };
     if a.json {
         println!("{}", serde_json::to_string(&s)?);
@@ -123,6 +138,12 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     println!("offset_v      {:.4e} {:.4e}", s.offset_v[0], s.offset_v[1]);
     println!("t, t1         {:.6} {:.6}", s.t[0], s.t[1]);
     println!("mean_r_v2     {:.6e}", s.mean_r_v2);
+    if let Some(r) = &s.raw_factors {
+        println!(
+            "raw factors   offset {} {}, g {} {}, t {} {}, A² {} {}, mean_r {}",
+            r.offset1, r.offset2, r.g1, r.g2, r.t, r.t1, r.a1sq, r.a2sq, r.mean_r
+        );
+    }
     let last = run.outputs.last().map_or(0, |o| o.status);
     println!("final status  {} ({})", last, status::describe(last));
     match s.converged_at_sample {

@@ -3,9 +3,12 @@
 //! Exit codes: 0 success, 2 bad input (file, line or field named), 1 any
 //! other failure.
 
+mod cmd_config;
+mod cmd_golden;
 mod cmd_paper;
 mod cmd_run;
 mod cmd_simulate;
+mod hexwords;
 mod plots;
 mod toml_file;
 mod trace_io;
@@ -49,6 +52,25 @@ enum Cmd {
     Run(cmd_run::RunArgs),
     /// Write a simulated sensor trace.
     Simulate(cmd_simulate::SimulateArgs),
+    /// Write golden test vectors of the fixed-point pipeline for an RTL testbench.
+    Golden(cmd_golden::GoldenArgs),
+    /// Print the fixed-point pipeline configuration (TOML).
+    Config(cmd_config::ConfigArgs),
+}
+
+/// Loads and validates a pipeline configuration, or the default.
+///
+/// # Errors
+/// [`InputError`] naming the file, line and field.
+pub fn load_pipeline_config(path: Option<&std::path::Path>) -> Result<amrcomp_model::fxp::PipelineConfig, InputError> {
+    match path {
+        Some(p) => {
+            let c: amrcomp_model::fxp::PipelineConfig = toml_file::load(p)?;
+            c.validate().map_err(|e| InputError(format!("{}: {e}", p.display())))?;
+            Ok(c)
+        }
+        None => Ok(amrcomp_model::fxp::PipelineConfig::default()),
+    }
 }
 
 fn main() -> ExitCode {
@@ -57,6 +79,8 @@ fn main() -> ExitCode {
         Cmd::Paper { out, json } => cmd_paper::paper(&out, json),
         Cmd::Run(a) => cmd_run::run(&a),
         Cmd::Simulate(a) => cmd_simulate::simulate(&a),
+        Cmd::Golden(a) => cmd_golden::golden(&a),
+        Cmd::Config(a) => cmd_config::config(&a),
     };
     match res {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,197 @@
+//! `amrcomp golden`: test vectors for any RTL testbench, from the
+//! bit-accurate model (format: docs/golden-vectors.md).
+
+use std::path::{Path, PathBuf};
+
+use amrcomp_model::eval;
+use amrcomp_model::fxp::layout::{self, Layout};
+use amrcomp_model::fxp::PipelineConfig;
+use anyhow::Context;
+use clap::Args;
+use serde::Serialize;
+use sha2::{Digest, Sha256};
+
+use crate::hexwords::{parse_word, push_word};
+use crate::{load_pipeline_config, trace_io};
+
+#[derive(Args)]
+pub struct GoldenArgs {
+    /// Trace CSV: vout1,vout2 in volts (converted to codes by the config's ADC).
+    #[arg(long, required_unless_present = "verify")]
+    input: Option<PathBuf>,
+    /// Pipeline configuration TOML (`amrcomp config --default` prints the default).
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long, required_unless_present = "verify")]
+    out: Option<PathBuf>,
+    /// Instead of writing: re-run the model on DIR/stimulus.hex with the
+    /// configuration of DIR/manifest.json and compare every line of
+    /// DIR/expected.hex.
+    #[arg(long, conflicts_with_all = ["input", "out", "config"])]
+    verify: Option<PathBuf>,
+}
+
+#[derive(Serialize)]
+struct FileEntry<'a> {
+    file: &'a str,
+    lines: usize,
+    width_bits: u32,
+    hex_digits: u32,
+    /// Fields, most significant first.
+    layout: &'a Layout,
+    sha256: String,
+}
+
+#[derive(Serialize)]
+struct Manifest<'a> {
+    tool: String,
+    samples: usize,
+    factor_updates: usize,
+    config: &'a PipelineConfig,
+    formats: amrcomp_model::fxp::Formats,
+    status_bits: [&'static str; 8],
+    files: Vec<FileEntry<'a>>,
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> anyhow::Result<String> {
+    trace_io::write_atomically(&dir.join(name), |w| w.write_all(text.as_bytes()))?;
+    Ok(format!("{:x}", Sha256::digest(text.as_bytes())))
+}
+
+/// Runs the command.
+///
+/// # Errors
+/// Bad trace or config ([`crate::InputError`]), or a failed write.
+pub fn golden(a: &GoldenArgs) -> anyhow::Result<()> {
+    if let Some(dir) = &a.verify {
+        return verify(dir);
+    }
+    let (Some(input), Some(out)) = (&a.input, &a.out) else {
+        return Err(crate::InputError("golden: --input and --out are required".into()).into());
+    };
+    let cfg = load_pipeline_config(a.config.as_deref())?;
+    let (tr, _) = trace_io::read_trace(input)?;
+    let adc = cfg.adc();
+    let codes: Vec<(i64, i64)> = tr.vout1.iter().zip(&tr.vout2).map(|(&x, &y)| (adc.code(x), adc.code(y))).collect();
+    let run = eval::run_codes(&codes, &cfg).map_err(|e| crate::InputError(e.to_string()))?;
+    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create folder", out.display()))?;
+    let (ls, le, lf) = (layout::stimulus(&cfg), layout::expected(&cfg), layout::factors(&cfg));
+    let mut stim = String::with_capacity(codes.len() * (ls.hex_digits() as usize + 1));
+    for &(x, y) in &codes {
+        push_word(&mut stim, &ls, &layout::stimulus_values(x, y));
+    }
+    let mut exp = String::with_capacity(codes.len() * (le.hex_digits() as usize + 1));
+    for o in &run.raw {
+        push_word(&mut exp, &le, &layout::expected_values(o));
+    }
+    let mut fac = String::new();
+    for (n, f) in &run.updates {
+        push_word(&mut fac, &lf, &layout::factors_values(*n, f));
+    }
+    let files = vec![
+        FileEntry {
+            file: "stimulus.hex",
+            lines: codes.len(),
+            width_bits: ls.width(),
+            hex_digits: ls.hex_digits(),
+            layout: &ls,
+            sha256: write(out, "stimulus.hex", &stim)?,
+        },
+        FileEntry {
+            file: "expected.hex",
+            lines: run.raw.len(),
+            width_bits: le.width(),
+            hex_digits: le.hex_digits(),
+            layout: &le,
+            sha256: write(out, "expected.hex", &exp)?,
+        },
+        FileEntry {
+            file: "factors.hex",
+            lines: run.updates.len(),
+            width_bits: lf.width(),
+            hex_digits: lf.hex_digits(),
+            layout: &lf,
+            sha256: write(out, "factors.hex", &fac)?,
+        },
+    ];
+    let m = Manifest {
+        tool: format!("amrcomp {}", env!("CARGO_PKG_VERSION")),
+        samples: codes.len(),
+        factor_updates: run.updates.len() - 1,
+        config: &cfg,
+        formats: cfg.formats(),
+        status_bits: amrcomp_model::status::NAMES,
+        files,
+    };
+    let json = serde_json::to_string_pretty(&m)?;
+    write(out, "manifest.json", &(json + "\n"))?;
+    eprintln!(
+        "wrote {} samples, {} factor updates to {}/ (stimulus.hex, expected.hex, factors.hex, manifest.json)",
+        codes.len(),
+        run.updates.len() - 1,
+        out.display()
+    );
+    Ok(())
+}
+
+/// Reads a hex file of words in `layout`, naming the file and line of a bad one.
+fn read_words(path: &Path, layout: &Layout) -> Result<Vec<Vec<i128>>, crate::InputError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| crate::InputError(format!("{}: cannot read: {e}", path.display())))?;
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| {
+            parse_word(l.trim(), layout).ok_or_else(|| {
+                crate::InputError(format!(
+                    "{}: line {}: not a {}-digit hex word",
+                    path.display(),
+                    i + 1,
+                    layout.hex_digits()
+                ))
+            })
+        })
+        .collect()
+}
+
+/// `--verify DIR`.
+fn verify(dir: &Path) -> anyhow::Result<()> {
+    let mpath = dir.join("manifest.json");
+    let text = std::fs::read_to_string(&mpath)
+        .map_err(|e| crate::InputError(format!("{}: cannot read: {e}", mpath.display())))?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| crate::InputError(format!("{}: {e}", mpath.display())))?;
+    let cfg: PipelineConfig = serde_json::from_value(v["config"].clone())
+        .map_err(|e| crate::InputError(format!("{}: field `config`: {e}", mpath.display())))?;
+    cfg.validate().map_err(|e| crate::InputError(format!("{}: {e}", mpath.display())))?;
+    let stim = read_words(&dir.join("stimulus.hex"), &layout::stimulus(&cfg))?;
+    let exp = read_words(&dir.join("expected.hex"), &layout::expected(&cfg))?;
+    if stim.len() != exp.len() {
+        anyhow::bail!("stimulus.hex has {} lines, expected.hex {}", stim.len(), exp.len());
+    }
+    let codes: Vec<(i64, i64)> = stim.iter().map(|w| (w[0] as i64, w[1] as i64)).collect();
+    let run = eval::run_codes(&codes, &cfg)?;
+    let le = layout::expected(&cfg);
+    let mut bad = 0usize;
+    for (i, (o, want)) in run.raw.iter().zip(&exp).enumerate() {
+        let got = layout::expected_values(o);
+        if got[..] != want[..] {
+            if bad < 5 {
+                let fields: Vec<String> = le
+                    .fields
+                    .iter()
+                    .zip(got.iter().zip(want))
+                    .filter(|(_, (g, w))| g != w)
+                    .map(|(f, (g, w))| format!("{} model {g} file {w}", f.name))
+                    .collect();
+                eprintln!("sample {i}: {}", fields.join(", "));
+            }
+            bad += 1;
+        }
+    }
+    if bad > 0 {
+        anyhow::bail!("{bad} of {} samples differ", exp.len());
+    }
+    println!("PASS {}", exp.len());
+    Ok(())
+}
