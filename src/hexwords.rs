@@ -64,7 +64,8 @@ mod tests {
         };
         let mut s = String::new();
         push_word(&mut s, &l, &[-3, 0xBEEF, 3]);
-        assert_eq!(s, "eebeef3\n".replace("eebeef3", &format!("{:07x}", (0b11101u64 << 19) | (0xBEEF << 3) | 3)));
+        // −3 in 5 bits is 0b11101; 24 bits, so 6 digits and no padding.
+        assert_eq!(s, format!("{:06x}\n", (0b11101u64 << 19) | (0xBEEF << 3) | 3));
         assert_eq!(parse_word(s.trim_end(), &l), Some(vec![-3, 0xBEEF, 3]));
     }
 }

@@ -143,7 +143,7 @@ fn default_cordic_within_one_and_a_half_lsb() {
     let r = (c.min_amplitude_lsb << c.comp_frac_bits) as f64;
     let mut worst = 0.0f64;
     for k in 0..200_000u32 {
-        let ph = k as f64 * 0.000_031_4159;
+        let ph = k as f64 * 0.000_031_415_9;
         let (x, y) = ((r * ph.cos()).round() as i64, (r * ph.sin()).round() as i64);
         let exact = ((y as f64).atan2(x as f64) / std::f64::consts::TAU * turn).rem_euclid(turn);
         let mut d = (t.vector(x, y) as f64 - exact).abs();

@@ -164,7 +164,7 @@ fn degenerate_streams_keep_factors() {
         ("alternating extremes", (0..50_000).map(|i| if i % 2 == 0 { (0.1, 0.1) } else { (-0.1, -0.1) }).collect()),
         (
             "dead",
-            (0..50_000)
+            (0..50_000u64)
                 .map(|i| (1e-4 * ((i * 7919 % 13) as f64 - 6.0), 1e-4 * ((i * 104_729 % 11) as f64 - 5.0)))
                 .collect(),
         ),

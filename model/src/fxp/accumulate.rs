@@ -17,6 +17,8 @@
 //! drives whole windows of all-maximum and alternating codes through the
 //! bound).
 
+use std::ops::{Add, Mul, Sub};
+
 use crate::online::accumulate::SectorRegs;
 
 /// The sums of one window (signed sums and unsigned magnitudes, i128).
@@ -48,27 +50,36 @@ impl FxSums {
 
 type P = (i64, i64);
 
-/// `triple_terms` on integers: `(num1, num2, den)`.
+/// `triple_terms` on integers: `(num1, num2, den)`, computed in `T`
+/// (`i64` when `Formats::tri_num` ≤ 63 bits, else `i128`; the results are
+/// the same, the narrow type is faster).
 #[inline]
-pub fn triple_terms(a: P, b: P, c: P) -> (i128, i128, i128) {
-    let sq = |p: P| (p.0 as i128) * (p.0 as i128) + (p.1 as i128) * (p.1 as i128);
+pub fn triple_terms<T>(a: P, b: P, c: P) -> (i128, i128, i128)
+where
+    T: Copy + From<i64> + Into<i128> + Add<Output = T> + Sub<Output = T> + Mul<Output = T>,
+{
+    let w = |v: i64| T::from(v);
+    let sq = |p: P| w(p.0) * w(p.0) + w(p.1) * w(p.1);
     let ra = sq(a);
     let ta = sq(b) - ra;
     let tb = sq(c) - ra;
-    let tc = (c.1 - a.1) as i128;
-    let td = (b.1 - a.1) as i128;
-    let te = (b.0 - a.0) as i128;
-    let tf = (c.0 - a.0) as i128;
-    (ta * tc - tb * td, tb * te - ta * tf, 2 * (tc * te - td * tf))
+    let tc = w(c.1 - a.1);
+    let td = w(b.1 - a.1);
+    let te = w(b.0 - a.0);
+    let tf = w(c.0 - a.0);
+    let two = w(2);
+    ((ta * tc - tb * td).into(), (tb * te - ta * tf).into(), (two * (tc * te - td * tf)).into())
 }
 
-/// `pair_terms` on integers: `(num, den7, den8)`.
+/// `pair_terms` on integers: `(num, den7, den8)`. The products and
+/// denominators (2P − 2 bits) always fit `i64` for a valid config; the
+/// squares of the products are widened to `i128`.
 #[inline]
 pub fn pair_terms(a: P, b: P) -> (i128, i128, i128) {
-    let p = b.0 as i128 * a.1 as i128;
-    let q = a.0 as i128 * b.1 as i128;
-    let (ya, yb, xa, xb) = (a.1 as i128, b.1 as i128, a.0 as i128, b.0 as i128);
-    (p * p - q * q, ya * ya - yb * yb, xb * xb - xa * xa)
+    let p = b.0 * a.1;
+    let q = a.0 * b.1;
+    let num = p as i128 * p as i128 - q as i128 * q as i128;
+    ((num), (a.1 * a.1 - b.1 * b.1) as i128, (b.0 * b.0 - a.0 * a.0) as i128)
 }
 
 #[inline]
@@ -80,12 +91,13 @@ fn signed(num: i128, den: i128) -> i128 {
     }
 }
 
-/// Adds the terms of the usable point `p` in sector `s`, then stores it.
+/// Adds the terms of the usable point `p` in sector `s`, then stores it;
+/// `narrow` selects the `i64` form of the triple terms.
 #[inline]
-pub fn accumulate(regs: &mut SectorRegs<i64>, s: u8, p: P, sums: &mut FxSums) {
+pub fn accumulate(regs: &mut SectorRegs<i64>, s: u8, p: P, sums: &mut FxSums, narrow: bool) {
     let (next, after) = regs.anchors(s);
     if let (Some(b), Some(c)) = (next, after) {
-        let (n1, n2, den) = triple_terms(p, b, c);
+        let (n1, n2, den) = if narrow { triple_terms::<i64>(p, b, c) } else { triple_terms::<i128>(p, b, c) };
         sums.tri_num1 += signed(n1, den);
         sums.tri_num2 += signed(n2, den);
         sums.tri_den += den.abs();

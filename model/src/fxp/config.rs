@@ -76,7 +76,7 @@ impl Default for PipelineConfig {
             est_drop_bits: 2,
             div_frac_bits: 16,
             axis_frac_bits: 4,
-            cordic_iterations: 22,
+            cordic_iterations: 20,
             cordic_guard_bits: 5,
             angle_bits: 20,
             window_len: 1024,

@@ -52,18 +52,23 @@ impl CordicTable {
     pub fn vector(&self, x: i64, y: i64) -> u32 {
         let (x, y, mut z) = if x < 0 { (-x, -y, self.half_turn()) } else { (x, y, 0) };
         let (mut x, mut y) = (x << self.guard, y << self.guard);
-        for (i, &a) in self.atan.iter().enumerate() {
-            let (dx, dy) = (y >> i, x >> i);
-            if y >= 0 {
-                x += dx;
-                y -= dy;
-                z += a;
-            } else {
-                x -= dx;
-                y += dy;
-                z -= a;
-            }
+        let a = &self.atan[..];
+        // Branch-free form of step 3: m = 0 when y ≥ 0, −1 when y < 0, and
+        // (v ^ m) − m is v or −v. Unrolled so that every shift count is a
+        // constant (the table length is at most 32).
+        macro_rules! step {
+            ($($i:literal)*) => {$(
+                if $i < a.len() {
+                    let m = y >> 63;
+                    let (dx, dy) = (y >> $i, x >> $i);
+                    x = (x - m) + (dx ^ m);
+                    y = (y + m) - (dy ^ m);
+                    z = (z - m) + (a[$i] ^ m);
+                }
+            )*};
         }
+        step!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31);
+        let _ = (x, y);
         wrap_u(round_shr(z as i128, self.guard), self.angle_bits) as u32
     }
 }

@@ -67,6 +67,7 @@ pub struct FxCalibrator {
     min_r2: i128,
     code_min: i64,
     code_max: i64,
+    narrow: bool,
     active: FxFactors,
     regs: SectorRegs<i64>,
     sums: FxSums,
@@ -100,6 +101,7 @@ impl FxCalibrator {
             min_r2: m * m,
             code_min: -(1i64 << (cfg.adc_bits - 1)),
             code_max: (1i64 << (cfg.adc_bits - 1)) - 1,
+            narrow: f.tri_num <= 63,
             active: init,
             regs: SectorRegs::new(cfg.anchor_decimation_log2),
             sums: FxSums::default(),
@@ -176,7 +178,7 @@ impl FxCalibrator {
                 round_sat_shr(xca as i128, ed, self.f.point) as i64,
                 round_sat_shr(yca as i128, ed, self.f.point) as i64,
             );
-            accumulate(&mut self.regs, s, p, &mut self.sums);
+            accumulate(&mut self.regs, s, p, &mut self.sums, self.narrow);
             0
         };
         FxOutput { theta: self.cordic.vector(xca, yca), xca, yca, xc, yc, status: self.seq.end_sample(flags) }

@@ -26,6 +26,9 @@
 
 use crate::geometry::{pair_terms, triple_terms, Point};
 
+/// The anchors of a new sample: the registers of the next two sectors.
+pub type Anchors<T> = (Option<(T, T)>, Option<(T, T)>);
+
 /// A recent usable sample of each sector, generic over the number type
 /// (f64 here, integers in the fixed-point model).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,7 +48,7 @@ impl<T: Copy> SectorRegs<T> {
     /// The anchors of a new sample in sector `s`: the registers of sectors
     /// `s+1` and `s+2` (mod 4).
     #[inline]
-    pub fn anchors(&self, s: u8) -> (Option<(T, T)>, Option<(T, T)>) {
+    pub fn anchors(&self, s: u8) -> Anchors<T> {
         let s = s as usize;
         (self.regs[(s + 1) % 4], self.regs[(s + 2) % 4])
     }

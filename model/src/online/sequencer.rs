@@ -78,6 +78,7 @@ impl<F: Copy> Sequencer<F> {
     }
 
     /// Call before each sample. `None` unless the sample starts a tick.
+    #[inline]
     pub fn begin_sample(&mut self) -> Option<Tick<F>> {
         if self.pos < self.window_len {
             self.state &= !status::UPDATED;
@@ -129,6 +130,7 @@ impl<F: Copy> Sequencer<F> {
         self.state & status::INITIAL != 0
     }
 
+    #[inline]
     /// Ends the sample: its status word, given its own flags
     /// ([`status::SATURATED`], [`status::WEAK`]).
     pub fn end_sample(&mut self, sample_flags: u16) -> u16 {
