@@ -4,8 +4,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use amrcomp_model::evalset::{self, BiasRow, Score};
+use amrcomp_model::fxp::PipelineConfig;
 use amrcomp_model::paper::{self, CaseResult, Table6, Table6Row};
-use amrcomp_model::CalibratorConfig;
 use anyhow::Context;
 use serde::Serialize;
 
@@ -73,14 +73,14 @@ fn tables(cases: &[CaseResult], t6: &Table6) -> String {
         );
     }
     let _ = writeln!(s, "\n### Table IV: maximum angle error (degrees)\n");
-    let _ = writeln!(s, "Error1 uncompensated, Error2 offset compensated, Error3 offset and amplitude compensated. Batch = the paper's method on one cycle; online = the streaming calibrator after it reports convergence, beside the oracle (true factors) on the same samples.\n");
-    let _ = writeln!(s, "| case | Error1 | paper | Error2 | paper | Error3 batch | paper | Error3 online | oracle | online converged at sample |");
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "Error1 uncompensated, Error2 offset compensated, Error3 offset and amplitude compensated. Batch = the paper's method on one cycle; online = the streaming calibrator (f64) after it reports convergence, beside the oracle (true factors) on the same samples; fixed-point = the bit-accurate model of the default pipeline configuration after its own convergence.\n");
+    let _ = writeln!(s, "| case | Error1 | paper | Error2 | paper | Error3 batch | paper | Error3 online | oracle | online converged at sample | Error3 fixed-point |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
     for c in cases {
         let p = &c.published;
         let _ = writeln!(
             s,
-            "| {} | {:.3} | {} | {:.3} | {} | {:.5} | {} | {:.5} | {:.5} | {} |",
+            "| {} | {:.3} | {} | {:.3} | {} | {:.5} | {} | {:.5} | {:.5} | {} | {:.5} |",
             c.case,
             c.error1_deg,
             p.error1_deg,
@@ -90,7 +90,8 @@ fn tables(cases: &[CaseResult], t6: &Table6) -> String {
             p.error3_deg,
             c.online.error3_deg,
             c.online.oracle_deg,
-            c.online.converged_at.map_or("never".into(), |v| v.to_string())
+            c.online.converged_at.map_or("never".into(), |v| v.to_string()),
+            c.online.fixed_error3_deg
         );
     }
     let _ = writeln!(s, "\n### Table VI: proposed method against max/min on the simulated sensor 1 (degrees)\n");
@@ -124,16 +125,16 @@ fn tables(cases: &[CaseResult], t6: &Table6) -> String {
 fn beyond(stress: &[Score], bias: &[BiasRow]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "### Online calibrator on the stress set (16-bit ADC, noise, varying speed, reversals, stand-stills, drift, imbalance)\n");
-    let _ = writeln!(s, "Max and rms angle error after the calibrator first reports convergence, beside the oracle (each sample compensated with the true offsets and amplitudes of that instant) over the same samples.\n");
+    let _ = writeln!(s, "Max and rms angle error after the calibrator first reports convergence, beside the oracle (each sample compensated with the true offsets and amplitudes of that instant) over the same samples; the fixed-point columns score the bit-accurate model from its own convergence.\n");
     let _ = writeln!(
         s,
-        "| trace | samples | updates | converged at | max (deg) | oracle max | ratio | rms (deg) | oracle rms |"
+        "| trace | samples | updates | converged at | max (deg) | oracle max | ratio | rms (deg) | oracle rms | fixed-point max | fixed-point ratio |"
     );
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
     for r in stress {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {:.5} | {:.5} | {:.3} | {:.5} | {:.5} |",
+            "| {} | {} | {} | {} | {:.5} | {:.5} | {:.3} | {:.5} | {:.5} | {:.5} | {:.3} |",
             r.name,
             r.samples,
             r.updates,
@@ -142,7 +143,9 @@ fn beyond(stress: &[Score], bias: &[BiasRow]) -> String {
             r.oracle_max_deg,
             r.ratio(),
             r.rms_deg,
-            r.oracle_rms_deg
+            r.oracle_rms_deg,
+            r.fixed_max_deg,
+            r.fixed_ratio()
         );
     }
     let _ = writeln!(s, "\n### Phase shift α and harmonics: measured bias of the online calibrator\n");
@@ -170,12 +173,12 @@ fn beyond(stress: &[Score], bias: &[BiasRow]) -> String {
 /// # Errors
 /// A failed write of the report or figures.
 pub fn paper(out: &Path, json: bool) -> anyhow::Result<()> {
-    let cfg = CalibratorConfig::default();
+    let cfg = PipelineConfig::default();
     let cases: Vec<CaseResult> = paper::cases().iter().map(|c| paper::run_case(c, &cfg)).collect::<Result<_, _>>()?;
     let t6 = paper::table6()?;
     let stress: Vec<Score> =
         evalset::stress_set().iter().map(|(n, spec)| evalset::score(n, spec, &cfg)).collect::<Result<_, _>>()?;
-    let bias = evalset::bias_study(&cfg)?;
+    let bias = evalset::bias_study(&cfg.calibrator_config())?;
     let c5 = paper::cases()[4];
     let (spectra, liss) = paper::figures(&c5)?;
     std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create folder", out.display()))?;

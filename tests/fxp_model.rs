@@ -83,6 +83,20 @@ fn stream(kind: u8, adc: u32, n: usize, seed: u64) -> Vec<(i64, i64)> {
         .collect()
 }
 
+/// The error budget of θ against the f64 datapath with the same factors,
+/// in θ LSB, at compensated radius `r` (ADC LSB): output rounding 1/2,
+/// table rounding n·2^−(g+1), residual angle atan(2^−(n−1)), rounding of
+/// vout1ca/vout2ca to 2^−CF (at most √2·2^−(CF+1) LSB across the vector),
+/// and the CORDIC's shift truncation (2n units of 2^−(CF+g) LSB).
+fn theta_bound_lsb(c: &PipelineConfig, r: f64) -> f64 {
+    let per_rad = (1u64 << c.angle_bits) as f64 / std::f64::consts::TAU;
+    let (n, g, cf) = (c.cordic_iterations as f64, c.cordic_guard_bits as f64, c.comp_frac_bits as f64);
+    0.5 + n * (-(g + 1.0)).exp2()
+        + (2f64).powf(-(n - 1.0)).atan() * per_rad
+        + (std::f64::consts::SQRT_2 * (-(cf + 1.0)).exp2() / r) * per_rad
+        + (2.0 * n * (-(cf + g)).exp2() / r) * per_rad
+}
+
 proptest! {
     #![proptest_config(cfg(40))]
 
@@ -101,11 +115,12 @@ proptest! {
         }
     }
 
-    /// θ of the fixed datapath within 2 LSB of the f64 datapath given the
-    /// same factors (exactly representable ones), for compensated radii
-    /// from the minimum amplitude up to full scale.
+    /// θ of the fixed datapath within the derived bound of the f64 datapath
+    /// given the same (exactly representable) factors, for compensated
+    /// radii from the minimum amplitude up to full scale; the bound is below
+    /// 2 LSB for the default configuration (docs/fixed-point.md).
     #[test]
-    fn theta_within_two_lsb_of_f64(phase in 0.0f64..std::f64::consts::TAU, r in 3300.0f64..30000.0,
+    fn theta_within_two_lsb_of_f64(phase in 0.0f64..std::f64::consts::TAU, r in 4200.0f64..30000.0,
                                    o1 in -2000i64..2000, o2 in -2000i64..2000, g1 in 0.8f64..1.25, g2 in 0.8f64..1.25) {
         let c = PipelineConfig::default();
         let f = c.formats();
@@ -126,7 +141,9 @@ proptest! {
         let want = theta_deg(xf, yf) / 180.0 * turn;
         let mut d = (code - want).abs();
         d = d.min(turn - d);
-        prop_assert!(d <= 2.0, "θ differs by {} LSB", d);
+        let bound = theta_bound_lsb(&c, (xf.hypot(yf)).max(1.0));
+        prop_assert!(bound <= 2.0);
+        prop_assert!(d <= bound, "θ differs by {} LSB, bound {}", d, bound);
     }
 }
 

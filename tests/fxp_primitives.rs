@@ -56,14 +56,15 @@ proptest! {
     }
 
     /// The default gain multiply, against `fixed`: xc (LSB·2^−8) times
-    /// g (2^−20) is exact in I100F28; the output rounds half up to 2^−4.
+    /// g (2^−20) is exact in I100F28; the output rounds half up to 2^−6.
     #[test]
     fn gain_mul_matches_fixed(xc in -(1i64 << 24)..(1i64 << 24), g in 0u64..(1 << 22)) {
         let c = PipelineConfig::default();
         let f = c.formats();
-        let got = amrcomp_model::fxp::compensate::gain_mul(xc, g, 8 + 20 - 4, &f);
+        let got = amrcomp_model::fxp::compensate::gain_mul(xc, g, 8 + 20 - 6, &f);
+        assert_eq!((c.offset_frac_bits, c.gain_frac_bits, c.comp_frac_bits), (8, 20, 6));
         let p = FixedI128::<U28>::from_num(FixedI64::<U8>::from_bits(xc)) * FixedI128::<U28>::from_num(FixedU64::<fixed::types::extra::U20>::from_bits(g));
-        let want = (p * 16 + FixedI128::<U28>::from_num(0.5)).floor().to_num::<i128>();
+        let want = (p * 64 + FixedI128::<U28>::from_num(0.5)).floor().to_num::<i128>();
         prop_assert_eq!(got as i128, want.clamp(smin(f.comp), smax(f.comp)));
     }
 

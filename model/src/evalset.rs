@@ -9,6 +9,7 @@ use serde::Serialize;
 
 use crate::error::ModelError;
 use crate::eval;
+use crate::fxp::PipelineConfig;
 use crate::metrics::{max_abs_err_deg, rms_err_deg};
 use crate::online::CalibratorConfig;
 use crate::sensor::{Bridge, Drift, DriftModel, Segment, SensorSpec};
@@ -133,6 +134,10 @@ pub struct Score {
     pub oracle_max_deg: f64,
     pub rms_deg: f64,
     pub oracle_rms_deg: f64,
+    /// The fixed-point model, over the samples from its own convergence.
+    pub fixed_converged_at: Option<u64>,
+    pub fixed_max_deg: f64,
+    pub fixed_oracle_max_deg: f64,
 }
 
 impl Score {
@@ -140,18 +145,27 @@ impl Score {
     pub fn ratio(&self) -> f64 {
         self.max_deg / self.oracle_max_deg
     }
+
+    /// Fixed-point max error over the oracle's.
+    pub fn fixed_ratio(&self) -> f64 {
+        self.fixed_max_deg / self.fixed_oracle_max_deg
+    }
 }
 
-/// Runs and scores one sensor.
+/// Runs and scores one sensor with the f64 calibrator and the fixed-point
+/// model of the same configuration.
 ///
 /// # Errors
 /// Invalid sensor or config.
-pub fn score(name: &str, spec: &SensorSpec, cfg: &CalibratorConfig) -> Result<Score, ModelError> {
+pub fn score(name: &str, spec: &SensorSpec, cfg: &PipelineConfig) -> Result<Score, ModelError> {
     let sim = spec.simulate()?;
-    let run = eval::run(&sim.trace, cfg)?;
+    let run = eval::run(&sim.trace, &cfg.calibrator_config())?;
+    let fx = eval::run_fixed(&sim.trace, cfg)?;
     let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
     let from = run.converged_at.map_or(sim.trace.len(), |c| c as usize);
+    let ffrom = fx.run.converged_at.map_or(sim.trace.len(), |c| c as usize);
     let th: Vec<f64> = run.outputs.iter().map(|o| o.theta_deg).collect();
+    let fth: Vec<f64> = fx.run.outputs.iter().map(|o| o.theta_deg).collect();
     let or = eval::oracle_theta(&sim.trace, &sim.truth);
     Ok(Score {
         name: name.to_string(),
@@ -162,6 +176,9 @@ pub fn score(name: &str, spec: &SensorSpec, cfg: &CalibratorConfig) -> Result<Sc
         oracle_max_deg: max_abs_err_deg(&or, truth, from),
         rms_deg: rms_err_deg(&th, truth, from),
         oracle_rms_deg: rms_err_deg(&or, truth, from),
+        fixed_converged_at: fx.run.converged_at,
+        fixed_max_deg: max_abs_err_deg(&fth, truth, ffrom),
+        fixed_oracle_max_deg: max_abs_err_deg(&or, truth, ffrom),
     })
 }
 

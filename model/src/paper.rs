@@ -15,9 +15,9 @@ use serde::Serialize;
 use crate::batch::{self, BatchFactors};
 use crate::error::ModelError;
 use crate::eval;
+use crate::fxp::PipelineConfig;
 use crate::maxmin;
 use crate::metrics::{error_spectrum, max_abs_err_deg, theta_deg, wrap_err_deg, SpectrumLine};
-use crate::online::CalibratorConfig;
 use crate::sensor::{Bridge, Harmonic, SensorSpec, Trace};
 
 /// Electrical frequency of the paper's simulations, Hz.
@@ -99,6 +99,9 @@ pub struct OnlineResult {
     pub oracle_deg: f64,
     pub converged_at: Option<u64>,
     pub updates: u64,
+    /// The bit-accurate fixed-point model on the same trace.
+    pub fixed_error3_deg: f64,
+    pub fixed_converged_at: Option<u64>,
 }
 
 /// Results of one case.
@@ -174,7 +177,7 @@ fn max_abs(v: &[f64]) -> f64 {
 ///
 /// # Errors
 /// Propagates estimator errors (none on the paper's parameters).
-pub fn run_case(c: &PaperCase, cfg: &CalibratorConfig) -> Result<CaseResult, ModelError> {
+pub fn run_case(c: &PaperCase, cfg: &PipelineConfig) -> Result<CaseResult, ModelError> {
     let cyc = case_sensor(c, F_ELEC_HZ, CYCLE).simulate()?.trace;
     let bf = batch::estimate(&cyc.vout1, &cyc.vout2)?;
     let th = cyc.theta_deg.clone().unwrap_or_default();
@@ -203,9 +206,11 @@ pub fn run_case(c: &PaperCase, cfg: &CalibratorConfig) -> Result<CaseResult, Mod
     })
 }
 
-fn run_online(c: &PaperCase, cfg: &CalibratorConfig) -> Result<OnlineResult, ModelError> {
+fn run_online(c: &PaperCase, cfg: &PipelineConfig) -> Result<OnlineResult, ModelError> {
     let sim = case_sensor(c, F_ONLINE_HZ, ONLINE_SAMPLES).simulate()?;
-    let run = eval::run(&sim.trace, cfg)?;
+    let run = eval::run(&sim.trace, &cfg.calibrator_config())?;
+    let fx = eval::run_fixed(&sim.trace, cfg)?;
+    let ef = eval::errors(&sim.trace, &fx.run).ok_or_else(|| ModelError::Degenerate("no true angle".into()))?;
     let e = eval::errors(&sim.trace, &run).ok_or_else(|| ModelError::Degenerate("no true angle".into()))?;
     let oracle = eval::oracle_theta(&sim.trace, &sim.truth);
     let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
@@ -219,6 +224,8 @@ fn run_online(c: &PaperCase, cfg: &CalibratorConfig) -> Result<OnlineResult, Mod
         oracle_deg: max_abs_err_deg(&oracle, truth, e.from_sample),
         converged_at: run.converged_at,
         updates: run.updates,
+        fixed_error3_deg: ef.compensated,
+        fixed_converged_at: fx.run.converged_at,
     })
 }
 
