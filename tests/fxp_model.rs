@@ -150,16 +150,24 @@ proptest! {
 proptest! {
     #![proptest_config(cfg(12))]
 
-    /// On the same quantised trace the fixed model's final factors stay
-    /// within the documented bounds of the f64 calibrator's: offsets within
-    /// 0.25 LSB, amplitudes within 0.25 LSB (relative 0.25 / A).
+    /// On the same quantised (and noisy) trace the fixed model's final
+    /// factors stay within the documented bound of the f64 calibrator's:
+    /// 3.5·σ_q with σ_q = 2^(ED−CF)/√12 the rms rounding of the estimator
+    /// points, and at least 0.25 LSB (docs/fixed-point.md), for offsets and
+    /// amplitudes, with the point resolution drawn from its useful range.
     #[test]
     fn factors_close_to_f64(a1 in 0.04f64..0.09, ratio in 0.8f64..1.2, o1 in -5e-3f64..5e-3, o2 in -5e-3f64..5e-3,
-                            speed in 1200.0f64..3500.0, reverse: bool, start in 0.0f64..180.0) {
-        let c = PipelineConfig::default();
+                            speed in 1200.0f64..3500.0, reverse: bool, start in 0.0f64..180.0,
+                            noise in 0.0f64..20e-6, seed: u64, cf in 2u32..=8, drop in 0u32..=4) {
+        let c = PipelineConfig { comp_frac_bits: cf, est_drop_bits: drop + cf - 2, ..PipelineConfig::default() };
+        prop_assume!(c.validate().is_ok());
+        let sigma_q = (2f64).powi(c.est_drop_bits as i32 - c.comp_frac_bits as i32) / 12f64.sqrt();
+        let bound = (3.5 * sigma_q).max(0.25);
         let speed = if reverse { -speed } else { speed };
         let mut s = SensorSpec::simple(o1, o2, a1, a1 * ratio, speed, 1e6, 300_000);
         s.start_deg = start;
+        s.noise_rms_v = noise;
+        s.seed = seed;
         let tr = s.simulate().unwrap().trace;
         let fl = eval::run(&tr, &c.calibrator_config()).unwrap();
         let fx = eval::run_fixed(&tr, &c).unwrap();
@@ -169,7 +177,7 @@ proptest! {
         let (xa1, xa2) = xf.amplitudes_v();
         for (what, d) in [("offset1", ff.offset1_v - xf.offset1_v), ("offset2", ff.offset2_v - xf.offset2_v),
                           ("A1", fa1 - xa1), ("A2", fa2 - xa2)] {
-            prop_assert!((d / lsb).abs() <= 0.25, "{} differs by {} LSB", what, d / lsb);
+            prop_assert!((d / lsb).abs() <= bound, "{} differs by {} LSB (bound {})", what, d / lsb, bound);
         }
         prop_assert!(fx.run.converged_at.is_some());
     }
@@ -221,4 +229,23 @@ fn paper_cases_within_target() {
         let e = eval::errors(&tr, &fx.run).unwrap();
         assert!(e.compensated <= 0.0015, "case {}: {}", case.case, e.compensated);
     }
+}
+
+/// The interface formats convert to and from `fixed` types, and a type of
+/// the wrong width is refused with the field's name.
+#[test]
+fn interface_formats_convert_to_fixed() {
+    use fixed::types::extra::{U20, U6, U8};
+    let c = PipelineConfig::default();
+    let mut f = FxFactors::initial(&c);
+    let o = fixed::FixedI64::<U8>::from_num(-12.375);
+    f.set_offsets_fixed(&c, o, fixed::FixedI64::<U8>::from_num(3.5)).unwrap();
+    assert_eq!(f.offset1, -12 * 256 - 96);
+    assert_eq!(f.offset_fixed::<U8>(&c, 1).unwrap(), o);
+    assert_eq!(f.gain_fixed::<U20>(&c, 2).unwrap(), fixed::FixedU64::<U20>::from_num(1));
+    let e = f.offset_fixed::<U6>(&c, 1).unwrap_err().to_string();
+    assert!(e.contains("offset_frac_bits"), "{e}");
+    let th = amrcomp_model::fxp::factors::theta_fixed::<U20>(&c, 1 << 19).unwrap();
+    assert_eq!(th, fixed::FixedU64::<U20>::from_num(0.5));
+    assert_eq!(amrcomp_model::fxp::factors::theta_code_deg(&c, 1 << 19), 90.0);
 }

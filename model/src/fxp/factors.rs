@@ -93,6 +93,27 @@ impl FxFactors {
         Ok(FixedI64::from_bits(if i == 1 { self.offset1 } else { self.offset2 }))
     }
 
+    /// Sets the offsets from `fixed` numbers of ADC LSBs (for instance
+    /// factory values), when `F` is the configured `offset_frac_bits`.
+    ///
+    /// # Errors
+    /// [`ModelError::Field`] when `F` differs or a value is outside the
+    /// offset format.
+    pub fn set_offsets_fixed<F: LeEqU64>(
+        &mut self,
+        cfg: &PipelineConfig,
+        o1: FixedI64<F>,
+        o2: FixedI64<F>,
+    ) -> Result<(), ModelError> {
+        check_frac::<F>("offset_frac_bits", cfg.offset_frac_bits)?;
+        let mut n = *self;
+        n.offset1 = o1.to_bits();
+        n.offset2 = o2.to_bits();
+        n.check(cfg)?;
+        *self = n;
+        Ok(())
+    }
+
     /// Gain `g_i` (1 or 2) as a `fixed` number, when `F` is the configured
     /// `gain_frac_bits`.
     ///
