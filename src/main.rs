@@ -5,6 +5,7 @@
 
 mod cmd_config;
 mod cmd_golden;
+mod cmd_hdl_params;
 mod cmd_paper;
 mod cmd_run;
 mod cmd_simulate;
@@ -56,6 +57,8 @@ enum Cmd {
     Golden(cmd_golden::GoldenArgs),
     /// Print the fixed-point pipeline configuration (TOML).
     Config(cmd_config::ConfigArgs),
+    /// Emit the Verilog header (widths, constants, CORDIC table) of a configuration.
+    HdlParams(cmd_hdl_params::HdlParamsArgs),
 }
 
 /// Loads and validates a pipeline configuration, or the default.
@@ -81,6 +84,7 @@ fn main() -> ExitCode {
         Cmd::Simulate(a) => cmd_simulate::simulate(&a),
         Cmd::Golden(a) => cmd_golden::golden(&a),
         Cmd::Config(a) => cmd_config::config(&a),
+        Cmd::HdlParams(a) => cmd_hdl_params::hdl_params(&a),
     };
     match res {
         Ok(()) => ExitCode::SUCCESS,

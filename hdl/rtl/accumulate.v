@@ -1,0 +1,146 @@
+// accumulate: the four sector anchor registers with their LFSR, the exact
+// triple and pair terms, and the seven window sums (model:
+// fxp::accumulate::accumulate, online::accumulate::SectorRegs).
+//
+// For a usable point p in sector s: the triple (p, reg[s+1], reg[s+2]) adds
+// sign(den)*num1, sign(den)*num2, |den| if both anchors are valid; the pair
+// (p, reg[s+1]) adds sign(den7)*num, |den7|, sign(den8)*num, |den8| if reg[s+1]
+// is valid; then the LFSR steps and p replaces reg[s] if reg[s] is empty or
+// the LFSR's low AnchorDecim bits are zero. clear_i empties the sums before
+// this sample's terms are added (a window closed). Widths: docs/fixed-point.md.
+`default_nettype none
+module accumulate #(
+  parameter integer PW = 19,
+  parameter integer DECIM = 3,
+  parameter integer TNW = 73,  // triple numerator sums
+  parameter integer TDW = 56,  // triple denominator sum
+  parameter integer PNW = 89,  // pair numerator sums
+  parameter integer PDW = 53   // pair denominator sums
+) (
+  input  wire                  clk_i,
+  input  wire                  rst_ni,
+  input  wire                  en_i,     // a sample is consumed this cycle
+  input  wire                  clear_i,  // the window closed before it
+  input  wire                  use_i,    // it is usable
+  input  wire        [1:0]     s_i,
+  input  wire signed [PW-1:0]  px_i,
+  input  wire signed [PW-1:0]  py_i,
+  output reg  signed [TNW-1:0] tri_num1_o,
+  output reg  signed [TNW-1:0] tri_num2_o,
+  output reg         [TDW-1:0] tri_den_o,
+  output reg  signed [PNW-1:0] pair_num7_o,
+  output reg         [PDW-1:0] pair_den7_o,
+  output reg  signed [PNW-1:0] pair_num8_o,
+  output reg         [PDW-1:0] pair_den8_o
+);
+  // Anchor registers and the 16-bit Galois LFSR x^16+x^14+x^13+x^11+1, seed 0xACE1.
+  reg signed [PW-1:0] ax_q [0:3];
+  reg signed [PW-1:0] ay_q [0:3];
+  reg         [3:0]   av_q;
+  reg         [15:0]  lfsr_q;
+
+  wire [1:0] s1 = s_i + 2'd1;
+  wire [1:0] s2 = s_i + 2'd2;
+  wire signed [PW-1:0] bx = ax_q[s1], by = ay_q[s1], cx = ax_q[s2], cy = ay_q[s2];
+  wire b_vld = av_q[s1];
+  wire c_vld = av_q[s2];
+
+  // Triple terms, exact (model: triple_terms).
+  localparam integer SQW = 2 * PW + 2;
+  localparam integer DW = PW + 1;
+  localparam integer NW = SQW + DW + 1;
+  function automatic signed [SQW-1:0] sq(input signed [PW-1:0] x, input signed [PW-1:0] y);
+    sq = $signed({{(SQW - PW){x[PW-1]}}, x}) * $signed({{(SQW - PW){x[PW-1]}}, x})
+       + $signed({{(SQW - PW){y[PW-1]}}, y}) * $signed({{(SQW - PW){y[PW-1]}}, y});
+  endfunction
+  function automatic signed [DW-1:0] dif(input signed [PW-1:0] a, input signed [PW-1:0] b);
+    dif = $signed({a[PW-1], a}) - $signed({b[PW-1], b});
+  endfunction
+  wire signed [SQW-1:0] ra = sq(px_i, py_i);
+  wire signed [SQW-1:0] ta = sq(bx, by) - ra;
+  wire signed [SQW-1:0] tb = sq(cx, cy) - ra;
+  wire signed [DW-1:0] tc = dif(cy, py_i);
+  wire signed [DW-1:0] td = dif(by, py_i);
+  wire signed [DW-1:0] te = dif(bx, px_i);
+  wire signed [DW-1:0] tf = dif(cx, px_i);
+  wire signed [NW-1:0] ta_w = {{(NW - SQW){ta[SQW-1]}}, ta};
+  wire signed [NW-1:0] tb_w = {{(NW - SQW){tb[SQW-1]}}, tb};
+  wire signed [NW-1:0] tc_w = {{(NW - DW){tc[DW-1]}}, tc};
+  wire signed [NW-1:0] td_w = {{(NW - DW){td[DW-1]}}, td};
+  wire signed [NW-1:0] te_w = {{(NW - DW){te[DW-1]}}, te};
+  wire signed [NW-1:0] tf_w = {{(NW - DW){tf[DW-1]}}, tf};
+  wire signed [NW-1:0] num1 = ta_w * tc_w - tb_w * td_w;
+  wire signed [NW-1:0] num2 = tb_w * te_w - ta_w * tf_w;
+  wire signed [NW-1:0] den = (tc_w * te_w - td_w * tf_w) <<< 1;
+
+  // Pair terms, exact (model: pair_terms).
+  localparam integer PPW = 2 * PW;
+  localparam integer PQW = 4 * PW + 1;
+  wire signed [PPW-1:0] pp = $signed({{PW{bx[PW-1]}}, bx}) * $signed({{PW{py_i[PW-1]}}, py_i});
+  wire signed [PPW-1:0] pq = $signed({{PW{px_i[PW-1]}}, px_i}) * $signed({{PW{by[PW-1]}}, by});
+  wire signed [PQW-1:0] pp_w = {{(PQW - PPW){pp[PPW-1]}}, pp};
+  wire signed [PQW-1:0] pq_w = {{(PQW - PPW){pq[PPW-1]}}, pq};
+  wire signed [PQW-1:0] pnum = pp_w * pp_w - pq_w * pq_w;
+  wire signed [SQW-1:0] d7 = $signed({{(SQW - PW){py_i[PW-1]}}, py_i}) * $signed({{(SQW - PW){py_i[PW-1]}}, py_i})
+                           - $signed({{(SQW - PW){by[PW-1]}}, by}) * $signed({{(SQW - PW){by[PW-1]}}, by});
+  wire signed [SQW-1:0] d8 = $signed({{(SQW - PW){bx[PW-1]}}, bx}) * $signed({{(SQW - PW){bx[PW-1]}}, bx})
+                           - $signed({{(SQW - PW){px_i[PW-1]}}, px_i}) * $signed({{(SQW - PW){px_i[PW-1]}}, px_i});
+
+  // Sign folding and accumulation (terms fit their sums by construction).
+  wire signed [NW-1:0] f1 = den[NW-1] ? -num1 : num1;
+  wire signed [NW-1:0] f2 = den[NW-1] ? -num2 : num2;
+  wire        [NW-1:0] fd = den[NW-1] ? -den : den;
+  wire signed [PQW-1:0] f7 = d7[SQW-1] ? -pnum : pnum;
+  wire signed [PQW-1:0] f8 = d8[SQW-1] ? -pnum : pnum;
+  wire        [SQW-1:0] a7 = d7[SQW-1] ? -d7 : d7;
+  wire        [SQW-1:0] a8 = d8[SQW-1] ? -d8 : d8;
+
+  wire do_tri = en_i && use_i && b_vld && c_vld;
+  wire do_pair = en_i && use_i && b_vld;
+  wire signed [TNW-1:0] n1_base = clear_i ? {TNW{1'b0}} : tri_num1_o;
+  wire signed [TNW-1:0] n2_base = clear_i ? {TNW{1'b0}} : tri_num2_o;
+  wire        [TDW-1:0] d_base = clear_i ? {TDW{1'b0}} : tri_den_o;
+  wire signed [PNW-1:0] p7_base = clear_i ? {PNW{1'b0}} : pair_num7_o;
+  wire signed [PNW-1:0] p8_base = clear_i ? {PNW{1'b0}} : pair_num8_o;
+  wire        [PDW-1:0] q7_base = clear_i ? {PDW{1'b0}} : pair_den7_o;
+  wire        [PDW-1:0] q8_base = clear_i ? {PDW{1'b0}} : pair_den8_o;
+
+  wire [15:0] lfsr_d = {1'b0, lfsr_q[15:1]} ^ (lfsr_q[0] ? 16'hB400 : 16'h0000);
+  wire store = !av_q[s_i] || ((lfsr_d & ((16'd1 << DECIM) - 16'd1)) == 16'd0);
+
+  integer k;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      tri_num1_o <= {TNW{1'b0}};
+      tri_num2_o <= {TNW{1'b0}};
+      tri_den_o <= {TDW{1'b0}};
+      pair_num7_o <= {PNW{1'b0}};
+      pair_den7_o <= {PDW{1'b0}};
+      pair_num8_o <= {PNW{1'b0}};
+      pair_den8_o <= {PDW{1'b0}};
+      av_q <= 4'b0000;
+      lfsr_q <= 16'hACE1;
+      for (k = 0; k < 4; k = k + 1) begin
+        ax_q[k] <= {PW{1'b0}};
+        ay_q[k] <= {PW{1'b0}};
+      end
+    end else if (en_i) begin
+      tri_num1_o <= do_tri ? n1_base + f1 : n1_base;
+      tri_num2_o <= do_tri ? n2_base + f2 : n2_base;
+      tri_den_o <= do_tri ? d_base + fd : d_base;
+      pair_num7_o <= do_pair ? p7_base + f7 : p7_base;
+      pair_den7_o <= do_pair ? q7_base + a7 : q7_base;
+      pair_num8_o <= do_pair ? p8_base + f8 : p8_base;
+      pair_den8_o <= do_pair ? q8_base + a8 : q8_base;
+      if (use_i) begin
+        lfsr_q <= lfsr_d;
+        if (store) begin
+          ax_q[s_i] <= px_i;
+          ay_q[s_i] <= py_i;
+          av_q[s_i] <= 1'b1;
+        end
+      end
+    end
+  end
+endmodule
+`default_nettype wire

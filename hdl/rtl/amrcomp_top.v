@@ -1,0 +1,160 @@
+// amrcomp_top: the calibrator pipeline (model: fxp::FxCalibrator).
+//
+// Interface: a valid/ready stream of ADC code pairs in, a valid/ready stream
+// of (status, theta, vout1ca, vout2ca) out, the factors in force as outputs.
+// One sample per clock (II = 1); latency one clock (input to output
+// register). A sample is consumed when in_valid_i && in_ready_o; in_ready_o
+// is low only while an output waits for out_ready_i, so back-pressure loses
+// and duplicates nothing. The solver runs in the background on its own
+// sequential divider and square root and finishes within one tick (the
+// configuration is validated for it). rst_ni (asynchronous, active low)
+// restores the state after reset: initial factors, empty window, INITIAL.
+//
+// Widths and constants come from the generated header amrcomp_cfg.vh
+// (`amrcomp hdl-params`), one per configuration; ports are declared after
+// it (non-ANSI style) so that their widths are its parameters.
+`default_nettype none
+module amrcomp_top (
+  clk_i, rst_ni, in_valid_i, in_ready_o, in_x_i, in_y_i,
+  out_valid_o, out_ready_i, out_status_o, out_theta_o, out_xca_o, out_yca_o,
+  offset1_o, offset2_o, g1_o, g2_o, t_o, t1_o, mean_r_o
+);
+  `include "amrcomp_cfg.vh"
+
+  input  wire                 clk_i;
+  input  wire                 rst_ni;
+  input  wire                 in_valid_i;
+  output wire                 in_ready_o;
+  input  wire [AdcBits-1:0]   in_x_i;
+  input  wire [AdcBits-1:0]   in_y_i;
+  output reg                  out_valid_o;
+  input  wire                 out_ready_i;
+  output reg  [7:0]           out_status_o;
+  output reg  [AngleW-1:0]    out_theta_o;
+  output reg  [CompW-1:0]     out_xca_o;
+  output reg  [CompW-1:0]     out_yca_o;
+  output wire [OffsetW-1:0]   offset1_o;
+  output wire [OffsetW-1:0]   offset2_o;
+  output wire [GainW-1:0]     g1_o;
+  output wire [GainW-1:0]     g2_o;
+  output wire [TW-1:0]        t_o;
+  output wire [TW-1:0]        t1_o;
+  output wire [RW-1:0]        mean_r_o;
+
+  assign in_ready_o = !out_valid_o || out_ready_i;
+  wire fire = in_valid_i && in_ready_o;
+
+  // Input clamp is the identity here: the ports carry exactly AdcBits.
+  wire signed [AdcBits-1:0] x = in_x_i;
+  wire signed [AdcBits-1:0] y = in_y_i;
+  localparam signed [AdcBits-1:0] CODE_MAX = {1'b0, {(AdcBits - 1){1'b1}}};
+  localparam signed [AdcBits-1:0] CODE_MIN = {1'b1, {(AdcBits - 1){1'b0}}};
+  wire saturated = (x == CODE_MAX) || (x == CODE_MIN) || (y == CODE_MAX) || (y == CODE_MIN);
+
+  // Control.
+  wire covered, close, swap, first;
+  wire [7:0] seq_status;
+  wire sol_done, sol_ok, sol_nocov, sol_within;
+  sequencer #(.CW(CountW), .WINDOW(WindowLen), .MAXTICKS(MaxWindowTicks), .CONVWIN(ConvWindows)) u_seq (
+    .clk_i, .rst_ni, .en_i(fire), .covered_i(covered), .sol_done_i(sol_done), .sol_ok_i(sol_ok),
+    .sol_nocov_i(sol_nocov), .sol_within_i(sol_within), .close_o(close), .swap_o(swap), .first_o(first),
+    .status_o(seq_status)
+  );
+
+  // Factor registers.
+  wire signed [OffsetW-1:0] n_o1, n_o2, a_o1, a_o2, q_o1, q_o2;
+  wire [GainW-1:0] n_g1, n_g2, a_g1, a_g2, q_g1, q_g2;
+  wire [TW-1:0] n_t, n_t1, a_t, a_t1, q_t, q_t1;
+  wire [RW-1:0] n_a1, n_a2, n_r, a_a1, a_a2, a_r, q_a1, q_a2, q_r;
+  factor_regs #(.OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .INIT_G(InitG), .INIT_T(InitT), .INIT_R(InitR)) u_fac (
+    .clk_i, .rst_ni, .swap_i(swap),
+    .new_o1_i(n_o1), .new_o2_i(n_o2), .new_g1_i(n_g1), .new_g2_i(n_g2), .new_t_i(n_t), .new_t1_i(n_t1),
+    .new_a1_i(n_a1), .new_a2_i(n_a2), .new_r_i(n_r),
+    .act_o1_o(a_o1), .act_o2_o(a_o2), .act_g1_o(a_g1), .act_g2_o(a_g2), .act_t_o(a_t), .act_t1_o(a_t1),
+    .act_a1_o(a_a1), .act_a2_o(a_a2), .act_r_o(a_r),
+    .o1_q(q_o1), .o2_q(q_o2), .g1_q(q_g1), .g2_q(q_g2), .t_q(q_t), .t1_q(q_t1), .a1_q(q_a1), .a2_q(q_a2), .r_q(q_r)
+  );
+  assign offset1_o = q_o1;
+  assign offset2_o = q_o2;
+  assign g1_o = q_g1;
+  assign g2_o = q_g2;
+  assign t_o = q_t;
+  assign t1_o = q_t1;
+  assign mean_r_o = q_r;
+
+  // Datapath: offset_sub, gain_mul (with the factors this sample uses).
+  wire signed [XcW-1:0] xc, yc;
+  offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osx (.x_i(x), .o_i(a_o1), .xc_o(xc));
+  offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osy (.x_i(y), .o_i(a_o2), .xc_o(yc));
+  wire signed [CompW-1:0] xca, yca;
+  gain_mul #(.XCW(XcW), .GW(GainW), .SH(GainShift), .CW(CompW)) u_gmx (.xc_i(xc), .g_i(a_g1), .xca_o(xca));
+  gain_mul #(.XCW(XcW), .GW(GainW), .SH(GainShift), .CW(CompW)) u_gmy (.xc_i(yc), .g_i(a_g2), .xca_o(yca));
+
+  // Usable: not saturated, radius at least the minimum amplitude.
+  wire signed [2*CompW:0] xx = $signed({{(CompW + 1){xca[CompW-1]}}, xca}) * $signed({{(CompW + 1){xca[CompW-1]}}, xca});
+  wire signed [2*CompW:0] yy = $signed({{(CompW + 1){yca[CompW-1]}}, yca}) * $signed({{(CompW + 1){yca[CompW-1]}}, yca});
+  wire [2*CompW:0] r2 = xx + yy;
+  wire is_weak = !saturated && (r2 < MinR2);
+  wire usable = !saturated && !is_weak;
+
+  wire [1:0] sec;
+  sector_sel #(.W(CompW)) u_sec (.x_i(xca), .y_i(yca), .s_o(sec));
+  coverage #(.CW(CountW)) u_cov (
+    .clk_i, .rst_ni, .en_i(fire), .restart_i(close), .visit_i(usable), .s_i(sec), .full_cycle_o(covered)
+  );
+
+  // Estimator points: round_sat_shr(vout*ca, EstDrop).
+  wire signed [PointW-1:0] px, py;
+  round_sat_shr #(.IW(CompW), .SH(EstDrop), .OW(PointW)) u_px (.x_i(xca), .y_o(px));
+  round_sat_shr #(.IW(CompW), .SH(EstDrop), .OW(PointW)) u_py (.x_i(yca), .y_o(py));
+
+  wire signed [AccTriNumW-1:0] s_n1, s_n2;
+  wire [AccTriDenW-1:0] s_d;
+  wire signed [AccPairNumW-1:0] s_n7, s_n8;
+  wire [AccPairDenW-1:0] s_d7, s_d8;
+  accumulate #(.PW(PointW), .DECIM(AnchorDecim), .TNW(AccTriNumW), .TDW(AccTriDenW), .PNW(AccPairNumW),
+               .PDW(AccPairDenW)) u_acc (
+    .clk_i, .rst_ni, .en_i(fire), .clear_i(close), .use_i(usable), .s_i(sec), .px_i(px), .py_i(py),
+    .tri_num1_o(s_n1), .tri_num2_o(s_n2), .tri_den_o(s_d), .pair_num7_o(s_n7), .pair_den7_o(s_d7),
+    .pair_num8_o(s_n8), .pair_den8_o(s_d8)
+  );
+
+  solver #(
+    .OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .TNW(AccTriNumW), .TDW(AccTriDenW), .PNW(AccPairNumW),
+    .PDW(AccPairDenW), .QCW(QCentreW), .QAW(QAxisW), .QRW(QRatioW), .QGW(QGainW), .SQW(SqrtW),
+    .NW(DivNumW), .DW(DivDenW), .QW(DivQW), .OF(OffsetFrac), .GF(GainFrac), .TF(TFrac), .RF(RFrac),
+    .DF(DivFrac), .AF(AxisFrac), .SHO(ShiftOffset), .SHA(ShiftA2), .SMOOTH(SmoothShift), .TOL(ConvTol)
+  ) u_solver (
+    .clk_i, .rst_ni, .start_i(close), .covered_i(covered), .first_i(first),
+    .tri_num1_i(s_n1), .tri_num2_i(s_n2), .tri_den_i(s_d), .pair_num7_i(s_n7), .pair_den7_i(s_d7),
+    .pair_num8_i(s_n8), .pair_den8_i(s_d8),
+    .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1),
+    .b_o1_i(a_o1), .b_o2_i(a_o2), .b_a1_i(a_a1), .b_a2_i(a_a2), .b_r_i(a_r),
+    .done_o(sol_done), .ok_o(sol_ok), .nocov_o(sol_nocov), .within_o(sol_within),
+    .o1_o(n_o1), .o2_o(n_o2), .g1_o(n_g1), .g2_o(n_g2), .t_o(n_t), .t1_o(n_t1), .a1_o(n_a1), .a2_o(n_a2), .r_o(n_r)
+  );
+
+  wire [AngleW-1:0] theta;
+  cordic #(.IW(CompW), .XW(CordicW), .ZW(CordicZW), .AW(AngleW), .G(CordicGuard), .N(CordicIter)) u_cordic (
+    .x_i(xca), .y_i(yca), .theta_o(theta)
+  );
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      out_valid_o <= 1'b0;
+      out_status_o <= 8'd0;
+      out_theta_o <= {AngleW{1'b0}};
+      out_xca_o <= {CompW{1'b0}};
+      out_yca_o <= {CompW{1'b0}};
+    end else if (fire) begin
+      out_valid_o <= 1'b1;
+      out_status_o <= seq_status | (saturated ? 8'h20 : 8'h00) | (is_weak ? 8'h40 : 8'h00);
+      out_theta_o <= theta;
+      out_xca_o <= xca;
+      out_yca_o <= yca;
+    end else if (out_ready_i) begin
+      out_valid_o <= 1'b0;
+    end
+  end
+endmodule
+`default_nettype wire

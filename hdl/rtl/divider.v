@@ -1,0 +1,80 @@
+// divider: the sequential divider, radix-2 restoring, one quotient bit per
+// clock (model: fxp::divider::div_u). q = floor(num / den) in qbits_i bits:
+// rem <- num >> qbits (overflow if rem >= den), then per step
+// rem <- 2*rem + next bit of num; if rem >= den: rem -= den, quotient bit 1.
+// den = 0 gives the all-ones quotient and by_zero; overflow likewise.
+// done_o pulses for one clock when q_o and the flags are valid.
+`default_nettype none
+module divider #(
+  parameter integer NW = 94,  // numerator
+  parameter integer DW = 56,  // denominator
+  parameter integer QW = 42   // largest quotient
+) (
+  input  wire          clk_i,
+  input  wire          rst_ni,
+  input  wire          start_i,
+  input  wire [NW-1:0] num_i,
+  input  wire [DW-1:0] den_i,
+  input  wire [6:0]    qbits_i,  // 1..QW
+  output reg           done_o,
+  output reg  [QW-1:0] q_o,
+  output reg           overflow_o,
+  output reg           by_zero_o
+);
+  reg          busy_q;
+  reg [NW-1:0] num_q;
+  reg [DW:0]   rem_q;
+  reg [DW-1:0] den_q;
+  reg [6:0]    cnt_q;
+
+  wire [NW-1:0] hi = num_i >> qbits_i;
+  wire [QW-1:0] ones = ~({QW{1'b1}} << qbits_i);
+  wire [DW:0]   rem_sh = {rem_q[DW-1:0], num_q[cnt_q - 7'd1]};
+  wire          ge = rem_sh >= {1'b0, den_q};
+  wire [DW:0]   rem_n = ge ? rem_sh - {1'b0, den_q} : rem_sh;
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      busy_q <= 1'b0;
+      done_o <= 1'b0;
+      q_o <= {QW{1'b0}};
+      overflow_o <= 1'b0;
+      by_zero_o <= 1'b0;
+      num_q <= {NW{1'b0}};
+      rem_q <= {(DW + 1){1'b0}};
+      den_q <= {DW{1'b0}};
+      cnt_q <= 7'd0;
+    end else begin
+      done_o <= 1'b0;
+      if (start_i) begin
+        overflow_o <= 1'b0;
+        by_zero_o <= 1'b0;
+        q_o <= {QW{1'b0}};
+        if (den_i == {DW{1'b0}}) begin
+          by_zero_o <= 1'b1;
+          q_o <= ones;
+          done_o <= 1'b1;
+        end else if (hi >= {{(NW - DW){1'b0}}, den_i}) begin
+          overflow_o <= 1'b1;
+          q_o <= ones;
+          done_o <= 1'b1;
+        end else begin
+          busy_q <= 1'b1;
+          num_q <= num_i;
+          den_q <= den_i;
+          rem_q <= hi[DW:0];
+          cnt_q <= qbits_i;
+        end
+      end else if (busy_q) begin
+        rem_q <= rem_n;
+        q_o <= {q_o[QW-2:0], ge};
+        cnt_q <= cnt_q - 7'd1;
+        if (cnt_q == 7'd1) begin
+          busy_q <= 1'b0;
+          done_o <= 1'b1;
+        end
+      end
+    end
+  end
+endmodule
+`default_nettype wire
