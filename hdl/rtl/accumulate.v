@@ -71,7 +71,12 @@ module accumulate #(
   wire signed [NW-1:0] tf_w = {{(NW - DW){tf[DW-1]}}, tf};
   wire signed [NW-1:0] num1 = ta_w * tc_w - tb_w * td_w;
   wire signed [NW-1:0] num2 = tb_w * te_w - ta_w * tf_w;
-  wire signed [NW-1:0] den = (tc_w * te_w - td_w * tf_w) <<< 1;
+  localparam integer DENW = 2 * PW + 4;
+  wire signed [DENW-1:0] tc_d = {{(DENW - DW){tc[DW-1]}}, tc};
+  wire signed [DENW-1:0] td_d = {{(DENW - DW){td[DW-1]}}, td};
+  wire signed [DENW-1:0] te_d = {{(DENW - DW){te[DW-1]}}, te};
+  wire signed [DENW-1:0] tf_d = {{(DENW - DW){tf[DW-1]}}, tf};
+  wire signed [DENW-1:0] den = (tc_d * te_d - td_d * tf_d) <<< 1;
 
   // Pair terms, exact (model: pair_terms).
   localparam integer PPW = 2 * PW;
@@ -87,9 +92,9 @@ module accumulate #(
                            - $signed({{(SQW - PW){px_i[PW-1]}}, px_i}) * $signed({{(SQW - PW){px_i[PW-1]}}, px_i});
 
   // Sign folding and accumulation (terms fit their sums by construction).
-  wire signed [NW-1:0] f1 = den[NW-1] ? -num1 : num1;
-  wire signed [NW-1:0] f2 = den[NW-1] ? -num2 : num2;
-  wire        [NW-1:0] fd = den[NW-1] ? -den : den;
+  wire signed [NW-1:0] f1 = den[DENW-1] ? -num1 : num1;
+  wire signed [NW-1:0] f2 = den[DENW-1] ? -num2 : num2;
+  wire        [DENW-1:0] fd = den[DENW-1] ? -den : den;
   wire signed [PQW-1:0] f7 = d7[SQW-1] ? -pnum : pnum;
   wire signed [PQW-1:0] f8 = d8[SQW-1] ? -pnum : pnum;
   wire        [SQW-1:0] a7 = d7[SQW-1] ? -d7 : d7;
@@ -125,13 +130,13 @@ module accumulate #(
         ay_q[k] <= {PW{1'b0}};
       end
     end else if (en_i) begin
-      tri_num1_o <= do_tri ? n1_base + f1 : n1_base;
-      tri_num2_o <= do_tri ? n2_base + f2 : n2_base;
-      tri_den_o <= do_tri ? d_base + fd : d_base;
-      pair_num7_o <= do_pair ? p7_base + f7 : p7_base;
-      pair_den7_o <= do_pair ? q7_base + a7 : q7_base;
-      pair_num8_o <= do_pair ? p8_base + f8 : p8_base;
-      pair_den8_o <= do_pair ? q8_base + a8 : q8_base;
+      tri_num1_o <= do_tri ? n1_base + {{(TNW - NW){f1[NW-1]}}, f1} : n1_base;
+      tri_num2_o <= do_tri ? n2_base + {{(TNW - NW){f2[NW-1]}}, f2} : n2_base;
+      tri_den_o <= do_tri ? d_base + {{(TDW - DENW){1'b0}}, fd} : d_base;
+      pair_num7_o <= do_pair ? p7_base + {{(PNW - PQW){f7[PQW-1]}}, f7} : p7_base;
+      pair_den7_o <= do_pair ? q7_base + {{(PDW - SQW){1'b0}}, a7} : q7_base;
+      pair_num8_o <= do_pair ? p8_base + {{(PNW - PQW){f8[PQW-1]}}, f8} : p8_base;
+      pair_den8_o <= do_pair ? q8_base + {{(PDW - SQW){1'b0}}, a8} : q8_base;
       if (use_i) begin
         lfsr_q <= lfsr_d;
         if (store) begin

@@ -134,8 +134,18 @@ module amrcomp_top (
     .o1_o(n_o1), .o2_o(n_o2), .g1_o(n_g1), .g2_o(n_g2), .t_o(n_t), .t1_o(n_t1), .a1_o(n_a1), .a2_o(n_a2), .r_o(n_r)
   );
 
+  // The generated atan table, packed for the cordic's parameter.
+  function automatic [CordicIter*CordicZW-1:0] atan_table(input integer unused);
+    integer k;
+    begin
+      atan_table = {(CordicIter * CordicZW){1'b0}};
+      for (k = 0; k < CordicIter; k = k + 1) atan_table[k*CordicZW +: CordicZW] = cordic_atan(k + 0 * unused);
+    end
+  endfunction
+  localparam [CordicIter*CordicZW-1:0] AtanTable = atan_table(0);
   wire [AngleW-1:0] theta;
-  cordic #(.IW(CompW), .XW(CordicW), .ZW(CordicZW), .AW(AngleW), .G(CordicGuard), .N(CordicIter)) u_cordic (
+  cordic #(.IW(CompW), .XW(CordicW), .ZW(CordicZW), .AW(AngleW), .G(CordicGuard), .N(CordicIter), .ATAN(AtanTable))
+    u_cordic (
     .x_i(xca), .y_i(yca), .theta_o(theta)
   );
 
