@@ -25,6 +25,7 @@ pub mod config;
 pub mod cordic;
 pub mod divider;
 pub mod factors;
+pub mod hdl;
 pub mod layout;
 pub mod solver;
 pub mod sqrt;

@@ -1,0 +1,125 @@
+//! Builds the RTL under Verilator for each configuration in `configs/`:
+//! generates the configuration's Verilog header (`amrcomp_model::fxp::hdl`),
+//! runs `verilator --cc`, and compiles the generated C++ with Verilator's
+//! runtime and the `csrc/shim.cpp` extern "C" shim using the `cc` crate.
+//! (The `verilated`/`verilator` crates do not build against Verilator 5.006;
+//! this is the hand-rolled equivalent.)
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn fail(msg: &str) -> ! {
+    eprintln!("amrcomp-cosim: {msg}");
+    std::process::exit(1);
+}
+
+fn main() {
+    let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| fail("no CARGO_MANIFEST_DIR")));
+    let out = PathBuf::from(std::env::var("OUT_DIR").unwrap_or_else(|_| fail("no OUT_DIR")));
+    let rtl = root.join("../hdl/rtl");
+    let verilator = std::env::var("VERILATOR").unwrap_or_else(|_| "verilator".into());
+    let ok = Command::new(&verilator).arg("--version").output().map(|o| o.status.success()).unwrap_or(false);
+    if !ok {
+        fail("verilator not found: install the Debian package `verilator` (apt-get install verilator)");
+    }
+    let vroot = Command::new(&verilator)
+        .arg("--getenv")
+        .arg("VERILATOR_ROOT")
+        .output()
+        .ok()
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| "/usr/share/verilator".into());
+    let vinc = Path::new(&vroot).join("include");
+    println!("cargo:rerun-if-changed={}", rtl.display());
+    println!("cargo:rerun-if-changed={}", root.join("csrc").display());
+    println!("cargo:rerun-if-changed={}", root.join("configs").display());
+    println!("cargo:rerun-if-env-changed=VERILATOR");
+    let mut sources: Vec<PathBuf> = std::fs::read_dir(&rtl)
+        .unwrap_or_else(|e| fail(&format!("{}: {e}", rtl.display())))
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "v"))
+        .collect();
+    sources.sort();
+    let mut configs: Vec<PathBuf> = std::fs::read_dir(root.join("configs"))
+        .unwrap_or_else(|e| fail(&format!("configs: {e}")))
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    configs.sort();
+
+    let mut build = cc::Build::new();
+    build.cpp(true).std("c++17").warnings(false).include(&vinc).include(vinc.join("vltstd"));
+    build.define("VM_TRACE", "1").define("VM_TRACE_VCD", "1").flag_if_supported("-faligned-new");
+    build.flag_if_supported("-fcf-protection=none").flag_if_supported("-Wno-unused-parameter");
+    for f in ["verilated.cpp", "verilated_threads.cpp", "verilated_vcd_c.cpp"] {
+        build.file(vinc.join(f));
+    }
+    let mut bindings = String::new();
+    let mut names = Vec::new();
+    for c in &configs {
+        let name = c.file_stem().and_then(|s| s.to_str()).unwrap_or_else(|| fail("bad config name")).to_string();
+        let text = std::fs::read_to_string(c).unwrap_or_else(|e| fail(&format!("{}: {e}", c.display())));
+        let cfg: amrcomp_model::fxp::PipelineConfig =
+            toml::from_str(&text).unwrap_or_else(|e| fail(&format!("{}: {e}", c.display())));
+        if let Err(e) = cfg.validate() {
+            fail(&format!("{}: {e}", c.display()));
+        }
+        let dir = out.join(&name);
+        let obj = dir.join("obj");
+        std::fs::create_dir_all(&obj).unwrap_or_else(|e| fail(&format!("{}: {e}", obj.display())));
+        std::fs::write(dir.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(&cfg))
+            .unwrap_or_else(|e| fail(&format!("header: {e}")));
+        let prefix = format!("V{name}");
+        let st = Command::new(&verilator)
+            .args([
+                "--cc",
+                "-O3",
+                "--trace",
+                "-Wno-fatal",
+                "--top-module",
+                "amrcomp_top",
+                "--prefix",
+                &prefix,
+                "--Mdir",
+            ])
+            .arg(&obj)
+            .arg(format!("-I{}", dir.display()))
+            .args(&sources)
+            .status()
+            .unwrap_or_else(|e| fail(&format!("running verilator: {e}")));
+        if !st.success() {
+            fail(&format!("verilator failed on configuration {name}"));
+        }
+        let mut cpps: Vec<PathBuf> = std::fs::read_dir(&obj)
+            .unwrap_or_else(|e| fail(&format!("{}: {e}", obj.display())))
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "cpp"))
+            .collect();
+        cpps.sort();
+        let mut b = cc::Build::new();
+        b.cpp(true).std("c++17").warnings(false).opt_level(2).include(&vinc).include(vinc.join("vltstd")).include(&obj);
+        b.define("VM_TRACE", "1").define("VM_TRACE_VCD", "1").flag_if_supported("-faligned-new");
+        b.define("AMRCOMP_CFG", name.as_str()).define("AMRCOMP_TOP", prefix.as_str());
+        b.files(&cpps).file(root.join("csrc/shim.cpp"));
+        b.compile(&format!("amrcomp_cosim_{name}"));
+        let _ = writeln!(
+            bindings,
+            "extern \"C\" {{\n    fn amrcomp_{name}_new() -> *mut c_void;\n    fn amrcomp_{name}_free(s: *mut c_void);\n    \
+             fn amrcomp_{name}_trace(s: *mut c_void, path: *const c_char) -> c_int;\n    fn amrcomp_{name}_reset(s: *mut c_void);\n    \
+             fn amrcomp_{name}_cycle(s: *mut c_void, v: c_int, x: i64, y: i64, r: c_int, o: *mut RawOut);\n    \
+             fn amrcomp_{name}_factors(s: *mut c_void, f: *mut RawFactors);\n}}\n\
+             const VT_{up}: Vtable = Vtable {{ name: {name:?}, toml: {text:?}, new: amrcomp_{name}_new, free: amrcomp_{name}_free, \
+             trace: amrcomp_{name}_trace, reset: amrcomp_{name}_reset, cycle: amrcomp_{name}_cycle, factors: amrcomp_{name}_factors }};",
+            up = name.to_uppercase()
+        );
+        names.push(name);
+    }
+    build.opt_level(2).compile("amrcomp_verilated");
+    println!("cargo:rustc-link-lib=stdc++");
+    println!("cargo:rustc-link-lib=pthread");
+    let table: Vec<String> = names.iter().map(|n| format!("VT_{}", n.to_uppercase())).collect();
+    let _ = writeln!(bindings, "const VTABLES: &[Vtable] = &[{}];", table.join(", "));
+    std::fs::write(out.join("bindings.rs"), bindings).unwrap_or_else(|e| fail(&format!("bindings: {e}")));
+}

@@ -1,0 +1,166 @@
+//! The RTL against the bit-accurate model, bit for bit: random sensors,
+//! speeds, noise, drift, stand-stills, random back-pressure and resets in
+//! mid-window, on every configuration built. A failure names the
+//! configuration, the first differing sample and signal, and the case's
+//! seed (replay with PROPTEST_RNG_SEED and the printed inputs).
+
+use amrcomp_cosim::{configs, Hdl};
+use amrcomp_model::fxp::FxCalibrator;
+use amrcomp_model::sensor::{Bridge, Drift, DriftModel, Segment, SensorSpec};
+use amrcomp_model::Adc;
+use proptest::prelude::*;
+
+/// A random sensor trace as ADC codes of `cfg`.
+fn codes(cfg: &amrcomp_model::fxp::PipelineConfig, p: &Case) -> Vec<(i64, i64)> {
+    let adc = Adc { bits: cfg.adc_bits, full_scale_v: cfg.full_scale_uv as f64 * 1e-6 };
+    let spec = SensorSpec {
+        sample_rate_hz: 1e6,
+        start_deg: p.start,
+        bridge1: Bridge { offset_v: p.o1, amplitude_v: p.a1, harmonics: vec![] },
+        bridge2: Bridge { offset_v: p.o2, amplitude_v: p.a1 * p.ratio, harmonics: vec![] },
+        alpha_deg: 0.0,
+        noise_rms_v: p.noise,
+        seed: p.seed,
+        drift: Some(Drift {
+            model: DriftModel::Linear,
+            tau_s: 0.0,
+            offset1_v: p.drift,
+            offset2_v: -p.drift,
+            amplitude1_rel: 0.002,
+            amplitude2_rel: -0.001,
+        }),
+        rotation: vec![
+            Segment::Constant { speed_hz: p.speed, duration_s: p.len as f64 * 0.4e-6 },
+            Segment::Hold { duration_s: p.len as f64 * 0.1e-6 },
+            Segment::Ramp { from_hz: p.speed, to_hz: -p.speed, duration_s: p.len as f64 * 0.5e-6 },
+        ],
+        adc: None,
+    };
+    let tr = spec.simulate().expect("valid sensor").trace;
+    tr.vout1.iter().zip(&tr.vout2).map(|(&a, &b)| (adc.code(a), adc.code(b))).collect()
+}
+
+#[derive(Clone, Debug)]
+struct Case {
+    o1: f64,
+    o2: f64,
+    a1: f64,
+    ratio: f64,
+    noise: f64,
+    seed: u64,
+    speed: f64,
+    start: f64,
+    drift: f64,
+    len: usize,
+    gaps: u8,
+    reset_at: Option<usize>,
+}
+
+fn case() -> impl Strategy<Value = Case> {
+    (
+        (-4e-3f64..4e-3, -4e-3f64..4e-3, 0.045f64..0.085, 0.78f64..1.25, 0.0f64..40e-6, any::<u64>()),
+        (
+            600.0f64..4000.0,
+            0.0f64..180.0,
+            -3e-4f64..3e-4,
+            20_000usize..60_000,
+            0u8..4,
+            prop::option::of(0usize..40_000),
+        ),
+    )
+        .prop_map(|((o1, o2, a1, ratio, noise, seed), (speed, start, drift, len, gaps, reset_at))| Case {
+            o1,
+            o2,
+            a1,
+            ratio,
+            noise,
+            seed,
+            speed,
+            start,
+            drift,
+            len,
+            gaps,
+            reset_at,
+        })
+}
+
+/// Drives the HDL with back-pressure (pattern from `gaps` and the seed) and
+/// a reset after sample `reset_at`; the model restarts at the same sample.
+fn compare(name: &str, c: &Case) -> Result<usize, String> {
+    let mut hdl = Hdl::new(name).ok_or("unknown config")?;
+    let cfg = hdl.config().clone();
+    let input = codes(&cfg, c);
+    let mut model = FxCalibrator::new(cfg.clone()).map_err(|e| e.to_string())?;
+    let mut expected = Vec::with_capacity(input.len());
+    for (i, &(x, y)) in input.iter().enumerate() {
+        if c.reset_at == Some(i) {
+            model = FxCalibrator::new(cfg.clone()).map_err(|e| e.to_string())?;
+        }
+        expected.push(model.step(x, y));
+    }
+    let mut rng = c.seed | 1;
+    let mut next = move || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        rng
+    };
+    let (mut sent, mut got) = (0usize, 0usize);
+    let mut cycles = 0usize;
+    while got < input.len() {
+        cycles += 1;
+        if cycles > 4 * input.len() + 1000 {
+            return Err(format!("{name}: stalled at output {got} of {}", input.len()));
+        }
+        if c.reset_at == Some(sent) && got == sent {
+            hdl.reset();
+        }
+        let in_valid =
+            sent < input.len() && (c.gaps == 0 || next() % 4 != 0) && !(c.reset_at == Some(sent) && got < sent);
+        let out_ready = c.gaps < 2 || next() % 5 != 0;
+        let (x, y) = input.get(sent).copied().unwrap_or((0, 0));
+        let cy = hdl.cycle(in_valid, x, y, out_ready);
+        if cy.consumed {
+            sent += 1;
+        }
+        if let Some(o) = cy.output {
+            let e = &expected[got];
+            let fields = [
+                ("status", o.status as i64, e.status as i64),
+                ("theta", o.theta as i64, e.theta as i64),
+                ("vout1ca", o.xca, e.xca),
+                ("vout2ca", o.yca, e.yca),
+            ];
+            if let Some((f, h, m)) = fields.iter().find(|(_, h, m)| h != m) {
+                return Err(format!("{name}: sample {got}: {f} differs: rtl {h} model {m} (case seed {})", c.seed));
+            }
+            got += 1;
+        }
+    }
+    let (hf, mf) = (hdl.factors(), model.factors());
+    if (hf.offset1, hf.offset2, hf.g1, hf.g2, hf.t, hf.t1, hf.mean_r)
+        != (mf.offset1, mf.offset2, mf.g1, mf.g2, mf.t, mf.t1, mf.mean_r)
+    {
+        return Err(format!("{name}: final factors differ: rtl {hf:?} model {mf:?}"));
+    }
+    Ok(got)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 12, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn rtl_matches_model_on_every_config(c in case()) {
+        for name in configs() {
+            let r = compare(name, &c);
+            prop_assert!(r.is_ok(), "{}", r.unwrap_err());
+        }
+    }
+}
+
+#[test]
+fn all_three_configs_are_built() {
+    let mut c = configs();
+    c.sort();
+    assert_eq!(c, ["default", "narrow", "wide"]);
+}
