@@ -109,9 +109,11 @@ fn main() {
             "extern \"C\" {{\n    fn amrcomp_{name}_new() -> *mut c_void;\n    fn amrcomp_{name}_free(s: *mut c_void);\n    \
              fn amrcomp_{name}_trace(s: *mut c_void, path: *const c_char) -> c_int;\n    fn amrcomp_{name}_reset(s: *mut c_void);\n    \
              fn amrcomp_{name}_cycle(s: *mut c_void, v: c_int, x: i64, y: i64, r: c_int, o: *mut RawOut);\n    \
-             fn amrcomp_{name}_factors(s: *mut c_void, f: *mut RawFactors);\n}}\n\
+             fn amrcomp_{name}_factors(s: *mut c_void, f: *mut RawFactors);\n    \
+             fn amrcomp_{name}_run_direct(s: *mut c_void, xy: *const i64, n: u64) -> u64;\n}}\n\
              const VT_{up}: Vtable = Vtable {{ name: {name:?}, toml: {text:?}, new: amrcomp_{name}_new, free: amrcomp_{name}_free, \
-             trace: amrcomp_{name}_trace, reset: amrcomp_{name}_reset, cycle: amrcomp_{name}_cycle, factors: amrcomp_{name}_factors }};",
+             trace: amrcomp_{name}_trace, reset: amrcomp_{name}_reset, cycle: amrcomp_{name}_cycle, factors: amrcomp_{name}_factors, \
+             run_direct: amrcomp_{name}_run_direct }};",
             up = name.to_uppercase()
         );
         names.push(name);

@@ -12,8 +12,11 @@ use crate::{load_pipeline_config, trace_io};
 #[derive(Args)]
 pub struct HdlParamsArgs {
     /// Pipeline configuration TOML; the default if absent.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "manifest")]
     config: Option<PathBuf>,
+    /// Take the configuration from a golden-vector manifest.json instead.
+    #[arg(long)]
+    manifest: Option<PathBuf>,
     /// Write the header here instead of standard output.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -24,7 +27,19 @@ pub struct HdlParamsArgs {
 /// # Errors
 /// A configuration that does not load or validate, or a failed write.
 pub fn hdl_params(a: &HdlParamsArgs) -> anyhow::Result<()> {
-    let cfg = load_pipeline_config(a.config.as_deref())?;
+    let cfg = match &a.manifest {
+        Some(m) => {
+            let text = std::fs::read_to_string(m)
+                .map_err(|e| crate::InputError(format!("{}: cannot read: {e}", m.display())))?;
+            let v: serde_json::Value =
+                serde_json::from_str(&text).map_err(|e| crate::InputError(format!("{}: {e}", m.display())))?;
+            let c: amrcomp_model::fxp::PipelineConfig = serde_json::from_value(v["config"].clone())
+                .map_err(|e| crate::InputError(format!("{}: field `config`: {e}", m.display())))?;
+            c.validate().map_err(|e| crate::InputError(format!("{}: {e}", m.display())))?;
+            c
+        }
+        None => load_pipeline_config(a.config.as_deref())?,
+    };
     let h = header(&cfg);
     match &a.out {
         Some(p) => trace_io::write_atomically(p, |w| w.write_all(h.as_bytes()))?,

@@ -44,6 +44,7 @@ struct Vtable {
     reset: unsafe extern "C" fn(*mut c_void),
     cycle: unsafe extern "C" fn(*mut c_void, c_int, i64, i64, c_int, *mut RawOut),
     factors: unsafe extern "C" fn(*mut c_void, *mut RawFactors),
+    run_direct: unsafe extern "C" fn(*mut c_void, *const i64, u64) -> u64,
 }
 
 include!(concat!(env!("OUT_DIR"), "/bindings.rs"));
@@ -145,6 +146,17 @@ impl Hdl {
                 status: o.status as u16,
             }),
         }
+    }
+
+    /// Streams `codes` through the clock loop written in C++ (no call
+    /// across the FFI per cycle), input always valid and output always
+    /// ready; returns the XOR of the θ outputs. For benchmarking the
+    /// harness against itself.
+    pub fn run_direct(&mut self, codes: &[(i64, i64)]) -> u64 {
+        let mask = ((1u64 << self.cfg.adc_bits) - 1) as i64;
+        let flat: Vec<i64> = codes.iter().flat_map(|&(x, y)| [x & mask, y & mask]).collect();
+        // SAFETY: valid instance; `flat` holds 2·len values.
+        unsafe { (self.vt.run_direct)(self.inst, flat.as_ptr(), codes.len() as u64) }
     }
 
     /// The factor registers in force (the g, t and offset registers and
