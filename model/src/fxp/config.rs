@@ -276,14 +276,16 @@ impl PipelineConfig {
         Ok(())
     }
 
-    /// Clocks the solver needs with one sequential divider and one
-    /// bit-serial square root (one bit per clock, plus one clock of set-up
-    /// per operation): 2 centre and 2 semi-axis divisions, 2 A²/R
-    /// divisions, 2 square roots, 2 gain divisions.
+    /// Clocks the RTL solver (`hdl/rtl/solver.v`) needs, one sequential
+    /// divider and one bit-serial square root: a rounded division of a
+    /// q-bit quotient takes q + 1 steps plus 3 clocks of hand-over, a root
+    /// of r bits r + 2; 2 centre, 2 semi-axis, 2 A²/R and 2 gain divisions,
+    /// 2 roots, and 8 clocks for the checks, estimates, smoothing and the
+    /// settled test.
     pub fn solver_cycles(&self) -> u64 {
         let f = self.formats();
-        let div = |q: u32| q as u64 + 2;
-        2 * div(f.q_centre) + 2 * div(f.q_axis) + 2 * div(f.q_ratio) + 2 * (f.sqrt as u64 + 1) + 2 * div(f.q_gain) + 8
+        let div = |q: u32| q as u64 + 4;
+        2 * div(f.q_centre) + 2 * div(f.q_axis) + 2 * div(f.q_ratio) + 2 * div(f.q_gain) + 2 * (f.sqrt as u64 + 2) + 8
     }
 
     /// One ADC LSB in volts.
