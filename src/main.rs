@@ -4,11 +4,13 @@
 //! other failure.
 
 mod cmd_config;
+mod cmd_explore;
 mod cmd_golden;
 mod cmd_hdl_params;
 mod cmd_paper;
 mod cmd_run;
 mod cmd_simulate;
+mod cost;
 mod hexwords;
 mod plots;
 mod toml_file;
@@ -59,6 +61,8 @@ enum Cmd {
     Config(cmd_config::ConfigArgs),
     /// Emit the Verilog header (widths, constants, CORDIC table) of a configuration.
     HdlParams(cmd_hdl_params::HdlParamsArgs),
+    /// Sweep word lengths: accuracy over an evaluation set and Yosys cost per point.
+    Explore(cmd_explore::ExploreArgs),
 }
 
 /// Loads and validates a pipeline configuration, or the default.
@@ -85,6 +89,7 @@ fn main() -> ExitCode {
         Cmd::Golden(a) => cmd_golden::golden(&a),
         Cmd::Config(a) => cmd_config::config(&a),
         Cmd::HdlParams(a) => cmd_hdl_params::hdl_params(&a),
+        Cmd::Explore(a) => cmd_explore::explore(&a),
     };
     match res {
         Ok(()) => ExitCode::SUCCESS,

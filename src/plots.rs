@@ -85,3 +85,31 @@ pub fn lissajous_svg(path: &Path, l: &Lissajous) -> anyhow::Result<()> {
     root.present().map_err(|e| err(e, path))?;
     Ok(())
 }
+
+/// Pareto plot: max error against LUT4, the front marked, a reference line.
+///
+/// # Errors
+/// Drawing or writing failures.
+pub fn pareto_svg(path: &Path, all: &[(f64, f64)], front: &[(f64, f64)], reference_deg: f64) -> anyhow::Result<()> {
+    let root = SVGBackend::new(path, (800, 520)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(e, path))?;
+    let xmax = all.iter().map(|p| p.0).fold(1.0, f64::max) * 1.1;
+    let ymax = all.iter().map(|p| p.1).fold(reference_deg, f64::max) * 1.2;
+    let mut chart = ChartBuilder::on(&root)
+        .caption("max angle error against iCE40 LUT4", ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..xmax, 0.0..ymax)
+        .map_err(|e| err(e, path))?;
+    chart.configure_mesh().x_desc("LUT4").y_desc("max error (deg)").draw().map_err(|e| err(e, path))?;
+    chart.draw_series(all.iter().map(|&p| Circle::new(p, 3, BLUE.filled()))).map_err(|e| err(e, path))?;
+    let mut f = front.to_vec();
+    f.sort_by(|a, b| a.0.total_cmp(&b.0));
+    chart.draw_series(LineSeries::new(f, RED.stroke_width(2))).map_err(|e| err(e, path))?;
+    chart
+        .draw_series(LineSeries::new([(0.0, reference_deg), (xmax, reference_deg)], BLACK.stroke_width(1)))
+        .map_err(|e| err(e, path))?;
+    root.present().map_err(|e| err(e, path))?;
+    Ok(())
+}

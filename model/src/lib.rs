@@ -10,6 +10,7 @@ pub mod batch;
 pub mod error;
 pub mod eval;
 pub mod evalset;
+pub mod explore;
 pub mod fxp;
 pub mod geometry;
 pub mod maxmin;

@@ -1,0 +1,133 @@
+//! Word-length exploration: the accuracy of a pipeline configuration over an
+//! evaluation set (the paper's five cases and simulated stress traces).
+//!
+//! For each trace the fixed-point model runs from reset; the metrics are
+//! taken after the model first reports convergence (a trace on which it
+//! never converges counts as a failure and contributes its whole length).
+
+use serde::Serialize;
+
+use crate::error::ModelError;
+use crate::eval;
+use crate::fxp::PipelineConfig;
+use crate::metrics::wrap_err_deg;
+use crate::sensor::SensorSpec;
+
+/// One trace of the evaluation set.
+#[derive(Clone, Debug)]
+pub struct EvalTrace {
+    pub name: String,
+    pub spec: SensorSpec,
+}
+
+/// The default evaluation set: the paper's five cases (no noise, 2 kHz)
+/// and the stress set, each cut to `samples` samples.
+pub fn default_set(samples: usize) -> Vec<EvalTrace> {
+    let mut v: Vec<EvalTrace> = crate::paper::cases()
+        .iter()
+        .map(|c| EvalTrace {
+            name: format!("paper-case-{}", c.case),
+            spec: crate::paper::case_sensor(c, crate::paper::F_ONLINE_HZ, samples),
+        })
+        .collect();
+    for (n, mut s) in crate::evalset::stress_set() {
+        let total: f64 = samples as f64 / s.sample_rate_hz;
+        // Keep the profile's shape, compressed to the requested length.
+        let full = s.sample_count() as f64 / s.sample_rate_hz;
+        let k = (total / full).min(1.0);
+        for seg in &mut s.rotation {
+            scale_segment(seg, k);
+        }
+        v.push(EvalTrace { name: n.to_string(), spec: s });
+    }
+    v
+}
+
+fn scale_segment(seg: &mut crate::sensor::Segment, k: f64) {
+    use crate::sensor::Segment::*;
+    match seg {
+        Constant { duration_s, .. } | Ramp { duration_s, .. } | Hold { duration_s } | Wobble { duration_s, .. } => {
+            *duration_s *= k
+        }
+        Sweep { duration_s, .. } => *duration_s *= k,
+    }
+}
+
+/// Accuracy of one configuration over a set.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Accuracy {
+    /// Largest |θ error| after convergence over all traces, degrees.
+    pub max_deg: f64,
+    /// RMS θ error after convergence over all traces, degrees.
+    pub rms_deg: f64,
+    /// Largest |final offset − true offset|, ADC LSB.
+    pub offset_err_lsb: f64,
+    /// Largest |final A1/A2 over the true one − 1|.
+    pub gain_err: f64,
+    /// Latest first-convergence sample over the traces.
+    pub convergence_samples: u64,
+    /// Traces on which the model never reported convergence.
+    pub unconverged: usize,
+}
+
+/// Simulated traces of a set, ready to be scored many times.
+pub struct Prepared {
+    traces: Vec<crate::sensor::Simulated>,
+}
+
+/// Simulates every trace once.
+///
+/// # Errors
+/// The first invalid sensor description.
+pub fn prepare(set: &[EvalTrace]) -> Result<Prepared, ModelError> {
+    let traces = set.iter().map(|t| t.spec.simulate()).collect::<Result<_, _>>()?;
+    Ok(Prepared { traces })
+}
+
+/// Scores a configuration.
+///
+/// # Errors
+/// An invalid configuration.
+pub fn accuracy(cfg: &PipelineConfig, p: &Prepared) -> Result<Accuracy, ModelError> {
+    let lsb = cfg.lsb_v();
+    let mut a = Accuracy {
+        max_deg: 0.0,
+        rms_deg: 0.0,
+        offset_err_lsb: 0.0,
+        gain_err: 0.0,
+        convergence_samples: 0,
+        unconverged: 0,
+    };
+    let (mut sq, mut n) = (0.0, 0usize);
+    for sim in &p.traces {
+        let run = eval::run_fixed(&sim.trace, cfg)?;
+        let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
+        let from = match run.run.converged_at {
+            Some(c) => c as usize,
+            None => {
+                a.unconverged += 1;
+                0
+            }
+        };
+        a.convergence_samples = a.convergence_samples.max(run.run.converged_at.unwrap_or(sim.trace.len() as u64));
+        for (o, &t) in run.run.outputs.iter().zip(truth).skip(from) {
+            let e = wrap_err_deg(o.theta_deg, t);
+            a.max_deg = a.max_deg.max(e.abs());
+            sq += e * e;
+            n += 1;
+        }
+        let last = sim.trace.len().saturating_sub(1);
+        let f = run.run.factors;
+        let tr = &sim.truth;
+        if !tr.offset1_v.is_empty() {
+            let d1 = (f.offset1_v - tr.offset1_v[last]).abs() / lsb;
+            let d2 = (f.offset2_v - tr.offset2_v[last]).abs() / lsb;
+            let (a1, a2) = f.amplitudes_v();
+            let g = ((a1 / a2) / (tr.amplitude1_v[last] / tr.amplitude2_v[last]) - 1.0).abs();
+            a.offset_err_lsb = a.offset_err_lsb.max(d1).max(d2);
+            a.gain_err = a.gain_err.max(g);
+        }
+    }
+    a.rms_deg = if n > 0 { (sq / n as f64).sqrt() } else { f64::NAN };
+    Ok(a)
+}
