@@ -63,6 +63,34 @@ enum Cmd {
     HdlParams(cmd_hdl_params::HdlParamsArgs),
     /// Sweep word lengths: accuracy over an evaluation set and Yosys cost per point.
     Explore(cmd_explore::ExploreArgs),
+    /// Synthesise one configuration with Yosys and print its cell counts.
+    Synth {
+        /// Pipeline configuration TOML; the default if absent.
+        #[arg(long)]
+        config: Option<PathBuf>,
+        /// Cache folder (results keyed by the header and RTL hash).
+        #[arg(long, default_value = "target/explore-cache")]
+        cache: PathBuf,
+    },
+}
+
+/// `amrcomp synth`: the Yosys counts of one configuration.
+fn synth(config: Option<&std::path::Path>, cache: &std::path::Path) -> anyhow::Result<()> {
+    let cfg = load_pipeline_config(config)?;
+    if let Some(why) = cost::unavailable() {
+        anyhow::bail!("{why}");
+    }
+    let c = cost::cost(&cfg, cache)?;
+    println!(
+        "config {}: synth cells {}; synth_ice40 -dsp: LUT4 {}, carry {}, flip-flops {}, DSP {}",
+        config.map_or("default".to_string(), |p| p.display().to_string()),
+        c.cells,
+        c.lut4,
+        c.carry,
+        c.ff,
+        c.dsp
+    );
+    Ok(())
 }
 
 /// Loads and validates a pipeline configuration, or the default.
@@ -90,6 +118,7 @@ fn main() -> ExitCode {
         Cmd::Config(a) => cmd_config::config(&a),
         Cmd::HdlParams(a) => cmd_hdl_params::hdl_params(&a),
         Cmd::Explore(a) => cmd_explore::explore(&a),
+        Cmd::Synth { config, cache } => synth(config.as_deref(), &cache),
     };
     match res {
         Ok(()) => ExitCode::SUCCESS,
