@@ -10,7 +10,7 @@
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use amrcomp_model::fxp::{FxFactors, FxOutput, PipelineConfig};
+use amrcomp_model::fxp::{Formats, FxFactors, FxOutput, PipelineConfig};
 
 #[repr(C)]
 #[derive(Default)]
@@ -78,6 +78,9 @@ pub struct Hdl {
     vt: &'static Vtable,
     inst: *mut c_void,
     cfg: PipelineConfig,
+    /// Derived once: the output widths and the input code mask.
+    f: Formats,
+    mask: u64,
 }
 
 // The instance is only touched through &mut self; each owns its context.
@@ -95,7 +98,8 @@ impl Hdl {
         let cfg = config(name)?;
         // SAFETY: the shim allocates and returns a valid instance.
         let inst = unsafe { (vt.new)() };
-        let h = Hdl { vt, inst, cfg };
+        let (f, mask) = (cfg.formats(), (1u64 << cfg.adc_bits) - 1);
+        let h = Hdl { vt, inst, cfg, f, mask };
         if let Ok(dir) = std::env::var("AMRCOMP_VCD") {
             let n = SERIAL.fetch_add(1, Ordering::Relaxed);
             let _ = std::fs::create_dir_all(&dir);
@@ -122,7 +126,7 @@ impl Hdl {
     #[inline]
     pub fn cycle(&mut self, in_valid: bool, x: i64, y: i64, out_ready: bool) -> Cycle {
         let mut o = RawOut::default();
-        let mask = (1u64 << self.cfg.adc_bits) - 1;
+        let mask = self.mask;
         // SAFETY: valid instance and output struct.
         unsafe {
             (self.vt.cycle)(
@@ -134,7 +138,7 @@ impl Hdl {
                 &mut o,
             )
         };
-        let f = self.cfg.formats();
+        let f = &self.f;
         Cycle {
             consumed: in_valid && o.in_ready != 0,
             output: (o.out_fire != 0).then(|| FxOutput {
@@ -153,7 +157,7 @@ impl Hdl {
     /// ready; returns the XOR of the θ outputs. For benchmarking the
     /// harness against itself.
     pub fn run_direct(&mut self, codes: &[(i64, i64)]) -> u64 {
-        let mask = ((1u64 << self.cfg.adc_bits) - 1) as i64;
+        let mask = self.mask as i64;
         let flat: Vec<i64> = codes.iter().flat_map(|&(x, y)| [x & mask, y & mask]).collect();
         // SAFETY: valid instance; `flat` holds 2·len values.
         unsafe { (self.vt.run_direct)(self.inst, flat.as_ptr(), codes.len() as u64) }
@@ -165,7 +169,7 @@ impl Hdl {
         let mut r = RawFactors::default();
         // SAFETY: valid instance and output struct.
         unsafe { (self.vt.factors)(self.inst, &mut r) };
-        let f = self.cfg.formats();
+        let f = &self.f;
         FxFactors {
             offset1: sext(r.offset1, f.offset),
             offset2: sext(r.offset2, f.offset),
