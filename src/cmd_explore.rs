@@ -18,24 +18,37 @@ use crate::{toml_file, trace_io, InputError};
 
 #[derive(Args)]
 pub struct ExploreArgs {
-    /// Sweep description TOML (see examples/sweep.toml).
+    /// Sweep description TOML (see examples/sweep.toml). With --target-error,
+    /// optional: its [evaluation] is the set, [base] the fixed fields and
+    /// [vary] the fields to narrow and their ranges.
+    #[arg(long, required_unless_present = "target_error")]
+    pub(crate) sweep: Option<PathBuf>,
+    /// Output folder: results.csv, results.json, pareto.csv, pareto.svg,
+    /// report.md; with --target-error config.toml, trail.csv, search.md.
     #[arg(long)]
-    sweep: PathBuf,
-    /// Output folder: results.csv, results.json, pareto.csv, pareto.svg, report.md.
-    #[arg(long)]
-    out: PathBuf,
+    pub(crate) out: PathBuf,
+    /// Search for the cheapest configuration whose worst-case error over the
+    /// evaluation set stays under DEG degrees; prints it as TOML on stdout.
+    #[arg(long, value_name = "DEG")]
+    pub(crate) target_error: Option<f64>,
     /// Skip synthesis: the cost columns stay empty and say so.
     #[arg(long)]
-    no_synth: bool,
+    pub(crate) no_synth: bool,
+    /// Also place and route each point with nextpnr-ice40 and report its Fmax.
+    #[arg(long, conflicts_with = "no_synth")]
+    pub(crate) fmax: bool,
+    /// With --target-error: skip the co-simulation check of the result.
+    #[arg(long, requires = "target_error")]
+    pub(crate) no_cosim: bool,
     /// Synthesis cache folder.
     #[arg(long, default_value = "target/explore-cache")]
-    cache: PathBuf,
+    pub(crate) cache: PathBuf,
 }
 
 /// A field's values: a list, or an inclusive range with a step.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(untagged)]
-enum Values {
+pub(crate) enum Values {
     List(Vec<u32>),
     Range {
         from: u32,
@@ -59,9 +72,9 @@ struct TraceRef {
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Evaluation {
+pub(crate) struct Evaluation {
     #[serde(default = "default_samples")]
-    samples: usize,
+    pub samples: usize,
     #[serde(default = "yes")]
     paper_cases: bool,
     #[serde(default = "yes")]
@@ -70,7 +83,7 @@ struct Evaluation {
     trace: Vec<TraceRef>,
 }
 
-fn default_samples() -> usize {
+pub(crate) fn default_samples() -> usize {
     400_000
 }
 fn yes() -> bool {
@@ -85,14 +98,15 @@ impl Default for Evaluation {
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Sweep {
+pub(crate) struct Sweep {
     /// Fields to vary.
-    vary: BTreeMap<String, Values>,
+    #[serde(default)]
+    pub vary: BTreeMap<String, Values>,
     /// Fields fixed for every point (over the defaults).
     #[serde(default)]
-    base: BTreeMap<String, u32>,
+    pub base: BTreeMap<String, u32>,
     #[serde(default)]
-    evaluation: Evaluation,
+    pub evaluation: Evaluation,
 }
 
 #[derive(Serialize)]
@@ -102,12 +116,13 @@ struct Row {
     #[serde(flatten)]
     acc: Accuracy,
     cost: Option<Cost>,
+    fmax_mhz: Option<f64>,
     cost_note: Option<String>,
 }
 
 /// A config with `fields` set over the defaults, through serde so that an
 /// unknown name is an error naming it.
-fn with_fields(fields: &BTreeMap<String, u32>) -> Result<PipelineConfig, String> {
+pub(crate) fn with_fields(fields: &BTreeMap<String, u32>) -> Result<PipelineConfig, String> {
     let mut t = toml::Table::try_from(PipelineConfig::default()).map_err(|e| e.to_string())?;
     for (k, v) in fields {
         if !t.contains_key(k) {
@@ -118,7 +133,7 @@ fn with_fields(fields: &BTreeMap<String, u32>) -> Result<PipelineConfig, String>
     t.try_into().map_err(|e: toml::de::Error| e.to_string())
 }
 
-fn values(name: &str, v: &Values) -> Result<Vec<u32>, String> {
+pub(crate) fn values(name: &str, v: &Values) -> Result<Vec<u32>, String> {
     let out: Vec<u32> = match v {
         Values::List(l) => l.clone(),
         Values::Range { from, to, step } => {
@@ -139,13 +154,17 @@ fn values(name: &str, v: &Values) -> Result<Vec<u32>, String> {
 /// # Errors
 /// A bad sweep file ([`InputError`]) or a failed write.
 pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
-    let sweep: Sweep = toml_file::load(&a.sweep)?;
-    let shown = a.sweep.display().to_string();
+    if let Some(t) = a.target_error {
+        return crate::cmd_search::target_search(a, t);
+    }
+    let Some(path) = &a.sweep else {
+        return Err(InputError("explore: --sweep or --target-error is required".into()).into());
+    };
+    let sweep = load_sweep(path)?;
+    let shown = path.display().to_string();
     let bad = |m: String| InputError(format!("{shown}: {m}"));
-    with_fields(&sweep.base).map_err(|e| bad(format!("base: {e}")))?;
     let mut axes: Vec<(String, Vec<u32>)> = Vec::new();
     for (k, v) in &sweep.vary {
-        with_fields(&BTreeMap::from([(k.clone(), 0)])).map_err(|e| bad(format!("vary: {e}")))?;
         axes.push((k.clone(), values(k, v).map_err(bad)?));
     }
     if axes.is_empty() {
@@ -165,18 +184,7 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
             })
             .collect();
     }
-    let mut set: Vec<EvalTrace> = explore::default_set(sweep.evaluation.samples);
-    if !sweep.evaluation.paper_cases {
-        set.retain(|t| !t.name.starts_with("paper-case"));
-    }
-    if !sweep.evaluation.stress {
-        set.retain(|t| t.name.starts_with("paper-case"));
-    }
-    let dir = a.sweep.parent().unwrap_or(Path::new("."));
-    for t in &sweep.evaluation.trace {
-        let spec: amrcomp_model::SensorSpec = toml_file::load(&dir.join(&t.sensor))?;
-        set.push(EvalTrace { name: t.name.clone(), spec });
-    }
+    let set = eval_set(&sweep.evaluation, path, sweep.evaluation.samples, 0)?;
     let prepared = explore::prepare(&set).map_err(|e| bad(format!("evaluation: {e}")))?;
     let mut rejected: Vec<(BTreeMap<String, u32>, String)> = Vec::new();
     let mut valid: Vec<(usize, BTreeMap<String, u32>, PipelineConfig)> = Vec::new();
@@ -189,36 +197,109 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
             Err(e) => rejected.push((p, e)),
         }
     }
-    let bar = ProgressBar::new(valid.len() as u64);
-    bar.set_style(
-        ProgressStyle::with_template("{elapsed} [{bar:40}] {pos}/{len} points").unwrap_or(ProgressStyle::default_bar()),
-    );
+    let bar1 = bar(valid.len(), "points");
     let accs: Vec<Result<Accuracy, String>> = valid
         .par_iter()
         .map(|(_, _, c)| {
             let r = explore::accuracy(c, &prepared).map_err(|e| e.to_string());
+            bar1.inc(1);
+            r
+        })
+        .collect();
+    bar1.finish_and_clear();
+    let synth_note = if a.no_synth { Some("skipped (--no-synth)".to_string()) } else { cost::unavailable() };
+    let fmax_note = if a.fmax { cost::fmax_unavailable() } else { None };
+    if synth_note.is_none() {
+        eprintln!("synthesising {} points (cached in {}/)", valid.len(), a.cache.display());
+    }
+    let bar = bar(if synth_note.is_none() { valid.len() } else { 0 }, "synthesised");
+    let costs: Vec<(Option<Cost>, Option<f64>, Option<String>)> = valid
+        .par_iter()
+        .map(|(_, _, c)| {
+            let r = match &synth_note {
+                Some(n) => (None, None, Some(n.clone())),
+                None => match cost::cost(c, &a.cache) {
+                    Ok(k) => {
+                        let (f, note) = match (a.fmax, &fmax_note) {
+                            (false, _) => (None, None),
+                            (true, Some(n)) => (None, Some(format!("fmax: {n}"))),
+                            (true, None) => match cost::fmax(c, &a.cache) {
+                                Ok(Ok(f)) => (Some(f), None),
+                                Ok(Err(why)) => (None, Some(format!("fmax: {why}"))),
+                                Err(e) => (None, Some(format!("fmax: {e:#}"))),
+                            },
+                        };
+                        (Some(k), f, note)
+                    }
+                    Err(e) => (None, None, Some(format!("{e:#}"))),
+                },
+            };
             bar.inc(1);
             r
         })
         .collect();
     bar.finish_and_clear();
-    let synth_note = if a.no_synth { Some("skipped (--no-synth)".to_string()) } else { cost::unavailable() };
     let mut rows = Vec::new();
-    for ((i, p, c), acc) in valid.iter().zip(accs) {
+    for (((i, p, _), acc), (cost, fmax_mhz, cost_note)) in valid.iter().zip(accs).zip(costs) {
         let acc = acc.map_err(|e| anyhow::anyhow!("point {i}: {e}"))?;
-        let (cost, cost_note) = match &synth_note {
-            Some(n) => (None, Some(n.clone())),
-            None => match cost::cost(c, &a.cache) {
-                Ok(k) => (Some(k), None),
-                Err(e) => (None, Some(format!("{e:#}"))),
-            },
-        };
-        rows.push(Row { point: *i, fields: p.clone(), acc, cost, cost_note });
+        rows.push(Row { point: *i, fields: p.clone(), acc, cost, fmax_mhz, cost_note });
     }
     std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create folder", a.out.display()))?;
     write_outputs(&a.out, &axes, &rows, &rejected, set.len())?;
     eprintln!("{} points evaluated, {} rejected; results in {}/", rows.len(), rejected.len(), a.out.display());
     Ok(())
+}
+
+/// A progress bar on standard error.
+pub(crate) fn bar(len: usize, what: &str) -> ProgressBar {
+    let b = ProgressBar::new(len as u64);
+    b.set_style(
+        ProgressStyle::with_template(&format!("{{elapsed}} [{{bar:40}}] {{pos}}/{{len}} {what}"))
+            .unwrap_or(ProgressStyle::default_bar()),
+    );
+    b
+}
+
+/// Loads a sweep file and checks every field name in it.
+///
+/// # Errors
+/// [`InputError`] naming the file and the field.
+pub(crate) fn load_sweep(path: &Path) -> anyhow::Result<Sweep> {
+    let sweep: Sweep = toml_file::load(path)?;
+    let bad = |m: String| InputError(format!("{}: {m}", path.display()));
+    with_fields(&sweep.base).map_err(|e| bad(format!("base: {e}")))?;
+    for (k, v) in &sweep.vary {
+        with_fields(&BTreeMap::from([(k.clone(), 0)])).map_err(|e| bad(format!("vary: {e}")))?;
+        values(k, v).map_err(bad)?;
+    }
+    Ok(sweep)
+}
+
+/// The evaluation set of `ev` (traces cut to `samples`), sensor files
+/// relative to the sweep file `sweep`; `reseed` is added to every noise seed.
+///
+/// # Errors
+/// A sensor file that does not load ([`InputError`]).
+pub(crate) fn eval_set(ev: &Evaluation, sweep: &Path, samples: usize, reseed: u64) -> anyhow::Result<Vec<EvalTrace>> {
+    let mut set: Vec<EvalTrace> = explore::default_set(samples);
+    if !ev.paper_cases {
+        set.retain(|t| !t.name.starts_with("paper-case"));
+    }
+    if !ev.stress {
+        set.retain(|t| t.name.starts_with("paper-case"));
+    }
+    let dir = sweep.parent().unwrap_or(Path::new("."));
+    for t in &ev.trace {
+        let spec: amrcomp_model::SensorSpec = toml_file::load(&dir.join(&t.sensor))?;
+        set.push(EvalTrace { name: t.name.clone(), spec });
+    }
+    if set.is_empty() {
+        return Err(InputError(format!("{}: evaluation: the set is empty", sweep.display())).into());
+    }
+    for t in &mut set {
+        t.spec.seed = t.spec.seed.wrapping_add(reseed);
+    }
+    Ok(set)
 }
 
 /// Points not dominated in (max error, LUT4): indices into `rows`.
@@ -262,15 +343,19 @@ fn write_outputs(
         match r.cost {
             Some(c) => {
                 let _ = write!(s, ",{},{},{},{},{},", c.cells, c.lut4, c.carry, c.ff, c.dsp);
+                if let Some(f) = r.fmax_mhz {
+                    let _ = write!(s, "{f:.2}");
+                }
+                let _ = write!(s, ",{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
             }
             None => {
-                let _ = write!(s, ",,,,,,{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
+                let _ = write!(s, ",,,,,,,{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
             }
         }
         s
     };
     let header = format!(
-        "point,{},max_deg,rms_deg,offset_err_lsb,gain_err,convergence_samples,unconverged,cells,lut4,carry,ff,dsp,cost_note",
+        "point,{},max_deg,rms_deg,offset_err_lsb,gain_err,convergence_samples,unconverged,cells,lut4,carry,ff,dsp,fmax_mhz,cost_note",
         names.join(",")
     );
     let csv = std::iter::once(header.clone()).chain(rows.iter().map(line)).collect::<Vec<_>>().join("\n") + "\n";

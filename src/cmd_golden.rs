@@ -74,11 +74,28 @@ pub fn golden(a: &GoldenArgs) -> anyhow::Result<()> {
     let (tr, _) = trace_io::read_trace(input)?;
     let adc = cfg.adc();
     let codes: Vec<(i64, i64)> = tr.vout1.iter().zip(&tr.vout2).map(|(&x, &y)| (adc.code(x), adc.code(y))).collect();
-    let run = eval::run_codes(&codes, &cfg).map_err(|e| crate::InputError(e.to_string()))?;
+    let updates = write_vectors(&codes, &cfg, out)?;
+    eprintln!(
+        "wrote {} samples, {updates} factor updates to {}/ (stimulus.hex, expected.hex, factors.hex, manifest.json)",
+        codes.len(),
+        out.display()
+    );
+    Ok(())
+}
+
+/// Reads a hex file of words in `layout`, naming the file and line of a bad one.
+/// Writes the golden vectors of `codes` under `cfg` to `out` (created if
+/// missing): stimulus.hex, expected.hex, factors.hex and manifest.json.
+/// Returns the number of factor updates.
+///
+/// # Errors
+/// An invalid configuration ([`crate::InputError`]) or a failed write.
+pub fn write_vectors(codes: &[(i64, i64)], cfg: &PipelineConfig, out: &Path) -> anyhow::Result<usize> {
+    let run = eval::run_codes(codes, cfg).map_err(|e| crate::InputError(e.to_string()))?;
     std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create folder", out.display()))?;
-    let (ls, le, lf) = (layout::stimulus(&cfg), layout::expected(&cfg), layout::factors(&cfg));
+    let (ls, le, lf) = (layout::stimulus(cfg), layout::expected(cfg), layout::factors(cfg));
     let mut stim = String::with_capacity(codes.len() * (ls.hex_digits() as usize + 1));
-    for &(x, y) in &codes {
+    for &(x, y) in codes {
         push_word(&mut stim, &ls, &layout::stimulus_values(x, y));
     }
     let mut exp = String::with_capacity(codes.len() * (le.hex_digits() as usize + 1));
@@ -119,23 +136,16 @@ pub fn golden(a: &GoldenArgs) -> anyhow::Result<()> {
         tool: format!("amrcomp {}", env!("CARGO_PKG_VERSION")),
         samples: codes.len(),
         factor_updates: run.updates.len() - 1,
-        config: &cfg,
+        config: cfg,
         formats: cfg.formats(),
         status_bits: amrcomp_model::status::NAMES,
         files,
     };
     let json = serde_json::to_string_pretty(&m)?;
     write(out, "manifest.json", &(json + "\n"))?;
-    eprintln!(
-        "wrote {} samples, {} factor updates to {}/ (stimulus.hex, expected.hex, factors.hex, manifest.json)",
-        codes.len(),
-        run.updates.len() - 1,
-        out.display()
-    );
-    Ok(())
+    Ok(run.updates.len() - 1)
 }
 
-/// Reads a hex file of words in `layout`, naming the file and line of a bad one.
 fn read_words(path: &Path, layout: &Layout) -> Result<Vec<Vec<i128>>, crate::InputError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| crate::InputError(format!("{}: cannot read: {e}", path.display())))?;

@@ -36,6 +36,19 @@ fn sources() -> anyhow::Result<Vec<PathBuf>> {
     Ok(v)
 }
 
+/// The Yosys command that reads every RTL source, with `dir` (holding
+/// `amrcomp_cfg.vh`) on the include path.
+///
+/// # Errors
+/// The RTL folder unreadable.
+pub fn read_command(dir: &Path) -> anyhow::Result<String> {
+    Ok(format!(
+        "read_verilog -sv -I{} {}",
+        dir.display(),
+        sources()?.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(" ")
+    ))
+}
+
 /// The cache key of a configuration: SHA-256 of its header and every RTL source.
 pub fn key(cfg: &PipelineConfig) -> anyhow::Result<String> {
     let mut h = Sha256::new();
@@ -82,11 +95,7 @@ pub fn cost(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Cost> {
     let dir = cache.join(&k);
     std::fs::create_dir_all(&dir).with_context(|| format!("{}: cannot create", dir.display()))?;
     std::fs::write(dir.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(cfg))?;
-    let read = format!(
-        "read_verilog -sv -I{} {}",
-        dir.display(),
-        sources()?.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(" ")
-    );
+    let read = read_command(&dir)?;
     let run = |script: &str, stat: &str| -> anyhow::Result<String> {
         let out = Command::new("yosys")
             .args(["-q", "-p", &format!("{read}; {script}; tee -q -o {} stat", dir.join(stat).display())])
@@ -98,7 +107,8 @@ pub fn cost(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Cost> {
         Ok(std::fs::read_to_string(dir.join(stat))?)
     };
     let generic = run("synth -top amrcomp_top", "generic.stat")?;
-    let ice = run("synth_ice40 -dsp -top amrcomp_top", "ice40.stat")?;
+    let ice =
+        run(&format!("synth_ice40 -dsp -top amrcomp_top -json {}", dir.join("ice40.json").display()), "ice40.stat")?;
     // The last "Number of cells" is the whole hierarchy's.
     let cells = generic
         .lines()
@@ -115,4 +125,80 @@ pub fn cost(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Cost> {
     };
     std::fs::write(&file, serde_json::to_string(&c)?)?;
     Ok(c)
+}
+
+/// The iCE40 part nextpnr places on: the largest with DSP blocks.
+pub const FMAX_DEVICE: [&str; 4] = ["--up5k", "--package", "sg48", "UP5K-SG48"];
+
+/// Why `--fmax` cannot run on this machine, if it cannot.
+pub fn fmax_unavailable() -> Option<String> {
+    match Command::new("nextpnr-ice40").arg("--version").output() {
+        Ok(o) if o.status.success() => None,
+        _ => Some("nextpnr-ice40 not found (apt-get install nextpnr-ice40)".into()),
+    }
+}
+
+/// The maximum clock frequency (MHz) nextpnr-ice40 reports for `cfg` placed
+/// and routed on [`FMAX_DEVICE`], after [`cost`] (whose netlist it reads),
+/// cached beside it. `Ok(Err(reason))` when nextpnr cannot place the design
+/// (too large for the part, too many pins): the reason is its last error line.
+///
+/// # Errors
+/// nextpnr not runnable, or the synthesis netlist missing.
+pub fn fmax(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Result<f64, String>> {
+    let k = key(cfg)?;
+    let file = cache.join(format!("{k}.fmax.json"));
+    if let Ok(text) = std::fs::read_to_string(&file) {
+        if let Ok(r) = serde_json::from_str::<Result<f64, String>>(&text) {
+            return Ok(r);
+        }
+    }
+    let netlist = cache.join(&k).join("ice40.json");
+    if !netlist.exists() {
+        // Synthesised before netlists were kept: synthesise again.
+        let _ = std::fs::remove_file(cache.join(format!("{k}.json")));
+        cost(cfg, cache)?;
+    }
+    let out = Command::new("nextpnr-ice40")
+        .args(&FMAX_DEVICE[..3])
+        .args(["--json", &netlist.display().to_string(), "--freq", "1", "--timing-allow-fail", "--seed", "1", "-q"])
+        .output()
+        .context("running nextpnr-ice40")?;
+    let log = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    let r = match parse_fmax(&log) {
+        Some(f) if out.status.success() => Ok(f),
+        _ => Err(log
+            .lines()
+            .filter(|l| l.contains("ERROR"))
+            .next_back()
+            .map(|l| format!("nextpnr-ice40 ({}): {}", FMAX_DEVICE[3], l.trim()))
+            .unwrap_or_else(|| format!("nextpnr-ice40 failed ({})", out.status))),
+    };
+    std::fs::write(&file, serde_json::to_string(&r)?)?;
+    Ok(r)
+}
+
+/// The lowest "Max frequency for clock" nextpnr printed (its final report
+/// comes last, so the last line per clock wins).
+fn parse_fmax(log: &str) -> Option<f64> {
+    let mut last = std::collections::BTreeMap::new();
+    for l in log.lines().filter(|l| l.contains("Max frequency for clock")) {
+        let clock = l.split('\'').nth(1).unwrap_or("").to_string();
+        let mhz = l.split(':').nth(2).and_then(|r| r.split_whitespace().next()).and_then(|n| n.parse::<f64>().ok());
+        if let Some(m) = mhz {
+            last.insert(clock, m);
+        }
+    }
+    last.values().copied().reduce(f64::min)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn fmax_is_the_last_report_of_the_slowest_clock() {
+        let log = "Info: Max frequency for clock 'clk_i$SB_IO_IN_$glb_clk': 20.10 MHz (PASS at 1.00 MHz)\n\
+                   Info: Max frequency for clock 'clk_i$SB_IO_IN_$glb_clk': 24.73 MHz (PASS at 1.00 MHz)\n";
+        assert_eq!(super::parse_fmax(log), Some(24.73));
+        assert_eq!(super::parse_fmax("ERROR: no"), None);
+    }
 }

@@ -9,10 +9,14 @@ mod cmd_golden;
 mod cmd_hdl_params;
 mod cmd_paper;
 mod cmd_run;
+mod cmd_search;
 mod cmd_simulate;
 mod cost;
+mod estimate;
 mod hexwords;
 mod plots;
+mod search;
+mod tb_run;
 mod toml_file;
 mod trace_io;
 

@@ -75,6 +75,13 @@ pub struct Prepared {
     traces: Vec<crate::sensor::Simulated>,
 }
 
+impl Prepared {
+    /// The simulated traces, in the order of the set.
+    pub fn traces(&self) -> &[crate::sensor::Simulated] {
+        &self.traces
+    }
+}
+
 /// Simulates every trace once.
 ///
 /// # Errors
@@ -84,50 +91,90 @@ pub fn prepare(set: &[EvalTrace]) -> Result<Prepared, ModelError> {
     Ok(Prepared { traces })
 }
 
-/// Scores a configuration.
+/// One trace's share of an [`Accuracy`]: traces can be scored in any order
+/// (or in parallel) and merged.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Partial {
+    max_deg: f64,
+    sq: f64,
+    n: usize,
+    offset_err_lsb: f64,
+    gain_err: f64,
+    convergence_samples: u64,
+    unconverged: usize,
+}
+
+impl Partial {
+    /// Both shares together.
+    pub fn merge(self, o: Partial) -> Partial {
+        Partial {
+            max_deg: self.max_deg.max(o.max_deg),
+            sq: self.sq + o.sq,
+            n: self.n + o.n,
+            offset_err_lsb: self.offset_err_lsb.max(o.offset_err_lsb),
+            gain_err: self.gain_err.max(o.gain_err),
+            convergence_samples: self.convergence_samples.max(o.convergence_samples),
+            unconverged: self.unconverged + o.unconverged,
+        }
+    }
+
+    /// The accuracy over every merged trace.
+    pub fn finish(self) -> Accuracy {
+        Accuracy {
+            max_deg: self.max_deg,
+            rms_deg: if self.n > 0 { (self.sq / self.n as f64).sqrt() } else { f64::NAN },
+            offset_err_lsb: self.offset_err_lsb,
+            gain_err: self.gain_err,
+            convergence_samples: self.convergence_samples,
+            unconverged: self.unconverged,
+        }
+    }
+}
+
+/// Scores a configuration on one simulated trace.
+///
+/// # Errors
+/// An invalid configuration.
+pub fn trace_accuracy(cfg: &PipelineConfig, sim: &crate::sensor::Simulated) -> Result<Partial, ModelError> {
+    let lsb = cfg.lsb_v();
+    let mut a = Partial::default();
+    let run = eval::run_fixed(&sim.trace, cfg)?;
+    let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
+    let from = match run.run.converged_at {
+        Some(c) => c as usize,
+        None => {
+            a.unconverged = 1;
+            0
+        }
+    };
+    a.convergence_samples = run.run.converged_at.unwrap_or(sim.trace.len() as u64);
+    for (o, &t) in run.run.outputs.iter().zip(truth).skip(from) {
+        let e = wrap_err_deg(o.theta_deg, t);
+        a.max_deg = a.max_deg.max(e.abs());
+        a.sq += e * e;
+        a.n += 1;
+    }
+    let last = sim.trace.len().saturating_sub(1);
+    let f = run.run.factors;
+    let tr = &sim.truth;
+    if !tr.offset1_v.is_empty() {
+        let d1 = (f.offset1_v - tr.offset1_v[last]).abs() / lsb;
+        let d2 = (f.offset2_v - tr.offset2_v[last]).abs() / lsb;
+        let (a1, a2) = f.amplitudes_v();
+        a.offset_err_lsb = d1.max(d2);
+        a.gain_err = ((a1 / a2) / (tr.amplitude1_v[last] / tr.amplitude2_v[last]) - 1.0).abs();
+    }
+    Ok(a)
+}
+
+/// Scores a configuration over every trace of a set, one after the other.
 ///
 /// # Errors
 /// An invalid configuration.
 pub fn accuracy(cfg: &PipelineConfig, p: &Prepared) -> Result<Accuracy, ModelError> {
-    let lsb = cfg.lsb_v();
-    let mut a = Accuracy {
-        max_deg: 0.0,
-        rms_deg: 0.0,
-        offset_err_lsb: 0.0,
-        gain_err: 0.0,
-        convergence_samples: 0,
-        unconverged: 0,
-    };
-    let (mut sq, mut n) = (0.0, 0usize);
+    let mut a = Partial::default();
     for sim in &p.traces {
-        let run = eval::run_fixed(&sim.trace, cfg)?;
-        let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
-        let from = match run.run.converged_at {
-            Some(c) => c as usize,
-            None => {
-                a.unconverged += 1;
-                0
-            }
-        };
-        a.convergence_samples = a.convergence_samples.max(run.run.converged_at.unwrap_or(sim.trace.len() as u64));
-        for (o, &t) in run.run.outputs.iter().zip(truth).skip(from) {
-            let e = wrap_err_deg(o.theta_deg, t);
-            a.max_deg = a.max_deg.max(e.abs());
-            sq += e * e;
-            n += 1;
-        }
-        let last = sim.trace.len().saturating_sub(1);
-        let f = run.run.factors;
-        let tr = &sim.truth;
-        if !tr.offset1_v.is_empty() {
-            let d1 = (f.offset1_v - tr.offset1_v[last]).abs() / lsb;
-            let d2 = (f.offset2_v - tr.offset2_v[last]).abs() / lsb;
-            let (a1, a2) = f.amplitudes_v();
-            let g = ((a1 / a2) / (tr.amplitude1_v[last] / tr.amplitude2_v[last]) - 1.0).abs();
-            a.offset_err_lsb = a.offset_err_lsb.max(d1).max(d2);
-            a.gain_err = a.gain_err.max(g);
-        }
+        a = a.merge(trace_accuracy(cfg, sim)?);
     }
-    a.rms_deg = if n > 0 { (sq / n as f64).sqrt() } else { f64::NAN };
-    Ok(a)
+    Ok(a.finish())
 }

@@ -1,0 +1,187 @@
+//! `amrcomp explore --target-error DEG --out DIR [--sweep SWEEP.toml]`: runs
+//! the search of [`crate::search`], verifies its result, prints the
+//! configuration as TOML on standard output (and nothing else there) and
+//! leaves the trail in DIR (config.toml, trail.csv, search.md, vectors/).
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::Path;
+
+use amrcomp_model::explore;
+use anyhow::Context;
+
+use crate::cmd_explore::{eval_set, load_sweep, values, Evaluation, ExploreArgs};
+use crate::search::{default_knobs, trail_csv, Found, Knob, Search};
+use crate::{cost, estimate, tb_run, trace_io, InputError};
+
+/// Samples per trace of the verification's full evaluation (each trace at
+/// most its own length).
+const VERIFY_SAMPLES: usize = 1_000_000;
+/// Added to every noise seed of the full evaluation.
+const VERIFY_RESEED: u64 = 0x5eed;
+/// The stress trace the co-simulation replays.
+const COSIM_TRACE: &str = "varying-reversing-25pct";
+
+/// The search space: the default one, or the sweep's `[vary]` fields, each
+/// over its listed values' span, in the default's direction.
+fn knobs(vary: &BTreeMap<String, crate::cmd_explore::Values>, sweep: &Path) -> Result<Vec<Knob>, InputError> {
+    let all = default_knobs();
+    if vary.is_empty() {
+        return Ok(all);
+    }
+    let mut out = Vec::new();
+    for (name, v) in vary {
+        let bad = |m: String| InputError(format!("{}: vary.{name}: {m}", sweep.display()));
+        let Some(k) = all.iter().find(|k| &k.field == name) else {
+            let names: Vec<&str> = all.iter().map(|k| k.field.as_str()).collect();
+            return Err(bad(format!("not a word length the search narrows (one of {})", names.join(", "))));
+        };
+        let vs = values(name, v).map_err(|e| InputError(format!("{}: {e}", sweep.display())))?;
+        let (lo, hi) = (vs.iter().copied().min().unwrap_or(0), vs.iter().copied().max().unwrap_or(0));
+        out.push(if k.narrow < k.wide {
+            Knob { field: name.clone(), wide: hi, narrow: lo }
+        } else {
+            Knob { field: name.clone(), wide: lo, narrow: hi }
+        });
+    }
+    Ok(out)
+}
+
+/// Runs the search command.
+///
+/// # Errors
+/// Bad input ([`InputError`]), no configuration meeting the target, or a
+/// failed verification.
+pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
+    if !(target.is_finite() && target > 0.0) {
+        return Err(InputError(format!("--target-error: {target} is not a positive angle in degrees")).into());
+    }
+    let (evaluation, base, vary, origin) = match a.sweep.as_deref() {
+        Some(p) => {
+            let s = load_sweep(p)?;
+            (s.evaluation, s.base, s.vary, p.to_path_buf())
+        }
+        None => (Evaluation::default(), BTreeMap::new(), BTreeMap::new(), Path::new("sweep.toml").to_path_buf()),
+    };
+    let knobs = knobs(&vary, &origin)?;
+    if let Some(k) = knobs.iter().find(|k| base.contains_key(&k.field)) {
+        return Err(InputError(format!("{}: base.{}: also a searched field", origin.display(), k.field)).into());
+    }
+    if let Some(why) = cost::unavailable() {
+        anyhow::bail!("the search ranks candidates by a Yosys estimate: {why}");
+    }
+    let set = eval_set(&evaluation, &origin, evaluation.samples, 0)?;
+    let vset = eval_set(&evaluation, &origin, VERIFY_SAMPLES.max(evaluation.samples), VERIFY_RESEED)?;
+    let bad = |e: amrcomp_model::ModelError| InputError(format!("{}: evaluation: {e}", origin.display()));
+    let prepared = explore::prepare(&set).map_err(bad)?;
+    let vprepared = explore::prepare(&vset).map_err(bad)?;
+    std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create folder", a.out.display()))?;
+    eprintln!(
+        "search: target {target}°, {} traces of up to {} samples, {} fields",
+        set.len(),
+        evaluation.samples,
+        knobs.len()
+    );
+    let search = Search { target_deg: target, base, knobs, set: &prepared, verify_set: &vprepared, cache: &a.cache };
+    let found = search.run()?;
+    trace_io::write_atomically(&a.out.join("trail.csv"), |w| w.write_all(trail_csv(&found.trail).as_bytes()))?;
+    let toml = format!(
+        "# amrcomp explore --target-error {target}: max error {:.5}° (full evaluation {:.5}°)\n{}",
+        found.accuracy.max_deg,
+        found.verified.max_deg,
+        toml::to_string(&found.config)?
+    );
+    trace_io::write_atomically(&a.out.join("config.toml"), |w| w.write_all(toml.as_bytes()))?;
+
+    // The silicon cost of the start and the result.
+    let est_start = estimate::estimate(&search_config(&found.start)?, &a.cache)?;
+    let est = estimate::estimate(&found.config, &a.cache)?;
+    let synth = if a.no_synth {
+        Err("skipped (--no-synth)".to_string())
+    } else {
+        eprintln!("search: synthesising the result (minutes; cached in {}/)", a.cache.display());
+        cost::cost(&found.config, &a.cache).map_err(|e| format!("{e:#}"))
+    };
+
+    // Co-simulation: golden vectors of one stress trace through the RTL.
+    let cosim = if a.no_cosim {
+        Err("skipped (--no-cosim)".to_string())
+    } else if let Some(why) = tb_run::unavailable() {
+        anyhow::bail!(
+            "co-simulation of the result: {why} (or pass --no-cosim); the result is in {}/config.toml",
+            a.out.display()
+        );
+    } else {
+        let i = vset.iter().position(|t| t.name == COSIM_TRACE).unwrap_or(0);
+        let sim = &vprepared.traces()[i];
+        let adc = found.config.adc();
+        let codes: Vec<(i64, i64)> =
+            sim.trace.vout1.iter().zip(&sim.trace.vout2).map(|(&x, &y)| (adc.code(x), adc.code(y))).collect();
+        let vectors = a.out.join("vectors");
+        crate::cmd_golden::write_vectors(&codes, &found.config, &vectors)?;
+        eprintln!("search: co-simulating {} samples of {} under Verilator", codes.len(), vset[i].name);
+        let n = tb_run::check(&found.config, &vectors, codes.len(), &a.out.join("tb"))
+            .with_context(|| format!("co-simulation of the result ({}/config.toml)", a.out.display()))?;
+        Ok((n, vset[i].name.clone()))
+    };
+    let md = report(target, &found, est_start, est, &synth, &cosim);
+    trace_io::write_atomically(&a.out.join("search.md"), |w| w.write_all(md.as_bytes()))?;
+    eprintln!("search: done; trail and report in {}/", a.out.display());
+    print!("{toml}");
+    Ok(())
+}
+
+fn search_config(point: &BTreeMap<String, u32>) -> anyhow::Result<amrcomp_model::fxp::PipelineConfig> {
+    crate::cmd_explore::with_fields(point).map_err(anyhow::Error::msg)
+}
+
+fn report(
+    target: f64,
+    f: &Found,
+    est_start: estimate::Estimate,
+    est: estimate::Estimate,
+    synth: &Result<cost::Cost, String>,
+    cosim: &Result<(usize, String), String>,
+) -> String {
+    let mut md = String::new();
+    let _ = writeln!(md, "# Target-error search: {target}°\n");
+    let _ = writeln!(md, "{} evaluations (trail.csv). Result in config.toml.\n", f.trail.len());
+    let _ = writeln!(md, "| | start | result |\n|---|---|---|");
+    for (k, v) in &f.fields {
+        if let Some(s) = f.start.get(k) {
+            if s != v || !f.order.iter().any(|(n, _)| n == k) {
+                let _ = writeln!(md, "| {k} | {s} | {v} |");
+            }
+        }
+    }
+    let _ = writeln!(md, "| max error (search set) | {:.5}° | {:.5}° |", f.start_accuracy.max_deg, f.accuracy.max_deg);
+    let _ = writeln!(md, "| rms error (search set) | {:.5}° | {:.5}° |", f.start_accuracy.rms_deg, f.accuracy.rms_deg);
+    let _ = writeln!(md, "| max error (full evaluation) | | {:.5}° |", f.verified.max_deg);
+    let _ = writeln!(md, "| estimated LUT4 equivalents | {} | {} |", est_start.lut4, est.lut4);
+    let _ = writeln!(md, "| estimated flip-flops | {} | {} |", est_start.ff, est.ff);
+    match synth {
+        Ok(c) => {
+            let _ = writeln!(
+                md,
+                "\nsynth_ice40 -dsp of the result: {} LUT4, {} carry, {} flip-flops, {} DSP; generic synth {} cells.",
+                c.lut4, c.carry, c.ff, c.dsp, c.cells
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(md, "\nSynthesis of the result: {e}.");
+        }
+    }
+    match cosim {
+        Ok((n, name)) => {
+            let _ = writeln!(md, "\nCo-simulation: RTL matched the model on all {n} samples of `{name}` (Verilator).");
+        }
+        Err(e) => {
+            let _ = writeln!(md, "\nCo-simulation: {e}.");
+        }
+    }
+    let _ = writeln!(md, "\nField order (estimated saving over its whole range):\n");
+    for (k, s) in &f.order {
+        let _ = writeln!(md, "- {k}: {s} LUT4 equivalents");
+    }
+    md
+}

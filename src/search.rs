@@ -1,0 +1,397 @@
+//! `amrcomp explore --target-error DEG`: the cheapest configuration whose
+//! worst-case angle error over the evaluation set stays under DEG, found as
+//! MATLAB's `fxpopt` does, by narrowing one word length at a time from a wide
+//! start (docs/exploration.md, "Target-error search").
+//!
+//! 1. Order: each word-length field's area saving (the Yosys estimate of
+//!    [`crate::estimate`]) from the wide start to its narrow end; largest first.
+//! 2. Floors: per field, alone, the narrowest value that still meets the
+//!    target (binary search, the others wide). No joint solution goes lower.
+//! 3. Rounds: in that order, each field one step narrower if the whole
+//!    configuration still meets the target; a field that fails is frozen;
+//!    until a round changes nothing. Small steps in turn spread the error
+//!    budget over the fields instead of spending it on the first.
+//! 4. Verification: a full evaluation (longer traces, fresh noise seeds),
+//!    widening the latest narrowed fields again while it fails; then the
+//!    synthesis counts and a co-simulation of the RTL against the model.
+
+use std::collections::{BTreeMap, HashMap};
+use std::fmt::Write as _;
+use std::path::Path;
+use std::sync::Mutex;
+
+use amrcomp_model::explore::{self, Accuracy, Partial, Prepared};
+use amrcomp_model::fxp::PipelineConfig;
+use rayon::prelude::*;
+
+use crate::cmd_explore::with_fields;
+
+/// A word-length field the search narrows, from `wide` towards `narrow`
+/// (which may be the larger number: more dropped bits are narrower).
+#[derive(Clone, Debug)]
+pub struct Knob {
+    pub field: String,
+    pub wide: u32,
+    pub narrow: u32,
+}
+
+impl Knob {
+    fn new(field: &str, wide: u32, narrow: u32) -> Knob {
+        Knob { field: field.to_string(), wide, narrow }
+    }
+
+    /// The values from wide to narrow.
+    fn values(&self) -> Vec<u32> {
+        if self.narrow <= self.wide {
+            (self.narrow..=self.wide).rev().collect()
+        } else {
+            (self.wide..=self.narrow).collect()
+        }
+    }
+}
+
+/// The default search space: every word length of the pipeline, from a wide
+/// start (at least the default's precision everywhere) to the narrowest
+/// value the configuration allows. Algorithm parameters (window, smoothing,
+/// thresholds) are not word lengths and stay as configured.
+pub fn default_knobs() -> Vec<Knob> {
+    vec![
+        Knob::new("offset_frac_bits", 12, 0),
+        Knob::new("comp_frac_bits", 8, 0),
+        Knob::new("est_drop_bits", 0, 16),
+        Knob::new("gain_frac_bits", 26, 8),
+        Knob::new("t_frac_bits", 26, 8),
+        Knob::new("r_frac_bits", 6, 0),
+        Knob::new("div_frac_bits", 22, 4),
+        Knob::new("axis_frac_bits", 10, 0),
+        Knob::new("cordic_iterations", 26, 4),
+        Knob::new("cordic_guard_bits", 8, 0),
+        Knob::new("angle_bits", 24, 8),
+    ]
+}
+
+/// What the search is given.
+pub struct Search<'a> {
+    pub target_deg: f64,
+    /// Fields fixed over the defaults.
+    pub base: BTreeMap<String, u32>,
+    pub knobs: Vec<Knob>,
+    /// The evaluation set the search scores on.
+    pub set: &'a Prepared,
+    /// The full evaluation set of the verification.
+    pub verify_set: &'a Prepared,
+    pub cache: &'a Path,
+}
+
+/// One evaluation on the trail.
+#[derive(Clone, Debug)]
+pub struct Step {
+    pub phase: &'static str,
+    pub field: String,
+    pub value: u32,
+    pub max_deg: f64,
+    pub rms_deg: f64,
+    pub unconverged: usize,
+    pub ok: bool,
+    pub note: String,
+}
+
+/// The search's result.
+pub struct Found {
+    pub fields: BTreeMap<String, u32>,
+    pub config: PipelineConfig,
+    pub accuracy: Accuracy,
+    pub verified: Accuracy,
+    pub start: BTreeMap<String, u32>,
+    pub start_accuracy: Accuracy,
+    pub order: Vec<(String, i64)>,
+    pub trail: Vec<Step>,
+}
+
+/// Why a search ends without a result.
+#[derive(Debug)]
+pub struct NoSolution(pub String);
+
+impl std::fmt::Display for NoSolution {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for NoSolution {}
+
+/// Scores over the traces of a set in parallel.
+fn score(cfg: &PipelineConfig, p: &Prepared) -> Result<Accuracy, String> {
+    p.traces()
+        .par_iter()
+        .map(|s| explore::trace_accuracy(cfg, s).map_err(|e| e.to_string()))
+        .try_reduce(Partial::default, |a, b| Ok(a.merge(b)))
+        .map(Partial::finish)
+}
+
+impl Search<'_> {
+    fn meets(&self, a: &Accuracy) -> bool {
+        a.unconverged == 0 && a.max_deg <= self.target_deg
+    }
+
+    fn point(&self, knobs: &BTreeMap<String, u32>) -> BTreeMap<String, u32> {
+        let mut p = self.base.clone();
+        p.extend(knobs.iter().map(|(k, v)| (k.clone(), *v)));
+        p
+    }
+
+    fn config(&self, point: &BTreeMap<String, u32>) -> Result<PipelineConfig, String> {
+        let c = with_fields(point)?;
+        c.validate().map_err(|e| e.to_string())?;
+        Ok(c)
+    }
+
+    /// Runs the search.
+    ///
+    /// # Errors
+    /// [`NoSolution`] when even the wide start misses the target; a failed
+    /// evaluation or estimate otherwise.
+    pub fn run(&self) -> anyhow::Result<Found> {
+        let memo: Mutex<HashMap<BTreeMap<String, u32>, Result<Accuracy, String>>> = Mutex::new(HashMap::new());
+        let trail: Mutex<Vec<Step>> = Mutex::new(Vec::new());
+        // Scores a point (memoised) and puts it on the trail.
+        let eval = |phase: &'static str, field: &str, point: &BTreeMap<String, u32>, par: bool| -> bool {
+            let known = memo.lock().map(|m| m.get(point).cloned()).unwrap_or(None);
+            let r = known.unwrap_or_else(|| {
+                let r = self.config(point).and_then(|c| {
+                    if par {
+                        score(&c, self.set)
+                    } else {
+                        explore::accuracy(&c, self.set).map_err(|e| e.to_string())
+                    }
+                });
+                if let Ok(mut m) = memo.lock() {
+                    m.insert(point.clone(), r.clone());
+                }
+                r
+            });
+            let ok = r.as_ref().is_ok_and(|a| self.meets(a));
+            let step = match &r {
+                Ok(a) => Step {
+                    phase,
+                    field: field.to_string(),
+                    value: point.get(field).copied().unwrap_or(0),
+                    max_deg: a.max_deg,
+                    rms_deg: a.rms_deg,
+                    unconverged: a.unconverged,
+                    ok,
+                    note: String::new(),
+                },
+                Err(e) => Step {
+                    phase,
+                    field: field.to_string(),
+                    value: point.get(field).copied().unwrap_or(0),
+                    max_deg: f64::NAN,
+                    rms_deg: f64::NAN,
+                    unconverged: 0,
+                    ok: false,
+                    note: e.clone(),
+                },
+            };
+            if let Ok(mut t) = trail.lock() {
+                t.push(step);
+            }
+            ok
+        };
+        let wide: BTreeMap<String, u32> = self.knobs.iter().map(|k| (k.field.clone(), k.wide)).collect();
+        let start = self.point(&wide);
+        let start_cfg = self.config(&start).map_err(|e| NoSolution(format!("the wide start is invalid: {e}")))?;
+        let start_acc = score(&start_cfg, self.set).map_err(anyhow::Error::msg)?;
+        if !self.meets(&start_acc) {
+            return Err(NoSolution(format!(
+                "even the wide start misses the target: max error {:.5}° ({} traces unconverged) > {}°",
+                start_acc.max_deg, start_acc.unconverged, self.target_deg
+            ))
+            .into());
+        }
+        eprintln!("search: wide start {:.5}° (target {}°)", start_acc.max_deg, self.target_deg);
+
+        // 1. Order by the estimated saving of each field's whole range.
+        let base_est = crate::estimate::estimate(&start_cfg, self.cache)?;
+        let mut order: Vec<(Knob, i64)> = Vec::new();
+        for k in &self.knobs {
+            let mut p = wide.clone();
+            p.insert(k.field.clone(), k.narrow);
+            let saving = match self.config(&self.point(&p)) {
+                Ok(c) => base_est.lut4 as i64 - crate::estimate::estimate(&c, self.cache)?.lut4 as i64,
+                // The narrow end is invalid: price the narrowest valid value.
+                Err(_) => {
+                    let mut best = 0;
+                    for v in k.values().into_iter().rev() {
+                        p.insert(k.field.clone(), v);
+                        if let Ok(c) = self.config(&self.point(&p)) {
+                            best = base_est.lut4 as i64 - crate::estimate::estimate(&c, self.cache)?.lut4 as i64;
+                            break;
+                        }
+                    }
+                    best
+                }
+            };
+            order.push((k.clone(), saving));
+        }
+        order.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.field.cmp(&b.0.field)));
+        eprintln!(
+            "search: order {}",
+            order.iter().map(|(k, s)| format!("{} ({s} LUT4)", k.field)).collect::<Vec<_>>().join(", ")
+        );
+
+        // 2. Per-field floors, the fields in parallel.
+        let floors: Vec<usize> = order
+            .par_iter()
+            .map(|(k, _)| {
+                let vals = k.values();
+                let at = |i: usize| {
+                    let mut p = wide.clone();
+                    p.insert(k.field.clone(), vals[i]);
+                    eval("floor", &k.field, &self.point(&p), false)
+                };
+                let (mut lo, mut hi) = (0, vals.len() - 1);
+                if at(hi) {
+                    return hi;
+                }
+                while hi - lo > 1 {
+                    let mid = (lo + hi) / 2;
+                    if at(mid) {
+                        lo = mid
+                    } else {
+                        hi = mid
+                    }
+                }
+                lo
+            })
+            .collect();
+
+        // 3. Rounds of one step per field.
+        let mut cur = wide.clone();
+        let mut idx = vec![0usize; order.len()];
+        let mut frozen: Vec<bool> = floors.iter().map(|&f| f == 0).collect();
+        loop {
+            let mut changed = false;
+            for (j, (k, _)) in order.iter().enumerate() {
+                if frozen[j] {
+                    continue;
+                }
+                let vals = k.values();
+                let mut cand = cur.clone();
+                cand.insert(k.field.clone(), vals[idx[j] + 1]);
+                if eval("round", &k.field, &self.point(&cand), true) {
+                    cur = cand;
+                    idx[j] += 1;
+                    changed = true;
+                    if idx[j] == floors[j] {
+                        frozen[j] = true;
+                    }
+                } else {
+                    frozen[j] = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        eprintln!("search: narrowed to {cur:?}");
+
+        // 4. Full evaluation; while it fails, widen by one step the field
+        //    whose widening helps most: the cheapest that passes, else the
+        //    one with the lowest error.
+        let mut verified;
+        loop {
+            let c = self.config(&self.point(&cur)).map_err(anyhow::Error::msg)?;
+            verified = score(&c, self.verify_set).map_err(anyhow::Error::msg)?;
+            let ok = self.meets(&verified);
+            push(&trail, "verify", "", 0, &verified, ok, "full evaluation");
+            if ok {
+                break;
+            }
+            let tries: Vec<(usize, BTreeMap<String, u32>, Accuracy)> = (0..order.len())
+                .into_par_iter()
+                .filter(|&j| idx[j] > 0)
+                .filter_map(|j| {
+                    let mut p = cur.clone();
+                    p.insert(order[j].0.field.clone(), order[j].0.values()[idx[j] - 1]);
+                    let c = self.config(&self.point(&p)).ok()?;
+                    let a = explore::accuracy(&c, self.verify_set).ok()?;
+                    Some((j, p, a))
+                })
+                .collect();
+            for (j, p, a) in &tries {
+                let f = &order[*j].0.field;
+                push(&trail, "widen", f, p[f], a, self.meets(a), "full evaluation");
+            }
+            let mut passing = Vec::new();
+            for (j, p, a) in tries.iter().filter(|t| self.meets(&t.2)) {
+                let e =
+                    crate::estimate::estimate(&self.config(&self.point(p)).map_err(anyhow::Error::msg)?, self.cache)?;
+                passing.push((e, *j, p, a));
+            }
+            passing.sort_by_key(|p| p.0);
+            let pick = match passing.first() {
+                Some((_, j, p, _)) => Some((*j, (*p).clone())),
+                None => {
+                    tries.iter().min_by(|a, b| a.2.max_deg.total_cmp(&b.2.max_deg)).map(|(j, p, _)| (*j, p.clone()))
+                }
+            };
+            let Some((j, p)) = pick else {
+                return Err(NoSolution("the wide start fails the full evaluation".into()).into());
+            };
+            idx[j] -= 1;
+            cur = p;
+            let f = &order[j].0.field;
+            eprintln!("search: full evaluation {:.5}° fails; widening {f} to {}", verified.max_deg, cur[f]);
+        }
+        let fields = self.point(&cur);
+        let config = self.config(&fields).map_err(anyhow::Error::msg)?;
+        let accuracy = score(&config, self.set).map_err(anyhow::Error::msg)?;
+        let trail = trail.into_inner().unwrap_or_default();
+        Ok(Found {
+            fields,
+            config,
+            accuracy,
+            verified,
+            start,
+            start_accuracy: start_acc,
+            order: order.into_iter().map(|(k, s)| (k.field, s)).collect(),
+            trail,
+        })
+    }
+}
+
+fn push(trail: &Mutex<Vec<Step>>, phase: &'static str, field: &str, value: u32, a: &Accuracy, ok: bool, note: &str) {
+    if let Ok(mut t) = trail.lock() {
+        t.push(Step {
+            phase,
+            field: field.to_string(),
+            value,
+            max_deg: a.max_deg,
+            rms_deg: a.rms_deg,
+            unconverged: a.unconverged,
+            ok,
+            note: note.to_string(),
+        });
+    }
+}
+
+/// The trail as CSV.
+pub fn trail_csv(trail: &[Step]) -> String {
+    let mut s = String::from("eval,phase,field,value,max_deg,rms_deg,unconverged,meets_target,note\n");
+    for (i, t) in trail.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "{i},{},{},{},{:.6},{:.6},{},{},{}",
+            t.phase,
+            t.field,
+            t.value,
+            t.max_deg,
+            t.rms_deg,
+            t.unconverged,
+            t.ok,
+            t.note.replace(',', ";")
+        );
+    }
+    s
+}

@@ -1,0 +1,64 @@
+//! Runs the self-checking testbench `hdl/tb/tb_golden.sv` under Verilator on
+//! a folder of golden vectors, from the binary (what `scripts/tb` does from
+//! the shell): the co-simulation check of a configuration the search found.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use amrcomp_model::fxp::PipelineConfig;
+use anyhow::Context;
+
+fn hdl_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("hdl")
+}
+
+/// Why the check cannot run on this machine, if it cannot.
+pub fn unavailable() -> Option<String> {
+    match Command::new("verilator").arg("--version").output() {
+        Ok(o) if o.status.success() => None,
+        _ => Some("verilator not found (apt-get install verilator)".into()),
+    }
+}
+
+/// Builds the testbench for `cfg` in `work` and runs it on `vectors` (with
+/// random input gaps). Returns the number of samples that matched.
+///
+/// # Errors
+/// Verilator failing to build, or the testbench reporting a mismatch.
+pub fn check(cfg: &PipelineConfig, vectors: &Path, samples: usize, work: &Path) -> anyhow::Result<usize> {
+    std::fs::create_dir_all(work).with_context(|| format!("{}: cannot create", work.display()))?;
+    std::fs::write(work.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(cfg))?;
+    let mut rtl: Vec<PathBuf> = std::fs::read_dir(hdl_dir().join("rtl"))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "v"))
+        .collect();
+    rtl.sort();
+    let build = Command::new("verilator")
+        .args(["--binary", "-O3", "-Wno-fatal", "-Wno-lint", "-Wno-style", "--top-module", "tb_golden", "-o", "tbsim"])
+        .arg(format!("-I{}", work.display()))
+        .arg("--Mdir")
+        .arg(work.join("obj"))
+        .arg(hdl_dir().join("tb/tb_golden.sv"))
+        .args(&rtl)
+        .output()
+        .context("running verilator")?;
+    if !build.status.success() {
+        let log = String::from_utf8_lossy(&build.stderr);
+        anyhow::bail!("verilator build failed: {}", log.lines().find(|l| l.contains("%Error")).unwrap_or(""));
+    }
+    let run = Command::new(work.join("obj/tbsim"))
+        .arg(format!("+dir={}", vectors.display()))
+        .arg(format!("+n={samples}"))
+        .arg("+gaps=1")
+        .output()
+        .context("running the testbench")?;
+    let out = String::from_utf8_lossy(&run.stdout);
+    match out.lines().find_map(|l| l.strip_prefix("PASS ")) {
+        Some(n) => n.trim().parse().context("testbench PASS line"),
+        None => {
+            let first =
+                out.lines().find(|l| l.starts_with("MISMATCH") || l.starts_with("FAIL")).unwrap_or("no PASS line");
+            anyhow::bail!("co-simulation failed: {first}")
+        }
+    }
+}
