@@ -169,8 +169,7 @@ pub fn fmax(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Result<f64, St
         Some(f) if out.status.success() => Ok(f),
         _ => Err(log
             .lines()
-            .filter(|l| l.contains("ERROR"))
-            .next_back()
+            .rfind(|l| l.contains("ERROR"))
             .map(|l| format!("nextpnr-ice40 ({}): {}", FMAX_DEVICE[3], l.trim()))
             .unwrap_or_else(|| format!("nextpnr-ice40 failed ({})", out.status))),
     };
