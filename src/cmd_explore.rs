@@ -115,6 +115,8 @@ struct Row {
     fields: BTreeMap<String, u32>,
     #[serde(flatten)]
     acc: Accuracy,
+    /// The synthesis cache key (folder `--cache`/KEY holds the Yosys output).
+    config_hash: String,
     cost: Option<Cost>,
     fmax_mhz: Option<f64>,
     cost_note: Option<String>,
@@ -240,9 +242,10 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
         .collect();
     bar.finish_and_clear();
     let mut rows = Vec::new();
-    for (((i, p, _), acc), (cost, fmax_mhz, cost_note)) in valid.iter().zip(accs).zip(costs) {
+    for (((i, p, c), acc), (cost, fmax_mhz, cost_note)) in valid.iter().zip(accs).zip(costs) {
         let acc = acc.map_err(|e| anyhow::anyhow!("point {i}: {e}"))?;
-        rows.push(Row { point: *i, fields: p.clone(), acc, cost, fmax_mhz, cost_note });
+        let config_hash = cost::key(c)?;
+        rows.push(Row { point: *i, fields: p.clone(), acc, config_hash, cost, fmax_mhz, cost_note });
     }
     std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create folder", a.out.display()))?;
     write_outputs(&a.out, &axes, &rows, &rejected, set.len())?;
@@ -340,6 +343,7 @@ fn write_outputs(
             r.acc.convergence_samples,
             r.acc.unconverged
         );
+        let _ = write!(s, ",{}", r.config_hash);
         match r.cost {
             Some(c) => {
                 let _ = write!(s, ",{},{},{},{},{},", c.cells, c.lut4, c.carry, c.ff, c.dsp);
@@ -355,7 +359,7 @@ fn write_outputs(
         s
     };
     let header = format!(
-        "point,{},max_deg,rms_deg,offset_err_lsb,gain_err,convergence_samples,unconverged,cells,lut4,carry,ff,dsp,fmax_mhz,cost_note",
+        "point,{},max_deg,rms_deg,offset_err_lsb,gain_err,convergence_samples,unconverged,config_hash,cells,lut4,carry,ff,dsp,fmax_mhz,cost_note",
         names.join(",")
     );
     let csv = std::iter::once(header.clone()).chain(rows.iter().map(line)).collect::<Vec<_>>().join("\n") + "\n";

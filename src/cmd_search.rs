@@ -11,15 +11,17 @@ use amrcomp_model::explore;
 use anyhow::Context;
 
 use crate::cmd_explore::{eval_set, load_sweep, values, Evaluation, ExploreArgs};
-use crate::search::{default_knobs, trail_csv, Found, Knob, Search};
+use crate::search::{trail_csv, Found, Search};
 use crate::{cost, estimate, tb_run, trace_io, InputError};
+use amrcomp_model::explore::{default_knobs, Knob};
 
 /// Samples per trace of the verification's full evaluation (each trace at
 /// most its own length).
 const VERIFY_SAMPLES: usize = 1_000_000;
 /// Added to every noise seed of the full evaluation.
 const VERIFY_RESEED: u64 = 0x5eed;
-/// The stress trace the co-simulation replays.
+/// The stress trace the co-simulation replays, whatever the evaluation set:
+/// speed changes, reversals, stand-stills, drift and 25 % imbalance.
 const COSIM_TRACE: &str = "varying-reversing-25pct";
 
 /// The search space: the default one, or the sweep's `[vary]` fields, each
@@ -112,17 +114,20 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
             a.out.display()
         );
     } else {
-        let i = vset.iter().position(|t| t.name == COSIM_TRACE).unwrap_or(0);
-        let sim = &vprepared.traces()[i];
+        let spec = explore::default_set(VERIFY_SAMPLES)
+            .into_iter()
+            .find(|t| t.name == COSIM_TRACE)
+            .context("the co-simulation trace is in the stress set")?;
+        let sim = spec.spec.simulate().map_err(anyhow::Error::msg)?;
         let adc = found.config.adc();
         let codes: Vec<(i64, i64)> =
             sim.trace.vout1.iter().zip(&sim.trace.vout2).map(|(&x, &y)| (adc.code(x), adc.code(y))).collect();
         let vectors = a.out.join("vectors");
         crate::cmd_golden::write_vectors(&codes, &found.config, &vectors)?;
-        eprintln!("search: co-simulating {} samples of {} under Verilator", codes.len(), vset[i].name);
+        eprintln!("search: co-simulating {} samples of {COSIM_TRACE} under Verilator", codes.len());
         let n = tb_run::check(&found.config, &vectors, codes.len(), &a.out.join("tb"))
             .with_context(|| format!("co-simulation of the result ({}/config.toml)", a.out.display()))?;
-        Ok((n, vset[i].name.clone()))
+        Ok((n, COSIM_TRACE.to_string()))
     };
     let md = report(target, &found, est_start, est, &synth, &cosim);
     trace_io::write_atomically(&a.out.join("search.md"), |w| w.write_all(md.as_bytes()))?;

@@ -21,12 +21,23 @@ pub struct Cost {
     pub dsp: u64,
 }
 
+/// The program to run for an EDA tool: `name`, or the value of
+/// `AMRCOMP_<NAME>` (upper case, `-` as `_`) when set, e.g.
+/// `AMRCOMP_NEXTPNR_ICE40=/opt/bin/nextpnr-ice40`.
+pub fn tool(name: &str) -> String {
+    std::env::var(format!("AMRCOMP_{}", name.to_uppercase().replace('-', "_"))).unwrap_or_else(|_| name.to_string())
+}
+
 /// The RTL folder (`hdl/rtl` of this repository).
 pub fn rtl_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("hdl/rtl")
 }
 
-fn sources() -> anyhow::Result<Vec<PathBuf>> {
+/// Every RTL source (`hdl/rtl/*.v`), sorted.
+///
+/// # Errors
+/// The RTL folder unreadable.
+pub fn sources() -> anyhow::Result<Vec<PathBuf>> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(rtl_dir())
         .with_context(|| format!("{}: cannot list", rtl_dir().display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
@@ -73,9 +84,9 @@ fn count(stat: &str, cell: &str) -> u64 {
 
 /// Why costs are unavailable on this machine, if they are.
 pub fn unavailable() -> Option<String> {
-    match Command::new("yosys").arg("-V").output() {
+    match Command::new(tool("yosys")).arg("-V").output() {
         Ok(o) if o.status.success() => None,
-        _ => Some("yosys not found (apt-get install yosys)".into()),
+        _ => Some(format!("{} not found (apt-get install yosys)", tool("yosys"))),
     }
 }
 
@@ -97,7 +108,7 @@ pub fn cost(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Cost> {
     std::fs::write(dir.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(cfg))?;
     let read = read_command(&dir)?;
     let run = |script: &str, stat: &str| -> anyhow::Result<String> {
-        let out = Command::new("yosys")
+        let out = Command::new(tool("yosys"))
             .args(["-q", "-p", &format!("{read}; {script}; tee -q -o {} stat", dir.join(stat).display())])
             .output()
             .context("running yosys")?;
@@ -132,9 +143,9 @@ pub const FMAX_DEVICE: [&str; 4] = ["--up5k", "--package", "sg48", "UP5K-SG48"];
 
 /// Why `--fmax` cannot run on this machine, if it cannot.
 pub fn fmax_unavailable() -> Option<String> {
-    match Command::new("nextpnr-ice40").arg("--version").output() {
+    match Command::new(tool("nextpnr-ice40")).arg("--version").output() {
         Ok(o) if o.status.success() => None,
-        _ => Some("nextpnr-ice40 not found (apt-get install nextpnr-ice40)".into()),
+        _ => Some(format!("{} not found (apt-get install nextpnr-ice40)", tool("nextpnr-ice40"))),
     }
 }
 
@@ -159,7 +170,7 @@ pub fn fmax(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Result<f64, St
         let _ = std::fs::remove_file(cache.join(format!("{k}.json")));
         cost(cfg, cache)?;
     }
-    let out = Command::new("nextpnr-ice40")
+    let out = Command::new(tool("nextpnr-ice40"))
         .args(&FMAX_DEVICE[..3])
         .args(["--json", &netlist.display().to_string(), "--freq", "1", "--timing-allow-fail", "--seed", "1", "-q"])
         .output()

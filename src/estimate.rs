@@ -75,7 +75,7 @@ pub fn estimate(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Estimate> 
         crate::cost::read_command(&dir)?,
         netlist.display()
     );
-    let out = Command::new("yosys").args(["-q", "-p", &script]).output().context("running yosys")?;
+    let out = Command::new(crate::cost::tool("yosys")).args(["-q", "-p", &script]).output().context("running yosys")?;
     if !out.status.success() {
         anyhow::bail!("yosys failed: {}", String::from_utf8_lossy(&out.stderr).lines().last().unwrap_or(""));
     }

@@ -75,24 +75,29 @@ enum Cmd {
         /// Cache folder (results keyed by the header and RTL hash).
         #[arg(long, default_value = "target/explore-cache")]
         cache: PathBuf,
+        /// Print the fast area estimate the target-error search ranks by
+        /// (word-level Yosys netlist priced in LUT4 equivalents) instead.
+        #[arg(long)]
+        estimate: bool,
     },
 }
 
 /// `amrcomp synth`: the Yosys counts of one configuration.
-fn synth(config: Option<&std::path::Path>, cache: &std::path::Path) -> anyhow::Result<()> {
+fn synth(config: Option<&std::path::Path>, cache: &std::path::Path, estimate: bool) -> anyhow::Result<()> {
     let cfg = load_pipeline_config(config)?;
     if let Some(why) = cost::unavailable() {
         anyhow::bail!("{why}");
     }
+    let name = config.map_or("default".to_string(), |p| p.display().to_string());
+    if estimate {
+        let e = estimate::estimate(&cfg, cache)?;
+        println!("config {name}: estimate {} LUT4 equivalents (multipliers in LUTs), {} flip-flops", e.lut4, e.ff);
+        return Ok(());
+    }
     let c = cost::cost(&cfg, cache)?;
     println!(
         "config {}: synth cells {}; synth_ice40 -dsp: LUT4 {}, carry {}, flip-flops {}, DSP {}",
-        config.map_or("default".to_string(), |p| p.display().to_string()),
-        c.cells,
-        c.lut4,
-        c.carry,
-        c.ff,
-        c.dsp
+        name, c.cells, c.lut4, c.carry, c.ff, c.dsp
     );
     Ok(())
 }
@@ -122,7 +127,7 @@ fn main() -> ExitCode {
         Cmd::Config(a) => cmd_config::config(&a),
         Cmd::HdlParams(a) => cmd_hdl_params::hdl_params(&a),
         Cmd::Explore(a) => cmd_explore::explore(&a),
-        Cmd::Synth { config, cache } => synth(config.as_deref(), &cache),
+        Cmd::Synth { config, cache, estimate } => synth(config.as_deref(), &cache, estimate),
     };
     match res {
         Ok(()) => ExitCode::SUCCESS,

@@ -20,55 +20,11 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::sync::Mutex;
 
-use amrcomp_model::explore::{self, Accuracy, Partial, Prepared};
+use amrcomp_model::explore::{self, Accuracy, Knob, Partial, Prepared};
 use amrcomp_model::fxp::PipelineConfig;
 use rayon::prelude::*;
 
 use crate::cmd_explore::with_fields;
-
-/// A word-length field the search narrows, from `wide` towards `narrow`
-/// (which may be the larger number: more dropped bits are narrower).
-#[derive(Clone, Debug)]
-pub struct Knob {
-    pub field: String,
-    pub wide: u32,
-    pub narrow: u32,
-}
-
-impl Knob {
-    fn new(field: &str, wide: u32, narrow: u32) -> Knob {
-        Knob { field: field.to_string(), wide, narrow }
-    }
-
-    /// The values from wide to narrow.
-    fn values(&self) -> Vec<u32> {
-        if self.narrow <= self.wide {
-            (self.narrow..=self.wide).rev().collect()
-        } else {
-            (self.wide..=self.narrow).collect()
-        }
-    }
-}
-
-/// The default search space: every word length of the pipeline, from a wide
-/// start (at least the default's precision everywhere) to the narrowest
-/// value the configuration allows. Algorithm parameters (window, smoothing,
-/// thresholds) are not word lengths and stay as configured.
-pub fn default_knobs() -> Vec<Knob> {
-    vec![
-        Knob::new("offset_frac_bits", 12, 0),
-        Knob::new("comp_frac_bits", 8, 0),
-        Knob::new("est_drop_bits", 0, 16),
-        Knob::new("gain_frac_bits", 26, 8),
-        Knob::new("t_frac_bits", 26, 8),
-        Knob::new("r_frac_bits", 6, 0),
-        Knob::new("div_frac_bits", 22, 4),
-        Knob::new("axis_frac_bits", 10, 0),
-        Knob::new("cordic_iterations", 26, 4),
-        Knob::new("cordic_guard_bits", 8, 0),
-        Knob::new("angle_bits", 24, 8),
-    ]
-}
 
 /// What the search is given.
 pub struct Search<'a> {

@@ -14,9 +14,9 @@ fn hdl_dir() -> PathBuf {
 
 /// Why the check cannot run on this machine, if it cannot.
 pub fn unavailable() -> Option<String> {
-    match Command::new("verilator").arg("--version").output() {
+    match Command::new(crate::cost::tool("verilator")).arg("--version").output() {
         Ok(o) if o.status.success() => None,
-        _ => Some("verilator not found (apt-get install verilator)".into()),
+        _ => Some(format!("{} not found (apt-get install verilator)", crate::cost::tool("verilator"))),
     }
 }
 
@@ -28,12 +28,8 @@ pub fn unavailable() -> Option<String> {
 pub fn check(cfg: &PipelineConfig, vectors: &Path, samples: usize, work: &Path) -> anyhow::Result<usize> {
     std::fs::create_dir_all(work).with_context(|| format!("{}: cannot create", work.display()))?;
     std::fs::write(work.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(cfg))?;
-    let mut rtl: Vec<PathBuf> = std::fs::read_dir(hdl_dir().join("rtl"))?
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "v"))
-        .collect();
-    rtl.sort();
-    let build = Command::new("verilator")
+    let rtl = crate::cost::sources()?;
+    let build = Command::new(crate::cost::tool("verilator"))
         .args(["--binary", "-O3", "-Wno-fatal", "-Wno-lint", "-Wno-style", "--top-module", "tb_golden", "-o", "tbsim"])
         .arg(format!("-I{}", work.display()))
         .arg("--Mdir")

@@ -53,3 +53,115 @@ fn bad_sweeps_name_the_field() {
         assert!(e.contains("s.toml") && e.contains(want), "{text}: {e}");
     }
 }
+
+fn amrcomp_env(args: &[&str], env: (&str, &str)) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_amrcomp")).args(args).env(env.0, env.1).output().expect("run amrcomp")
+}
+
+#[test]
+fn missing_tools_leave_the_accuracy_sweep_running_and_say_why() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = sweep(dir.path(), "[vary]\nest_drop_bits = [2, 4]\n[evaluation]\nsamples = 120000\nstress = false\n");
+    let out = dir.path().join("x");
+    let o = amrcomp_env(
+        &["explore", "--sweep", &s, "--out", out.to_str().unwrap()],
+        ("AMRCOMP_YOSYS", "/nonexistent/yosys"),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 3, "{csv}");
+    assert!(csv.lines().skip(1).all(|l| l.ends_with("/nonexistent/yosys not found (apt-get install yosys)")), "{csv}");
+
+    // nextpnr missing: the synthesis counts (here from a seeded cache) stay,
+    // the Fmax column is empty and the note says why.
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let cache = dir.path().join("cache");
+    std::fs::create_dir_all(&cache).unwrap();
+    for p in v["points"].as_array().unwrap() {
+        let key = p["config_hash"].as_str().unwrap();
+        std::fs::write(cache.join(format!("{key}.json")), r#"{"cells":10,"lut4":7,"carry":3,"ff":2,"dsp":1}"#).unwrap();
+    }
+    let o = amrcomp_env(
+        &["explore", "--sweep", &s, "--out", out.to_str().unwrap(), "--fmax", "--cache", cache.to_str().unwrap()],
+        ("AMRCOMP_NEXTPNR_ICE40", "/nonexistent/nextpnr-ice40"),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    for l in csv.lines().skip(1) {
+        assert!(l.contains(",10,7,3,2,1,,fmax: /nonexistent/nextpnr-ice40 not found"), "{l}");
+    }
+}
+
+/// Every line of a printed configuration: a comment or `field = integer`.
+fn is_config_toml(text: &str) -> bool {
+    text.lines().filter(|l| !l.trim().is_empty() && !l.starts_with('#')).all(|l| {
+        let mut kv = l.split(" = ");
+        matches!((kv.next(), kv.next().map(|v| v.parse::<u64>())), (Some(_), Some(Ok(_))))
+    })
+}
+
+#[test]
+fn target_search_prints_only_a_verified_config_that_meets_the_target() {
+    use amrcomp_model::explore;
+    let dir = tempfile::tempdir().unwrap();
+    let s = sweep(
+        dir.path(),
+        "[vary]\ncordic_iterations = { from = 8, to = 20 }\nangle_bits = [12, 20]\n\
+         [evaluation]\nsamples = 120000\nstress = false\n",
+    );
+    let out = dir.path().join("search");
+    let o =
+        amrcomp(&["explore", "--target-error", "0.01", "--sweep", &s, "--out", out.to_str().unwrap(), "--no-synth"]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(is_config_toml(&stdout), "stdout holds only the config: {stdout}");
+    let cfg: amrcomp_model::fxp::PipelineConfig = toml::from_str(&stdout).unwrap();
+    cfg.validate().unwrap();
+    assert_eq!(std::fs::read_to_string(out.join("config.toml")).unwrap(), stdout);
+    assert!((8..=20).contains(&cfg.cordic_iterations) && (12..=20).contains(&cfg.angle_bits));
+    assert!(cfg.cordic_iterations < 20 || cfg.angle_bits < 20, "a 0.01° target leaves room to narrow: {cfg:?}");
+    // Fields not searched keep their defaults.
+    let d = amrcomp_model::fxp::PipelineConfig::default();
+    assert_eq!((cfg.comp_frac_bits, cfg.window_len), (d.comp_frac_bits, d.window_len));
+    // The result meets the target on the search set, scored independently.
+    let mut set = explore::default_set(120_000);
+    set.retain(|t| t.name.starts_with("paper-case"));
+    let a = explore::accuracy(&cfg, &explore::prepare(&set).unwrap()).unwrap();
+    assert!(a.max_deg <= 0.01 && a.unconverged == 0, "{a:?}");
+    // Each field stopped where one step narrower missed the target (on the
+    // search set, or in the full evaluation), or at the end of its range.
+    let trail = std::fs::read_to_string(out.join("trail.csv")).unwrap();
+    for (field, v, end) in [("cordic_iterations", cfg.cordic_iterations, 8), ("angle_bits", cfg.angle_bits, 12)] {
+        let missed = trail.lines().any(|l| {
+            let c: Vec<&str> = l.split(',').collect();
+            c.len() > 7 && c[2] == field && c[3].parse::<u32>().is_ok_and(|x| x < v) && c[7] == "false"
+        });
+        let widened = trail.lines().any(|l| l.contains(&format!(",widen,{field},{v},")));
+        assert!(v == end || missed || widened, "{field} = {v}: nothing narrower was refused\n{trail}");
+    }
+    let trail = std::fs::read_to_string(out.join("trail.csv")).unwrap();
+    assert!(trail.starts_with("eval,phase,field,value,max_deg") && trail.lines().count() > 5, "{trail}");
+    let md = std::fs::read_to_string(out.join("search.md")).unwrap();
+    assert!(md.contains("Co-simulation: RTL matched the model on all"), "{md}");
+}
+
+#[test]
+fn target_search_rejects_bad_input_and_says_when_no_config_exists() {
+    let dir = tempfile::tempdir().unwrap();
+    let o_dir = dir.path().join("z");
+    let out = o_dir.to_str().unwrap();
+    let o = amrcomp(&["explore", "--target-error=-1", "--out", out]);
+    assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--target-error"));
+    let s = sweep(dir.path(), "[vary]\nwindow_len = [128, 256]\n");
+    let o = amrcomp(&["explore", "--target-error", "0.01", "--sweep", &s, "--out", out]);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(e.contains("s.toml: vary.window_len: not a word length"), "{e}");
+    let s = sweep(dir.path(), "[vary]\nangle_bits = [12, 20]\n[evaluation]\nsamples = 120000\nstress = false\n");
+    let o = amrcomp(&["explore", "--target-error", "0.000001", "--sweep", &s, "--out", out, "--no-synth"]);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(e.contains("even the wide start misses the target") && o.stdout.is_empty(), "{e}");
+}

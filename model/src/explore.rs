@@ -53,6 +53,51 @@ fn scale_segment(seg: &mut crate::sensor::Segment, k: f64) {
     }
 }
 
+/// A word-length field the search narrows, from `wide` towards `narrow`
+/// (which may be the larger number: more dropped bits are narrower).
+#[derive(Clone, Debug)]
+pub struct Knob {
+    pub field: String,
+    pub wide: u32,
+    pub narrow: u32,
+}
+
+impl Knob {
+    /// A knob over `wide..=narrow`.
+    pub fn new(field: &str, wide: u32, narrow: u32) -> Knob {
+        Knob { field: field.to_string(), wide, narrow }
+    }
+
+    /// The values from wide to narrow.
+    pub fn values(&self) -> Vec<u32> {
+        if self.narrow <= self.wide {
+            (self.narrow..=self.wide).rev().collect()
+        } else {
+            (self.wide..=self.narrow).collect()
+        }
+    }
+}
+
+/// The default search space: every word length of the pipeline, from a wide
+/// start (at least the default's precision everywhere) to the narrowest
+/// value the configuration allows. Algorithm parameters (window, smoothing,
+/// thresholds) are not word lengths and stay as configured.
+pub fn default_knobs() -> Vec<Knob> {
+    vec![
+        Knob::new("offset_frac_bits", 12, 0),
+        Knob::new("comp_frac_bits", 8, 0),
+        Knob::new("est_drop_bits", 0, 16),
+        Knob::new("gain_frac_bits", 26, 8),
+        Knob::new("t_frac_bits", 26, 8),
+        Knob::new("r_frac_bits", 6, 0),
+        Knob::new("div_frac_bits", 22, 4),
+        Knob::new("axis_frac_bits", 10, 0),
+        Knob::new("cordic_iterations", 26, 4),
+        Knob::new("cordic_guard_bits", 8, 0),
+        Knob::new("angle_bits", 24, 8),
+    ]
+}
+
 /// Accuracy of one configuration over a set.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Accuracy {
