@@ -178,14 +178,21 @@ pub fn fmax(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Result<f64, St
     let log = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
     let r = match parse_fmax(&log) {
         Some(f) if out.status.success() => Ok(f),
-        _ => Err(log
-            .lines()
-            .rfind(|l| l.contains("ERROR"))
-            .map(|l| format!("nextpnr-ice40 ({}): {}", FMAX_DEVICE[3], l.trim()))
-            .unwrap_or_else(|| format!("nextpnr-ice40 failed ({})", out.status))),
+        _ => Err(place_failure(&log).unwrap_or_else(|| format!("nextpnr-ice40 failed ({})", out.status))),
     };
     std::fs::write(&file, serde_json::to_string(&r)?)?;
     Ok(r)
+}
+
+/// Why nextpnr did not place and route, from its last error line.
+fn place_failure(log: &str) -> Option<String> {
+    let l = log.lines().rfind(|l| l.contains("ERROR"))?;
+    // "Unable to place cell '...', no BELs remaining to implement cell type 'X'"
+    Some(if l.contains("no BELs remaining") {
+        format!("does not fit the {}: no {} left", FMAX_DEVICE[3], l.rsplit('\'').nth(1).unwrap_or("cell"))
+    } else {
+        format!("nextpnr-ice40 ({}): {}", FMAX_DEVICE[3], l.trim())
+    })
 }
 
 /// The lowest "Max frequency for clock" nextpnr printed (its final report
@@ -210,5 +217,8 @@ mod tests {
                    Info: Max frequency for clock 'clk_i$SB_IO_IN_$glb_clk': 24.73 MHz (PASS at 1.00 MHz)\n";
         assert_eq!(super::parse_fmax(log), Some(24.73));
         assert_eq!(super::parse_fmax("ERROR: no"), None);
+        let e = "Info: x\nERROR: Unable to place cell 'u_x_DSP', no BELs remaining to implement cell type 'ICESTORM_DSP'";
+        assert_eq!(super::place_failure(e).as_deref(), Some("does not fit the UP5K-SG48: no ICESTORM_DSP left"));
+        assert_eq!(super::place_failure("Info: fine"), None);
     }
 }
