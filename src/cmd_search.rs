@@ -69,8 +69,9 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
     if let Some(k) = knobs.iter().find(|k| base.contains_key(&k.field)) {
         return Err(InputError(format!("{}: base.{}: also a searched field", origin.display(), k.field)).into());
     }
-    if let Some(why) = cost::unavailable() {
-        anyhow::bail!("the search ranks candidates by a Yosys estimate: {why}");
+    let no_yosys = cost::unavailable();
+    if let Some(why) = &no_yosys {
+        eprintln!("search: {why}: fields in their default order, no area estimate, no synthesis");
     }
     let set = eval_set(&evaluation, &origin, evaluation.samples, 0)?;
     let vset = eval_set(&evaluation, &origin, VERIFY_SAMPLES.max(evaluation.samples), VERIFY_RESEED)?;
@@ -84,7 +85,15 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
         evaluation.samples,
         knobs.len()
     );
-    let search = Search { target_deg: target, base, knobs, set: &prepared, verify_set: &vprepared, cache: &a.cache };
+    let search = Search {
+        target_deg: target,
+        base,
+        knobs,
+        set: &prepared,
+        verify_set: &vprepared,
+        cache: &a.cache,
+        estimates: no_yosys.is_none(),
+    };
     let found = search.run()?;
     trace_io::write_atomically(&a.out.join("trail.csv"), |w| w.write_all(trail_csv(&found.trail).as_bytes()))?;
     let toml = format!(
@@ -96,10 +105,17 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
     trace_io::write_atomically(&a.out.join("config.toml"), |w| w.write_all(toml.as_bytes()))?;
 
     // The silicon cost of the start and the result.
-    let est_start = estimate::estimate(&search_config(&found.start)?, &a.cache)?;
-    let est = estimate::estimate(&found.config, &a.cache)?;
+    let (est_start, est) = match &no_yosys {
+        Some(_) => (None, None),
+        None => (
+            Some(estimate::estimate(&search_config(&found.start)?, &a.cache)?),
+            Some(estimate::estimate(&found.config, &a.cache)?),
+        ),
+    };
     let synth = if a.no_synth {
         Err("skipped (--no-synth)".to_string())
+    } else if let Some(why) = &no_yosys {
+        Err(why.clone())
     } else {
         eprintln!("search: synthesising the result (minutes; cached in {}/)", a.cache.display());
         cost::cost(&found.config, &a.cache).map_err(|e| format!("{e:#}"))
@@ -143,8 +159,8 @@ fn search_config(point: &BTreeMap<String, u32>) -> anyhow::Result<amrcomp_model:
 fn report(
     target: f64,
     f: &Found,
-    est_start: estimate::Estimate,
-    est: estimate::Estimate,
+    est_start: Option<estimate::Estimate>,
+    est: Option<estimate::Estimate>,
     synth: &Result<cost::Cost, String>,
     cosim: &Result<(usize, String), String>,
 ) -> String {
@@ -162,8 +178,10 @@ fn report(
     let _ = writeln!(md, "| max error (search set) | {:.5}° | {:.5}° |", f.start_accuracy.max_deg, f.accuracy.max_deg);
     let _ = writeln!(md, "| rms error (search set) | {:.5}° | {:.5}° |", f.start_accuracy.rms_deg, f.accuracy.rms_deg);
     let _ = writeln!(md, "| max error (full evaluation) | | {:.5}° |", f.verified.max_deg);
-    let _ = writeln!(md, "| estimated LUT4 equivalents | {} | {} |", est_start.lut4, est.lut4);
-    let _ = writeln!(md, "| estimated flip-flops | {} | {} |", est_start.ff, est.ff);
+    if let (Some(s), Some(e)) = (est_start, est) {
+        let _ = writeln!(md, "| estimated LUT4 equivalents | {} | {} |", s.lut4, e.lut4);
+        let _ = writeln!(md, "| estimated flip-flops | {} | {} |", s.ff, e.ff);
+    }
     match synth {
         Ok(c) => {
             let _ = writeln!(
@@ -184,9 +202,17 @@ fn report(
             let _ = writeln!(md, "\nCo-simulation: {e}.");
         }
     }
-    let _ = writeln!(md, "\nField order (estimated saving over its whole range):\n");
-    for (k, s) in &f.order {
-        let _ = writeln!(md, "- {k}: {s} LUT4 equivalents");
+    if est.is_some() {
+        let _ = writeln!(md, "\nField order (estimated saving over its whole range):\n");
+        for (k, s) in &f.order {
+            let _ = writeln!(md, "- {k}: {s} LUT4 equivalents");
+        }
+    } else {
+        let _ = writeln!(
+            md,
+            "\nField order (no area estimate): {}.",
+            f.order.iter().map(|(k, _)| k.as_str()).collect::<Vec<_>>().join(", ")
+        );
     }
     md
 }

@@ -217,7 +217,8 @@ mod tests {
                    Info: Max frequency for clock 'clk_i$SB_IO_IN_$glb_clk': 24.73 MHz (PASS at 1.00 MHz)\n";
         assert_eq!(super::parse_fmax(log), Some(24.73));
         assert_eq!(super::parse_fmax("ERROR: no"), None);
-        let e = "Info: x\nERROR: Unable to place cell 'u_x_DSP', no BELs remaining to implement cell type 'ICESTORM_DSP'";
+        let e =
+            "Info: x\nERROR: Unable to place cell 'u_x_DSP', no BELs remaining to implement cell type 'ICESTORM_DSP'";
         assert_eq!(super::place_failure(e).as_deref(), Some("does not fit the UP5K-SG48: no ICESTORM_DSP left"));
         assert_eq!(super::place_failure("Info: fine"), None);
     }

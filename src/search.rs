@@ -37,6 +37,9 @@ pub struct Search<'a> {
     /// The full evaluation set of the verification.
     pub verify_set: &'a Prepared,
     pub cache: &'a Path,
+    /// Whether Yosys is there to estimate area; without it the fields go in
+    /// their given order and widenings are chosen by error alone.
+    pub estimates: bool,
 }
 
 /// One evaluation on the trail.
@@ -86,6 +89,14 @@ fn score(cfg: &PipelineConfig, p: &Prepared) -> Result<Accuracy, String> {
 }
 
 impl Search<'_> {
+    /// The estimated LUT4 equivalents of `c`, or 0 without Yosys.
+    fn estimate(&self, c: &PipelineConfig) -> anyhow::Result<i64> {
+        if !self.estimates {
+            return Ok(0);
+        }
+        Ok(crate::estimate::estimate(c, self.cache)?.lut4 as i64)
+    }
+
     fn meets(&self, a: &Accuracy) -> bool {
         a.unconverged == 0 && a.max_deg <= self.target_deg
     }
@@ -167,21 +178,26 @@ impl Search<'_> {
         }
         eprintln!("search: wide start {:.5}° (target {}°)", start_acc.max_deg, self.target_deg);
 
-        // 1. Order by the estimated saving of each field's whole range.
-        let base_est = crate::estimate::estimate(&start_cfg, self.cache)?;
+        // 1. Order by the estimated saving of each field's whole range
+        //    (without Yosys: all zero, the fields in their given order).
+        let base_est = self.estimate(&start_cfg)?;
         let mut order: Vec<(Knob, i64)> = Vec::new();
         for k in &self.knobs {
+            if !self.estimates {
+                order.push((k.clone(), 0));
+                continue;
+            }
             let mut p = wide.clone();
             p.insert(k.field.clone(), k.narrow);
             let saving = match self.config(&self.point(&p)) {
-                Ok(c) => base_est.lut4 as i64 - crate::estimate::estimate(&c, self.cache)?.lut4 as i64,
+                Ok(c) => base_est - self.estimate(&c)?,
                 // The narrow end is invalid: price the narrowest valid value.
                 Err(_) => {
                     let mut best = 0;
                     for v in k.values().into_iter().rev() {
                         p.insert(k.field.clone(), v);
                         if let Ok(c) = self.config(&self.point(&p)) {
-                            best = base_est.lut4 as i64 - crate::estimate::estimate(&c, self.cache)?.lut4 as i64;
+                            best = base_est - self.estimate(&c)?;
                             break;
                         }
                     }
@@ -190,7 +206,7 @@ impl Search<'_> {
             };
             order.push((k.clone(), saving));
         }
-        order.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.field.cmp(&b.0.field)));
+        order.sort_by(|a, b| b.1.cmp(&a.1));
         eprintln!(
             "search: order {}",
             order.iter().map(|(k, s)| format!("{} ({s} LUT4)", k.field)).collect::<Vec<_>>().join(", ")
@@ -281,11 +297,11 @@ impl Search<'_> {
             }
             let mut passing = Vec::new();
             for (j, p, a) in tries.iter().filter(|t| self.meets(&t.2)) {
-                let e =
-                    crate::estimate::estimate(&self.config(&self.point(p)).map_err(anyhow::Error::msg)?, self.cache)?;
+                let e = self.estimate(&self.config(&self.point(p)).map_err(anyhow::Error::msg)?)?;
                 passing.push((e, *j, p, a));
             }
-            passing.sort_by_key(|p| p.0);
+            // Cheapest first; equal (or no) estimates: lowest error first.
+            passing.sort_by(|x, y| x.0.cmp(&y.0).then(x.3.max_deg.total_cmp(&y.3.max_deg)));
             let pick = match passing.first() {
                 Some((_, j, p, _)) => Some((*j, (*p).clone())),
                 None => {

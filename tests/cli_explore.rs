@@ -165,3 +165,23 @@ fn target_search_rejects_bad_input_and_says_when_no_config_exists() {
     assert_eq!(o.status.code(), Some(1), "{e}");
     assert!(e.contains("even the wide start misses the target") && o.stdout.is_empty(), "{e}");
 }
+
+#[test]
+fn target_search_without_yosys_still_finds_a_config_and_says_what_is_missing() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = sweep(
+        dir.path(),
+        "[vary]\nangle_bits = { from = 10, to = 20 }\n[evaluation]\nsamples = 120000\nstress = false\n",
+    );
+    let out = dir.path().join("s");
+    let o = amrcomp_env(
+        &["explore", "--target-error", "0.02", "--sweep", &s, "--out", out.to_str().unwrap(), "--no-cosim"],
+        ("AMRCOMP_YOSYS", "/nonexistent/yosys"),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let cfg: amrcomp_model::fxp::PipelineConfig = toml::from_str(&String::from_utf8_lossy(&o.stdout)).unwrap();
+    assert!((10..20).contains(&cfg.angle_bits), "{}", cfg.angle_bits);
+    let md = std::fs::read_to_string(out.join("search.md")).unwrap();
+    assert!(md.contains("Synthesis of the result: /nonexistent/yosys not found"), "{md}");
+    assert!(md.contains("Co-simulation: skipped (--no-cosim)"), "{md}");
+}
