@@ -206,7 +206,7 @@ impl Search<'_> {
             };
             order.push((k.clone(), saving));
         }
-        order.sort_by(|a, b| b.1.cmp(&a.1));
+        order.sort_by_key(|k| std::cmp::Reverse(k.1));
         eprintln!(
             "search: order {}",
             order.iter().map(|(k, s)| format!("{} ({s} LUT4)", k.field)).collect::<Vec<_>>().join(", ")
