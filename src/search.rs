@@ -176,7 +176,21 @@ impl Search<'_> {
             ))
             .into());
         }
-        eprintln!("search: wide start {:.5}° (target {}°)", start_acc.max_deg, self.target_deg);
+        // The full evaluation's longer, freshly seeded traces have a higher
+        // noise floor: a target under it can never be verified.
+        let start_full = score(&start_cfg, self.verify_set).map_err(anyhow::Error::msg)?;
+        if !self.meets(&start_full) {
+            return Err(NoSolution(format!(
+                "even the wide start misses the target in the full evaluation (longer traces, fresh noise): \
+                 max error {:.5}° ({} traces unconverged) > {}°; with noisy traces that is their noise floor",
+                start_full.max_deg, start_full.unconverged, self.target_deg
+            ))
+            .into());
+        }
+        eprintln!(
+            "search: wide start {:.5}° ({:.5}° in the full evaluation; target {}°)",
+            start_acc.max_deg, start_full.max_deg, self.target_deg
+        );
 
         // 1. Order by the estimated saving of each field's whole range
         //    (without Yosys: all zero, the fields in their given order).
