@@ -94,21 +94,42 @@ pub fn pareto_svg(path: &Path, all: &[(f64, f64)], front: &[(f64, f64)], referen
     let root = SVGBackend::new(path, (800, 520)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(e, path))?;
     let xmax = all.iter().map(|p| p.0).fold(1.0, f64::max) * 1.1;
-    let ymax = all.iter().map(|p| p.1).fold(reference_deg, f64::max) * 1.2;
+    let xmin = all.iter().map(|p| p.0).fold(xmax, f64::min) * 0.9;
+    // Errors span decades (the paper's 0.0017° against a noise floor near
+    // 0.05°): a log axis.
+    let ymax = all.iter().map(|p| p.1).filter(|e| e.is_finite()).fold(reference_deg, f64::max) * 1.5;
+    let ymin = all.iter().map(|p| p.1).filter(|e| *e > 0.0).fold(reference_deg, f64::min) * 0.7;
     let mut chart = ChartBuilder::on(&root)
-        .caption("max angle error against iCE40 LUT4", ("sans-serif", 18))
+        .caption("max angle error against iCE40 LUT4 (synth_ice40 -dsp)", ("sans-serif", 18))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(70)
-        .build_cartesian_2d(0.0..xmax, 0.0..ymax)
+        .build_cartesian_2d(xmin..xmax, (ymin..ymax).log_scale())
         .map_err(|e| err(e, path))?;
     chart.configure_mesh().x_desc("LUT4").y_desc("max error (deg)").draw().map_err(|e| err(e, path))?;
-    chart.draw_series(all.iter().map(|&p| Circle::new(p, 3, BLUE.filled()))).map_err(|e| err(e, path))?;
+    chart
+        .draw_series(all.iter().map(|&p| Circle::new(p, 3, BLUE.filled())))
+        .map_err(|e| err(e, path))?
+        .label("configurations")
+        .legend(|(x, y)| Circle::new((x + 10, y), 3, BLUE.filled()));
     let mut f = front.to_vec();
     f.sort_by(|a, b| a.0.total_cmp(&b.0));
-    chart.draw_series(LineSeries::new(f, RED.stroke_width(2))).map_err(|e| err(e, path))?;
     chart
-        .draw_series(LineSeries::new([(0.0, reference_deg), (xmax, reference_deg)], BLACK.stroke_width(1)))
+        .draw_series(LineSeries::new(f, RED.stroke_width(2)))
+        .map_err(|e| err(e, path))?
+        .label("Pareto front")
+        .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED.stroke_width(2)));
+    chart
+        .draw_series(LineSeries::new([(xmin, reference_deg), (xmax, reference_deg)], BLACK.stroke_width(1)))
+        .map_err(|e| err(e, path))?
+        .label(format!("paper's best Error3, {reference_deg}°"))
+        .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK.stroke_width(1)));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
         .map_err(|e| err(e, path))?;
     root.present().map_err(|e| err(e, path))?;
     Ok(())

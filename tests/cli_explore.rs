@@ -185,3 +185,23 @@ fn target_search_without_yosys_still_finds_a_config_and_says_what_is_missing() {
     assert!(md.contains("Synthesis of the result: /nonexistent/yosys not found"), "{md}");
     assert!(md.contains("Co-simulation: skipped (--no-cosim)"), "{md}");
 }
+
+#[test]
+fn the_example_sweep_files_run() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let dir = tempfile::tempdir().unwrap();
+    for (file, points) in [("sweep.toml", 12), ("sweep-sensor.toml", 15)] {
+        let out = dir.path().join(file);
+        let s = format!("{root}/examples/{file}");
+        let o = amrcomp(&["explore", "--sweep", &s, "--out", out.to_str().unwrap(), "--no-synth"]);
+        assert!(o.status.success(), "{file}: {}", String::from_utf8_lossy(&o.stderr));
+        let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+        assert_eq!(csv.lines().count(), points + 1, "{file}: {csv}");
+    }
+    // The search's example set loads (an unreachable target stops after the
+    // wide start's evaluation).
+    let s = format!("{root}/examples/search-paper.toml");
+    let o = amrcomp(&["explore", "--target-error", "0.0001", "--sweep", &s, "--out", dir.path().to_str().unwrap()]);
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.code() == Some(1) && e.contains("even the wide start misses"), "{e}");
+}
