@@ -212,12 +212,19 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
     let synth_note = if a.no_synth { Some("skipped (--no-synth)".to_string()) } else { cost::unavailable() };
     let fmax_note = if a.fmax { cost::fmax_unavailable() } else { None };
     if synth_note.is_none() {
-        eprintln!("synthesising {} points (cached in {}/)", valid.len(), a.cache.display());
+        eprintln!("synthesising up to {} points (cached in {}/)", valid.len(), a.cache.display());
     }
-    let bar = bar(if synth_note.is_none() { valid.len() } else { 0 }, "synthesised");
-    let costs: Vec<(Option<Cost>, Option<f64>, Option<String>)> = valid
+    // One synthesis per distinct configuration (two equal points would
+    // otherwise race on the same cache folder).
+    let keys: Vec<String> = valid.iter().map(|(_, _, c)| cost::key(c)).collect::<anyhow::Result<_>>()?;
+    let mut unique: BTreeMap<&str, &PipelineConfig> = BTreeMap::new();
+    for (k, (_, _, c)) in keys.iter().zip(&valid) {
+        unique.entry(k.as_str()).or_insert(c);
+    }
+    let bar = bar(if synth_note.is_none() { unique.len() } else { 0 }, "synthesised");
+    let costs: BTreeMap<&str, (Option<Cost>, Option<f64>, Option<String>)> = unique
         .par_iter()
-        .map(|(_, _, c)| {
+        .map(|(&k, &c)| {
             let r = match &synth_note {
                 Some(n) => (None, None, Some(n.clone())),
                 None => match cost::cost(c, &a.cache) {
@@ -237,15 +244,15 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
                 },
             };
             bar.inc(1);
-            r
+            (k, r)
         })
         .collect();
     bar.finish_and_clear();
     let mut rows = Vec::new();
-    for (((i, p, c), acc), (cost, fmax_mhz, cost_note)) in valid.iter().zip(accs).zip(costs) {
+    for (((i, p, _), acc), key) in valid.iter().zip(accs).zip(&keys) {
         let acc = acc.map_err(|e| anyhow::anyhow!("point {i}: {e}"))?;
-        let config_hash = cost::key(c)?;
-        rows.push(Row { point: *i, fields: p.clone(), acc, config_hash, cost, fmax_mhz, cost_note });
+        let (cost, fmax_mhz, cost_note) = costs.get(key.as_str()).cloned().unwrap_or((None, None, None));
+        rows.push(Row { point: *i, fields: p.clone(), acc, config_hash: key.clone(), cost, fmax_mhz, cost_note });
     }
     std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create folder", a.out.display()))?;
     write_outputs(&a.out, &axes, &rows, &rejected, set.len())?;
