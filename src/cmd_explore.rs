@@ -222,7 +222,7 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
         unique.entry(k.as_str()).or_insert(c);
     }
     let bar = bar(if synth_note.is_none() { unique.len() } else { 0 }, "synthesised");
-    let costs: BTreeMap<&str, (Option<Cost>, Option<f64>, Option<String>)> = unique
+    let costs: BTreeMap<&str, PointCost> = unique
         .par_iter()
         .map(|(&k, &c)| {
             let r = match &synth_note {
@@ -259,6 +259,9 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
     eprintln!("{} points evaluated, {} rejected; results in {}/", rows.len(), rejected.len(), a.out.display());
     Ok(())
 }
+
+/// A point's synthesis counts, Fmax (MHz) and the note on what is missing.
+type PointCost = (Option<Cost>, Option<f64>, Option<String>);
 
 /// A progress bar on standard error.
 pub(crate) fn bar(len: usize, what: &str) -> ProgressBar {
