@@ -106,7 +106,13 @@ pub fn pareto_svg(path: &Path, all: &[(f64, f64)], front: &[(f64, f64)], referen
         .y_label_area_size(70)
         .build_cartesian_2d(xmin..xmax, (ymin..ymax).log_scale())
         .map_err(|e| err(e, path))?;
-    chart.configure_mesh().x_desc("LUT4").y_desc("max error (deg)").draw().map_err(|e| err(e, path))?;
+    chart
+        .configure_mesh()
+        .x_desc("LUT4")
+        .y_desc("max error (deg)")
+        .x_label_formatter(&|x| format!("{x:.0}"))
+        .draw()
+        .map_err(|e| err(e, path))?;
     chart
         .draw_series(all.iter().map(|&p| Circle::new(p, 3, BLUE.filled())))
         .map_err(|e| err(e, path))?
