@@ -401,8 +401,10 @@ fn write_outputs(
     }
     let _ =
         writeln!(md, "Pareto front (max error against LUT4): {} points, in pareto.csv and pareto.svg.\n", front.len());
-    if let Some(n) = rows.iter().find_map(|r| r.cost_note.clone()) {
+    if let Some(n) = rows.iter().filter(|r| r.cost.is_none()).find_map(|r| r.cost_note.clone()) {
         let _ = writeln!(md, "Cost columns empty: {n}.\n");
+    } else if let Some(n) = rows.iter().find_map(|r| r.cost_note.clone()) {
+        let _ = writeln!(md, "Fmax column empty: {}.\n", n.trim_start_matches("fmax: "));
     }
     if !rejected.is_empty() {
         let _ = writeln!(md, "## Rejected points\n");
