@@ -1,7 +1,8 @@
 //! Word lengths against accuracy, and the speed of a sweep.
 //!
 //! Before timing, prints (stderr) the max and rms angle error after
-//! convergence over the default evaluation set (paper cases and the stress
+//! convergence, against the truth and against the oracle (the excess), over
+//! the default evaluation set (paper cases and the stress
 //! set, 400 000 samples per trace) as each word-length field of the default
 //! configuration shrinks alone, one step at a time, towards the narrow end of
 //! `explore::default_knobs`; also written to target/wordlength.csv.
@@ -32,7 +33,7 @@ fn with(field: &str, value: u32) -> Option<PipelineConfig> {
 
 fn shrink_table(p: &Prepared) {
     let def = toml::Table::try_from(PipelineConfig::default()).expect("the default serialises");
-    let mut csv = String::from("field,value,max_deg,rms_deg,unconverged\n");
+    let mut csv = String::from("field,value,max_deg,rms_deg,excess_max_deg,excess_rms_deg,unconverged\n");
     for k in default_knobs() {
         let now = def.get(&k.field).and_then(|v| v.as_integer()).expect("a knob is a config field") as u32;
         let narrower: Vec<u32> = k.values().into_iter().skip_while(|&v| v != now).collect();
@@ -42,10 +43,14 @@ fn shrink_table(p: &Prepared) {
             .collect();
         for (v, a) in rows {
             eprintln!(
-                "wordlength {:>18} = {v:>2}: max {:.5}°, rms {:.5}°, {} unconverged",
-                k.field, a.max_deg, a.rms_deg, a.unconverged
+                "wordlength {:>18} = {v:>2}: max {:.5}°, rms {:.5}°, excess max {:.5}° rms {:.5}°, {} unconverged",
+                k.field, a.max_deg, a.rms_deg, a.excess_max_deg, a.excess_rms_deg, a.unconverged
             );
-            let _ = writeln!(csv, "{},{v},{:.6},{:.6},{}", k.field, a.max_deg, a.rms_deg, a.unconverged);
+            let _ = writeln!(
+                csv,
+                "{},{v},{:.6},{:.6},{:.6},{:.6},{}",
+                k.field, a.max_deg, a.rms_deg, a.excess_max_deg, a.excess_rms_deg, a.unconverged
+            );
         }
     }
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/wordlength.csv");

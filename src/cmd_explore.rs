@@ -14,6 +14,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::cost::{self, Cost};
+use crate::search::Metric;
 use crate::{toml_file, trace_io, InputError};
 
 #[derive(Args)]
@@ -40,6 +41,11 @@ pub struct ExploreArgs {
     /// With --target-error: skip the co-simulation check of the result.
     #[arg(long, requires = "target_error")]
     pub(crate) no_cosim: bool,
+    /// The error the target and the Pareto front are taken on: `max` against
+    /// the true angle, or `excess` against the oracle (what the pipeline
+    /// adds; noise and harmonics drop out).
+    #[arg(long, value_enum, default_value = "max")]
+    pub(crate) metric: Metric,
     /// Synthesis cache folder.
     #[arg(long, default_value = "target/explore-cache")]
     pub(crate) cache: PathBuf,
@@ -255,7 +261,7 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
         rows.push(Row { point: *i, fields: p.clone(), acc, config_hash: key.clone(), cost, fmax_mhz, cost_note });
     }
     std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create folder", a.out.display()))?;
-    write_outputs(&a.out, &axes, &rows, &rejected, set.len())?;
+    write_outputs(&a.out, &axes, &rows, &rejected, set.len(), a.metric)?;
     eprintln!("{} points evaluated, {} rejected; results in {}/", rows.len(), rejected.len(), a.out.display());
     Ok(())
 }
@@ -315,9 +321,9 @@ pub(crate) fn eval_set(ev: &Evaluation, sweep: &Path, samples: usize, reseed: u6
     Ok(set)
 }
 
-/// Points not dominated in (max error, LUT4): indices into `rows`.
-fn pareto(rows: &[Row]) -> Vec<usize> {
-    let key = |r: &Row| r.cost.map(|c| (r.acc.max_deg, c.lut4));
+/// Points not dominated in (error, LUT4): indices into `rows`.
+fn pareto(rows: &[Row], metric: Metric) -> Vec<usize> {
+    let key = |r: &Row| r.cost.map(|c| (metric.of(&r.acc), c.lut4));
     (0..rows.len())
         .filter(|&i| {
             let Some((e, l)) = key(&rows[i]) else { return false };
@@ -335,6 +341,7 @@ fn write_outputs(
     rows: &[Row],
     rejected: &[(BTreeMap<String, u32>, String)],
     traces: usize,
+    metric: Metric,
 ) -> anyhow::Result<()> {
     let names: Vec<&str> = axes.iter().map(|(k, _)| k.as_str()).collect();
     let line = |r: &Row| {
@@ -345,9 +352,11 @@ fn write_outputs(
         }
         let _ = write!(
             s,
-            ",{:.6},{:.6},{:.4},{:.3e},{},{}",
+            ",{:.6},{:.6},{:.6},{:.6},{:.4},{:.3e},{},{}",
             r.acc.max_deg,
             r.acc.rms_deg,
+            r.acc.excess_max_deg,
+            r.acc.excess_rms_deg,
             r.acc.offset_err_lsb,
             r.acc.gain_err,
             r.acc.convergence_samples,
@@ -369,7 +378,7 @@ fn write_outputs(
         s
     };
     let header = format!(
-        "point,{},max_deg,rms_deg,offset_err_lsb,gain_err,convergence_samples,unconverged,config_hash,cells,lut4,carry,ff,dsp,fmax_mhz,cost_note",
+        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,convergence_samples,unconverged,config_hash,cells,lut4,carry,ff,dsp,fmax_mhz,cost_note",
         names.join(",")
     );
     let csv = std::iter::once(header.clone()).chain(rows.iter().map(line)).collect::<Vec<_>>().join("\n") + "\n";
@@ -378,15 +387,19 @@ fn write_outputs(
         &serde_json::json!({ "points": rows, "rejected": rejected.iter().map(|(p, e)| serde_json::json!({"fields": p, "reason": e})).collect::<Vec<_>>() }),
     )?;
     trace_io::write_atomically(&out.join("results.json"), |w| w.write_all(json.as_bytes()))?;
-    let front = pareto(rows);
+    let front = pareto(rows, metric);
     let pcsv =
         std::iter::once(header).chain(front.iter().map(|&i| line(&rows[i]))).collect::<Vec<_>>().join("\n") + "\n";
     trace_io::write_atomically(&out.join("pareto.csv"), |w| w.write_all(pcsv.as_bytes()))?;
     crate::plots::pareto_svg(
         &out.join("pareto.svg"),
-        &rows.iter().filter_map(|r| r.cost.map(|c| (c.lut4 as f64, r.acc.max_deg))).collect::<Vec<_>>(),
-        &front.iter().filter_map(|&i| rows[i].cost.map(|c| (c.lut4 as f64, rows[i].acc.max_deg))).collect::<Vec<_>>(),
+        &rows.iter().filter_map(|r| r.cost.map(|c| (c.lut4 as f64, metric.of(&r.acc)))).collect::<Vec<_>>(),
+        &front
+            .iter()
+            .filter_map(|&i| rows[i].cost.map(|c| (c.lut4 as f64, metric.of(&rows[i].acc))))
+            .collect::<Vec<_>>(),
         0.0017,
+        metric == Metric::Excess,
     )?;
     let mut md = String::new();
     let _ = writeln!(
@@ -395,12 +408,23 @@ fn write_outputs(
         rows.len(),
         rejected.len()
     );
-    let best = rows.iter().min_by(|a, b| a.acc.max_deg.total_cmp(&b.acc.max_deg));
+    let best = rows.iter().min_by(|a, b| metric.of(&a.acc).total_cmp(&metric.of(&b.acc)));
     if let Some(b) = best {
-        let _ = writeln!(md, "Lowest max error: point {} ({:?}), {:.5}°.\n", b.point, b.fields, b.acc.max_deg);
+        let _ = writeln!(
+            md,
+            "Lowest {}: point {} ({:?}), {:.5}°.\n",
+            metric.column(),
+            b.point,
+            b.fields,
+            metric.of(&b.acc)
+        );
     }
-    let _ =
-        writeln!(md, "Pareto front (max error against LUT4): {} points, in pareto.csv and pareto.svg.\n", front.len());
+    let _ = writeln!(
+        md,
+        "Pareto front ({} against LUT4): {} points, in pareto.csv and pareto.svg.\n",
+        metric.column(),
+        front.len()
+    );
     if let Some(n) = rows.iter().filter(|r| r.cost.is_none()).find_map(|r| r.cost_note.clone()) {
         let _ = writeln!(md, "Cost columns empty: {n}.\n");
     } else if let Some(n) = rows.iter().find_map(|r| r.cost_note.clone()) {

@@ -87,6 +87,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
     );
     let search = Search {
         target_deg: target,
+        metric: a.metric,
         base,
         knobs,
         set: &prepared,
@@ -97,9 +98,10 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
     let found = search.run()?;
     trace_io::write_atomically(&a.out.join("trail.csv"), |w| w.write_all(trail_csv(&found.trail).as_bytes()))?;
     let toml = format!(
-        "# amrcomp explore --target-error {target}: max error {:.5}° (full evaluation {:.5}°)\n{}",
-        found.accuracy.max_deg,
-        found.verified.max_deg,
+        "# amrcomp explore --target-error {target} --metric {}: {:.5}° (full evaluation {:.5}°)\n{}",
+        a.metric.column(),
+        a.metric.of(&found.accuracy),
+        a.metric.of(&found.verified),
         toml::to_string(&found.config)?
     );
     trace_io::write_atomically(&a.out.join("config.toml"), |w| w.write_all(toml.as_bytes()))?;
@@ -145,7 +147,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
             .with_context(|| format!("co-simulation of the result ({}/config.toml)", a.out.display()))?;
         Ok((n, COSIM_TRACE.to_string()))
     };
-    let md = report(target, &found, est_start, est, &synth, &cosim);
+    let md = report(target, a.metric, &found, est_start, est, &synth, &cosim);
     trace_io::write_atomically(&a.out.join("search.md"), |w| w.write_all(md.as_bytes()))?;
     eprintln!("search: done; trail and report in {}/", a.out.display());
     print!("{toml}");
@@ -158,6 +160,7 @@ fn search_config(point: &BTreeMap<String, u32>) -> anyhow::Result<amrcomp_model:
 
 fn report(
     target: f64,
+    metric: crate::search::Metric,
     f: &Found,
     est_start: Option<estimate::Estimate>,
     est: Option<estimate::Estimate>,
@@ -165,7 +168,7 @@ fn report(
     cosim: &Result<(usize, String), String>,
 ) -> String {
     let mut md = String::new();
-    let _ = writeln!(md, "# Target-error search: {target}°\n");
+    let _ = writeln!(md, "# Target-error search: {} ≤ {target}°\n", metric.column());
     let _ = writeln!(md, "{} evaluations (trail.csv). Result in config.toml.\n", f.trail.len());
     let _ = writeln!(md, "| | start | result |\n|---|---|---|");
     for (k, v) in &f.fields {
@@ -177,7 +180,13 @@ fn report(
     }
     let _ = writeln!(md, "| max error (search set) | {:.5}° | {:.5}° |", f.start_accuracy.max_deg, f.accuracy.max_deg);
     let _ = writeln!(md, "| rms error (search set) | {:.5}° | {:.5}° |", f.start_accuracy.rms_deg, f.accuracy.rms_deg);
+    let _ = writeln!(
+        md,
+        "| excess max error (search set) | {:.5}° | {:.5}° |",
+        f.start_accuracy.excess_max_deg, f.accuracy.excess_max_deg
+    );
     let _ = writeln!(md, "| max error (full evaluation) | | {:.5}° |", f.verified.max_deg);
+    let _ = writeln!(md, "| excess max error (full evaluation) | | {:.5}° |", f.verified.excess_max_deg);
     if let (Some(s), Some(e)) = (est_start, est) {
         let _ = writeln!(md, "| estimated LUT4 equivalents | {} | {} |", s.lut4, e.lut4);
         let _ = writeln!(md, "| estimated flip-flops | {} | {} |", s.ff, e.ff);

@@ -90,7 +90,14 @@ pub fn lissajous_svg(path: &Path, l: &Lissajous) -> anyhow::Result<()> {
 ///
 /// # Errors
 /// Drawing or writing failures.
-pub fn pareto_svg(path: &Path, all: &[(f64, f64)], front: &[(f64, f64)], reference_deg: f64) -> anyhow::Result<()> {
+pub fn pareto_svg(
+    path: &Path,
+    all: &[(f64, f64)],
+    front: &[(f64, f64)],
+    reference_deg: f64,
+    excess: bool,
+) -> anyhow::Result<()> {
+    let what = if excess { "excess error over the oracle" } else { "max angle error" };
     let root = SVGBackend::new(path, (800, 520)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(e, path))?;
     let xmax = all.iter().map(|p| p.0).fold(1.0, f64::max) * 1.1;
@@ -100,7 +107,7 @@ pub fn pareto_svg(path: &Path, all: &[(f64, f64)], front: &[(f64, f64)], referen
     let ymax = all.iter().map(|p| p.1).filter(|e| e.is_finite()).fold(reference_deg, f64::max) * 1.5;
     let ymin = all.iter().map(|p| p.1).filter(|e| *e > 0.0).fold(reference_deg, f64::min) * 0.7;
     let mut chart = ChartBuilder::on(&root)
-        .caption("max angle error against iCE40 LUT4 (synth_ice40 -dsp)", ("sans-serif", 18))
+        .caption(format!("{what} against iCE40 LUT4 (synth_ice40 -dsp)"), ("sans-serif", 18))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(70)
@@ -109,7 +116,7 @@ pub fn pareto_svg(path: &Path, all: &[(f64, f64)], front: &[(f64, f64)], referen
     chart
         .configure_mesh()
         .x_desc("LUT4")
-        .y_desc("max error (deg)")
+        .y_desc(if excess { "max excess error (deg)" } else { "max error (deg)" })
         .x_label_formatter(&|x| format!("{x:.0}"))
         .draw()
         .map_err(|e| err(e, path))?;

@@ -26,9 +26,38 @@ use rayon::prelude::*;
 
 use crate::cmd_explore::with_fields;
 
+/// The error a target or a Pareto front is taken on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Metric {
+    /// Max angle error after convergence against the true angle.
+    Max,
+    /// Max angle error after convergence against the oracle (the error the
+    /// pipeline adds; sensor noise and harmonics drop out).
+    Excess,
+}
+
+impl Metric {
+    /// The metric's value in `a`, degrees.
+    pub fn of(self, a: &Accuracy) -> f64 {
+        match self {
+            Metric::Max => a.max_deg,
+            Metric::Excess => a.excess_max_deg,
+        }
+    }
+
+    /// The column name.
+    pub fn column(self) -> &'static str {
+        match self {
+            Metric::Max => "max_deg",
+            Metric::Excess => "excess_max_deg",
+        }
+    }
+}
+
 /// What the search is given.
 pub struct Search<'a> {
     pub target_deg: f64,
+    pub metric: Metric,
     /// Fields fixed over the defaults.
     pub base: BTreeMap<String, u32>,
     pub knobs: Vec<Knob>,
@@ -50,6 +79,7 @@ pub struct Step {
     pub value: u32,
     pub max_deg: f64,
     pub rms_deg: f64,
+    pub excess_max_deg: f64,
     pub unconverged: usize,
     pub ok: bool,
     pub note: String,
@@ -81,9 +111,9 @@ impl std::error::Error for NoSolution {}
 
 /// Scores over the traces of a set in parallel.
 fn score(cfg: &PipelineConfig, p: &Prepared) -> Result<Accuracy, String> {
-    p.traces()
-        .par_iter()
-        .map(|s| explore::trace_accuracy(cfg, s).map_err(|e| e.to_string()))
+    (0..p.len())
+        .into_par_iter()
+        .map(|i| explore::trace_accuracy(cfg, p, i).map_err(|e| e.to_string()))
         .try_reduce(Partial::default, |a, b| Ok(a.merge(b)))
         .map(Partial::finish)
 }
@@ -98,7 +128,7 @@ impl Search<'_> {
     }
 
     fn meets(&self, a: &Accuracy) -> bool {
-        a.unconverged == 0 && a.max_deg <= self.target_deg
+        a.unconverged == 0 && self.metric.of(a) <= self.target_deg
     }
 
     fn point(&self, knobs: &BTreeMap<String, u32>) -> BTreeMap<String, u32> {
@@ -145,6 +175,7 @@ impl Search<'_> {
                     value: point.get(field).copied().unwrap_or(0),
                     max_deg: a.max_deg,
                     rms_deg: a.rms_deg,
+                    excess_max_deg: a.excess_max_deg,
                     unconverged: a.unconverged,
                     ok,
                     note: String::new(),
@@ -155,6 +186,7 @@ impl Search<'_> {
                     value: point.get(field).copied().unwrap_or(0),
                     max_deg: f64::NAN,
                     rms_deg: f64::NAN,
+                    excess_max_deg: f64::NAN,
                     unconverged: 0,
                     ok: false,
                     note: e.clone(),
@@ -171,8 +203,11 @@ impl Search<'_> {
         let start_acc = score(&start_cfg, self.set).map_err(anyhow::Error::msg)?;
         if !self.meets(&start_acc) {
             return Err(NoSolution(format!(
-                "even the wide start misses the target: max error {:.5}° ({} traces unconverged) > {}°",
-                start_acc.max_deg, start_acc.unconverged, self.target_deg
+                "even the wide start misses the target: {} {:.5}° ({} traces unconverged) > {}°",
+                self.metric.column(),
+                self.metric.of(&start_acc),
+                start_acc.unconverged,
+                self.target_deg
             ))
             .into());
         }
@@ -182,14 +217,21 @@ impl Search<'_> {
         if !self.meets(&start_full) {
             return Err(NoSolution(format!(
                 "even the wide start misses the target in the full evaluation (longer traces, fresh noise): \
-                 max error {:.5}° ({} traces unconverged) > {}°; with noisy traces that is their noise floor",
-                start_full.max_deg, start_full.unconverged, self.target_deg
+                 {} {:.5}° ({} traces unconverged) > {}°; with noisy traces and --metric max that is their \
+                 noise floor (--metric excess leaves it out)",
+                self.metric.column(),
+                self.metric.of(&start_full),
+                start_full.unconverged,
+                self.target_deg
             ))
             .into());
         }
         eprintln!(
-            "search: wide start {:.5}° ({:.5}° in the full evaluation; target {}°)",
-            start_acc.max_deg, start_full.max_deg, self.target_deg
+            "search: wide start {} {:.5}° ({:.5}° in the full evaluation; target {}°)",
+            self.metric.column(),
+            self.metric.of(&start_acc),
+            self.metric.of(&start_full),
+            self.target_deg
         );
 
         // 1. Order by the estimated saving of each field's whole range
@@ -315,12 +357,13 @@ impl Search<'_> {
                 passing.push((e, *j, p, a));
             }
             // Cheapest first; equal (or no) estimates: lowest error first.
-            passing.sort_by(|x, y| x.0.cmp(&y.0).then(x.3.max_deg.total_cmp(&y.3.max_deg)));
+            passing.sort_by(|x, y| x.0.cmp(&y.0).then(self.metric.of(x.3).total_cmp(&self.metric.of(y.3))));
             let pick = match passing.first() {
                 Some((_, j, p, _)) => Some((*j, (*p).clone())),
-                None => {
-                    tries.iter().min_by(|a, b| a.2.max_deg.total_cmp(&b.2.max_deg)).map(|(j, p, _)| (*j, p.clone()))
-                }
+                None => tries
+                    .iter()
+                    .min_by(|a, b| self.metric.of(&a.2).total_cmp(&self.metric.of(&b.2)))
+                    .map(|(j, p, _)| (*j, p.clone())),
             };
             let Some((j, p)) = pick else {
                 return Err(NoSolution("the wide start fails the full evaluation".into()).into());
@@ -328,7 +371,7 @@ impl Search<'_> {
             idx[j] -= 1;
             cur = p;
             let f = &order[j].0.field;
-            eprintln!("search: full evaluation {:.5}° fails; widening {f} to {}", verified.max_deg, cur[f]);
+            eprintln!("search: full evaluation {:.5}° fails; widening {f} to {}", self.metric.of(&verified), cur[f]);
         }
         let fields = self.point(&cur);
         let config = self.config(&fields).map_err(anyhow::Error::msg)?;
@@ -355,6 +398,7 @@ fn push(trail: &Mutex<Vec<Step>>, phase: &'static str, field: &str, value: u32, 
             value,
             max_deg: a.max_deg,
             rms_deg: a.rms_deg,
+            excess_max_deg: a.excess_max_deg,
             unconverged: a.unconverged,
             ok,
             note: note.to_string(),
@@ -364,16 +408,17 @@ fn push(trail: &Mutex<Vec<Step>>, phase: &'static str, field: &str, value: u32, 
 
 /// The trail as CSV.
 pub fn trail_csv(trail: &[Step]) -> String {
-    let mut s = String::from("eval,phase,field,value,max_deg,rms_deg,unconverged,meets_target,note\n");
+    let mut s = String::from("eval,phase,field,value,max_deg,rms_deg,excess_max_deg,unconverged,meets_target,note\n");
     for (i, t) in trail.iter().enumerate() {
         let _ = writeln!(
             s,
-            "{i},{},{},{},{:.6},{:.6},{},{},{}",
+            "{i},{},{},{},{:.6},{:.6},{:.6},{},{},{}",
             t.phase,
             t.field,
             t.value,
             t.max_deg,
             t.rms_deg,
+            t.excess_max_deg,
             t.unconverged,
             t.ok,
             t.note.replace(',', ";")

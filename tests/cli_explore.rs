@@ -35,6 +35,9 @@ fn sweep_writes_every_output_and_lists_rejected_points() {
     assert_eq!(v["rejected"].as_array().unwrap().len(), 2);
     let e = v["points"][0]["max_deg"].as_f64().unwrap();
     assert!(e > 0.0 && e < 0.002, "paper cases only: {e}");
+    // The excess over the oracle leaves out the harmonics both see.
+    let x = v["points"][0]["excess_max_deg"].as_f64().unwrap();
+    assert!(x > 0.0 && x < e, "excess {x} against max {e}");
 }
 
 #[test]
@@ -135,7 +138,7 @@ fn target_search_prints_only_a_verified_config_that_meets_the_target() {
     for (field, v, end) in [("cordic_iterations", cfg.cordic_iterations, 8), ("angle_bits", cfg.angle_bits, 12)] {
         let missed = trail.lines().any(|l| {
             let c: Vec<&str> = l.split(',').collect();
-            c.len() > 7 && c[2] == field && c[3].parse::<u32>().is_ok_and(|x| x < v) && c[7] == "false"
+            c.len() > 8 && c[2] == field && c[3].parse::<u32>().is_ok_and(|x| x < v) && c[8] == "false"
         });
         let widened = trail.lines().any(|l| l.contains(&format!(",widen,{field},{v},")));
         assert!(v == end || missed || widened, "{field} = {v}: nothing narrower was refused\n{trail}");
@@ -175,7 +178,18 @@ fn target_search_without_yosys_still_finds_a_config_and_says_what_is_missing() {
     );
     let out = dir.path().join("s");
     let o = amrcomp_env(
-        &["explore", "--target-error", "0.02", "--sweep", &s, "--out", out.to_str().unwrap(), "--no-cosim"],
+        &[
+            "explore",
+            "--target-error",
+            "0.02",
+            "--metric",
+            "excess",
+            "--sweep",
+            &s,
+            "--out",
+            out.to_str().unwrap(),
+            "--no-cosim",
+        ],
         ("AMRCOMP_YOSYS", "/nonexistent/yosys"),
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -184,6 +198,7 @@ fn target_search_without_yosys_still_finds_a_config_and_says_what_is_missing() {
     let md = std::fs::read_to_string(out.join("search.md")).unwrap();
     assert!(md.contains("Synthesis of the result: /nonexistent/yosys not found"), "{md}");
     assert!(md.contains("Co-simulation: skipped (--no-cosim)"), "{md}");
+    assert!(md.starts_with("# Target-error search: excess_max_deg ≤ 0.02°"), "{md}");
 }
 
 #[test]

@@ -105,6 +105,13 @@ pub struct Accuracy {
     pub max_deg: f64,
     /// RMS θ error after convergence over all traces, degrees.
     pub rms_deg: f64,
+    /// Largest |θ − θ_oracle| after convergence: the error the pipeline adds
+    /// to the oracle (each analog sample compensated in f64 with the true
+    /// offsets and amplitudes of its instant), so sensor noise, harmonics
+    /// and α, which the oracle sees too, drop out. Degrees.
+    pub excess_max_deg: f64,
+    /// RMS of θ − θ_oracle after convergence, degrees.
+    pub excess_rms_deg: f64,
     /// Largest |final offset − true offset|, ADC LSB.
     pub offset_err_lsb: f64,
     /// Largest |final A1/A2 over the true one − 1|.
@@ -118,12 +125,23 @@ pub struct Accuracy {
 /// Simulated traces of a set, ready to be scored many times.
 pub struct Prepared {
     traces: Vec<crate::sensor::Simulated>,
+    oracle: Vec<Vec<f64>>,
 }
 
 impl Prepared {
     /// The simulated traces, in the order of the set.
     pub fn traces(&self) -> &[crate::sensor::Simulated] {
         &self.traces
+    }
+
+    /// The number of traces.
+    pub fn len(&self) -> usize {
+        self.traces.len()
+    }
+
+    /// Whether the set is empty.
+    pub fn is_empty(&self) -> bool {
+        self.traces.is_empty()
     }
 }
 
@@ -132,8 +150,9 @@ impl Prepared {
 /// # Errors
 /// The first invalid sensor description.
 pub fn prepare(set: &[EvalTrace]) -> Result<Prepared, ModelError> {
-    let traces = set.iter().map(|t| t.spec.simulate()).collect::<Result<_, _>>()?;
-    Ok(Prepared { traces })
+    let traces: Vec<crate::sensor::Simulated> = set.iter().map(|t| t.spec.simulate()).collect::<Result<_, _>>()?;
+    let oracle = traces.iter().map(|s| eval::oracle_theta(&s.trace, &s.truth)).collect();
+    Ok(Prepared { traces, oracle })
 }
 
 /// One trace's share of an [`Accuracy`]: traces can be scored in any order
@@ -142,6 +161,8 @@ pub fn prepare(set: &[EvalTrace]) -> Result<Prepared, ModelError> {
 pub struct Partial {
     max_deg: f64,
     sq: f64,
+    excess_max: f64,
+    excess_sq: f64,
     n: usize,
     offset_err_lsb: f64,
     gain_err: f64,
@@ -155,6 +176,8 @@ impl Partial {
         Partial {
             max_deg: self.max_deg.max(o.max_deg),
             sq: self.sq + o.sq,
+            excess_max: self.excess_max.max(o.excess_max),
+            excess_sq: self.excess_sq + o.excess_sq,
             n: self.n + o.n,
             offset_err_lsb: self.offset_err_lsb.max(o.offset_err_lsb),
             gain_err: self.gain_err.max(o.gain_err),
@@ -168,6 +191,8 @@ impl Partial {
         Accuracy {
             max_deg: self.max_deg,
             rms_deg: if self.n > 0 { (self.sq / self.n as f64).sqrt() } else { f64::NAN },
+            excess_max_deg: self.excess_max,
+            excess_rms_deg: if self.n > 0 { (self.excess_sq / self.n as f64).sqrt() } else { f64::NAN },
             offset_err_lsb: self.offset_err_lsb,
             gain_err: self.gain_err,
             convergence_samples: self.convergence_samples,
@@ -176,11 +201,15 @@ impl Partial {
     }
 }
 
-/// Scores a configuration on one simulated trace.
+/// Scores a configuration on trace `i` of a prepared set.
 ///
 /// # Errors
 /// An invalid configuration.
-pub fn trace_accuracy(cfg: &PipelineConfig, sim: &crate::sensor::Simulated) -> Result<Partial, ModelError> {
+///
+/// # Panics
+/// `i` out of range.
+pub fn trace_accuracy(cfg: &PipelineConfig, p: &Prepared, i: usize) -> Result<Partial, ModelError> {
+    let (sim, oracle) = (&p.traces[i], &p.oracle[i]);
     let lsb = cfg.lsb_v();
     let mut a = Partial::default();
     let run = eval::run_fixed(&sim.trace, cfg)?;
@@ -193,10 +222,13 @@ pub fn trace_accuracy(cfg: &PipelineConfig, sim: &crate::sensor::Simulated) -> R
         }
     };
     a.convergence_samples = run.run.converged_at.unwrap_or(sim.trace.len() as u64);
-    for (o, &t) in run.run.outputs.iter().zip(truth).skip(from) {
+    for ((o, &t), &r) in run.run.outputs.iter().zip(truth).zip(oracle).skip(from) {
         let e = wrap_err_deg(o.theta_deg, t);
         a.max_deg = a.max_deg.max(e.abs());
         a.sq += e * e;
+        let x = wrap_err_deg(o.theta_deg, r);
+        a.excess_max = a.excess_max.max(x.abs());
+        a.excess_sq += x * x;
         a.n += 1;
     }
     let last = sim.trace.len().saturating_sub(1);
@@ -218,8 +250,8 @@ pub fn trace_accuracy(cfg: &PipelineConfig, sim: &crate::sensor::Simulated) -> R
 /// An invalid configuration.
 pub fn accuracy(cfg: &PipelineConfig, p: &Prepared) -> Result<Accuracy, ModelError> {
     let mut a = Partial::default();
-    for sim in &p.traces {
-        a = a.merge(trace_accuracy(cfg, sim)?);
+    for i in 0..p.len() {
+        a = a.merge(trace_accuracy(cfg, p, i)?);
     }
     Ok(a.finish())
 }
