@@ -168,33 +168,8 @@ impl Search<'_> {
                 r
             });
             let ok = r.as_ref().is_ok_and(|a| self.meets(a));
-            let step = match &r {
-                Ok(a) => Step {
-                    phase,
-                    field: field.to_string(),
-                    value: point.get(field).copied().unwrap_or(0),
-                    max_deg: a.max_deg,
-                    rms_deg: a.rms_deg,
-                    excess_max_deg: a.excess_max_deg,
-                    unconverged: a.unconverged,
-                    ok,
-                    note: String::new(),
-                },
-                Err(e) => Step {
-                    phase,
-                    field: field.to_string(),
-                    value: point.get(field).copied().unwrap_or(0),
-                    max_deg: f64::NAN,
-                    rms_deg: f64::NAN,
-                    excess_max_deg: f64::NAN,
-                    unconverged: 0,
-                    ok: false,
-                    note: e.clone(),
-                },
-            };
-            if let Ok(mut t) = trail.lock() {
-                t.push(step);
-            }
+            let note = r.as_ref().err().map_or("", String::as_str);
+            push(&trail, phase, field, point.get(field).copied().unwrap_or(0), r.as_ref().ok(), ok, note);
             ok
         };
         let wide: BTreeMap<String, u32> = self.knobs.iter().map(|k| (k.field.clone(), k.wide)).collect();
@@ -243,22 +218,15 @@ impl Search<'_> {
                 order.push((k.clone(), 0));
                 continue;
             }
+            // The narrowest valid value (the narrow end may fail validation).
             let mut p = wide.clone();
-            p.insert(k.field.clone(), k.narrow);
-            let saving = match self.config(&self.point(&p)) {
-                Ok(c) => base_est - self.estimate(&c)?,
-                // The narrow end is invalid: price the narrowest valid value.
-                Err(_) => {
-                    let mut best = 0;
-                    for v in k.values().into_iter().rev() {
-                        p.insert(k.field.clone(), v);
-                        if let Ok(c) = self.config(&self.point(&p)) {
-                            best = base_est - self.estimate(&c)?;
-                            break;
-                        }
-                    }
-                    best
-                }
+            let narrowest = k.values().into_iter().rev().find_map(|v| {
+                p.insert(k.field.clone(), v);
+                self.config(&self.point(&p)).ok()
+            });
+            let saving = match narrowest {
+                Some(c) => base_est - self.estimate(&c)?,
+                None => 0,
             };
             order.push((k.clone(), saving));
         }
@@ -293,6 +261,12 @@ impl Search<'_> {
                 lo
             })
             .collect();
+
+        // The fields ran in parallel: their trail entries in field order
+        // (a stable sort keeps each binary search's own order).
+        if let Ok(mut t) = trail.lock() {
+            t.sort_by_key(|s| order.iter().position(|(k, _)| k.field == s.field));
+        }
 
         // 3. Rounds of one step per field.
         let mut cur = wide.clone();
@@ -332,7 +306,7 @@ impl Search<'_> {
             let c = self.config(&self.point(&cur)).map_err(anyhow::Error::msg)?;
             verified = score(&c, self.verify_set).map_err(anyhow::Error::msg)?;
             let ok = self.meets(&verified);
-            push(&trail, "verify", "", 0, &verified, ok, "full evaluation");
+            push(&trail, "verify", "", 0, Some(&verified), ok, "full evaluation");
             if ok {
                 break;
             }
@@ -349,7 +323,7 @@ impl Search<'_> {
                 .collect();
             for (j, p, a) in &tries {
                 let f = &order[*j].0.field;
-                push(&trail, "widen", f, p[f], a, self.meets(a), "full evaluation");
+                push(&trail, "widen", f, p[f], Some(a), self.meets(a), "full evaluation");
             }
             let mut passing = Vec::new();
             for (j, p, a) in tries.iter().filter(|t| self.meets(&t.2)) {
@@ -390,16 +364,26 @@ impl Search<'_> {
     }
 }
 
-fn push(trail: &Mutex<Vec<Step>>, phase: &'static str, field: &str, value: u32, a: &Accuracy, ok: bool, note: &str) {
+/// Puts an evaluation on the trail (`a` absent: the point was invalid, `note` says why).
+fn push(
+    trail: &Mutex<Vec<Step>>,
+    phase: &'static str,
+    field: &str,
+    value: u32,
+    a: Option<&Accuracy>,
+    ok: bool,
+    note: &str,
+) {
+    let nan = f64::NAN;
     if let Ok(mut t) = trail.lock() {
         t.push(Step {
             phase,
             field: field.to_string(),
             value,
-            max_deg: a.max_deg,
-            rms_deg: a.rms_deg,
-            excess_max_deg: a.excess_max_deg,
-            unconverged: a.unconverged,
+            max_deg: a.map_or(nan, |a| a.max_deg),
+            rms_deg: a.map_or(nan, |a| a.rms_deg),
+            excess_max_deg: a.map_or(nan, |a| a.excess_max_deg),
+            unconverged: a.map_or(0, |a| a.unconverged),
             ok,
             note: note.to_string(),
         });
