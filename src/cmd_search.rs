@@ -1,7 +1,8 @@
 //! `amrcomp explore --target-error DEG --out DIR [--sweep SWEEP.toml]`: runs
 //! the search of [`crate::search`], verifies its result, prints the
 //! configuration as TOML on standard output (and nothing else there) and
-//! leaves the trail in DIR (config.toml, trail.csv, search.md, vectors/).
+//! leaves the trail in DIR (config.toml, trail.csv, search.md, vectors/;
+//! the Verilated testbench is cached beside the synthesis results).
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -143,7 +144,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
         let vectors = a.out.join("vectors");
         crate::cmd_golden::write_vectors(&codes, &found.config, &vectors)?;
         eprintln!("search: co-simulating {} samples of {COSIM_TRACE} under Verilator", codes.len());
-        let n = tb_run::check(&found.config, &vectors, codes.len(), &a.out.join("tb"))
+        let n = tb_run::check(&found.config, &vectors, codes.len(), &a.cache)
             .with_context(|| format!("co-simulation of the result ({}/config.toml)", a.out.display()))?;
         Ok((n, COSIM_TRACE.to_string()))
     };

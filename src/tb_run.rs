@@ -7,6 +7,7 @@ use std::process::Command;
 
 use amrcomp_model::fxp::PipelineConfig;
 use anyhow::Context;
+use sha2::Digest;
 
 fn hdl_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("hdl")
@@ -20,29 +21,23 @@ pub fn unavailable() -> Option<String> {
     }
 }
 
-/// Builds the testbench for `cfg` in `work` and runs it on `vectors` (with
+/// Builds the testbench for `cfg` under `cache` (once per configuration,
+/// RTL and testbench: `CACHE/KEY/tb/`) and runs it on `vectors` (with
 /// random input gaps). Returns the number of samples that matched.
 ///
 /// # Errors
 /// Verilator failing to build, or the testbench reporting a mismatch.
-pub fn check(cfg: &PipelineConfig, vectors: &Path, samples: usize, work: &Path) -> anyhow::Result<usize> {
-    std::fs::create_dir_all(work).with_context(|| format!("{}: cannot create", work.display()))?;
-    std::fs::write(work.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(cfg))?;
-    let rtl = crate::cost::sources()?;
-    let build = Command::new(crate::cost::tool("verilator"))
-        .args(["--binary", "-O3", "-Wno-fatal", "-Wno-lint", "-Wno-style", "--top-module", "tb_golden", "-o", "tbsim"])
-        .arg(format!("-I{}", work.display()))
-        .arg("--Mdir")
-        .arg(work.join("obj"))
-        .arg(hdl_dir().join("tb/tb_golden.sv"))
-        .args(&rtl)
-        .output()
-        .context("running verilator")?;
-    if !build.status.success() {
-        let log = String::from_utf8_lossy(&build.stderr);
-        anyhow::bail!("verilator build failed: {}", log.lines().find(|l| l.contains("%Error")).unwrap_or(""));
+pub fn check(cfg: &PipelineConfig, vectors: &Path, samples: usize, cache: &Path) -> anyhow::Result<usize> {
+    let work = cache.join(crate::cost::key(cfg)?).join("tb");
+    let tb = hdl_dir().join("tb/tb_golden.sv");
+    let tb_text = std::fs::read(&tb).with_context(|| format!("{}: cannot read", tb.display()))?;
+    let stamp = format!("{:x}\n", sha2::Sha256::digest(&tb_text));
+    let bin = work.join("obj/tbsim");
+    if !(bin.exists() && std::fs::read_to_string(work.join("tb.sha256")).is_ok_and(|s| s == stamp)) {
+        build(cfg, &work, &tb)?;
+        std::fs::write(work.join("tb.sha256"), stamp)?;
     }
-    let run = Command::new(work.join("obj/tbsim"))
+    let run = Command::new(&bin)
         .arg(format!("+dir={}", vectors.display()))
         .arg(format!("+n={samples}"))
         .arg("+gaps=1")
@@ -57,4 +52,25 @@ pub fn check(cfg: &PipelineConfig, vectors: &Path, samples: usize, work: &Path) 
             anyhow::bail!("co-simulation failed: {first}")
         }
     }
+}
+
+/// Verilates the testbench and the RTL for `cfg` into `work/obj/tbsim`.
+fn build(cfg: &PipelineConfig, work: &Path, tb: &Path) -> anyhow::Result<()> {
+    std::fs::create_dir_all(work).with_context(|| format!("{}: cannot create", work.display()))?;
+    std::fs::write(work.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(cfg))?;
+    let rtl = crate::cost::sources()?;
+    let build = Command::new(crate::cost::tool("verilator"))
+        .args(["--binary", "-O3", "-Wno-fatal", "-Wno-lint", "-Wno-style", "--top-module", "tb_golden", "-o", "tbsim"])
+        .arg(format!("-I{}", work.display()))
+        .arg("--Mdir")
+        .arg(work.join("obj"))
+        .arg(tb)
+        .args(&rtl)
+        .output()
+        .context("running verilator")?;
+    if !build.status.success() {
+        let log = String::from_utf8_lossy(&build.stderr);
+        anyhow::bail!("verilator build failed: {}", log.lines().find(|l| l.contains("%Error")).unwrap_or(""));
+    }
+    Ok(())
 }
