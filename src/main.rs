@@ -65,7 +65,7 @@ enum Cmd {
     Config(cmd_config::ConfigArgs),
     /// Emit the Verilog header (widths, constants, CORDIC table) of a configuration.
     HdlParams(cmd_hdl_params::HdlParamsArgs),
-    /// Sweep word lengths: accuracy over an evaluation set and Yosys cost per point.
+    /// Sweep word lengths (accuracy and Yosys cost per point), or search for the cheapest configuration under a target error.
     Explore(cmd_explore::ExploreArgs),
     /// Synthesise one configuration with Yosys and print its cell counts.
     Synth {
