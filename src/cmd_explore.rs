@@ -35,7 +35,8 @@ pub struct ExploreArgs {
     /// Skip synthesis: the cost columns stay empty and say so.
     #[arg(long)]
     pub(crate) no_synth: bool,
-    /// Also place and route each point with nextpnr-ice40 and report its Fmax.
+    /// Also place and route each point with nextpnr-ice40 and report its
+    /// Fmax, and bound it from above by Yosys `sta` (cell delays only).
     #[arg(long, conflicts_with = "no_synth")]
     pub(crate) fmax: bool,
     /// With --target-error: skip the co-simulation check of the result.
@@ -124,7 +125,10 @@ struct Row {
     /// The synthesis cache key (folder `--cache`/KEY holds the Yosys output).
     config_hash: String,
     cost: Option<Cost>,
+    /// nextpnr-ice40's Fmax (with `--fmax`, where the design fits).
     fmax_mhz: Option<f64>,
+    /// The Yosys `sta` bound on Fmax: cell delays only (with `--fmax`).
+    sta_bound_mhz: Option<f64>,
     cost_note: Option<String>,
 }
 
@@ -231,24 +235,32 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
     let costs: BTreeMap<&str, PointCost> = unique
         .par_iter()
         .map(|(&k, &c)| {
-            let r = match &synth_note {
-                Some(n) => (None, None, Some(n.clone())),
+            let mut r = PointCost::default();
+            let mut notes: Vec<String> = Vec::new();
+            match &synth_note {
+                Some(n) => notes.push(n.clone()),
                 None => match cost::cost(c, &a.cache) {
-                    Ok(k) => {
-                        let (f, note) = match (a.fmax, &fmax_note) {
-                            (false, _) => (None, None),
-                            (true, Some(n)) => (None, Some(format!("fmax: {n}"))),
-                            (true, None) => match cost::fmax(c, &a.cache) {
-                                Ok(Ok(f)) => (Some(f), None),
-                                Ok(Err(why)) => (None, Some(format!("fmax: {why}"))),
-                                Err(e) => (None, Some(format!("fmax: {e:#}"))),
-                            },
-                        };
-                        (Some(k), f, note)
+                    Ok(counts) => {
+                        r.cost = Some(counts);
+                        if a.fmax {
+                            match &fmax_note {
+                                Some(n) => notes.push(format!("fmax: {n}")),
+                                None => match cost::fmax(c, &a.cache) {
+                                    Ok(Ok(f)) => r.fmax_mhz = Some(f),
+                                    Ok(Err(why)) => notes.push(format!("fmax: {why}")),
+                                    Err(e) => notes.push(format!("fmax: {e:#}")),
+                                },
+                            }
+                            match cost::sta_bound(c, &a.cache) {
+                                Ok(f) => r.sta_bound_mhz = Some(f),
+                                Err(e) => notes.push(format!("sta: {e:#}")),
+                            }
+                        }
                     }
-                    Err(e) => (None, None, Some(format!("{e:#}"))),
+                    Err(e) => notes.push(format!("{e:#}")),
                 },
-            };
+            }
+            r.note = (!notes.is_empty()).then(|| notes.join("; "));
             bar.inc(1);
             (k, r)
         })
@@ -257,8 +269,17 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
     let mut rows = Vec::new();
     for (((i, p, _), acc), key) in valid.iter().zip(accs).zip(&keys) {
         let acc = acc.map_err(|e| anyhow::anyhow!("point {i}: {e}"))?;
-        let (cost, fmax_mhz, cost_note) = costs.get(key.as_str()).cloned().unwrap_or((None, None, None));
-        rows.push(Row { point: *i, fields: p.clone(), acc, config_hash: key.clone(), cost, fmax_mhz, cost_note });
+        let pc = costs.get(key.as_str()).cloned().unwrap_or_default();
+        rows.push(Row {
+            point: *i,
+            fields: p.clone(),
+            acc,
+            config_hash: key.clone(),
+            cost: pc.cost,
+            fmax_mhz: pc.fmax_mhz,
+            sta_bound_mhz: pc.sta_bound_mhz,
+            cost_note: pc.note,
+        });
     }
     std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create folder", a.out.display()))?;
     write_outputs(&a.out, &axes, &rows, &rejected, set.len(), a.metric)?;
@@ -266,8 +287,14 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// A point's synthesis counts, Fmax (MHz) and the note on what is missing.
-type PointCost = (Option<Cost>, Option<f64>, Option<String>);
+/// A point's synthesis counts, clock figures (MHz) and what is missing.
+#[derive(Clone, Default)]
+struct PointCost {
+    cost: Option<Cost>,
+    fmax_mhz: Option<f64>,
+    sta_bound_mhz: Option<f64>,
+    note: Option<String>,
+}
 
 /// A progress bar on standard error.
 pub(crate) fn bar(len: usize, what: &str) -> ProgressBar {
@@ -369,16 +396,20 @@ fn write_outputs(
                 if let Some(f) = r.fmax_mhz {
                     let _ = write!(s, "{f:.2}");
                 }
+                let _ = write!(s, ",");
+                if let Some(f) = r.sta_bound_mhz {
+                    let _ = write!(s, "{f:.2}");
+                }
                 let _ = write!(s, ",{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
             }
             None => {
-                let _ = write!(s, ",,,,,,,{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
+                let _ = write!(s, ",,,,,,,,{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
             }
         }
         s
     };
     let header = format!(
-        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,convergence_samples,unconverged,config_hash,cells,lut4,carry,ff,dsp,fmax_mhz,cost_note",
+        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,convergence_samples,unconverged,config_hash,cells,lut4,carry,ff,dsp,fmax_mhz,sta_bound_mhz,cost_note",
         names.join(",")
     );
     let csv = std::iter::once(header.clone()).chain(rows.iter().map(line)).collect::<Vec<_>>().join("\n") + "\n";
@@ -428,7 +459,7 @@ fn write_outputs(
     if let Some(n) = rows.iter().filter(|r| r.cost.is_none()).find_map(|r| r.cost_note.clone()) {
         let _ = writeln!(md, "Cost columns empty: {n}.\n");
     } else if let Some(n) = rows.iter().find_map(|r| r.cost_note.clone()) {
-        let _ = writeln!(md, "Fmax column empty: {}.\n", n.trim_start_matches("fmax: "));
+        let _ = writeln!(md, "Clock columns (fmax_mhz, sta_bound_mhz): {n}.\n");
     }
     if !rejected.is_empty() {
         let _ = writeln!(md, "## Rejected points\n");

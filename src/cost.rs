@@ -184,6 +184,44 @@ pub fn fmax(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Result<f64, St
     Ok(r)
 }
 
+/// An upper bound on the clock frequency (MHz) from Yosys `sta` on the
+/// cached iCE40 netlist of `cfg`, with the UltraPlus cell delays of Yosys'
+/// `cells_sim.v`: the latest arrival time over cell delays alone, without
+/// routing, and with SB_MAC16 blocks untimed (the library gives them no
+/// arcs), so the true Fmax is lower. Cached as `KEY.sta.json`.
+///
+/// # Errors
+/// No iCE40 netlist cached for `cfg` (synthesise it first), or Yosys failing.
+pub fn sta_bound(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<f64> {
+    let k = key(cfg)?;
+    let file = cache.join(format!("{k}.sta.json"));
+    if let Ok(Ok(v)) = std::fs::read_to_string(&file).map(|t| serde_json::from_str::<f64>(&t)) {
+        return Ok(v);
+    }
+    let netlist = cache.join(&k).join("ice40.json");
+    anyhow::ensure!(netlist.exists(), "no iCE40 netlist in {}", cache.join(&k).display());
+    let report = cache.join(&k).join("sta.txt");
+    let script = format!(
+        "read_json {}; read_verilog -lib -specify -overwrite -D ICE40_U +/ice40/cells_sim.v; \
+         hierarchy -top amrcomp_top; tee -q -o {} sta",
+        netlist.display(),
+        report.display()
+    );
+    let out = Command::new(tool("yosys")).args(["-q", "-p", &script]).output().context("running yosys sta")?;
+    anyhow::ensure!(out.status.success(), "yosys sta failed");
+    let text = std::fs::read_to_string(&report)?;
+    let ps = parse_arrival(&text).context("yosys sta printed no latest arrival time")?;
+    let mhz = 1e6 / ps;
+    std::fs::write(&file, serde_json::to_string(&mhz)?)?;
+    Ok(mhz)
+}
+
+/// The "Latest arrival time in '...' is N:" of a Yosys `sta` report, ps.
+fn parse_arrival(text: &str) -> Option<f64> {
+    let l = text.lines().find(|l| l.starts_with("Latest arrival time"))?;
+    l.rsplit(" is ").next()?.trim_end_matches(':').trim().parse().ok().filter(|&p: &f64| p > 0.0)
+}
+
 /// Why nextpnr did not place and route, from its last error line.
 fn place_failure(log: &str) -> Option<String> {
     let l = log.lines().rfind(|l| l.contains("ERROR"))?;
@@ -221,5 +259,10 @@ mod tests {
             "Info: x\nERROR: Unable to place cell 'u_x_DSP', no BELs remaining to implement cell type 'ICESTORM_DSP'";
         assert_eq!(super::place_failure(e).as_deref(), Some("does not fit the UP5K-SG48: no ICESTORM_DSP left"));
         assert_eq!(super::place_failure("Info: fine"), None);
+        assert_eq!(
+            super::parse_arrival("x\nLatest arrival time in 'amrcomp_top' is 39813:\n   39813 u"),
+            Some(39813.0)
+        );
+        assert_eq!(super::parse_arrival("No timing paths found."), None);
     }
 }
