@@ -70,6 +70,10 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
     if let Some(k) = knobs.iter().find(|k| base.contains_key(&k.field)) {
         return Err(InputError(format!("{}: base.{}: also a searched field", origin.display(), k.field)).into());
     }
+    // Missing Verilator stops the search before it runs, not after.
+    if let (false, Some(why)) = (a.no_cosim, tb_run::unavailable()) {
+        anyhow::bail!("the search verifies its result by co-simulation: {why} (or pass --no-cosim)");
+    }
     let no_yosys = cost::unavailable();
     if let Some(why) = &no_yosys {
         eprintln!("search: {why}: fields in their default order, no area estimate, no synthesis");
@@ -127,11 +131,6 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
     // Co-simulation: golden vectors of one stress trace through the RTL.
     let cosim = if a.no_cosim {
         Err("skipped (--no-cosim)".to_string())
-    } else if let Some(why) = tb_run::unavailable() {
-        anyhow::bail!(
-            "co-simulation of the result: {why} (or pass --no-cosim); the result is in {}/config.toml",
-            a.out.display()
-        );
     } else {
         let spec = explore::default_set(VERIFY_SAMPLES)
             .into_iter()

@@ -155,6 +155,13 @@ fn target_search_rejects_bad_input_and_says_when_no_config_exists() {
     let dir = tempfile::tempdir().unwrap();
     let o_dir = dir.path().join("z");
     let out = o_dir.to_str().unwrap();
+    let o = amrcomp_env(
+        &["explore", "--target-error", "0.01", "--out", out],
+        ("AMRCOMP_VERILATOR", "/nonexistent/verilator"),
+    );
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{e}");
+    assert!(e.contains("/nonexistent/verilator not found") && e.contains("--no-cosim") && o.stdout.is_empty(), "{e}");
     let o = amrcomp(&["explore", "--target-error=-1", "--out", out]);
     assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--target-error"));
