@@ -18,6 +18,7 @@ pub mod metrics;
 pub mod online;
 pub mod paper;
 pub mod sensor;
+pub mod settle;
 
 pub use adc::Adc;
 pub use error::ModelError;

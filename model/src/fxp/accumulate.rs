@@ -95,6 +95,7 @@ fn signed(num: i128, den: i128) -> i128 {
 /// `narrow` selects the `i64` form of the triple terms.
 #[inline]
 pub fn accumulate(regs: &mut SectorRegs<i64>, s: u8, p: P, sums: &mut FxSums, narrow: bool) {
+    regs.next_slot();
     let (next, after) = regs.anchors(s);
     if let (Some(b), Some(c)) = (next, after) {
         let (n1, n2, den) = if narrow { triple_terms::<i64>(p, b, c) } else { triple_terms::<i128>(p, b, c) };

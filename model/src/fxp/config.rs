@@ -307,11 +307,11 @@ impl PipelineConfig {
             max_window_ticks: self.max_window_ticks,
             smoothing_shift: self.smoothing_shift,
             conv_tol_log2: self.conv_tol_log2,
-            conv_windows: self.conv_windows,
             anchor_decimation_log2: self.anchor_decimation_log2,
             min_amplitude_v: self.min_amplitude_lsb as f64 * self.lsb_v(),
             adc: Some(self.adc()),
             initial: crate::Factors { offset1_v: 0.0, offset2_v: 0.0, t: 1.0, t1: 1.0, mean_r_v2: a * a },
+            ..crate::CalibratorConfig::default()
         }
     }
 }

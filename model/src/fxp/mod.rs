@@ -104,9 +104,9 @@ impl FxCalibrator {
             code_max: (1i64 << (cfg.adc_bits - 1)) - 1,
             narrow: f.tri_num <= 63,
             active: init,
-            regs: SectorRegs::new(cfg.anchor_decimation_log2),
+            regs: SectorRegs::new(cfg.anchor_decimation_log2, 0),
             sums: FxSums::default(),
-            seq: Sequencer::new(cfg.window_len, cfg.max_window_ticks, cfg.conv_windows),
+            seq: Sequencer::new(cfg.window_len, cfg.max_window_ticks),
             f,
             cfg,
         })
@@ -150,8 +150,8 @@ impl FxCalibrator {
             if let Some(nf) = tick.swap_in {
                 self.active = nf;
             }
-            if let Some(covered) = tick.close {
-                let first = self.seq.is_initial();
+            if let Some(covered) = tick.solve {
+                let first = self.seq.updates() == 0;
                 let out = solver::solve(&self.sums, covered, &window, &self.active, first, &self.cfg, &self.f);
                 self.seq.set_pending(out);
                 self.sums = FxSums::default();

@@ -100,5 +100,5 @@ pub fn solve(
     let amp_ok = |e: i128, base: u64| (e - base as i128).abs() << tol <= 2 * br;
     let within_tol =
         !first && off_ok(e_o1, b.offset1) && off_ok(e_o2, b.offset2) && amp_ok(e_a1, b.a1sq) && amp_ok(e_a2, b.a2sq);
-    Ok(Solution { factors, within_tol })
+    Ok(Solution { update: Some(factors), next: crate::online::sequencer::Gear::Track, converged: within_tol })
 }

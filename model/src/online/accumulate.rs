@@ -29,36 +29,63 @@ use crate::geometry::{pair_terms, triple_terms, Point};
 /// The anchors of a new sample: the registers of the next two sectors.
 pub type Anchors<T> = (Option<(T, T)>, Option<(T, T)>);
 
-/// A recent usable sample of each sector, generic over the number type
-/// (f64 here, integers in the fixed-point model).
+/// Most anchor slots per sector.
+pub const MAX_SLOTS: usize = 8;
+
+/// Recent usable samples of each sector, generic over the number type
+/// (f64 here, integers in the fixed-point model): `2^slots_log2` slots a
+/// sector, so that the triples of one quarter cycle do not all share the
+/// same two anchors (the anchor noise dominates a window's estimate; four
+/// slots halve it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SectorRegs<T> {
-    regs: [Option<(T, T)>; 4],
+    regs: [[Option<(T, T)>; MAX_SLOTS]; 4],
     lfsr: u16,
     mask: u16,
+    slot_mask: u16,
+    slot: usize,
 }
 
 impl<T: Copy> SectorRegs<T> {
     /// Empty registers; a sample replaces a valid register only when the
     /// low `decimation_log2` bits of the LFSR are all zero.
-    pub fn new(decimation_log2: u32) -> Self {
-        SectorRegs { regs: [None; 4], lfsr: LFSR_SEED, mask: ((1u32 << decimation_log2) - 1) as u16 }
+    pub fn new(decimation_log2: u32, slots_log2: u32) -> Self {
+        SectorRegs {
+            regs: [[None; MAX_SLOTS]; 4],
+            lfsr: LFSR_SEED,
+            mask: ((1u32 << decimation_log2) - 1) as u16,
+            slot_mask: ((1u32 << slots_log2) - 1) as u16,
+            slot: 0,
+        }
     }
 
-    /// The anchors of a new sample in sector `s`: the registers of sectors
+    /// Empties every register (the LFSR runs on): an acquisition swap, after
+    /// which the stored samples belong to a plane no longer in force.
+    pub fn clear(&mut self) {
+        self.regs = [[None; MAX_SLOTS]; 4];
+    }
+
+    /// Steps the LFSR for a new sample and picks its slot: bits 8 and up of
+    /// the new LFSR state.
+    #[inline]
+    pub fn next_slot(&mut self) {
+        self.lfsr = lfsr_step(self.lfsr);
+        self.slot = ((self.lfsr >> 8) & self.slot_mask) as usize;
+    }
+
+    /// The anchors of the new sample in sector `s`: its slot of sectors
     /// `s+1` and `s+2` (mod 4).
     #[inline]
     pub fn anchors(&self, s: u8) -> Anchors<T> {
         let s = s as usize;
-        (self.regs[(s + 1) % 4], self.regs[(s + 2) % 4])
+        (self.regs[(s + 1) % 4][self.slot], self.regs[(s + 2) % 4][self.slot])
     }
 
-    /// Steps the LFSR once and stores `p` in sector `s` if the register is
-    /// empty or the LFSR's low bits are zero.
+    /// Stores `p` in its slot of sector `s` if that register is empty or the
+    /// LFSR's low bits are zero.
     #[inline]
     pub fn store(&mut self, s: u8, p: (T, T)) {
-        self.lfsr = lfsr_step(self.lfsr);
-        let r = &mut self.regs[s as usize];
+        let r = &mut self.regs[s as usize][self.slot];
         if r.is_none() || self.lfsr & self.mask == 0 {
             *r = Some(p);
         }
@@ -104,6 +131,7 @@ fn signed(num: f64, den: f64) -> f64 {
 /// stores it (steps 1–3 of the module doc).
 #[inline]
 pub fn accumulate(regs: &mut SectorRegs<f64>, s: u8, p: Point, sums: &mut Sums) {
+    regs.next_slot();
     let (next, after) = regs.anchors(s);
     if let (Some(b), Some(c)) = (next, after) {
         let (n1, n2, den) = triple_terms(p, b, c);

@@ -39,6 +39,7 @@
 
 pub mod accumulate;
 pub mod compensate;
+pub mod extremes;
 pub mod factors;
 pub mod sector;
 pub mod sequencer;
@@ -54,7 +55,8 @@ use compensate::compensate;
 use factors::{ActiveFactors, Factors};
 use sector::sector;
 use sequencer::Sequencer;
-use solver::{solve, SolverParams};
+use extremes::Extremes;
+use solver::{solve, FactorState, SolverParams, Window};
 
 /// Status bits of an [`Output`].
 pub mod status {
@@ -78,10 +80,13 @@ pub mod status {
     pub const WEAK: u16 = 1 << 6;
     /// No window has been accepted yet: the factors in force are the initial ones.
     pub const INITIAL: u16 = 1 << 7;
+    /// The calibrator is acquiring (from reset, or again after the sensor
+    /// changed): each window's estimate is taken whole.
+    pub const ACQUIRING: u16 = 1 << 8;
 
     /// Names of the bits, lowest first, for reports.
-    pub const NAMES: [&str; 8] =
-        ["converged", "updated", "hold", "no_coverage", "singular", "saturated", "weak", "initial"];
+    pub const NAMES: [&str; 9] =
+        ["converged", "updated", "hold", "no_coverage", "singular", "saturated", "weak", "initial", "acquiring"];
 
     /// The set bits as `name|name`, or `none`.
     pub fn describe(s: u16) -> String {
@@ -105,19 +110,33 @@ pub struct CalibratorConfig {
     /// electrical cycle, and at the latest after this many ticks (then, if
     /// still not covered, it is rejected); 1..=256.
     pub max_window_ticks: u32,
-    /// Smoothing of successive estimates, `2^−shift` of the step is taken; 0..=8.
+    /// Tracking: each update moves the factors `2^−shift` of the way to the
+    /// new estimate; 0..=8.
     pub smoothing_shift: u32,
-    /// Convergence tolerance `2^−conv_tol_log2`, relative; 4..=30. A window
-    /// whose estimates all lie within it of the factors in force counts
-    /// towards convergence; one outside restarts the count.
+    /// Tracking: gain `2^−drift_shift` of the drift loop (the integral of
+    /// the deviations, so that a linear drift is followed without lag);
+    /// 1..=16, or 0 for no drift loop.
+    pub drift_shift: u32,
+    /// Acquisition ends once a window's deviation is at most
+    /// `2^−refine_tol_log2` (or stops halving); 4..=30.
+    pub refine_tol_log2: u32,
+    /// Tracking: a window whose deviation exceeds `2^−reacquire_tol_log2`
+    /// starts a new acquisition (the sensor changed); 2..=16.
+    pub reacquire_tol_log2: u32,
+    /// CONVERGED needs a deviation of at most `2^−conv_tol_log2`; 4..=30.
     pub conv_tol_log2: u32,
-    /// Consecutive windows within tolerance before CONVERGED is set; 1..=255.
-    pub conv_windows: u32,
     /// A usable sample replaces its sector's (valid) register with
     /// probability `2^−anchor_decimation_log2`, drawn from an LFSR; 0..=8.
     pub anchor_decimation_log2: u32,
+    /// `2^anchor_slots_log2` anchor registers per sector; 0..=3.
+    pub anchor_slots_log2: u32,
     /// Samples whose compensated radius is below this are not used, V.
     pub min_amplitude_v: f64,
+    /// A usable sample feeds the estimator only once it lies at least this
+    /// far (|Δx| + |Δy|, compensated) from the last one that did, V: a
+    /// stand-still or slow crawl adds no more terms per degree than a fast
+    /// turn, so no angle is weighted by the time spent at it.
+    pub min_step_v: f64,
     /// The ADC the samples came from: samples at its full scale are not used.
     pub adc: Option<Adc>,
     /// Factors in force after reset (for instance from factory calibration).
@@ -130,10 +149,14 @@ impl Default for CalibratorConfig {
             window_len: 1024,
             max_window_ticks: 16,
             smoothing_shift: 3,
-            conv_tol_log2: 8,
-            conv_windows: 48,
+            drift_shift: 6,
+            refine_tol_log2: 16,
+            reacquire_tol_log2: 6,
+            conv_tol_log2: 12,
             anchor_decimation_log2: 3,
+            anchor_slots_log2: 2,
             min_amplitude_v: 0.01,
+            min_step_v: 0.2e-3,
             adc: Some(Adc::default()),
             initial: Factors::default(),
         }
@@ -146,26 +169,27 @@ impl CalibratorConfig {
     /// # Errors
     /// [`ModelError::Field`] naming the field and its bound.
     pub fn validate(&self) -> Result<(), ModelError> {
-        if !(64..=1 << 20).contains(&self.window_len) {
-            return Err(ModelError::field("window_len", "must be in 64..=1048576"));
-        }
-        if !(1..=256).contains(&self.max_window_ticks) {
-            return Err(ModelError::field("max_window_ticks", "must be in 1..=256"));
-        }
-        if self.smoothing_shift > 8 {
-            return Err(ModelError::field("smoothing_shift", "must be in 0..=8"));
-        }
-        if !(4..=30).contains(&self.conv_tol_log2) {
-            return Err(ModelError::field("conv_tol_log2", "must be in 4..=30"));
-        }
-        if !(1..=255).contains(&self.conv_windows) {
-            return Err(ModelError::field("conv_windows", "must be in 1..=255"));
-        }
-        if self.anchor_decimation_log2 > 8 {
-            return Err(ModelError::field("anchor_decimation_log2", "must be in 0..=8"));
-        }
+        let range = |name: &str, v: u32, lo: u32, hi: u32| {
+            if (lo..=hi).contains(&v) {
+                Ok(())
+            } else {
+                Err(ModelError::field(name, &format!("is {v}, must be in {lo}..={hi}")))
+            }
+        };
+        range("window_len", self.window_len, 64, 1 << 20)?;
+        range("max_window_ticks", self.max_window_ticks, 1, 256)?;
+        range("smoothing_shift", self.smoothing_shift, 0, 8)?;
+        range("drift_shift", self.drift_shift, 0, 16)?;
+        range("refine_tol_log2", self.refine_tol_log2, 4, 30)?;
+        range("reacquire_tol_log2", self.reacquire_tol_log2, 2, 16)?;
+        range("conv_tol_log2", self.conv_tol_log2, 4, 30)?;
+        range("anchor_decimation_log2", self.anchor_decimation_log2, 0, 8)?;
+        range("anchor_slots_log2", self.anchor_slots_log2, 0, 3)?;
         if !(self.min_amplitude_v.is_finite() && self.min_amplitude_v >= 0.0) {
             return Err(ModelError::field("min_amplitude_v", "must be >= 0"));
+        }
+        if !(self.min_step_v.is_finite() && self.min_step_v >= 0.0) {
+            return Err(ModelError::field("min_step_v", "must be >= 0"));
         }
         if let Some(adc) = &self.adc {
             adc.validate()?;
@@ -174,6 +198,18 @@ impl CalibratorConfig {
             return Err(ModelError::field("initial", "factors must be finite, with t, t1, mean_r_v2 > 0"));
         }
         Ok(())
+    }
+
+    /// The solver's settings.
+    pub fn solver_params(&self) -> SolverParams {
+        let tol = |n: u32| (-(n as f64)).exp2();
+        SolverParams {
+            smoothing_shift: self.smoothing_shift,
+            drift_shift: (self.drift_shift > 0).then_some(self.drift_shift),
+            refine_tol: tol(self.refine_tol_log2),
+            reacquire_tol: tol(self.reacquire_tol_log2),
+            conv_tol: tol(self.conv_tol_log2),
+        }
     }
 }
 
@@ -199,9 +235,12 @@ pub struct Calibrator {
     solver: SolverParams,
     min_r2: f64,
     active: ActiveFactors,
+    state: FactorState,
     regs: SectorRegs<f64>,
     sums: Sums,
-    seq: Sequencer<Factors>,
+    extremes: Extremes<f64>,
+    last_used: Option<(f64, f64)>,
+    seq: Sequencer<FactorState>,
 }
 
 impl Calibrator {
@@ -212,15 +251,15 @@ impl Calibrator {
     pub fn new(cfg: CalibratorConfig) -> Result<Self, ModelError> {
         cfg.validate()?;
         Ok(Calibrator {
-            solver: SolverParams {
-                smoothing_shift: cfg.smoothing_shift,
-                conv_tol: (-(cfg.conv_tol_log2 as f64)).exp2(),
-            },
+            solver: cfg.solver_params(),
             min_r2: cfg.min_amplitude_v * cfg.min_amplitude_v,
             active: ActiveFactors::new(cfg.initial),
-            regs: SectorRegs::new(cfg.anchor_decimation_log2),
+            state: FactorState::initial(cfg.initial),
+            regs: SectorRegs::new(cfg.anchor_decimation_log2, cfg.anchor_slots_log2),
             sums: Sums::default(),
-            seq: Sequencer::new(cfg.window_len, cfg.max_window_ticks, cfg.conv_windows),
+            extremes: Extremes::default(),
+            last_used: None,
+            seq: Sequencer::new(cfg.window_len, cfg.max_window_ticks),
             cfg,
         })
     }
@@ -230,9 +269,19 @@ impl Calibrator {
         self.active.f
     }
 
+    /// The factors and the drift loop in force.
+    pub fn state(&self) -> FactorState {
+        self.state
+    }
+
     /// Number of accepted factor updates so far.
     pub fn updates(&self) -> u64 {
         self.seq.updates()
+    }
+
+    /// Acquisitions so far (1 from reset, plus one per re-acquisition).
+    pub fn acquisitions(&self) -> u64 {
+        self.seq.acquisitions()
     }
 
     /// Index of the first sample that carried [`status::CONVERGED`].
@@ -248,17 +297,25 @@ impl Calibrator {
     /// Consumes one sample (volts) and gives its compensated output.
     pub fn step(&mut self, v1: f64, v2: f64) -> Output {
         if let Some(tick) = self.seq.begin_sample() {
-            // 1.1: the factors the closing window's last samples used.
-            let window_factors = self.active.f;
+            // 1.1: the state the closing window's last samples used.
+            let window = self.state;
             // 1.2: the swap.
-            if let Some(f) = tick.swap_in {
-                self.active = ActiveFactors::new(f);
+            if let Some(s) = tick.swap_in {
+                self.state = s;
+                self.active = ActiveFactors::new(s.f);
             }
-            // 1.3, 1.4: solve the closed window, open the next.
-            if let Some(covered) = tick.close {
-                let first = self.seq.is_initial();
-                self.seq.set_pending(solve(&self.sums, covered, &window_factors, &self.active.f, first, &self.solver));
+            if tick.restart {
+                self.regs.clear();
+                self.last_used = None;
+            }
+            // 1.3, 1.4: solve the handed-over window, open the next.
+            if let Some(covered) = tick.solve {
+                let win = Window { sums: &self.sums, extremes: &self.extremes, covered };
+                self.seq.set_pending(solve(&win, &window, &self.state, self.seq.gear(), &self.solver));
+            }
+            if tick.solve.is_some() || tick.restart {
                 self.sums = Sums::default();
+                self.extremes = Extremes::default();
             }
         }
         let c = compensate(v1, v2, &self.active);
@@ -271,7 +328,12 @@ impl Calibrator {
         } else {
             let s = sector(c.vout1ca, c.vout2ca);
             self.seq.coverage.visit(s);
-            accumulate(&mut self.regs, s, (c.vout1ca, c.vout2ca), &mut self.sums);
+            let p = (c.vout1ca, c.vout2ca);
+            if self.last_used.is_none_or(|q| (p.0 - q.0).abs() + (p.1 - q.1).abs() >= self.cfg.min_step_v) {
+                self.last_used = Some(p);
+                self.extremes.visit((v1, v2));
+                accumulate(&mut self.regs, s, p, &mut self.sums);
+            }
             0
         };
         Output {

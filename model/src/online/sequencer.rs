@@ -1,16 +1,40 @@
-//! Ticks, windows, the atomic factor swap and the status word: the control
-//! shared by the f64 calibrator and the fixed-point model, so that both
-//! follow the order of events of [`super`] by construction.
+//! Ticks, windows, gears, the atomic factor swap and the status word: the
+//! control shared by the f64 calibrator and the fixed-point model, so that
+//! both follow the order of events of [`super`] by construction.
 //!
 //! The owner calls [`Sequencer::begin_sample`] before each sample. At a tick
 //! boundary it answers what happens there, in this order: the open window
 //! closes (or not), then the pending outcome takes effect (the owner swaps
-//! in `swap_in`), then, if a window closed, the owner solves it and hands the
-//! outcome back with [`Sequencer::set_pending`]; the outcome takes effect at
-//! the next tick.
+//! in `swap_in`; on an acquisition swap, `restart`, the owner also empties
+//! the anchor registers and the open window is dropped), then, if a window
+//! is handed over (`solve`), the owner solves it in the gear [`Sequencer::gear`]
+//! and hands the outcome back with [`Sequencer::set_pending`]; the outcome
+//! takes effect at the next tick.
 
 use super::sector::Coverage;
 use super::status;
+
+/// How the next solved window is used.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Gear {
+    /// Acquisition, first window: the factors are taken whole from the
+    /// window's extreme points ([`super::extremes`]).
+    Seed,
+    /// Acquisition: the factors are taken whole from the window's triple and
+    /// pair estimate, while each estimate still moves them by more than
+    /// half of what the one before did.
+    Refine,
+    /// Tracking: the factors follow the estimates through the smoothing and
+    /// drift loop.
+    Track,
+}
+
+impl Gear {
+    /// True in the acquisition gears.
+    pub fn acquiring(self) -> bool {
+        self != Gear::Track
+    }
+}
 
 /// Why a window gave no new factors.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -24,20 +48,28 @@ pub enum Reject {
 /// A solved window.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Solution<F> {
-    pub factors: F,
-    /// Every estimate was within the convergence tolerance of the factors
-    /// in force while it was solved.
-    pub within_tol: bool,
+    /// New factor state to swap in; `None` keeps the factors (a tracking
+    /// window that moved too far: re-acquisition starts).
+    pub update: Option<F>,
+    /// The gear from the swap on.
+    pub next: Gear,
+    /// CONVERGED from the swap on.
+    pub converged: bool,
 }
 
 /// What a tick boundary asks of the owner.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tick<F> {
-    /// The open window closes; `true` if it covered a full electrical cycle.
-    /// The owner latches its sums and the factors in force *before* the swap.
-    pub close: Option<bool>,
+    /// A window is handed to the solver; `true` if it covered a full
+    /// electrical cycle. The owner latches its sums and the factors in force
+    /// *before* the swap, solves in the gear after it, then clears the sums.
+    pub solve: Option<bool>,
     /// New factors to make active now (after latching).
     pub swap_in: Option<F>,
+    /// An acquisition swap: the owner empties the anchor registers and the
+    /// window sums (the open window, compensated with the factors just
+    /// replaced, is dropped; so is a window closing now).
+    pub restart: bool,
 }
 
 /// The control state.
@@ -45,34 +77,34 @@ pub struct Tick<F> {
 pub struct Sequencer<F> {
     window_len: u32,
     max_window_ticks: u32,
-    conv_windows: u32,
     pos: u32,
     ticks: u32,
     /// Coverage of the open window.
     pub coverage: Coverage,
     pending: Option<Result<Solution<F>, Reject>>,
-    settled: u32,
+    gear: Gear,
     state: u16,
     n: u64,
     updates: u64,
+    acquisitions: u64,
     first_converged: Option<u64>,
 }
 
 impl<F: Copy> Sequencer<F> {
-    /// After reset: the initial factors in force, no window.
-    pub fn new(window_len: u32, max_window_ticks: u32, conv_windows: u32) -> Self {
+    /// After reset: the initial factors in force, no window, gear Seed.
+    pub fn new(window_len: u32, max_window_ticks: u32) -> Self {
         Sequencer {
             window_len,
             max_window_ticks,
-            conv_windows,
             pos: 0,
             ticks: 0,
             coverage: Coverage::default(),
             pending: None,
-            settled: 0,
-            state: status::INITIAL,
+            gear: Gear::Seed,
+            state: status::INITIAL | status::ACQUIRING,
             n: 0,
             updates: 0,
+            acquisitions: 1,
             first_converged: None,
         }
     }
@@ -80,27 +112,37 @@ impl<F: Copy> Sequencer<F> {
     /// Call before each sample. `None` unless the sample starts a tick.
     #[inline]
     pub fn begin_sample(&mut self) -> Option<Tick<F>> {
+        self.state &= !status::UPDATED;
         if self.pos < self.window_len {
-            self.state &= !status::UPDATED;
             return None;
         }
         self.pos = 0;
         self.ticks += 1;
         let covered = self.coverage.full_cycle();
-        let close = (covered || self.ticks >= self.max_window_ticks).then_some(covered);
+        let close = covered || self.ticks >= self.max_window_ticks;
         let mut swap_in = None;
-        self.state &= !status::UPDATED;
+        let mut restart = false;
         match self.pending.take() {
             Some(Ok(sol)) => {
-                swap_in = Some(sol.factors);
-                self.updates += 1;
-                self.state &=
-                    !(status::HOLD | status::NO_COVERAGE | status::SINGULAR | status::INITIAL | status::CONVERGED);
-                self.settled = if sol.within_tol { (self.settled + 1).min(self.conv_windows) } else { 0 };
-                if self.settled >= self.conv_windows {
+                self.state &= !(status::HOLD | status::NO_COVERAGE | status::SINGULAR | status::CONVERGED);
+                if let Some(f) = sol.update {
+                    swap_in = Some(f);
+                    self.updates += 1;
+                    self.state &= !status::INITIAL;
+                    self.state |= status::UPDATED;
+                    restart = self.gear == Gear::Seed;
+                }
+                if sol.next.acquiring() && !self.gear.acquiring() {
+                    self.acquisitions += 1;
+                }
+                self.gear = sol.next;
+                self.state &= !status::ACQUIRING;
+                if self.gear.acquiring() {
+                    self.state |= status::ACQUIRING;
+                }
+                if sol.converged {
                     self.state |= status::CONVERGED;
                 }
-                self.state |= status::UPDATED;
             }
             Some(Err(r)) => {
                 self.state &= !(status::NO_COVERAGE | status::SINGULAR);
@@ -112,22 +154,22 @@ impl<F: Copy> Sequencer<F> {
             }
             None => {}
         }
-        if close.is_some() {
+        let solve = (close && !restart).then_some(covered);
+        if close || restart {
             self.coverage.restart();
             self.ticks = 0;
         }
-        Some(Tick { close, swap_in })
+        Some(Tick { solve, swap_in, restart })
     }
 
-    /// Hands over the outcome of the window that closed at this tick.
+    /// Hands over the outcome of the window handed over at this tick.
     pub fn set_pending(&mut self, outcome: Result<Solution<F>, Reject>) {
         self.pending = Some(outcome);
     }
 
-    /// True while no window has been accepted (the solver's first update
-    /// takes its estimate whole).
-    pub fn is_initial(&self) -> bool {
-        self.state & status::INITIAL != 0
+    /// The gear the window handed over at this tick is solved in.
+    pub fn gear(&self) -> Gear {
+        self.gear
     }
 
     #[inline]
@@ -146,6 +188,11 @@ impl<F: Copy> Sequencer<F> {
     /// Accepted updates so far.
     pub fn updates(&self) -> u64 {
         self.updates
+    }
+
+    /// Acquisitions so far: 1 from reset, plus one per re-acquisition.
+    pub fn acquisitions(&self) -> u64 {
+        self.acquisitions
     }
 
     /// First sample flagged converged.

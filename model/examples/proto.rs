@@ -1,0 +1,145 @@
+use amrcomp_model::sensor::{Bridge, Drift, DriftModel, Segment};
+use amrcomp_model::settle::cycle_errors;
+use amrcomp_model::metrics::wrap_err_deg;
+use amrcomp_model::{eval, status, Adc, CalibratorConfig, SensorSpec};
+
+struct R { ce: amrcomp_model::settle::CycleErrors, settled: Option<usize>, ncyc: usize, spc: f64, half_ratio: f64, half_max: f64, half_or: f64, conv_bad: usize, conv_at: Option<u64>, acq: u64 }
+
+fn run(s: &SensorSpec, cfg: &CalibratorConfig) -> R {
+    let sim = s.simulate().unwrap();
+    let mut cal = amrcomp_model::Calibrator::new(cfg.clone()).unwrap();
+    let outs: Vec<_> = sim.trace.vout1.iter().zip(&sim.trace.vout2).map(|(&a, &b)| cal.step(a, b)).collect();
+    let th: Vec<f64> = outs.iter().map(|o| o.theta_deg).collect();
+    let truth = sim.trace.theta_deg.as_ref().unwrap();
+    let or = eval::oracle_theta(&sim.trace, &sim.truth);
+    let ce = cycle_errors(truth, &th, &or);
+    let n = th.len();
+    let h = n / 2;
+    let mx = |v: &[f64], a: usize| v[a..].iter().zip(&truth[a..]).map(|(&e, &t)| wrap_err_deg(e, t).abs()).fold(0.0, f64::max);
+    let (hm, ho) = (mx(&th, h), mx(&or, h));
+    let mut conv_bad = 0;
+    for i in 0..n {
+        if outs[i].status & status::CONVERGED != 0 {
+            let e = wrap_err_deg(th[i], truth[i]).abs();
+            let o = wrap_err_deg(or[i], truth[i]).abs();
+            // per-cycle comparison: use cycle oracle
+            let _ = o;
+            let k = ce.start.partition_point(|&s| s <= i) - 1;
+            if e > 2.0 * ce.oracle_max_deg[k] + 0.002 { conv_bad += 1; }
+        }
+    }
+    let lim = |k: usize| 1.25 * ce.oracle_max_deg[k] + 0.0005;
+    let wa = |from: usize| (from..ce.len()).map(|k| (k, ce.max_deg[k] / lim(k))).fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+    let _ = wa;
+    R { settled: ce.settled(), ce: ce.clone(), ncyc: ce.len(), spc: n as f64 / ce.len() as f64, half_ratio: hm / ho, half_max: hm, half_or: ho, conv_bad, conv_at: cal.first_converged(), acq: cal.acquisitions() }
+}
+
+fn lcg(s: &mut u64) -> f64 { *s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407); (*s >> 11) as f64 / (1u64 << 53) as f64 }
+
+fn main() {
+    let mut cfg = CalibratorConfig::default();
+    let args: Vec<String> = std::env::args().collect();
+    for a in &args[1..] {
+        let (k, v) = a.split_once('=').unwrap();
+        let v: u32 = v.parse().unwrap();
+        match k { "s" => cfg.smoothing_shift = v, "j" => cfg.drift_shift = v, "rt" => cfg.refine_tol_log2 = v, "ra" => cfg.reacquire_tol_log2 = v, "w" => cfg.window_len = v, "ct" => cfg.conv_tol_log2 = v, "k" => cfg.anchor_slots_log2 = v, "d" => cfg.anchor_decimation_log2 = v, _ => panic!() }
+    }
+    let w = cfg.window_len as f64;
+    // G1
+    let mut seed = 7u64;
+    let mut worst = 0.0f64;
+    let mut fails = 0;
+    let mut bad = 0;
+    for i in 0..40 {
+        let a1 = 0.05 + 0.03 * lcg(&mut seed);
+        let r = 0.75 + 0.5 * lcg(&mut seed);
+        let o1 = (lcg(&mut seed) * 0.2 - 0.1) * a1;
+        let o2 = (lcg(&mut seed) * 0.2 - 0.1) * a1;
+        let spc = (8f64.ln() + (4000f64 / 8.0).ln() * (i as f64 / 39.0)).exp();
+        let sgn = if lcg(&mut seed) < 0.5 { -1.0 } else { 1.0 };
+        let n = ((30.0 * spc).max(12.0 * w)) as usize;
+        let mut s = SensorSpec::simple(o1, o2, a1, a1 * r, sgn * 1e6 / spc, 1e6, n);
+        s.start_deg = 180.0 * lcg(&mut seed);
+        let res = run(&s, &cfg);
+        let lim = 4usize.max((4.0 * w / spc).ceil() as usize);
+        let rel = res.settled.map_or(f64::INFINITY, |c| c as f64 / lim as f64);
+        worst = worst.max(rel);
+        let ce = &res.ce;
+        let wa = (lim..ce.len()).map(|k| (k, ce.max_deg[k] / (1.25 * ce.oracle_max_deg[k] + 0.0005))).fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+        if res.settled.is_none_or(|c| c > lim) { fails += 1; print!("  worst after lim: cycle {} at {:.3}x", wa.0, wa.1); println!("  G1 fail spc {spc:.1} r {r:.3} o {:.3} {:.3}: settled {:?} lim {lim} of {}", o1/a1, o2/a1, res.settled, res.ncyc); }
+        bad += res.conv_bad;
+    }
+    println!("G1: fails {fails}/40, worst settled/limit {worst:.2}, conv_bad samples {bad}");
+    // G2: noisy varying
+    let mut fails2 = 0; let mut worst_half = 0.0f64;
+    for k in 0..12 {
+        let noise = [5e-6, 10e-6, 20e-6][k % 3];
+        let a1 = 0.06 + 0.02 * lcg(&mut seed);
+        let r = 0.75 + 0.5 * lcg(&mut seed);
+        let o1 = (lcg(&mut seed) * 0.2 - 0.1) * a1;
+        let o2 = (lcg(&mut seed) * 0.2 - 0.1) * a1;
+        let f0 = 300.0 + 2000.0 * lcg(&mut seed);
+        let rot = vec![
+            Segment::Wobble { mean_hz: f0, depth_hz: 0.4 * f0, mod_hz: 37.0, duration_s: 0.03 },
+            Segment::Ramp { from_hz: f0, to_hz: -f0, duration_s: 0.01 },
+            Segment::Hold { duration_s: 0.005 },
+            Segment::Constant { speed_hz: -0.7 * f0, duration_s: 0.015 },
+            Segment::Ramp { from_hz: -0.7 * f0, to_hz: f0, duration_s: 0.01 },
+            Segment::Wobble { mean_hz: f0, depth_hz: 0.5 * f0, mod_hz: 23.0, duration_s: 0.01 },
+        ];
+        let s = SensorSpec { sample_rate_hz: 1e6, start_deg: 180.0 * lcg(&mut seed), bridge1: Bridge { offset_v: o1, amplitude_v: a1, harmonics: vec![] }, bridge2: Bridge { offset_v: o2, amplitude_v: a1 * r, harmonics: vec![] }, alpha_deg: 0.0, noise_rms_v: noise, seed: k as u64, drift: None, rotation: rot, adc: Some(Adc::default()) };
+        if std::env::var("DUMP").ok() == Some(k.to_string()) { dump(&s, &cfg); }
+        let res = run(&s, &cfg);
+        let hr = res.half_max / (1.15 * res.half_or + 0.0005);
+        worst_half = worst_half.max(hr);
+        if res.settled.is_none_or(|c| c > 8) || hr > 1.0 { fails2 += 1; }
+        let ce = &res.ce;
+        let badc: Vec<String> = (8..ce.len()).filter(|&k| !ce.within(k, 1.25, 0.0005)).map(|k| format!("{k}@{}:{:.3}", ce.start[k], ce.max_deg[k] / (1.25 * ce.oracle_max_deg[k] + 0.0005))).collect();
+        println!("    bad cycles {badc:?}");
+        println!("  G2 f0 {f0:.0} noise {noise:e} r {r:.2}: settled {:?}/{} half {:.4}/{:.4}={:.3} conv_bad {} conv_at {:?} acq {}", res.settled, res.ncyc, res.half_max, res.half_or, res.half_ratio, res.conv_bad, res.conv_at, res.acq);
+    }
+    println!("G2: fails {fails2}/12 worst half/limit {worst_half:.3}");
+    // G3 drift
+    for (k, noise) in [0.0, 10e-6, 20e-6].iter().enumerate() {
+        let mut s = SensorSpec::simple(3e-3, -2e-3, 0.068, 0.060, 1e6 / 700.0, 1e6, 80_000);
+        s.noise_rms_v = *noise; s.seed = 100 + k as u64;
+        s.drift = Some(Drift { model: DriftModel::Linear, tau_s: 0.0, offset1_v: 1e-3, offset2_v: 0.0, amplitude1_rel: 0.0, amplitude2_rel: 0.0 });
+        let res = run(&s, &cfg);
+        println!("G3 drift noise {noise:e}: half {:.4}/{:.4} = {:.3} (goal 1.2) settled {:?}", res.half_max, res.half_or, res.half_ratio, res.settled);
+    }
+    // G5 paper cases
+    for c in amrcomp_model::paper::cases() {
+        let s = amrcomp_model::paper::case_sensor(&c, 1997.0, 60_000);
+        let res = run(&s, &cfg);
+        println!("paper case {}: settled {:?} conv_at {:?} ({:.1} cycles) half max {:.5} (or {:.5}) conv_bad {}", c.case, res.settled, res.conv_at, res.conv_at.map_or(f64::NAN, |c| c as f64 / res.spc), res.half_max, res.half_or, res.conv_bad);
+    }
+    // stress
+    for (name, s) in amrcomp_model::evalset::stress_set() {
+        if std::env::var("DUMPS").ok().as_deref() == Some(name) { dump(&s, &cfg); }
+        let res = run(&s, &cfg);
+        println!("stress {name}: settled {:?}/{} half ratio {:.3} conv_bad {} conv_at {:?} acq {}", res.settled, res.ncyc, res.half_ratio, res.conv_bad, res.conv_at, res.acq);
+    }
+}
+
+fn dump(s: &SensorSpec, cfg: &CalibratorConfig) {
+    let sim = s.simulate().unwrap();
+    let mut cal = amrcomp_model::Calibrator::new(cfg.clone()).unwrap();
+    let a1 = s.bridge1.amplitude_v;
+    let mut th = vec![];
+    for (i, (&x, &y)) in sim.trace.vout1.iter().zip(&sim.trace.vout2).enumerate() {
+        let o = cal.step(x, y);
+        th.push(o.theta_deg);
+        if o.status & status::UPDATED != 0 {
+            let st = cal.state();
+            let f = st.f;
+            let (e1, e2) = f.amplitudes_v();
+            let t = &sim.truth;
+            println!("{i:6} {} dev {:.2e} n {} o_err {:.2e} {:.2e} ratio_err {:.2e}", status::describe(o.status), st.dev, st.tracked, (f.offset1_v - t.offset1_v[i]) / a1, (f.offset2_v - t.offset2_v[i]) / a1, (e1 / e2) / (t.amplitude1_v[i] / t.amplitude2_v[i]) - 1.0);
+        }
+    }
+    let or = eval::oracle_theta(&sim.trace, &sim.truth);
+    let ce = cycle_errors(sim.trace.theta_deg.as_ref().unwrap(), &th, &or);
+    for k in 0..ce.len() {
+        if !ce.within(k, 1.25, 0.0005) { println!("bad cycle {k} start {} max {:.5} oracle {:.5}", ce.start[k], ce.max_deg[k], ce.oracle_max_deg[k]); }
+    }
+}
