@@ -42,7 +42,7 @@ fn main() {
     for a in &args[1..] {
         let (k, v) = a.split_once('=').unwrap();
         let v: u32 = v.parse().unwrap();
-        match k { "s" => cfg.smoothing_shift = v, "j" => cfg.drift_shift = v, "rt" => cfg.refine_tol_log2 = v, "ra" => cfg.reacquire_tol_log2 = v, "w" => cfg.window_len = v, "ct" => cfg.conv_tol_log2 = v, "k" => cfg.anchor_slots_log2 = v, "d" => cfg.anchor_decimation_log2 = v, _ => panic!() }
+        match k { "s" => cfg.smoothing_shift = v, "j" => cfg.drift_shift = v, "rt" => cfg.refine_tol_log2 = v, "ra" => cfg.reacquire_tol_log2 = v, "w" => cfg.window_len = v, "mt" => cfg.max_window_ticks = v, "ct" => cfg.conv_tol_log2 = v, "k" => cfg.anchor_slots_log2 = v, "d" => cfg.anchor_decimation_log2 = v, _ => panic!() }
     }
     let w = cfg.window_len as f64;
     // G1
@@ -107,9 +107,56 @@ fn main() {
         let res = run(&s, &cfg);
         println!("G3 drift noise {noise:e}: half {:.4}/{:.4} = {:.3} (goal 1.2) settled {:?}", res.half_max, res.half_or, res.half_ratio, res.settled);
     }
+    // G4 steps
+    let mut worst4 = 0usize; let mut spurious = 0; let mut stale = 0usize;
+    for k in 0..12 {
+        let spc = [300.0, 500.0, 700.0, 1000.0, 1500.0, 2500.0][k % 6];
+        let noise = if k < 6 { 10e-6 } else { 20e-6 };
+        let sgn = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let mut s = SensorSpec::simple(3e-3, -2e-3, 0.068, 0.060, 1e6 / spc, 1e6, 160_000);
+        s.noise_rms_v = noise; s.seed = 200 + k as u64; s.start_deg = 17.0 * k as f64;
+        let t_step = 0.08 + 0.0003 * k as f64;
+        s.drift = Some(Drift { model: DriftModel::Step, tau_s: t_step, offset1_v: 2e-3 * sgn, offset2_v: -2e-3 * sgn, amplitude1_rel: 0.02, amplitude2_rel: 0.0 });
+        if std::env::var("DUMP4").ok() == Some(k.to_string()) { dump(&s, &cfg); }
+        let res = run(&s, &cfg);
+        let ce = &res.ce;
+        let step_at = (t_step * 1e6) as usize;
+        let kc = ce.start.partition_point(|&x| x <= step_at);
+        let mut c = None;
+        for q in (kc..ce.len()).rev() { if !ce.within(q, 1.25, 0.0005) { break; } c = Some(q); }
+        let re = c.map_or(usize::MAX, |c| c - kc);
+        worst4 = worst4.max(re);
+        if res.acq != 2 { spurious += 1; }
+        stale += res.conv_bad;
+        println!("  G4 spc {spc} noise {noise:e}: resettled after {re} cycles, acquisitions {}, conv_bad {}", res.acq, res.conv_bad);
+    }
+    println!("G4: worst {worst4} cycles, wrong acquisition counts {spurious}, conv_bad samples {stale}");
+    // G5 honesty over random configs
+    let mut seed5 = 99u64; let mut bad5 = 0;
+    let n5: usize = std::env::var("N5").ok().map_or(24, |v| v.parse().unwrap());
+    for k in 0..n5 {
+        let mut c = CalibratorConfig::default();
+        c.window_len = [64, 128, 256, 512, 1024, 2048, 4096][(lcg(&mut seed5) * 7.0) as usize];
+        c.max_window_ticks = 1 + (lcg(&mut seed5) * 32.0) as u32;
+        c.smoothing_shift = (lcg(&mut seed5) * 9.0) as u32;
+        c.drift_shift = (lcg(&mut seed5) * 17.0) as u32;
+        c.refine_tol_log2 = 4 + (lcg(&mut seed5) * 27.0) as u32;
+        c.reacquire_tol_log2 = 2 + (lcg(&mut seed5) * 15.0) as u32;
+        c.anchor_decimation_log2 = (lcg(&mut seed5) * 9.0) as u32;
+        c.anchor_slots_log2 = (lcg(&mut seed5) * 4.0) as u32;
+        c.conv_tol_log2 = 13 + (lcg(&mut seed5) * 18.0) as u32;
+        if c.validate().is_err() { continue; }
+        let cases: Vec<SensorSpec> = vec![
+            amrcomp_model::paper::case_sensor(&amrcomp_model::paper::cases()[k % 5], 1997.0, 100_000),
+            { let mut s = SensorSpec::simple(4e-3, 2e-3, 0.07, 0.055, -1e6 / 900.0, 1e6, 100_000); s.noise_rms_v = 20e-6; s.seed = k as u64; s },
+        ];
+        for s in &cases { let r = run(s, &c); if r.conv_bad > 0 { bad5 += 1; println!("  G5 dishonest: {c:?} conv_bad {} conv_at {:?}", r.conv_bad, r.conv_at); } }
+    }
+    println!("G5: dishonest runs {bad5}");
     // G5 paper cases
     for c in amrcomp_model::paper::cases() {
         let s = amrcomp_model::paper::case_sensor(&c, 1997.0, 60_000);
+        if std::env::var("DUMPP").ok() == Some(c.case.to_string()) { dump(&s, &cfg); }
         let res = run(&s, &cfg);
         println!("paper case {}: settled {:?} conv_at {:?} ({:.1} cycles) half max {:.5} (or {:.5}) conv_bad {}", c.case, res.settled, res.conv_at, res.conv_at.map_or(f64::NAN, |c| c as f64 / res.spc), res.half_max, res.half_or, res.conv_bad);
     }

@@ -60,6 +60,9 @@ pub enum DriftModel {
     Linear,
     /// `f(t) = 1 − exp(−t / tau_s)`: fast early aging that settles.
     Exponential,
+    /// `f(t) = 0` before `tau_s`, 1 from then on: a sudden change (a magnet
+    /// swapped, a temperature step, a mechanical shock).
+    Step,
 }
 
 /// Drift of offsets and amplitudes over the trace.
@@ -70,7 +73,8 @@ pub enum DriftModel {
 #[serde(deny_unknown_fields)]
 pub struct Drift {
     pub model: DriftModel,
-    /// Time constant of the exponential model, s (ignored by linear).
+    /// Time constant of the exponential model, or the time of the step, s
+    /// (ignored by linear).
     #[serde(default)]
     pub tau_s: f64,
     #[serde(default)]
@@ -266,6 +270,9 @@ impl SensorSpec {
             if d.model == DriftModel::Exponential && !(d.tau_s.is_finite() && d.tau_s > 0.0) {
                 return Err(ModelError::field("drift.tau_s", "must be > 0 for the exponential model"));
             }
+            if d.model == DriftModel::Step && !(d.tau_s.is_finite() && d.tau_s >= 0.0) {
+                return Err(ModelError::field("drift.tau_s", "must be >= 0 for the step model"));
+            }
             fin("drift.offset1_v", d.offset1_v)?;
             fin("drift.offset2_v", d.offset2_v)?;
             if !(d.amplitude1_rel.is_finite() && d.amplitude1_rel > -1.0) {
@@ -409,6 +416,13 @@ impl SensorSpec {
                         }
                     }
                     DriftModel::Exponential => 1.0 - (-t / d.tau_s).exp(),
+                    DriftModel::Step => {
+                        if t >= d.tau_s {
+                            1.0
+                        } else {
+                            0.0
+                        }
+                    }
                 };
                 (
                     b1.offset_v + d.offset1_v * f,

@@ -65,37 +65,46 @@ impl<T: Copy + PartialOrd> Extremes<T> {
 }
 
 /// The seed estimate in volts: `(o1, o2, A1², A2²)`, `None` when a point is
-/// missing or the system is degenerate. (Prototype: the exact conic through
-/// the four points, by Gaussian elimination.)
+/// missing or the four points are degenerate.
+///
+/// The conic `A·u² + C·v² + D·u + E·v = 1` through the four points, in
+/// closed form (`docs/online-calibrator.md` derives it): in coordinates
+/// doubled about the midpoints of the extremes, `u = 2x − (x₁ + x₃)`,
+/// `v = 2y − (y₂ + y₄)`, the points are `(p, a₁)`, `(b₂, q)`, `(−p, a₃)`,
+/// `(b₄, −q)`; with `αd = a₁ − a₃`, `αs = a₁ + a₃`, `βd = b₂ − b₄`,
+/// `βs = b₂ + b₄` and `Δ = 4pq − αd·βd`:
+///
+/// * the ratio `ρ = C/A = A1²/A2² = (M11 − M21) / (M22 − M12)` with
+///   `M11 = 2p²Δ − 2p·αs·βd·βs`, `M12 = (αs² + αd²)·Δ/2 + αs²·αd·βd`,
+///   `M21 = (βs² + βd²)·Δ/2 + βs²·αd·βd`, `M22 = 2q²Δ − 2q·βs·αd·αs`;
+/// * the centre `cu = αd·(2q·αs·ρ − βd·βs) / (2Δ)`,
+///   `cv = βd·(2p·βs − αd·αs·ρ) / (2ρΔ)`;
+/// * the squared semi-axes from the two x-extremes:
+///   `a² = ((p − cu)² + (p + cu)² + ρ·((a₁ − cv)² + (a₃ − cv)²)) / 2`, `b² = a²/ρ`;
+///
+/// and back to volts: `o1 = (x₁ + x₃ + cu)/2`, `o2 = (y₂ + y₄ + cv)/2`,
+/// `A1² = a²/4`, `A2² = b²/4`.
 pub fn seed(e: &Extremes<f64>) -> Option<(f64, f64, f64, f64)> {
-    let p = e.points()?;
-    let c = (0.5 * (p[0].0 + p[2].0), 0.5 * (p[1].1 + p[3].1));
-    let mut m = [[0.0f64; 5]; 4];
-    for k in 0..4 {
-        let (u, v) = (p[k].0 - c.0, p[k].1 - c.1);
-        m[k] = [u * u, v * v, u, v, 1.0];
+    let [p1, p2, p3, p4] = e.points()?;
+    let (sx, sy) = (p1.0 + p3.0, p2.1 + p4.1);
+    let (p, q) = (p1.0 - p3.0, p2.1 - p4.1);
+    let (a1, a3) = (2.0 * p1.1 - sy, 2.0 * p3.1 - sy);
+    let (b2, b4) = (2.0 * p2.0 - sx, 2.0 * p4.0 - sx);
+    let (ad, as_, bd, bs) = (a1 - a3, a1 + a3, b2 - b4, b2 + b4);
+    let dl = 4.0 * p * q - ad * bd;
+    let m11 = 2.0 * p * p * dl - 2.0 * p * as_ * bd * bs;
+    let m12 = 0.5 * (as_ * as_ + ad * ad) * dl + as_ * as_ * ad * bd;
+    let m21 = 0.5 * (bs * bs + bd * bd) * dl + bs * bs * ad * bd;
+    let m22 = 2.0 * q * q * dl - 2.0 * q * bs * ad * as_;
+    let rho = (m11 - m21) / (m22 - m12);
+    if !(p > 0.0 && q > 0.0 && dl > 0.0 && rho > 0.0 && rho.is_finite()) {
+        return None;
     }
-    for col in 0..4 {
-        let piv = (col..4).max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs()))?;
-        m.swap(col, piv);
-        if m[col][col] == 0.0 {
-            return None;
-        }
-        for r in 0..4 {
-            if r != col {
-                let f = m[r][col] / m[col][col];
-                for k in col..5 {
-                    m[r][k] -= f * m[col][k];
-                }
-            }
-        }
-    }
-    let (a, cc, d, ee) = (m[0][4] / m[0][0], m[1][4] / m[1][1], m[2][4] / m[2][2], m[3][4] / m[3][3]);
-    let cx = -d / (2.0 * a);
-    let cy = -ee / (2.0 * cc);
-    let k = 1.0 + d * d / (4.0 * a) + ee * ee / (4.0 * cc);
-    let (a1, a2) = (k / a, k / cc);
-    (a1 > 0.0 && a2 > 0.0 && a1.is_finite() && a2.is_finite()).then_some((c.0 + cx, c.1 + cy, a1, a2))
+    let cu = ad * (2.0 * q * as_ * rho - bd * bs) / (2.0 * dl);
+    let cv = bd * (2.0 * p * bs - ad * as_ * rho) / (2.0 * rho * dl);
+    let a2 = 0.5 * ((p - cu).powi(2) + (p + cu).powi(2) + rho * ((a1 - cv).powi(2) + (a3 - cv).powi(2)));
+    let b2sq = a2 / rho;
+    (a2 > 0.0 && a2.is_finite()).then_some((0.5 * (sx + cu), 0.5 * (sy + cv), 0.25 * a2, 0.25 * b2sq))
 }
 
 #[cfg(test)]
@@ -118,6 +127,19 @@ mod tests {
             assert!((o1 - 0.003).abs() < 1e-15 && (o2 + 0.002).abs() < 1e-15, "{phase}: {o1} {o2}");
             assert!((a1 - 0.07 * 0.07).abs() < 1e-15 && (a2 - 0.055 * 0.055).abs() < 1e-15, "{phase}");
         }
+    }
+
+    #[test]
+    fn seed_is_exact_whatever_the_phases() {
+        // Four points at arbitrary angles near the extremes.
+        let pt = |d: f64| {
+            let p = d.to_radians();
+            (0.003 + 0.07 * p.cos(), -0.002 + 0.055 * p.sin())
+        };
+        let e = Extremes { x_max: Some(pt(21.0)), y_max: Some(pt(70.0)), x_min: Some(pt(163.0)), y_min: Some(pt(295.0)) };
+        let (o1, o2, a1, a2) = seed(&e).unwrap();
+        assert!((o1 - 0.003).abs() < 1e-15 && (o2 + 0.002).abs() < 1e-15, "{o1} {o2}");
+        assert!((a1 - 0.07 * 0.07).abs() < 1e-15 && (a2 - 0.055 * 0.055).abs() < 1e-15, "{a1} {a2}");
     }
 
     #[test]

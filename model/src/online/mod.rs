@@ -111,7 +111,8 @@ pub struct CalibratorConfig {
     /// still not covered, it is rejected); 1..=256.
     pub max_window_ticks: u32,
     /// Tracking: each update moves the factors `2^−shift` of the way to the
-    /// new estimate; 0..=8.
+    /// new estimate; 2..=8 (less smoothing passes the estimator's noise to
+    /// the factors and CONVERGED could not be certified).
     pub smoothing_shift: u32,
     /// Tracking: gain `2^−drift_shift` of the drift loop (the integral of
     /// the deviations, so that a linear drift is followed without lag);
@@ -146,13 +147,13 @@ pub struct CalibratorConfig {
 impl Default for CalibratorConfig {
     fn default() -> Self {
         CalibratorConfig {
-            window_len: 1024,
-            max_window_ticks: 16,
+            window_len: 512,
+            max_window_ticks: 32,
             smoothing_shift: 3,
             drift_shift: 6,
-            refine_tol_log2: 16,
+            refine_tol_log2: 14,
             reacquire_tol_log2: 6,
-            conv_tol_log2: 12,
+            conv_tol_log2: 15,
             anchor_decimation_log2: 3,
             anchor_slots_log2: 2,
             min_amplitude_v: 0.01,
@@ -178,8 +179,18 @@ impl CalibratorConfig {
         };
         range("window_len", self.window_len, 64, 1 << 20)?;
         range("max_window_ticks", self.max_window_ticks, 1, 256)?;
-        range("smoothing_shift", self.smoothing_shift, 0, 8)?;
+        range("smoothing_shift", self.smoothing_shift, 2, 8)?;
         range("drift_shift", self.drift_shift, 0, 16)?;
+        if self.drift_shift != 0 && self.drift_shift < self.smoothing_shift + 2 {
+            return Err(ModelError::field(
+                "drift_shift",
+                &format!(
+                    "is {}, must be 0 (no drift loop) or at least smoothing_shift + 2 = {} (a faster loop is unstable)",
+                    self.drift_shift,
+                    self.smoothing_shift + 2
+                ),
+            ));
+        }
         range("refine_tol_log2", self.refine_tol_log2, 4, 30)?;
         range("reacquire_tol_log2", self.reacquire_tol_log2, 2, 16)?;
         range("conv_tol_log2", self.conv_tol_log2, 4, 30)?;
@@ -311,7 +322,8 @@ impl Calibrator {
             // 1.3, 1.4: solve the handed-over window, open the next.
             if let Some(covered) = tick.solve {
                 let win = Window { sums: &self.sums, extremes: &self.extremes, covered };
-                self.seq.set_pending(solve(&win, &window, &self.state, self.seq.gear(), &self.solver));
+                let conv = self.seq.converged();
+                self.seq.set_pending(solve(&win, &window, &self.state, self.seq.gear(), conv, &self.solver));
             }
             if tick.solve.is_some() || tick.restart {
                 self.sums = Sums::default();

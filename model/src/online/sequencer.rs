@@ -167,6 +167,11 @@ impl<F: Copy> Sequencer<F> {
         self.pending = Some(outcome);
     }
 
+    /// CONVERGED is set (after this tick's swap).
+    pub fn converged(&self) -> bool {
+        self.state & status::CONVERGED != 0
+    }
+
     /// The gear the window handed over at this tick is solved in.
     pub fn gear(&self) -> Gear {
         self.gear

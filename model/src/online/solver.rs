@@ -62,12 +62,16 @@ pub struct FactorState {
     pub dev: f64,
     /// Tracking updates since the last acquisition, saturated at 255.
     pub tracked: u32,
+    /// The estimate these factors came from (o1, o2, a1², a2²).
+    pub est: [f64; 4],
+    /// Scatter of successive estimates (normalised as `dev`), smoothed.
+    pub scatter: f64,
 }
 
 impl FactorState {
     /// The state after reset: the given factors, no drift, deviation ∞.
     pub fn initial(f: Factors) -> Self {
-        FactorState { f, drift: [0.0; 4], dev: f64::INFINITY, tracked: 0 }
+        FactorState { f, drift: [0.0; 4], dev: f64::INFINITY, tracked: 0, est: [f.offset1_v, f.offset2_v, f.a1sq(), f.a2sq()], scatter: 0.0 }
     }
 }
 
@@ -90,7 +94,14 @@ pub struct Window<'a> {
 }
 
 /// Solves one window (steps 1–6 above).
-pub fn solve(win: &Window, w: &FactorState, b: &FactorState, gear: Gear, p: &SolverParams) -> Result<Solution, Reject> {
+pub fn solve(
+    win: &Window,
+    w: &FactorState,
+    b: &FactorState,
+    gear: Gear,
+    conv_now: bool,
+    p: &SolverParams,
+) -> Result<Solution, Reject> {
     if !win.covered {
         return Err(Reject::NoCoverage);
     }
@@ -145,9 +156,11 @@ pub fn solve(win: &Window, w: &FactorState, b: &FactorState, gear: Gear, p: &Sol
     if !f.is_valid() {
         return Err(Reject::Singular);
     }
-    let converged = converged(gear, next, dev, p);
     let tracked = if gear == Gear::Track { (b.tracked + 1).min(255) } else { 0 };
-    Ok(Solution { update: Some(FactorState { f, drift, dev, tracked }), next, converged })
+    let scatter = if gear == Gear::Track { b.scatter + (deviation(&x_e, &b.est, wf.mean_r_v2) - b.scatter) * 0.25 } else { 0.0 };
+    let tol = p.conv_tol + 2.0 * scatter;
+    let converged = gear == Gear::Track && dev <= if conv_now { 2.0 * tol } else { tol };
+    Ok(Solution { update: Some(FactorState { f, drift, dev, tracked, est: x_e, scatter }), next, converged })
 }
 
 /// The deviation `d` of step 3.
@@ -155,9 +168,4 @@ fn deviation(e: &[f64; 4], w: &[f64; 4], r: f64) -> f64 {
     let o = (e[0] - w[0]).abs().max((e[1] - w[1]).abs()) / r.sqrt();
     let a = (e[2] - w[2]).abs().max((e[3] - w[3]).abs()) / (2.0 * r);
     o.max(a)
-}
-
-/// CONVERGED from the swap of this solution on.
-pub fn converged(gear: Gear, next: Gear, dev: f64, p: &SolverParams) -> bool {
-    next == Gear::Track && gear != Gear::Seed && dev <= p.conv_tol
 }
