@@ -181,7 +181,7 @@ fn dump(s: &SensorSpec, cfg: &CalibratorConfig) {
             let f = st.f;
             let (e1, e2) = f.amplitudes_v();
             let t = &sim.truth;
-            println!("{i:6} {} dev {:.2e} n {} o_err {:.2e} {:.2e} ratio_err {:.2e}", status::describe(o.status), st.dev, st.tracked, (f.offset1_v - t.offset1_v[i]) / a1, (f.offset2_v - t.offset2_v[i]) / a1, (e1 / e2) / (t.amplitude1_v[i] / t.amplitude2_v[i]) - 1.0);
+            println!("{i:6} {} level {} n {} o_err {:.2e} {:.2e} ratio_err {:.2e}", status::describe(o.status), st.level, st.tracked, (f.offset1_v - t.offset1_v[i]) / a1, (f.offset2_v - t.offset2_v[i]) / a1, (e1 / e2) / (t.amplitude1_v[i] / t.amplitude2_v[i]) - 1.0);
         }
     }
     let or = eval::oracle_theta(&sim.trace, &sim.truth);

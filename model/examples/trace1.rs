@@ -18,7 +18,7 @@ fn main() {
             let st = cal.state();
             let f = st.f;
             let (e1, e2) = f.amplitudes_v();
-            println!("{i:6} {} dev {:.2e} o_err {:.2e} {:.2e} ratio_err {:.2e}", status::describe(o.status), st.dev, (f.offset1_v - o1 * a1) / a1, (f.offset2_v - o2 * a1) / a1, (e1 / e2) * r - 1.0);
+            println!("{i:6} {} level {} o_err {:.2e} {:.2e} ratio_err {:.2e}", status::describe(o.status), st.level, (f.offset1_v - o1 * a1) / a1, (f.offset2_v - o2 * a1) / a1, (e1 / e2) * r - 1.0);
         }
     }
     let or = eval::oracle_theta(&sim.trace, &sim.truth);

@@ -41,6 +41,7 @@ pub mod accumulate;
 pub mod compensate;
 pub mod extremes;
 pub mod factors;
+pub mod gears;
 pub mod sector;
 pub mod sequencer;
 pub mod solver;
@@ -213,13 +214,14 @@ impl CalibratorConfig {
 
     /// The solver's settings.
     pub fn solver_params(&self) -> SolverParams {
-        let tol = |n: u32| (-(n as f64)).exp2();
         SolverParams {
-            smoothing_shift: self.smoothing_shift,
+            gears: gears::GearParams {
+                refine_tol_log2: self.refine_tol_log2,
+                reacquire_tol_log2: self.reacquire_tol_log2,
+                conv_tol_log2: self.conv_tol_log2,
+                smoothing_shift: self.smoothing_shift,
+            },
             drift_shift: (self.drift_shift > 0).then_some(self.drift_shift),
-            refine_tol: tol(self.refine_tol_log2),
-            reacquire_tol: tol(self.reacquire_tol_log2),
-            conv_tol: tol(self.conv_tol_log2),
         }
     }
 }

@@ -17,26 +17,21 @@
 //!      (reject unless both are > 0), mapped back through `W`:
 //!      `o1 = W.o1 + cu·W.t`, `o2 = W.o2 + cv·W.t1`, `a1² = s1·W.t²`,
 //!      `a2² = s2·W.t1²`.
-//! 3. The deviation `d = max(|o − W.o| / √W.R, |a² − W.a²| / (2·W.R))`
-//!    over both bridges: how far the window's own plane was from the
-//!    estimate (an angle error of about `d/2` rad).
-//! 4. The new state, by gear:
-//!    * `Seed`: `E` whole; next gear `Refine`;
-//!    * `Refine`: `E` whole; next gear `Track` once `d ≤ 2^−refine_tol_log2`
-//!      or `d > B.d / 2` (the iteration no longer halves the deviation: it
-//!      has reached the estimator's noise);
-//!    * `Track`: when `d > 2^−reacquire_tol_log2`, no update and next gear
-//!      `Seed` (re-acquisition: the sensor changed); otherwise, per factor
-//!      `x ∈ {o1, o2, a1², a2²}`, the drift loop
+//! 3. The levels ([`super::gears`]): `dev` of `E` against `W`, `scatter` of
+//!    `E` against the estimate `B.est` the factors in force came from, both
+//!    relative to `W.R`; then the use of the window ([`gears::use_of`]).
+//! 4. The new state:
+//!    * [`Use::Whole`]: `E` itself, no drift;
+//!    * [`Use::Reacquire`]: no update;
+//!    * [`Use::Track`]: per factor `x ∈ {o1, o2, a1², a2²}`, the drift loop
 //!      `v ← B.v + (x_E − W.x)·2^−drift_shift` and
-//!      `x ← B.x + (x_E − B.x)·2^−smoothing_shift + v`.
+//!      `x ← B.x + (x_E − B.x)·2^−shift + v` ([`gears::tracking_shift`]).
 //!      The drift term `v` integrates the deviation from the window's own
 //!      factors, so a linear drift is followed without lag (the estimate is
-//!      one and a half windows old when it is swapped in); it is zero in
-//!      the acquisition gears.
+//!      one and a half windows old when it is swapped in).
 //! 5. `mean(R) = (a1² + a2²) / 2`, `t = sqrt(a1² / mean(R))`,
 //!    `t1 = sqrt(a2² / mean(R))`; reject when not finite and positive.
-//! 6. CONVERGED from the swap on: see [`converged`].
+//! 6. CONVERGED from the swap on: [`gears::converged`].
 //!
 //! Estimating from the absolute values (step 2) rather than applying the
 //! window's correction to the current factors matters: the result of window
@@ -46,44 +41,50 @@
 use super::accumulate::Sums;
 use super::extremes::{seed, Extremes};
 use super::factors::Factors;
+use super::gears::{self, GearParams, Use, SCATTER_RESET};
 use super::sequencer::Gear;
 
 /// A solved window of the f64 calibrator.
 pub type Solution = super::sequencer::Solution<FactorState>;
 pub use super::sequencer::Reject;
 
-/// The state the solver hands to the swap: the factors and the drift loop.
+/// The state the solver hands to the swap: the factors, the drift loop and
+/// what the gears need of the last estimate.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FactorState {
     pub f: Factors,
     /// Drift loop per window for o1, o2 (V) and a1², a2² (V²).
     pub drift: [f64; 4],
-    /// Deviation `d` of the estimate these factors came from.
-    pub dev: f64,
-    /// Tracking updates since the last acquisition, saturated at 255.
-    pub tracked: u32,
     /// The estimate these factors came from (o1, o2, a1², a2²).
     pub est: [f64; 4],
-    /// Scatter of successive estimates (normalised as `dev`), smoothed.
-    pub scatter: f64,
+    /// Deviation level of that estimate.
+    pub level: u32,
+    /// Tracking updates since the last acquisition, saturated at 255.
+    pub tracked: u32,
+    /// Smoothed scatter level, quarter levels.
+    pub scatter_q2: u32,
 }
 
 impl FactorState {
-    /// The state after reset: the given factors, no drift, deviation ∞.
+    /// The state after reset: the given factors, no drift.
     pub fn initial(f: Factors) -> Self {
-        FactorState { f, drift: [0.0; 4], dev: f64::INFINITY, tracked: 0, est: [f.offset1_v, f.offset2_v, f.a1sq(), f.a2sq()], scatter: 0.0 }
+        FactorState {
+            f,
+            drift: [0.0; 4],
+            est: [f.offset1_v, f.offset2_v, f.a1sq(), f.a2sq()],
+            level: 0,
+            tracked: 0,
+            scatter_q2: SCATTER_RESET,
+        }
     }
 }
 
 /// Solver settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverParams {
-    pub smoothing_shift: u32,
+    pub gears: GearParams,
     /// `None`: no drift loop.
     pub drift_shift: Option<u32>,
-    pub refine_tol: f64,
-    pub reacquire_tol: f64,
-    pub conv_tol: f64,
 }
 
 /// What a window holds for the solver.
@@ -93,7 +94,8 @@ pub struct Window<'a> {
     pub covered: bool,
 }
 
-/// Solves one window (steps 1–6 above).
+/// Solves one window (steps 1–6 above); `conv_now` is CONVERGED as it
+/// stands after this tick's swap.
 pub fn solve(
     win: &Window,
     w: &FactorState,
@@ -126,19 +128,13 @@ pub fn solve(
     let x_w = [wf.offset1_v, wf.offset2_v, wf.a1sq(), wf.a2sq()];
     let x_b = [bf.offset1_v, bf.offset2_v, bf.a1sq(), bf.a2sq()];
     let x_e = [est.0, est.1, est.2, est.3];
-    let dev = deviation(&x_e, &x_w, wf.mean_r_v2);
-    // A refining window already within the tolerance is smoothed as in
-    // tracking: its estimate is no better than the factors in force.
-    let gear = if gear == Gear::Refine && (dev <= p.refine_tol || dev > 0.5 * b.dev) { Gear::Track } else { gear };
-    let (x, drift, next) = match gear {
-        Gear::Seed => (x_e, [0.0; 4], Gear::Refine),
-        Gear::Refine => (x_e, [0.0; 4], Gear::Refine),
-        Gear::Track => {
-            if dev > p.reacquire_tol {
-                return Ok(Solution { update: None, next: Gear::Seed, converged: false });
-            }
-            let shift = p.smoothing_shift.min(32 - (b.tracked + 1).leading_zeros());
-            let k = (-(shift as f64)).exp2();
+    let dev = gears::level_of(deviation(&x_e, &x_w, wf.mean_r_v2));
+    let u = gears::use_of(gear, dev, b.level, &p.gears);
+    let (x, drift) = match u {
+        Use::Reacquire => return Ok(Solution { update: None, next: Gear::Seed, converged: false }),
+        Use::Whole => (x_e, [0.0; 4]),
+        Use::Track => {
+            let k = (-(gears::tracking_shift(p.gears.smoothing_shift, b.tracked) as f64)).exp2();
             let mut v = [0.0; 4];
             let mut x = [0.0; 4];
             for i in 0..4 {
@@ -148,7 +144,7 @@ pub fn solve(
                 };
                 x[i] = x_b[i] + (x_e[i] - x_b[i]) * k + v[i];
             }
-            (x, v, Gear::Track)
+            (x, v)
         }
     };
     let r = 0.5 * (x[2] + x[3]);
@@ -156,14 +152,26 @@ pub fn solve(
     if !f.is_valid() {
         return Err(Reject::Singular);
     }
-    let tracked = if gear == Gear::Track { (b.tracked + 1).min(255) } else { 0 };
-    let scatter = if gear == Gear::Track { b.scatter + (deviation(&x_e, &b.est, wf.mean_r_v2) - b.scatter) * 0.25 } else { 0.0 };
-    let tol = p.conv_tol + 2.0 * scatter;
-    let converged = gear == Gear::Track && dev <= if conv_now { 2.0 * tol } else { tol };
-    Ok(Solution { update: Some(FactorState { f, drift, dev, tracked, est: x_e, scatter }), next, converged })
+    let tracking = u == Use::Track;
+    let scatter_q2 = if tracking {
+        gears::smoothed_scatter(b.scatter_q2, gears::level_of(deviation(&x_e, &b.est, wf.mean_r_v2)))
+    } else {
+        SCATTER_RESET
+    };
+    let state = FactorState {
+        f,
+        drift,
+        est: x_e,
+        level: dev,
+        tracked: if tracking { (b.tracked + 1).min(255) } else { 0 },
+        scatter_q2,
+    };
+    let converged = gears::converged(u, dev, scatter_q2, conv_now, &p.gears);
+    Ok(Solution { update: Some(state), next: gears::next_gear(gear, u), converged })
 }
 
-/// The deviation `d` of step 3.
+/// The relative deviation of `e` from `w` (offsets over `√R`, squared
+/// amplitudes over `2R`), whose level [`gears::level_of`] is taken.
 fn deviation(e: &[f64; 4], w: &[f64; 4], r: f64) -> f64 {
     let o = (e[0] - w[0]).abs().max((e[1] - w[1]).abs()) / r.sqrt();
     let a = (e[2] - w[2]).abs().max((e[3] - w[3]).abs()) / (2.0 * r);
