@@ -3,7 +3,7 @@ use amrcomp_model::settle::cycle_errors;
 use amrcomp_model::metrics::wrap_err_deg;
 use amrcomp_model::{eval, status, Adc, CalibratorConfig, SensorSpec};
 
-struct R { ce: amrcomp_model::settle::CycleErrors, settled: Option<usize>, ncyc: usize, spc: f64, half_ratio: f64, half_max: f64, half_or: f64, conv_bad: usize, conv_at: Option<u64>, acq: u64 }
+struct R { conv_frac: f64, ce: amrcomp_model::settle::CycleErrors, settled: Option<usize>, ncyc: usize, spc: f64, half_ratio: f64, half_max: f64, half_or: f64, conv_bad: usize, conv_at: Option<u64>, acq: u64 }
 
 fn run(s: &SensorSpec, cfg: &CalibratorConfig) -> R {
     let sim = s.simulate().unwrap();
@@ -31,7 +31,8 @@ fn run(s: &SensorSpec, cfg: &CalibratorConfig) -> R {
     let lim = |k: usize| 1.25 * ce.oracle_max_deg[k] + 0.0005;
     let wa = |from: usize| (from..ce.len()).map(|k| (k, ce.max_deg[k] / lim(k))).fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
     let _ = wa;
-    R { settled: ce.settled(), ce: ce.clone(), ncyc: ce.len(), spc: n as f64 / ce.len() as f64, half_ratio: hm / ho, half_max: hm, half_or: ho, conv_bad, conv_at: cal.first_converged(), acq: cal.acquisitions() }
+    let conv_frac = outs[h..].iter().filter(|o| o.status & status::CONVERGED != 0).count() as f64 / (n - h) as f64;
+    R { conv_frac, settled: ce.settled(), ce: ce.clone(), ncyc: ce.len(), spc: n as f64 / ce.len() as f64, half_ratio: hm / ho, half_max: hm, half_or: ho, conv_bad, conv_at: cal.first_converged(), acq: cal.acquisitions() }
 }
 
 fn lcg(s: &mut u64) -> f64 { *s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407); (*s >> 11) as f64 / (1u64 << 53) as f64 }
@@ -96,16 +97,25 @@ fn main() {
         let ce = &res.ce;
         let badc: Vec<String> = (8..ce.len()).filter(|&k| !ce.within(k, 1.25, 0.0005)).map(|k| format!("{k}@{}:{:.3}", ce.start[k], ce.max_deg[k] / (1.25 * ce.oracle_max_deg[k] + 0.0005))).collect();
         println!("    bad cycles {badc:?}");
-        println!("  G2 f0 {f0:.0} noise {noise:e} r {r:.2}: settled {:?}/{} half {:.4}/{:.4}={:.3} conv_bad {} conv_at {:?} acq {}", res.settled, res.ncyc, res.half_max, res.half_or, res.half_ratio, res.conv_bad, res.conv_at, res.acq);
+        println!("  G2 conv_frac {:.3} f0 {f0:.0} noise {noise:e} r {r:.2}: settled {:?}/{} half {:.4}/{:.4}={:.3} conv_bad {} conv_at {:?} acq {}", res.conv_frac, res.settled, res.ncyc, res.half_max, res.half_or, res.half_ratio, res.conv_bad, res.conv_at, res.acq);
     }
     println!("G2: fails {fails2}/12 worst half/limit {worst_half:.3}");
+    if std::env::var("DUMPD").is_ok() {
+        let mut c = cfg.clone(); c.window_len = 1024; c.max_window_ticks = 5; c.smoothing_shift = 2; c.drift_shift = 10; c.refine_tol_log2 = 11; c.reacquire_tol_log2 = 11; c.conv_tol_log2 = 15; c.anchor_decimation_log2 = 0; c.anchor_slots_log2 = 3;
+        let mut s = SensorSpec::simple(3e-3, -2e-3, 0.068, 0.060, 1e6 / 700.0, 1e6, 80_000); s.drift = Some(Drift { model: DriftModel::Linear, tau_s: 0.0, offset1_v: 0.25e-3, offset2_v: 0.0, amplitude1_rel: 0.0, amplitude2_rel: 0.0 });
+        dump(&s, &c);
+        let r = run(&s, &c);
+        let ce = &r.ce;
+        for k in 0..12 { println!("cycle {k} start {} max {:.5} or {:.5}", ce.start[k], ce.max_deg[k], ce.oracle_max_deg[k]); }
+    }
     // G3 drift
     for (k, noise) in [0.0, 10e-6, 20e-6].iter().enumerate() {
         let mut s = SensorSpec::simple(3e-3, -2e-3, 0.068, 0.060, 1e6 / 700.0, 1e6, 80_000);
         s.noise_rms_v = *noise; s.seed = 100 + k as u64;
         s.drift = Some(Drift { model: DriftModel::Linear, tau_s: 0.0, offset1_v: 1e-3, offset2_v: 0.0, amplitude1_rel: 0.0, amplitude2_rel: 0.0 });
+        if std::env::var("DUMP3").ok() == Some(k.to_string()) { dump(&s, &cfg); }
         let res = run(&s, &cfg);
-        println!("G3 drift noise {noise:e}: half {:.4}/{:.4} = {:.3} (goal 1.2) settled {:?}", res.half_max, res.half_or, res.half_ratio, res.settled);
+        println!("G3 drift noise {noise:e}: half {:.4}/{:.4} = {:.3} (goal 1.2) settled {:?} conv_bad {}", res.half_max, res.half_or, res.half_ratio, res.settled, res.conv_bad);
     }
     // G4 steps
     let mut worst4 = 0usize; let mut spurious = 0; let mut stale = 0usize;
@@ -144,13 +154,14 @@ fn main() {
         c.reacquire_tol_log2 = 2 + (lcg(&mut seed5) * 15.0) as u32;
         c.anchor_decimation_log2 = (lcg(&mut seed5) * 9.0) as u32;
         c.anchor_slots_log2 = (lcg(&mut seed5) * 4.0) as u32;
-        c.conv_tol_log2 = 13 + (lcg(&mut seed5) * 18.0) as u32;
+        c.conv_tol_log2 = std::env::var("CTLO").ok().map_or(13, |v| v.parse().unwrap()) + (lcg(&mut seed5) * 4.0) as u32;
         if c.validate().is_err() { continue; }
         let cases: Vec<SensorSpec> = vec![
             amrcomp_model::paper::case_sensor(&amrcomp_model::paper::cases()[k % 5], 1997.0, 100_000),
             { let mut s = SensorSpec::simple(4e-3, 2e-3, 0.07, 0.055, -1e6 / 900.0, 1e6, 100_000); s.noise_rms_v = 20e-6; s.seed = k as u64; s },
+            { let mut s = SensorSpec::simple(3e-3, -2e-3, 0.068, 0.060, 1e6 / 700.0, 1e6, 80_000); s.drift = Some(Drift { model: DriftModel::Linear, tau_s: 0.0, offset1_v: 0.25e-3, offset2_v: 0.0, amplitude1_rel: 0.0, amplitude2_rel: 0.0 }); s },
         ];
-        for s in &cases { let r = run(s, &c); if r.conv_bad > 0 { bad5 += 1; println!("  G5 dishonest: {c:?} conv_bad {} conv_at {:?}", r.conv_bad, r.conv_at); } }
+        for (ci, s) in cases.iter().enumerate() { let r = run(s, &c); if r.conv_bad > 0 { bad5 += 1; println!("  G5 dishonest case {ci}: w {} mt {} s {} j {} rt {} ra {} ct {} dec {} slots {} conv_bad {} conv_at {:?}", c.window_len, c.max_window_ticks, c.smoothing_shift, c.drift_shift, c.refine_tol_log2, c.reacquire_tol_log2, c.conv_tol_log2, c.anchor_decimation_log2, c.anchor_slots_log2, r.conv_bad, r.conv_at); } }
     }
     println!("G5: dishonest runs {bad5}");
     // G5 paper cases
@@ -164,7 +175,7 @@ fn main() {
     for (name, s) in amrcomp_model::evalset::stress_set() {
         if std::env::var("DUMPS").ok().as_deref() == Some(name) { dump(&s, &cfg); }
         let res = run(&s, &cfg);
-        println!("stress {name}: settled {:?}/{} half ratio {:.3} conv_bad {} conv_at {:?} acq {}", res.settled, res.ncyc, res.half_ratio, res.conv_bad, res.conv_at, res.acq);
+        println!("stress {name}: settled {:?}/{} half ratio {:.3} conv_bad {} conv_at {:?} acq {} conv_frac {:.3}", res.settled, res.ncyc, res.half_ratio, res.conv_bad, res.conv_at, res.acq, res.conv_frac);
     }
 }
 

@@ -2,48 +2,44 @@
 //! and the fixed-point solver (and followed by the RTL's), so that both
 //! decide the same way from the same levels.
 //!
-//! A *deviation level* is how close an estimate lies to a set of factors,
+//! A *deviation level* says how close an estimate lies to a set of factors
 //! as a power of two: level `n` means every offset is within `2^−n·√R` and
 //! every squared amplitude within `2^−n·2R` of the factors (`R` = mean(R)
-//! of the factors compared with), an angle error of about `2^−(n+1)` rad;
-//! it is the largest such `n` in `0..=31` (0 also for anything farther).
-//! Each window gives two levels:
+//! of the factors compared with), an angle error of about `2^−n` rad
+//! electrical; it is the largest such `n` in `0..=31` (0 also for anything
+//! farther). Each window's `dev` is the level of its estimate against the
+//! factors `W` the window was compensated with: how far the window's own
+//! plane was off. The noise meter ([`super::noise`]) gives the window's
+//! noise level on the same scale.
 //!
-//! * `dev`: the estimate against the factors `W` the window was
-//!   compensated with (how far the window's own plane was off);
-//! * `scatter`: the estimate against the previous estimate (how much
-//!   successive estimates differ: the estimator's noise on this signal,
-//!   plus the drift of one window).
-//!
-//! From the levels, per solved window, in this order:
+//! Per solved window, in this order:
 //!
 //! 1. gear `Seed` → the estimate is taken whole, next gear `Refine`;
-//! 2. gear `Refine` with `dev ≥ refine_tol_log2` (already close) or
-//!    `dev ≤` the level of the estimate in force (the iteration no longer
-//!    halves the deviation: it has reached the estimator's noise) → the
-//!    window is treated as a tracking window (step 4); otherwise the
-//!    estimate is taken whole and the gear stays `Refine`;
+//! 2. gear `Refine`: the estimate is taken whole and the gear stays while
+//!    `dev < refine_tol_log2` (still far) and `dev` is at least two levels
+//!    above the level of the estimate in force (the iteration still
+//!    contracts, by 4× or more); otherwise the window is a tracking window
+//!    (step 4): the iteration has reached the estimator's noise, and taking
+//!    noisy estimates whole would pass that noise to the factors;
 //! 3. gear `Track` with `dev < reacquire_tol_log2` → no update, next gear
 //!    `Seed` (the sensor changed: re-acquisition);
 //! 4. tracking: smoothing by `2^−shift` with `shift = min(smoothing_shift,
 //!    bit_len(tracked + 1))` (1/2, 1/4, 1/4, 1/8, … after an acquisition:
 //!    about the running mean of the estimates so far, until the full
-//!    smoothing), the drift loop, and the smoothed scatter
-//!    `ŝ ← ŝ + ⌊(4·scatter − ŝ) / 4⌋` (quarter levels; 124 after an
-//!    acquisition, i.e. no scatter seen);
-//! 5. CONVERGED from the swap on when tracking and
-//!    `dev ≥ min(conv_tol_log2, ⌊ŝ/4⌋ − 1)`, one level less while CONVERGED
-//!    is already set: the window's plane agrees with its estimate within
-//!    the tolerance, or within twice the scatter of successive estimates
-//!    when the signal is noisy (so the flag is as strict as the signal
-//!    allows, and does not flicker on noise).
+//!    smoothing) and the drift loop;
+//! 5. CONVERGED from the swap on when tracking and the running mean of the
+//!    `dev` levels since the acquisition, `m ← m + ⌊(8·dev − m)/2^k⌋` in
+//!    eighths of a level with `k = min(smoothing_shift, bit_len(tracked))`
+//!    (whole, 1/2, 1/4, 1/4, 1/8, …), reaches `8·min(conv_tol_log2,
+//!    noise level)`: the planes of the windows since the acquisition agreed
+//!    with their estimates within `2^−conv_tol_log2`, or within the
+//!    samples' own noise when that is larger (a noisy signal cannot be
+//!    judged more finely, and its oracle error is larger in proportion).
 
 use super::sequencer::Gear;
 
 /// Largest deviation level.
 pub const MAX_LEVEL: u32 = 31;
-/// The smoothed scatter after an acquisition: no scatter seen.
-pub const SCATTER_RESET: u32 = 4 * MAX_LEVEL;
 
 /// What a solved window does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -70,7 +66,7 @@ pub struct GearParams {
 pub fn use_of(gear: Gear, dev: u32, level_in_force: u32, p: &GearParams) -> Use {
     match gear {
         Gear::Seed => Use::Whole,
-        Gear::Refine if dev < p.refine_tol_log2 && dev > level_in_force => Use::Whole,
+        Gear::Refine if dev < p.refine_tol_log2 && dev > level_in_force + 1 => Use::Whole,
         Gear::Refine => Use::Track,
         Gear::Track if dev < p.reacquire_tol_log2 => Use::Reacquire,
         Gear::Track => Use::Track,
@@ -93,16 +89,20 @@ pub fn tracking_shift(smoothing_shift: u32, tracked: u32) -> u32 {
     smoothing_shift.min(32 - (tracked + 1).leading_zeros())
 }
 
-/// Rule 4: the smoothed scatter after a tracking window of level `scatter`.
-pub fn smoothed_scatter(prev: u32, scatter: u32) -> u32 {
-    let d = 4 * scatter as i32 - prev as i32;
-    (prev as i32 + (d >> 2)) as u32
+/// Rule 5: the smoothing of the running mean of the deviations after
+/// `tracked` earlier tracking updates: whole at the first, then 1/2, 1/4,
+/// 1/4, 1/8, … up to `2^−smoothing_shift` (the running mean of all
+/// deviations since the acquisition, then an exponential mean).
+pub fn mean_shift(smoothing_shift: u32, tracked: u32) -> u32 {
+    smoothing_shift.min(32 - tracked.leading_zeros())
 }
 
-/// Rule 5: CONVERGED from the swap of a window used as `u`.
-pub fn converged(u: Use, dev: u32, scatter_q2: u32, conv_now: bool, p: &GearParams) -> bool {
-    let need = p.conv_tol_log2.min((scatter_q2 / 4).saturating_sub(1));
-    u == Use::Track && dev >= need.saturating_sub(conv_now as u32)
+/// Rule 5: the running mean of the deviation levels (eighths of a level)
+/// after a tracking window of level `dev`: `m ← m + ⌊(8·dev − m) / 2^k⌋`
+/// with `k` from [`mean_shift`].
+pub fn mean_level(prev: u32, dev: u32, smoothing_shift: u32, tracked: u32) -> u32 {
+    let d = 8 * dev as i32 - prev as i32;
+    (prev as i32 + (d >> mean_shift(smoothing_shift, tracked))) as u32
 }
 
 /// The level of a deviation `d` (≥ 0, relative as in the module doc).
@@ -139,9 +139,8 @@ mod tests {
     }
 
     #[test]
-    fn scatter_moves_a_quarter_of_the_way() {
-        assert_eq!(smoothed_scatter(SCATTER_RESET, 15), 124 - 16);
-        assert_eq!(smoothed_scatter(40, 12), 42);
-        assert_eq!(smoothed_scatter(40, 9), 39);
+    fn running_mean_starts_whole() {
+        let s: Vec<u32> = (0..9).map(|n| mean_shift(3, n)).collect();
+        assert_eq!(s, vec![0, 1, 2, 2, 3, 3, 3, 3, 3]);
     }
 }

@@ -42,6 +42,7 @@ pub mod compensate;
 pub mod extremes;
 pub mod factors;
 pub mod gears;
+pub mod noise;
 pub mod sector;
 pub mod sequencer;
 pub mod solver;
@@ -125,7 +126,10 @@ pub struct CalibratorConfig {
     /// Tracking: a window whose deviation exceeds `2^−reacquire_tol_log2`
     /// starts a new acquisition (the sensor changed); 2..=16.
     pub reacquire_tol_log2: u32,
-    /// CONVERGED needs a deviation of at most `2^−conv_tol_log2`; 4..=30.
+    /// CONVERGED needs the windows since the acquisition to have deviated
+    /// by `2^−conv_tol_log2` or less (or by no more than the samples'
+    /// noise); 15..=30 (looser could certify a lag that breaks the bound of
+    /// `docs/online-calibrator.md`).
     pub conv_tol_log2: u32,
     /// A usable sample replaces its sector's (valid) register with
     /// probability `2^−anchor_decimation_log2`, drawn from an LFSR; 0..=8.
@@ -152,8 +156,8 @@ impl Default for CalibratorConfig {
             max_window_ticks: 32,
             smoothing_shift: 3,
             drift_shift: 6,
-            refine_tol_log2: 14,
-            reacquire_tol_log2: 6,
+            refine_tol_log2: 11,
+            reacquire_tol_log2: 8,
             conv_tol_log2: 15,
             anchor_decimation_log2: 3,
             anchor_slots_log2: 2,
@@ -194,7 +198,7 @@ impl CalibratorConfig {
         }
         range("refine_tol_log2", self.refine_tol_log2, 4, 30)?;
         range("reacquire_tol_log2", self.reacquire_tol_log2, 2, 16)?;
-        range("conv_tol_log2", self.conv_tol_log2, 4, 30)?;
+        range("conv_tol_log2", self.conv_tol_log2, 15, 30)?;
         range("anchor_decimation_log2", self.anchor_decimation_log2, 0, 8)?;
         range("anchor_slots_log2", self.anchor_slots_log2, 0, 3)?;
         if !(self.min_amplitude_v.is_finite() && self.min_amplitude_v >= 0.0) {
@@ -252,6 +256,7 @@ pub struct Calibrator {
     regs: SectorRegs<f64>,
     sums: Sums,
     extremes: Extremes<f64>,
+    noise: noise::NoiseMeter,
     last_used: Option<(f64, f64)>,
     seq: Sequencer<FactorState>,
 }
@@ -271,6 +276,7 @@ impl Calibrator {
             regs: SectorRegs::new(cfg.anchor_decimation_log2, cfg.anchor_slots_log2),
             sums: Sums::default(),
             extremes: Extremes::default(),
+            noise: noise::NoiseMeter::default(),
             last_used: None,
             seq: Sequencer::new(cfg.window_len, cfg.max_window_ticks),
             cfg,
@@ -316,6 +322,8 @@ impl Calibrator {
             if let Some(s) = tick.swap_in {
                 self.state = s;
                 self.active = ActiveFactors::new(s.f);
+                // The radius jumps with the factors: no second difference across.
+                self.noise.gap();
             }
             if tick.restart {
                 self.regs.clear();
@@ -323,26 +331,29 @@ impl Calibrator {
             }
             // 1.3, 1.4: solve the handed-over window, open the next.
             if let Some(covered) = tick.solve {
-                let win = Window { sums: &self.sums, extremes: &self.extremes, covered };
-                let conv = self.seq.converged();
-                self.seq.set_pending(solve(&win, &window, &self.state, self.seq.gear(), conv, &self.solver));
+                let win = Window { sums: &self.sums, extremes: &self.extremes, noise: &self.noise, covered };
+                self.seq.set_pending(solve(&win, &window, &self.state, self.seq.gear(), &self.solver));
             }
             if tick.solve.is_some() || tick.restart {
                 self.sums = Sums::default();
                 self.extremes = Extremes::default();
+                self.noise.restart();
             }
         }
         let c = compensate(v1, v2, &self.active);
         let saturated = self.cfg.adc.is_some_and(|a| a.is_saturated(v1) || a.is_saturated(v2));
         let r2 = c.vout1ca * c.vout1ca + c.vout2ca * c.vout2ca;
         let flags = if saturated {
+            self.noise.gap();
             status::SATURATED
         } else if !r2.is_finite() || r2 < self.min_r2 {
+            self.noise.gap();
             status::WEAK
         } else {
             let s = sector(c.vout1ca, c.vout2ca);
             self.seq.coverage.visit(s);
             let p = (c.vout1ca, c.vout2ca);
+            self.noise.visit(p, r2, 0.25 * self.cfg.min_amplitude_v);
             if self.last_used.is_none_or(|q| (p.0 - q.0).abs() + (p.1 - q.1).abs() >= self.cfg.min_step_v) {
                 self.last_used = Some(p);
                 self.extremes.visit((v1, v2));

@@ -41,7 +41,7 @@
 use super::accumulate::Sums;
 use super::extremes::{seed, Extremes};
 use super::factors::Factors;
-use super::gears::{self, GearParams, Use, SCATTER_RESET};
+use super::gears::{self, GearParams, Use};
 use super::sequencer::Gear;
 
 /// A solved window of the f64 calibrator.
@@ -55,14 +55,13 @@ pub struct FactorState {
     pub f: Factors,
     /// Drift loop per window for o1, o2 (V) and a1², a2² (V²).
     pub drift: [f64; 4],
-    /// The estimate these factors came from (o1, o2, a1², a2²).
-    pub est: [f64; 4],
-    /// Deviation level of that estimate.
+    /// Running mean of the deviation levels since the acquisition ended,
+    /// eighths of a level: what CONVERGED is judged on.
+    pub mean_level: u32,
+    /// Deviation level of the estimate these factors came from.
     pub level: u32,
     /// Tracking updates since the last acquisition, saturated at 255.
     pub tracked: u32,
-    /// Smoothed scatter level, quarter levels.
-    pub scatter_q2: u32,
 }
 
 impl FactorState {
@@ -71,10 +70,9 @@ impl FactorState {
         FactorState {
             f,
             drift: [0.0; 4],
-            est: [f.offset1_v, f.offset2_v, f.a1sq(), f.a2sq()],
+            mean_level: 0,
             level: 0,
             tracked: 0,
-            scatter_q2: SCATTER_RESET,
         }
     }
 }
@@ -91,17 +89,16 @@ pub struct SolverParams {
 pub struct Window<'a> {
     pub sums: &'a Sums,
     pub extremes: &'a Extremes<f64>,
+    pub noise: &'a super::noise::NoiseMeter,
     pub covered: bool,
 }
 
-/// Solves one window (steps 1–6 above); `conv_now` is CONVERGED as it
-/// stands after this tick's swap.
+/// Solves one window (steps 1–6 above).
 pub fn solve(
     win: &Window,
     w: &FactorState,
     b: &FactorState,
     gear: Gear,
-    conv_now: bool,
     p: &SolverParams,
 ) -> Result<Solution, Reject> {
     if !win.covered {
@@ -153,20 +150,16 @@ pub fn solve(
         return Err(Reject::Singular);
     }
     let tracking = u == Use::Track;
-    let scatter_q2 = if tracking {
-        gears::smoothed_scatter(b.scatter_q2, gears::level_of(deviation(&x_e, &b.est, wf.mean_r_v2)))
-    } else {
-        SCATTER_RESET
-    };
+    let mean_level = if tracking { gears::mean_level(b.mean_level, dev, p.gears.smoothing_shift, b.tracked) } else { 0 };
     let state = FactorState {
         f,
         drift,
-        est: x_e,
+        mean_level,
         level: dev,
         tracked: if tracking { (b.tracked + 1).min(255) } else { 0 },
-        scatter_q2,
     };
-    let converged = gears::converged(u, dev, scatter_q2, conv_now, &p.gears);
+    let need = p.gears.conv_tol_log2.min(win.noise.level(wf.mean_r_v2));
+    let converged = tracking && mean_level >= 8 * need;
     Ok(Solution { update: Some(state), next: gears::next_gear(gear, u), converged })
 }
 
