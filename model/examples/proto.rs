@@ -5,10 +5,29 @@ use amrcomp_model::{eval, status, Adc, CalibratorConfig, SensorSpec};
 
 struct R { conv_frac: f64, ce: amrcomp_model::settle::CycleErrors, settled: Option<usize>, ncyc: usize, spc: f64, half_ratio: f64, half_max: f64, half_or: f64, conv_bad: usize, conv_at: Option<u64>, acq: u64 }
 
+fn pipeline(c: &CalibratorConfig) -> amrcomp_model::fxp::PipelineConfig {
+    amrcomp_model::fxp::PipelineConfig {
+        window_len: c.window_len, max_window_ticks: c.max_window_ticks, smoothing_shift: c.smoothing_shift,
+        drift_shift: c.drift_shift, refine_tol_log2: c.refine_tol_log2, reacquire_tol_log2: c.reacquire_tol_log2,
+        conv_tol_log2: c.conv_tol_log2, anchor_decimation_log2: c.anchor_decimation_log2, anchor_slots_log2: c.anchor_slots_log2,
+        ..Default::default()
+    }
+}
+
 fn run(s: &SensorSpec, cfg: &CalibratorConfig) -> R {
     let sim = s.simulate().unwrap();
-    let mut cal = amrcomp_model::Calibrator::new(cfg.clone()).unwrap();
-    let outs: Vec<_> = sim.trace.vout1.iter().zip(&sim.trace.vout2).map(|(&a, &b)| cal.step(a, b)).collect();
+    let fixed = std::env::var("ENGINE").ok().as_deref() == Some("fixed");
+    let (outs, first_conv, acq): (Vec<amrcomp_model::Output>, Option<u64>, u64) = if fixed {
+        let pc = pipeline(cfg);
+        let mut cal = amrcomp_model::fxp::FxCalibrator::new(pc.clone()).unwrap();
+        let adc = pc.adc();
+        let o = sim.trace.vout1.iter().zip(&sim.trace.vout2).map(|(&a, &b)| eval::fx_output_volts(&pc, &cal.step(adc.code(a), adc.code(b)))).collect();
+        (o, cal.first_converged(), cal.acquisitions())
+    } else {
+        let mut cal = amrcomp_model::Calibrator::new(cfg.clone()).unwrap();
+        let o = sim.trace.vout1.iter().zip(&sim.trace.vout2).map(|(&a, &b)| cal.step(a, b)).collect();
+        (o, cal.first_converged(), cal.acquisitions())
+    };
     let th: Vec<f64> = outs.iter().map(|o| o.theta_deg).collect();
     let truth = sim.trace.theta_deg.as_ref().unwrap();
     let or = eval::oracle_theta(&sim.trace, &sim.truth);
@@ -32,7 +51,7 @@ fn run(s: &SensorSpec, cfg: &CalibratorConfig) -> R {
     let wa = |from: usize| (from..ce.len()).map(|k| (k, ce.max_deg[k] / lim(k))).fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
     let _ = wa;
     let conv_frac = outs[h..].iter().filter(|o| o.status & status::CONVERGED != 0).count() as f64 / (n - h) as f64;
-    R { conv_frac, settled: ce.settled(), ce: ce.clone(), ncyc: ce.len(), spc: n as f64 / ce.len() as f64, half_ratio: hm / ho, half_max: hm, half_or: ho, conv_bad, conv_at: cal.first_converged(), acq: cal.acquisitions() }
+    R { conv_frac, settled: ce.settled(), ce: ce.clone(), ncyc: ce.len(), spc: n as f64 / ce.len() as f64, half_ratio: hm / ho, half_max: hm, half_or: ho, conv_bad, conv_at: first_conv, acq }
 }
 
 fn lcg(s: &mut u64) -> f64 { *s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407); (*s >> 11) as f64 / (1u64 << 53) as f64 }
@@ -155,7 +174,7 @@ fn main() {
         c.anchor_decimation_log2 = (lcg(&mut seed5) * 9.0) as u32;
         c.anchor_slots_log2 = (lcg(&mut seed5) * 4.0) as u32;
         c.conv_tol_log2 = std::env::var("CTLO").ok().map_or(13, |v| v.parse().unwrap()) + (lcg(&mut seed5) * 4.0) as u32;
-        if c.validate().is_err() { continue; }
+        if c.validate().is_err() || pipeline(&c).validate().is_err() { continue; }
         let cases: Vec<SensorSpec> = vec![
             amrcomp_model::paper::case_sensor(&amrcomp_model::paper::cases()[k % 5], 1997.0, 100_000),
             { let mut s = SensorSpec::simple(4e-3, 2e-3, 0.07, 0.055, -1e6 / 900.0, 1e6, 100_000); s.noise_rms_v = 20e-6; s.seed = k as u64; s },

@@ -49,16 +49,29 @@ pub struct PipelineConfig {
     pub window_len: u32,
     /// Most ticks a window may span; 1..=256.
     pub max_window_ticks: u32,
-    /// Smoothing shift of the factor updates; 0..=8.
+    /// Tracking: smoothing shift of the factor updates; 2..=8.
     pub smoothing_shift: u32,
+    /// Tracking: drift-loop gain 2^−n; 0 (no drift loop) or
+    /// smoothing_shift+2..=16.
+    pub drift_shift: u32,
+    /// Acquisition: a refining window within 2^−n (deviation level ≥ n)
+    /// ends the acquisition; 4..=30.
+    pub refine_tol_log2: u32,
+    /// Tracking: a window deviating by more than 2^−n (level < n) starts a
+    /// new acquisition; 2..=16.
+    pub reacquire_tol_log2: u32,
+    /// CONVERGED tolerance 2^−n (or the noise level, when larger); 15..=30.
+    pub conv_tol_log2: u32,
     /// Anchor replacement probability 2^−n (LFSR); 0..=8.
     pub anchor_decimation_log2: u32,
-    /// Convergence tolerance 2^−n; 4..=30.
-    pub conv_tol_log2: u32,
-    /// Settled windows in a row before CONVERGED; 1..=255.
-    pub conv_windows: u32,
+    /// 2^n anchor slots per sector; 0..=3.
+    pub anchor_slots_log2: u32,
     /// Minimum compensated radius of a usable sample, LSB; 0..=2^(adc_bits−1).
     pub min_amplitude_lsb: u32,
+    /// A usable sample feeds the estimator once it is at least this far
+    /// (|Δx| + |Δy|, compensated) from the last one that did, LSB;
+    /// 0..=2^(adc_bits−1).
+    pub min_step_lsb: u32,
     /// Amplitude assumed by the factors after reset (t = t1 = 1), LSB; 1..=2^(adc_bits−1).
     pub initial_amplitude_lsb: u32,
 }
@@ -79,13 +92,17 @@ impl Default for PipelineConfig {
             cordic_iterations: 20,
             cordic_guard_bits: 7,
             angle_bits: 20,
-            window_len: 1024,
-            max_window_ticks: 16,
+            window_len: 512,
+            max_window_ticks: 32,
             smoothing_shift: 3,
+            drift_shift: 6,
+            refine_tol_log2: 11,
+            reacquire_tol_log2: 8,
+            conv_tol_log2: 15,
             anchor_decimation_log2: 3,
-            conv_tol_log2: 8,
-            conv_windows: 48,
+            anchor_slots_log2: 2,
             min_amplitude_lsb: 3277,
+            min_step_lsb: 66,
             initial_amplitude_lsb: 22282,
         }
     }
@@ -138,8 +155,23 @@ pub struct Formats {
     pub cordic_xy: u32,
     /// θ output, unsigned: `angle_bits`.
     pub angle: u32,
-    /// Status word: 8.
+    /// Status word: 10.
     pub status: u32,
+    /// Drift-loop accumulators, signed: offsets `offset + 17`, squared
+    /// amplitudes `r + 18` (saturated).
+    pub drift_o: u32,
+    pub drift_a: u32,
+    /// Noise meter: r² of a compensated sample, unsigned `2·comp + 1`; the
+    /// sum of |Δ²r²| over a window, unsigned `2·comp + 3 + bit_len(N)`; the
+    /// count, unsigned `bit_len(N)` (N = `max_window_samples`).
+    pub noise_r2: u32,
+    pub noise_sum: u32,
+    pub noise_count: u32,
+    /// Step gate: |Δx| + |Δy| of compensated samples, unsigned `comp + 1`.
+    pub step: u32,
+    /// Seed: ρ = A1²/A2², unsigned with [`SEED_RHO_FRAC`] fractional bits:
+    /// `SEED_RHO_FRAC + 4` (ρ < 16).
+    pub q_rho: u32,
     /// Point LSB exponent relative to the ADC LSB: `ED − CF`.
     pub point_exp: i32,
     /// Solver rescaling shifts (right shifts, rounded): centre·t → offset
@@ -147,6 +179,14 @@ pub struct Formats {
     pub shift_offset: i32,
     pub shift_a2: i32,
 }
+
+/// Largest datapath angle error bound for which CONVERGED can be vouched
+/// for, degrees: half the 0.002° that the honesty bound allows above twice
+/// the oracle's error.
+pub const COARSE_BOUND_DEG: f64 = 0.001;
+
+/// Fractional bits of the seed's ratio ρ = A1²/A2² (`docs/fixed-point.md`).
+pub const SEED_RHO_FRAC: u32 = 20;
 
 fn range(name: &str, v: u32, lo: u32, hi: u32) -> Result<(), ModelError> {
     if (lo..=hi).contains(&v) {
@@ -191,7 +231,14 @@ impl PipelineConfig {
             sqrt: self.t_frac_bits + 1,
             cordic_xy: comp + 3 + self.cordic_guard_bits,
             angle: self.angle_bits,
-            status: 8,
+            status: 10,
+            drift_o: a + of + 17,
+            drift_a: 2 * a + self.r_frac_bits + 18,
+            noise_r2: 2 * comp + 1,
+            noise_sum: 2 * comp + 3 + nb,
+            noise_count: nb,
+            step: comp + 1,
+            q_rho: SEED_RHO_FRAC + 4,
             point_exp,
             shift_offset: (self.div_frac_bits + self.t_frac_bits) as i32 - point_exp - of as i32,
             shift_a2: (self.axis_frac_bits + 2 * self.t_frac_bits) as i32 - 2 * point_exp - self.r_frac_bits as i32,
@@ -219,12 +266,10 @@ impl PipelineConfig {
         range("angle_bits", self.angle_bits, 8, 28)?;
         range("window_len", self.window_len, 64, 1 << 20)?;
         range("max_window_ticks", self.max_window_ticks, 1, 256)?;
-        range("smoothing_shift", self.smoothing_shift, 0, 8)?;
-        range("anchor_decimation_log2", self.anchor_decimation_log2, 0, 8)?;
-        range("conv_tol_log2", self.conv_tol_log2, 4, 30)?;
-        range("conv_windows", self.conv_windows, 1, 255)?;
+        self.calibrator_config().validate()?;
         let half = 1u32 << (self.adc_bits - 1);
         range("min_amplitude_lsb", self.min_amplitude_lsb, 0, half)?;
+        range("min_step_lsb", self.min_step_lsb, 0, half)?;
         range("initial_amplitude_lsb", self.initial_amplitude_lsb, 1, half)?;
         let f = self.formats();
         if f.point < 6 {
@@ -243,6 +288,14 @@ impl PipelineConfig {
             ("axis_frac_bits", f.acc_pair_num + self.axis_frac_bits + 1, "the semi-axis divider's numerator"),
             ("t_frac_bits", f.r + 2 * self.t_frac_bits + 1, "the A²/R divider's numerator"),
             ("axis_frac_bits", f.q_axis + 2 * f.t, "the s·t² product"),
+            ("adc_bits", 4 * self.adc_bits + 7 + SEED_RHO_FRAC, "the seed's ratio numerator"),
+            ("offset_frac_bits", 3 * self.adc_bits + SEED_RHO_FRAC + 8 + self.offset_frac_bits, "the seed's centre numerator"),
+            (
+                "offset_frac_bits",
+                2 * self.adc_bits + 2 * self.offset_frac_bits + SEED_RHO_FRAC + 10,
+                "the seed's squared semi-axis",
+            ),
+            ("adc_bits", f.drift_o.max(f.drift_a) + 1, "the drift loop"),
         ];
         for (field, bits, what) in widest {
             if bits > 126 {
@@ -288,6 +341,41 @@ impl PipelineConfig {
         2 * div(f.q_centre) + 2 * div(f.q_axis) + 2 * div(f.q_ratio) + 2 * div(f.q_gain) + 2 * (f.sqrt as u64 + 2) + 8
     }
 
+    /// The bound on the angle error the datapath adds to the f64 reference
+    /// at the nominal amplitude `initial_amplitude_lsb` (r), degrees: the
+    /// sum of the rows of `docs/fixed-point.md`'s error budget,
+    /// vout·ca rounding `√2·2^−(CF+1)/r` rad, CORDIC output rounding ½ LSB,
+    /// table rounding `n·2^−(g+1)` LSB, residual angle `atan(2^−(n−1))` rad
+    /// and shift truncation `2n·2^−(CF+g)/r` rad (electrical; θ is half).
+    pub fn angle_error_bound_deg(&self) -> f64 {
+        let n = self.cordic_iterations as f64;
+        let r = self.initial_amplitude_lsb as f64;
+        let (cf, g) = (self.comp_frac_bits as f64, self.cordic_guard_bits as f64);
+        let lsb_rad = std::f64::consts::TAU / (2f64).powi(self.angle_bits as i32);
+        let rad = std::f64::consts::SQRT_2 * (2f64).powf(-(cf + 1.0)) / r
+            + (2f64).powf(-(n - 1.0)).atan()
+            + 2.0 * n * (2f64).powf(-(cf + g)) / r;
+        let lsb = 0.5 + n * (2f64).powf(-(g + 1.0));
+        (rad + lsb * lsb_rad).to_degrees() / 2.0
+    }
+
+    /// True when [`PipelineConfig::angle_error_bound_deg`] exceeds
+    /// [`COARSE_BOUND_DEG`]: the status then carries COARSE and never
+    /// CONVERGED.
+    pub fn coarse(&self) -> bool {
+        self.angle_error_bound_deg() > COARSE_BOUND_DEG
+    }
+
+    /// The thresholds of the gears.
+    pub fn gear_params(&self) -> crate::online::gears::GearParams {
+        crate::online::gears::GearParams {
+            refine_tol_log2: self.refine_tol_log2,
+            reacquire_tol_log2: self.reacquire_tol_log2,
+            conv_tol_log2: self.conv_tol_log2,
+            smoothing_shift: self.smoothing_shift,
+        }
+    }
+
     /// One ADC LSB in volts.
     pub fn lsb_v(&self) -> f64 {
         self.full_scale_uv as f64 * 1e-6 / (1u64 << (self.adc_bits - 1)) as f64
@@ -306,9 +394,14 @@ impl PipelineConfig {
             window_len: self.window_len,
             max_window_ticks: self.max_window_ticks,
             smoothing_shift: self.smoothing_shift,
+            drift_shift: self.drift_shift,
+            refine_tol_log2: self.refine_tol_log2,
+            reacquire_tol_log2: self.reacquire_tol_log2,
             conv_tol_log2: self.conv_tol_log2,
             anchor_decimation_log2: self.anchor_decimation_log2,
+            anchor_slots_log2: self.anchor_slots_log2,
             min_amplitude_v: self.min_amplitude_lsb as f64 * self.lsb_v(),
+            min_step_v: self.min_step_lsb as f64 * self.lsb_v(),
             adc: Some(self.adc()),
             initial: crate::Factors { offset1_v: 0.0, offset2_v: 0.0, t: 1.0, t1: 1.0, mean_r_v2: a * a },
             ..crate::CalibratorConfig::default()

@@ -26,6 +26,32 @@ pub struct FxFactors {
     pub mean_r: u64,
 }
 
+/// Everything the solver hands to the swap: the factor registers, the
+/// drift loop and what the gears keep (the fixed-point twin of
+/// [`crate::online::solver::FactorState`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct FxState {
+    pub f: FxFactors,
+    /// Drift-loop accumulators: the sums of `x_E − W.x` since the
+    /// acquisition for o1, o2 (`Formats::drift_o`) and A1², A2²
+    /// (`Formats::drift_a`), in the units of the factor registers; the drift
+    /// applied per window is `round_shr(v, drift_shift)`.
+    pub drift: [i64; 4],
+    /// Deviation level of the estimate the factors came from (5 bits).
+    pub level: u32,
+    /// Tracking updates since the acquisition, saturated at 255 (8 bits).
+    pub tracked: u32,
+    /// Running mean of the deviation levels, eighths (8 bits).
+    pub mean_level: u32,
+}
+
+impl FxState {
+    /// The state after reset: `f`, no drift, level 0.
+    pub fn initial(f: FxFactors) -> Self {
+        FxState { f, drift: [0; 4], level: 0, tracked: 0, mean_level: 0 }
+    }
+}
+
 impl FxFactors {
     /// The factors after reset: no offset, t = t1 = g1 = g2 = 1,
     /// A1² = A2² = mean(R) = initial_amplitude².

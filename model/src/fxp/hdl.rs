@@ -35,7 +35,6 @@ pub fn header(cfg: &PipelineConfig) -> String {
     p(&mut s, "SmoothShift", cfg.smoothing_shift as i64, "smoothing shift");
     p(&mut s, "AnchorDecim", cfg.anchor_decimation_log2 as i64, "anchor decimation log2");
     p(&mut s, "ConvTol", cfg.conv_tol_log2 as i64, "convergence tolerance log2");
-    p(&mut s, "ConvWindows", cfg.conv_windows as i64, "settled windows for CONVERGED");
     p(&mut s, "OffsetW", f.offset as i64, "offset registers, signed");
     p(&mut s, "XcW", f.xc as i64, "offset-compensated signal, signed");
     p(&mut s, "GainW", f.gain as i64, "g, unsigned");

@@ -2,18 +2,25 @@
 //! golden reference for the Verilog.
 //!
 //! Same algorithm and the same order of events as the f64 calibrator
-//! ([`crate::online`], whose [`Sequencer`] both use), on integers whose
-//! every width comes from one [`PipelineConfig`]. Per sample:
+//! ([`crate::online`], whose [`Sequencer`] and gear rules both use), on
+//! integers whose every width comes from one [`PipelineConfig`]. Per sample:
 //!
-//! 1. tick boundary (if any): close, swap, solve, clear, exactly as
+//! 1. tick boundary (if any): close, swap (and on a swap the noise meter's
+//!    run breaks; on an acquisition swap the anchors are emptied and the
+//!    step gate forgets its last point), solve, clear — exactly as
 //!    [`crate::online`] documents;
 //! 2. [`compensate::offset_sub`] then [`compensate::gain_mul`] with the
 //!    active factors;
 //! 3. usable test: not saturated (a code at the ADC's min or max) and
-//!    `xca² + yca² ≥ (min_amplitude_lsb · 2^CF)²`; then the sector of
-//!    (xca, yca), coverage, and [`accumulate::accumulate`] on the point
+//!    `xca² + yca² ≥ (min_amplitude_lsb · 2^CF)²`; an unusable sample breaks
+//!    the noise meter's run;
+//! 4. for a usable sample: the sector of (xca, yca), coverage, the noise
+//!    meter ([`noise`]); then the step gate: if the sample lies at least
+//!    `min_step_lsb · 2^CF` (|Δxca| + |Δyca|) from the last one that passed
+//!    (or none passed since the last acquisition swap), it passes: the
+//!    extremes take the raw codes and [`accumulate::accumulate`] the point
 //!    `round_sat_shr(xca, ED)`;
-//! 4. θ = [`cordic::CordicTable::vector`] of (xca, yca).
+//! 5. θ = [`cordic::CordicTable::vector`] of (xca, yca).
 //!
 //! The rounding and saturation steps are the named functions of
 //! [`arith`]; `docs/fixed-point.md` has the formats and the error budget.
@@ -24,9 +31,12 @@ pub mod compensate;
 pub mod config;
 pub mod cordic;
 pub mod divider;
+pub mod extremes;
 pub mod factors;
 pub mod hdl;
 pub mod layout;
+pub mod levels;
+pub mod noise;
 pub mod solver;
 pub mod sqrt;
 
@@ -35,10 +45,13 @@ use arith::round_sat_shr;
 use compensate::{gain_mul, offset_sub};
 pub use config::{Formats, PipelineConfig};
 use cordic::CordicTable;
-pub use factors::FxFactors;
+pub use factors::{FxFactors, FxState};
+use noise::FxNoiseMeter;
+use solver::FxWindow;
 
 use crate::error::ModelError;
 use crate::online::accumulate::SectorRegs;
+use crate::online::extremes::Extremes;
 use crate::online::sector::sector;
 use crate::online::sequencer::Sequencer;
 use crate::status;
@@ -66,13 +79,18 @@ pub struct FxCalibrator {
     cordic: CordicTable,
     gain_shift: u32,
     min_r2: i128,
+    min_step: i64,
+    noise_step: i64,
     code_min: i64,
     code_max: i64,
     narrow: bool,
-    active: FxFactors,
+    state: FxState,
     regs: SectorRegs<i64>,
     sums: FxSums,
-    seq: Sequencer<FxFactors>,
+    extremes: Extremes<i64>,
+    noise: FxNoiseMeter,
+    last_used: Option<(i64, i64)>,
+    seq: Sequencer<FxState>,
 }
 
 impl FxCalibrator {
@@ -95,18 +113,28 @@ impl FxCalibrator {
         cfg.validate()?;
         init.check(&cfg)?;
         let f = cfg.formats();
-        let m = (cfg.min_amplitude_lsb as i128) << cfg.comp_frac_bits;
+        let cf = cfg.comp_frac_bits;
+        let m = (cfg.min_amplitude_lsb as i128) << cf;
+        let mut seq = Sequencer::new(cfg.window_len, cfg.max_window_ticks);
+        if cfg.coarse() {
+            seq.set_coarse();
+        }
         Ok(FxCalibrator {
             cordic: CordicTable::new(cfg.cordic_iterations, cfg.angle_bits, cfg.cordic_guard_bits),
-            gain_shift: cfg.offset_frac_bits + cfg.gain_frac_bits - cfg.comp_frac_bits,
+            gain_shift: cfg.offset_frac_bits + cfg.gain_frac_bits - cf,
             min_r2: m * m,
+            min_step: (cfg.min_step_lsb as i64) << cf,
+            noise_step: ((cfg.min_amplitude_lsb as i64) << cf) >> 2,
             code_min: -(1i64 << (cfg.adc_bits - 1)),
             code_max: (1i64 << (cfg.adc_bits - 1)) - 1,
             narrow: f.tri_num <= 63,
-            active: init,
-            regs: SectorRegs::new(cfg.anchor_decimation_log2, 0),
+            state: FxState::initial(init),
+            regs: SectorRegs::new(cfg.anchor_decimation_log2, cfg.anchor_slots_log2),
             sums: FxSums::default(),
-            seq: Sequencer::new(cfg.window_len, cfg.max_window_ticks),
+            extremes: Extremes::default(),
+            noise: FxNoiseMeter::default(),
+            last_used: None,
+            seq,
             f,
             cfg,
         })
@@ -119,7 +147,12 @@ impl FxCalibrator {
 
     /// The factor registers in force.
     pub fn factors(&self) -> FxFactors {
-        self.active
+        self.state.f
+    }
+
+    /// The factor registers and the loop state in force.
+    pub fn state(&self) -> FxState {
+        self.state
     }
 
     /// The sums of the open window.
@@ -137,6 +170,11 @@ impl FxCalibrator {
         self.seq.updates()
     }
 
+    /// Acquisitions so far (1 from reset, plus one per re-acquisition).
+    pub fn acquisitions(&self) -> u64 {
+        self.seq.acquisitions()
+    }
+
     /// First sample flagged converged.
     pub fn first_converged(&self) -> Option<u64> {
         self.seq.first_converged()
@@ -146,20 +184,29 @@ impl FxCalibrator {
     /// are saturated to it first).
     pub fn step(&mut self, x: i64, y: i64) -> FxOutput {
         if let Some(tick) = self.seq.begin_sample() {
-            let window = self.active;
-            if let Some(nf) = tick.swap_in {
-                self.active = nf;
+            let window = self.state;
+            if let Some(s) = tick.swap_in {
+                self.state = s;
+                self.noise.gap();
+            }
+            if tick.restart {
+                self.regs.clear();
+                self.last_used = None;
             }
             if let Some(covered) = tick.solve {
-                let first = self.seq.updates() == 0;
-                let out = solver::solve(&self.sums, covered, &window, &self.active, first, &self.cfg, &self.f);
+                let win = FxWindow { sums: &self.sums, extremes: &self.extremes, noise: &self.noise, covered };
+                let out = solver::solve(&win, &window, &self.state, self.seq.gear(), &self.cfg, &self.f);
                 self.seq.set_pending(out);
+            }
+            if tick.solve.is_some() || tick.restart {
                 self.sums = FxSums::default();
+                self.extremes = Extremes::default();
+                self.noise.restart();
             }
         }
         let x = x.clamp(self.code_min, self.code_max);
         let y = y.clamp(self.code_min, self.code_max);
-        let a = &self.active;
+        let a = &self.state.f;
         let of = self.cfg.offset_frac_bits;
         let xc = offset_sub(x, a.offset1, of);
         let yc = offset_sub(y, a.offset2, of);
@@ -168,18 +215,25 @@ impl FxCalibrator {
         let saturated = x == self.code_min || x == self.code_max || y == self.code_min || y == self.code_max;
         let r2 = xca as i128 * xca as i128 + yca as i128 * yca as i128;
         let flags = if saturated {
+            self.noise.gap();
             status::SATURATED
         } else if r2 < self.min_r2 {
+            self.noise.gap();
             status::WEAK
         } else {
             let s = sector(xca, yca);
             self.seq.coverage.visit(s);
-            let ed = self.cfg.est_drop_bits;
-            let p = (
-                round_sat_shr(xca as i128, ed, self.f.point) as i64,
-                round_sat_shr(yca as i128, ed, self.f.point) as i64,
-            );
-            accumulate(&mut self.regs, s, p, &mut self.sums, self.narrow);
+            self.noise.visit((xca, yca), r2, self.noise_step);
+            if self.last_used.is_none_or(|q| (xca - q.0).abs() + (yca - q.1).abs() >= self.min_step) {
+                self.last_used = Some((xca, yca));
+                self.extremes.visit((x, y));
+                let ed = self.cfg.est_drop_bits;
+                let p = (
+                    round_sat_shr(xca as i128, ed, self.f.point) as i64,
+                    round_sat_shr(yca as i128, ed, self.f.point) as i64,
+                );
+                accumulate(&mut self.regs, s, p, &mut self.sums, self.narrow);
+            }
             0
         };
         FxOutput { theta: self.cordic.vector(xca, yca), xca, yca, xc, yc, status: self.seq.end_sample(flags) }

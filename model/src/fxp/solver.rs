@@ -1,52 +1,66 @@
 //! The fixed-point solver: the f64 solver's steps
-//! ([`crate::online::solver`]) on integers, with one sequential divider and
-//! one bit-serial square root.
+//! ([`crate::online::solver`]) on integers, with one sequential divider, one
+//! bit-serial square root and exact products.
 //!
-//! In order, with `W` the factors the window used and `B` the factors in
-//! force while solving (formats in [`super::config::Formats`]):
+//! In order, with `W` the state the window used and `B` the state in force
+//! while solving (formats in [`super::config::Formats`]):
 //!
-//! 1. reject `NO_COVERAGE` if not covered; reject `SINGULAR` if `Σ|den|`,
-//!    `Σ|den7|` or `Σ|den8|` is 0, or `Σ sign7·num ≤ 0`, `Σ sign8·num ≤ 0`;
-//! 2. `cu = div_round_s(Σ sign·num1 · 2^DF, Σ|den|)` (and `cv`), point·2^−DF,
-//!    magnitude `q_centre` bits; `s1 = div_round_u(Σ sign7·num · 2^AF, Σ|den7|)`
-//!    (and `s2`), point²·2^−AF, `q_axis` bits; any divider flag → `SINGULAR`;
-//! 3. `o1 = sat(W.o1 + round_shift(cu·W.t, shift_offset), offset)`;
-//!    `a1² = sat_u(round_shift(s1·W.t², shift_a2), r)` (and bridge 2);
-//! 4. smoothing, unless this is the first update: `x ← B.x + round_shr(x − B.x, shift)`
-//!    for o1, o2, a1², a2²;
-//! 5. `mean_r = (a1² + a2² + 1) >> 1`; `q1 = div_round_u(a1² · 2^(2TF), mean_r)`
+//! 1. reject `NO_COVERAGE` if not covered;
+//! 2. the estimate `E = (o1, o2, A1², A2²)`:
+//!    * gear `Seed`: [`super::extremes::seed`] (`SINGULAR` if it fails);
+//!    * otherwise: reject `SINGULAR` if `Σ|den|`, `Σ|den7|` or `Σ|den8|` is
+//!      0, or `Σ sign7·num ≤ 0`, `Σ sign8·num ≤ 0`;
+//!      `cu = div_round_s(Σ sign·num1 · 2^DF, Σ|den|)` (and `cv`), point·2^−DF,
+//!      magnitude `q_centre` bits; `s1 = div_round_u(Σ sign7·num · 2^AF, Σ|den7|)`
+//!      (and `s2`), point²·2^−AF, `q_axis` bits; any divider flag or a zero
+//!      `s` → `SINGULAR`; `o1 = sat(W.o1 + round_shift(cu·W.t, shift_offset), offset)`,
+//!      `A1² = sat_u(round_shift(s1·W.t², shift_a2), r)` (and bridge 2);
+//! 3. `dev` = [`super::levels::deviation_level`] of `E` against `W` with
+//!    `W.mean_r`; the use of the window by [`gears::use_of`];
+//! 4. the new registers:
+//!    * whole: `x = E`, drift accumulators 0;
+//!    * re-acquire: no update, next gear `Seed`;
+//!    * track, per register `x ∈ {o1, o2, A1², A2²}`: `v = sat(B.v + (x_E − W.x))`
+//!      (`drift_o`/`drift_a` bits; stays 0 without a drift loop), then
+//!      `x = B.x + round_shr(x_E − B.x, shift) + round_shr(v, drift_shift)`
+//!      with `shift` from [`gears::tracking_shift`];
+//!
+//!    then `o = sat(x, offset)`, `A² = sat_u(x, r)`;
+//! 5. `mean_r = (A1² + A2² + 1) >> 1`; `q1 = div_round_u(A1² · 2^(2TF), mean_r)`
 //!    (`q_ratio` bits); `t = isqrt(q1)` (TF fractional bits, floor);
 //!    `g1 = div_round_u(2^(TF+GF), t)` (`q_gain` bits); same for bridge 2; a
-//!    zero `mean_r` or `t`, or a flag, → `SINGULAR`;
-//! 6. settled when `(o_est − B.o)² ≤ (B.R · 2^(2·OF)) >> (RF + 2·tol)` for both
-//!    offsets and `|a²_est − B.a²| · 2^tol ≤ 2·B.R` for both amplitudes,
-//!    never on the first update.
+//!    zero `mean_r`, `A²` or `t`, or a flag, → `SINGULAR`;
+//! 6. tracking: `mean_level` by [`gears::mean_level`], `tracked + 1`
+//!    (saturated at 255); otherwise both 0;
+//! 7. CONVERGED when tracking and `mean_level ≥ 8·min(conv_tol_log2,
+//!    noise level)` ([`super::levels::noise_level`] of the window, `W.mean_r`).
 
 use super::accumulate::FxSums;
 use super::arith::{round_shift, round_shr, sat_s, sat_u};
 use super::config::{Formats, PipelineConfig};
 use super::divider::{div_round_s, div_round_u};
-use super::factors::FxFactors;
+use super::factors::{FxFactors, FxState};
+use super::levels::{deviation_level, noise_level};
+use super::noise::FxNoiseMeter;
 use super::sqrt::isqrt;
-use crate::online::sequencer::{Reject, Solution};
+use crate::online::extremes::Extremes;
+use crate::online::gears::{self, Use};
+use crate::online::sequencer::{Gear, Reject, Solution};
 
-/// Solves one window (steps 1–6).
-pub fn solve(
-    s: &FxSums,
-    covered: bool,
-    w: &FxFactors,
-    b: &FxFactors,
-    first: bool,
-    cfg: &PipelineConfig,
-    f: &Formats,
-) -> Result<Solution<FxFactors>, Reject> {
-    if !covered {
-        return Err(Reject::NoCoverage);
-    }
+/// What a window holds for the solver.
+pub struct FxWindow<'a> {
+    pub sums: &'a FxSums,
+    pub extremes: &'a Extremes<i64>,
+    pub noise: &'a FxNoiseMeter,
+    pub covered: bool,
+}
+
+/// The estimate of step 2 from the sums, through the window's factors.
+fn estimate(s: &FxSums, w: &FxFactors, cfg: &PipelineConfig, f: &Formats) -> Result<[i128; 4], Reject> {
     if s.tri_den <= 0 || s.pair_den7 <= 0 || s.pair_den8 <= 0 || s.pair_num7 <= 0 || s.pair_num8 <= 0 {
         return Err(Reject::Singular);
     }
-    let (df, af, tf, gf) = (cfg.div_frac_bits, cfg.axis_frac_bits, cfg.t_frac_bits, cfg.gain_frac_bits);
+    let (df, af) = (cfg.div_frac_bits, cfg.axis_frac_bits);
     let (cu, d1) = div_round_s(s.tri_num1 << df, s.tri_den as u128, f.q_centre);
     let (cv, d2) = div_round_s(s.tri_num2 << df, s.tri_den as u128, f.q_centre);
     let s1 = div_round_u((s.pair_num7 as u128) << af, s.pair_den7 as u128, f.q_axis);
@@ -56,23 +70,65 @@ pub fn solve(
     }
     let off = |o: i64, c: i128, t: u64| sat_s(o as i128 + round_shift(c * t as i128, f.shift_offset), f.offset).0;
     let amp = |sq: u128, t: u64| sat_u(round_shift((sq * t as u128 * t as u128) as i128, f.shift_a2), f.r).0;
-    let e_o1 = off(w.offset1, cu, w.t);
-    let e_o2 = off(w.offset2, cv, w.t1);
-    let e_a1 = amp(s1.q, w.t);
-    let e_a2 = amp(s2.q, w.t1);
-    let smooth = |base: i128, est: i128| if first { est } else { base + round_shr(est - base, cfg.smoothing_shift) };
-    let o1 = smooth(b.offset1 as i128, e_o1);
-    let o2 = smooth(b.offset2 as i128, e_o2);
-    let a1 = smooth(b.a1sq as i128, e_a1);
-    let a2 = smooth(b.a2sq as i128, e_a2);
+    Ok([off(w.offset1, cu, w.t), off(w.offset2, cv, w.t1), amp(s1.q, w.t), amp(s2.q, w.t1)])
+}
+
+/// The registers as (o1, o2, A1², A2²).
+fn regs(f: &FxFactors) -> [i128; 4] {
+    [f.offset1 as i128, f.offset2 as i128, f.a1sq as i128, f.a2sq as i128]
+}
+
+/// Solves one window (steps 1–7).
+pub fn solve(
+    win: &FxWindow,
+    w: &FxState,
+    b: &FxState,
+    gear: Gear,
+    cfg: &PipelineConfig,
+    f: &Formats,
+) -> Result<Solution<FxState>, Reject> {
+    if !win.covered {
+        return Err(Reject::NoCoverage);
+    }
+    let est = match gear {
+        Gear::Seed => {
+            let (o1, o2, a1, a2) = super::extremes::seed(win.extremes, cfg, f).ok_or(Reject::Singular)?;
+            [o1, o2, a1, a2]
+        }
+        Gear::Refine | Gear::Track => estimate(win.sums, &w.f, cfg, f)?,
+    };
+    let (xw, xb) = (regs(&w.f), regs(&b.f));
+    let dev = deviation_level(&est, &xw, w.f.mean_r, cfg);
+    let gp = cfg.gear_params();
+    let u = gears::use_of(gear, dev, b.level, &gp);
+    let (x, drift) = match u {
+        Use::Reacquire => return Ok(Solution { update: None, next: Gear::Seed, converged: false }),
+        Use::Whole => (est, [0i64; 4]),
+        Use::Track => {
+            let shift = gears::tracking_shift(cfg.smoothing_shift, b.tracked);
+            let j = cfg.drift_shift;
+            let mut x = [0i128; 4];
+            let mut v = [0i64; 4];
+            for i in 0..4 {
+                let bits = if i < 2 { f.drift_o } else { f.drift_a };
+                let vi = if j > 0 { sat_s(b.drift[i] as i128 + (est[i] - xw[i]), bits).0 } else { 0 };
+                v[i] = vi as i64;
+                x[i] = xb[i] + round_shr(est[i] - xb[i], shift) + if j > 0 { round_shr(vi, j) } else { 0 };
+            }
+            (x, v)
+        }
+    };
+    let (o1, o2) = (sat_s(x[0], f.offset).0, sat_s(x[1], f.offset).0);
+    let (a1, a2) = (sat_u(x[2], f.r).0, sat_u(x[3], f.r).0);
     let r = (a1 + a2 + 1) >> 1;
     if r <= 0 || a1 <= 0 || a2 <= 0 {
         return Err(Reject::Singular);
     }
+    let tf = cfg.t_frac_bits;
     let gain = |a: i128| {
         let q = div_round_u((a as u128) << (2 * tf), r as u128, f.q_ratio);
         let t = isqrt(q.q, f.sqrt);
-        let g = div_round_u(1u128 << (tf + gf), t, f.q_gain);
+        let g = div_round_u(1u128 << (tf + cfg.gain_frac_bits), t, f.q_gain);
         (t, g, q.failed() || g.failed() || t == 0)
     };
     let (t1v, g1v, bad1) = gain(a1);
@@ -91,14 +147,16 @@ pub fn solve(
         a2sq: a2 as u64,
         mean_r: r as u64,
     };
-    let tol = cfg.conv_tol_log2;
-    let br = b.mean_r as i128;
-    let off_ok = |e: i128, base: i64| {
-        let d = e - base as i128;
-        d * d <= (br << (2 * cfg.offset_frac_bits)) >> (cfg.r_frac_bits + 2 * tol)
+    let tracking = u == Use::Track;
+    let mean_level = if tracking { gears::mean_level(b.mean_level, dev, cfg.smoothing_shift, b.tracked) } else { 0 };
+    let state = FxState {
+        f: factors,
+        drift,
+        level: dev,
+        tracked: if tracking { (b.tracked + 1).min(255) } else { 0 },
+        mean_level,
     };
-    let amp_ok = |e: i128, base: u64| (e - base as i128).abs() << tol <= 2 * br;
-    let within_tol =
-        !first && off_ok(e_o1, b.offset1) && off_ok(e_o2, b.offset2) && amp_ok(e_a1, b.a1sq) && amp_ok(e_a2, b.a2sq);
-    Ok(Solution { update: Some(factors), next: crate::online::sequencer::Gear::Track, converged: within_tol })
+    let need = cfg.conv_tol_log2.min(noise_level(win.noise.sum, win.noise.count, w.f.mean_r, cfg));
+    let converged = tracking && mean_level >= 8 * need;
+    Ok(Solution { update: Some(state), next: gears::next_gear(gear, u), converged })
 }

@@ -85,10 +85,25 @@ pub mod status {
     /// The calibrator is acquiring (from reset, or again after the sensor
     /// changed): each window's estimate is taken whole.
     pub const ACQUIRING: u16 = 1 << 8;
+    /// The configuration's angle output is coarser than CONVERGED can
+    /// vouch for (fixed-point model and RTL: the datapath's own error bound,
+    /// `PipelineConfig::angle_error_bound_deg`, exceeds 0.001°): CONVERGED is
+    /// never set. Constant for a configuration.
+    pub const COARSE: u16 = 1 << 9;
 
     /// Names of the bits, lowest first, for reports.
-    pub const NAMES: [&str; 9] =
-        ["converged", "updated", "hold", "no_coverage", "singular", "saturated", "weak", "initial", "acquiring"];
+    pub const NAMES: [&str; 10] = [
+        "converged",
+        "updated",
+        "hold",
+        "no_coverage",
+        "singular",
+        "saturated",
+        "weak",
+        "initial",
+        "acquiring",
+        "coarse",
+    ];
 
     /// The set bits as `name|name`, or `none`.
     pub fn describe(s: u16) -> String {

@@ -140,7 +140,7 @@ impl<F: Copy> Sequencer<F> {
                 if self.gear.acquiring() {
                     self.state |= status::ACQUIRING;
                 }
-                if sol.converged {
+                if sol.converged && self.state & status::COARSE == 0 {
                     self.state |= status::CONVERGED;
                 }
             }
@@ -160,6 +160,12 @@ impl<F: Copy> Sequencer<F> {
             self.ticks = 0;
         }
         Some(Tick { solve, swap_in, restart })
+    }
+
+    /// Marks the configuration as too coarse to vouch for CONVERGED: the
+    /// status carries [`status::COARSE`] from now on and never CONVERGED.
+    pub fn set_coarse(&mut self) {
+        self.state |= status::COARSE;
     }
 
     /// Hands over the outcome of the window handed over at this tick.
