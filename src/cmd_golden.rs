@@ -50,7 +50,7 @@ struct Manifest<'a> {
     factor_updates: usize,
     config: &'a PipelineConfig,
     formats: amrcomp_model::fxp::Formats,
-    status_bits: [&'static str; 8],
+    status_bits: &'static [&'static str],
     files: Vec<FileEntry<'a>>,
 }
 
@@ -138,7 +138,7 @@ pub fn write_vectors(codes: &[(i64, i64)], cfg: &PipelineConfig, out: &Path) -> 
         factor_updates: run.updates.len() - 1,
         config: cfg,
         formats: cfg.formats(),
-        status_bits: amrcomp_model::status::NAMES,
+        status_bits: &amrcomp_model::status::NAMES,
         files,
     };
     let json = serde_json::to_string_pretty(&m)?;

@@ -16,7 +16,7 @@
 struct AmrOut {
   uint8_t in_ready;
   uint8_t out_fire;
-  uint8_t status;
+  uint16_t status;
   uint64_t theta;
   uint64_t xca;
   uint64_t yca;

@@ -17,7 +17,7 @@ use amrcomp_model::fxp::{Formats, FxFactors, FxOutput, PipelineConfig};
 struct RawOut {
     in_ready: u8,
     out_fire: u8,
-    status: u8,
+    status: u16,
     theta: u64,
     xca: u64,
     yca: u64,
@@ -147,7 +147,7 @@ impl Hdl {
                 yca: sext(o.yca, f.comp),
                 xc: 0,
                 yc: 0,
-                status: o.status as u16,
+                status: o.status,
             }),
         }
     }

@@ -21,13 +21,24 @@ fn codes(cfg: &amrcomp_model::fxp::PipelineConfig, p: &Case) -> Vec<(i64, i64)> 
         alpha_deg: 0.0,
         noise_rms_v: p.noise,
         seed: p.seed,
-        drift: Some(Drift {
-            model: DriftModel::Linear,
-            tau_s: 0.0,
-            offset1_v: p.drift,
-            offset2_v: -p.drift,
-            amplitude1_rel: 0.002,
-            amplitude2_rel: -0.001,
+        // A linear drift, or a sudden change mid-trace (re-acquisition).
+        drift: Some(match p.step {
+            false => Drift {
+                model: DriftModel::Linear,
+                tau_s: 0.0,
+                offset1_v: p.drift,
+                offset2_v: -p.drift,
+                amplitude1_rel: 0.002,
+                amplitude2_rel: -0.001,
+            },
+            true => Drift {
+                model: DriftModel::Step,
+                tau_s: p.len as f64 * 0.6e-6,
+                offset1_v: 2e-3,
+                offset2_v: -2e-3,
+                amplitude1_rel: 0.02,
+                amplitude2_rel: 0.0,
+            },
         }),
         rotation: vec![
             Segment::Constant { speed_hz: p.speed, duration_s: p.len as f64 * 0.4e-6 },
@@ -51,6 +62,7 @@ struct Case {
     speed: f64,
     start: f64,
     drift: f64,
+    step: bool,
     len: usize,
     gaps: u8,
     reset_at: Option<usize>,
@@ -63,12 +75,13 @@ fn case() -> impl Strategy<Value = Case> {
             600.0f64..4000.0,
             0.0f64..180.0,
             -3e-4f64..3e-4,
+            any::<bool>(),
             20_000usize..60_000,
             0u8..4,
             prop::option::of(0usize..40_000),
         ),
     )
-        .prop_map(|((o1, o2, a1, ratio, noise, seed), (speed, start, drift, len, gaps, reset_at))| Case {
+        .prop_map(|((o1, o2, a1, ratio, noise, seed), (speed, start, drift, step, len, gaps, reset_at))| Case {
             o1,
             o2,
             a1,
@@ -78,6 +91,7 @@ fn case() -> impl Strategy<Value = Case> {
             speed,
             start,
             drift,
+            step,
             len,
             gaps,
             reset_at,
@@ -86,7 +100,7 @@ fn case() -> impl Strategy<Value = Case> {
 
 /// Drives the HDL with back-pressure (pattern from `gaps` and the seed) and
 /// a reset after sample `reset_at`; the model restarts at the same sample.
-fn compare(name: &str, c: &Case) -> Result<usize, String> {
+fn compare(name: &str, c: &Case) -> Result<(usize, u64), String> {
     let mut hdl = Hdl::new(name).ok_or("unknown config")?;
     let cfg = hdl.config().clone();
     let input = codes(&cfg, c);
@@ -143,7 +157,7 @@ fn compare(name: &str, c: &Case) -> Result<usize, String> {
     {
         return Err(format!("{name}: final factors differ: rtl {hf:?} model {mf:?}"));
     }
-    Ok(got)
+    Ok((got, model.acquisitions()))
 }
 
 proptest! {
@@ -155,6 +169,33 @@ proptest! {
             let r = compare(name, &c);
             prop_assert!(r.is_ok(), "{}", r.unwrap_err());
         }
+    }
+}
+
+/// A sudden change mid-trace: every configuration re-acquires (the model
+/// counts two acquisitions) and the RTL follows bit for bit, through the
+/// seed, the refinement and tracking, with back-pressure.
+#[test]
+fn reacquisition_after_a_step_matches() {
+    let c = Case {
+        o1: 1.5e-3,
+        o2: -2.5e-3,
+        a1: 0.066,
+        ratio: 0.9,
+        noise: 10e-6,
+        seed: 7,
+        speed: 1700.0,
+        start: 33.0,
+        drift: 0.0,
+        step: true,
+        len: 60_000,
+        gaps: 3,
+        reset_at: None,
+    };
+    for name in configs() {
+        let (n, acq) = compare(name, &c).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(n, c.len);
+        assert_eq!(acq, 2, "{name}: the step should start one re-acquisition");
     }
 }
 

@@ -1,17 +1,20 @@
-// accumulate: the four sector anchor registers with their LFSR, the exact
-// triple and pair terms, and the seven window sums (model:
-// fxp::accumulate::accumulate, online::accumulate::SectorRegs).
+// accumulate: the sector anchor registers (2^SLOTS slots a sector) with
+// their LFSR, the exact triple and pair terms, and the seven window sums
+// (model: fxp::accumulate::accumulate, online::accumulate::SectorRegs).
 //
-// For a usable point p in sector s: the triple (p, reg[s+1], reg[s+2]) adds
-// sign(den)*num1, sign(den)*num2, |den| if both anchors are valid; the pair
-// (p, reg[s+1]) adds sign(den7)*num, |den7|, sign(den8)*num, |den8| if reg[s+1]
-// is valid; then the LFSR steps and p replaces reg[s] if reg[s] is empty or
-// the LFSR's low AnchorDecim bits are zero. clear_i empties the sums before
-// this sample's terms are added (a window closed). Widths: docs/fixed-point.md.
+// For a point p in sector s that feeds the estimator (use_i): the LFSR steps
+// and its bits 8.. pick the slot j; the triple (p, reg[s+1][j], reg[s+2][j])
+// adds sign(den)*num1, sign(den)*num2, |den| if both anchors are valid; the
+// pair (p, reg[s+1][j]) adds sign(den7)*num, |den7|, sign(den8)*num, |den8| if
+// reg[s+1][j] is valid; then p replaces reg[s][j] if it is empty or the new
+// LFSR's low AnchorDecim bits are zero. clear_i empties the sums and
+// empty_i the anchors before this sample (a window closed; an acquisition
+// swap). Widths: docs/fixed-point.md.
 `default_nettype none
 module accumulate #(
   parameter integer PW = 19,
   parameter integer DECIM = 3,
+  parameter integer SLOTS = 2,  // log2 of the slots a sector
   parameter integer TNW = 73,  // triple numerator sums
   parameter integer TDW = 56,  // triple denominator sum
   parameter integer PNW = 89,  // pair numerator sums
@@ -21,7 +24,8 @@ module accumulate #(
   input  wire                  rst_ni,
   input  wire                  en_i,     // a sample is consumed this cycle
   input  wire                  clear_i,  // the window closed before it
-  input  wire                  use_i,    // it is usable
+  input  wire                  empty_i,  // the anchors are emptied before it
+  input  wire                  use_i,    // it feeds the estimator
   input  wire        [1:0]     s_i,
   input  wire signed [PW-1:0]  px_i,
   input  wire signed [PW-1:0]  py_i,
@@ -33,17 +37,32 @@ module accumulate #(
   output reg  signed [PNW-1:0] pair_num8_o,
   output reg         [PDW-1:0] pair_den8_o
 );
-  // Anchor registers and the 16-bit Galois LFSR x^16+x^14+x^13+x^11+1, seed 0xACE1.
-  reg signed [PW-1:0] ax_q [0:3];
-  reg signed [PW-1:0] ay_q [0:3];
-  reg         [3:0]   av_q;
+  // Anchor registers (index sector*K + slot) and the 16-bit Galois LFSR
+  // x^16+x^14+x^13+x^11+1, seed 0xACE1.
+  localparam integer K = 1 << SLOTS;
+  reg signed [PW-1:0] ax_q [0:4*K-1];
+  reg signed [PW-1:0] ay_q [0:4*K-1];
+  reg         [4*K-1:0] av_q;
   reg         [15:0]  lfsr_q;
 
+  wire [15:0] lfsr_d = {1'b0, lfsr_q[15:1]} ^ (lfsr_q[0] ? 16'hB400 : 16'h0000);
+  wire [4:0] slot = {2'b00, lfsr_d[10:8]} & ((5'd1 << SLOTS) - 5'd1);
   wire [1:0] s1 = s_i + 2'd1;
   wire [1:0] s2 = s_i + 2'd2;
-  wire signed [PW-1:0] bx = ax_q[s1], by = ay_q[s1], cx = ax_q[s2], cy = ay_q[s2];
-  wire b_vld = av_q[s1];
-  wire c_vld = av_q[s2];
+  localparam integer IW = 2 + SLOTS;  // index bits: {sector, slot}
+  function automatic [IW-1:0] index(input [1:0] sec, input [4:0] sl);
+    reg [6:0] w;
+    begin
+      w = ({5'd0, sec} << SLOTS) | {2'd0, sl};
+      index = w[IW-1:0];
+    end
+  endfunction
+  wire [IW-1:0] i0 = index(s_i, slot), i1 = index(s1, slot), i2 = index(s2, slot);
+  wire [4*K-1:0] av = empty_i ? {(4 * K){1'b0}} : av_q;
+  wire signed [PW-1:0] bx = ax_q[i1], by = ay_q[i1];
+  wire signed [PW-1:0] cx = ax_q[i2], cy = ay_q[i2];
+  wire b_vld = av[i1];
+  wire c_vld = av[i2];
 
   // Triple terms, exact (model: triple_terms).
   localparam integer SQW = 2 * PW + 2;
@@ -110,8 +129,8 @@ module accumulate #(
   wire        [PDW-1:0] q7_base = clear_i ? {PDW{1'b0}} : pair_den7_o;
   wire        [PDW-1:0] q8_base = clear_i ? {PDW{1'b0}} : pair_den8_o;
 
-  wire [15:0] lfsr_d = {1'b0, lfsr_q[15:1]} ^ (lfsr_q[0] ? 16'hB400 : 16'h0000);
-  wire store = !av_q[s_i] || ((lfsr_d & ((16'd1 << DECIM) - 16'd1)) == 16'd0);
+  wire store = !av[i0] || ((lfsr_d & ((16'd1 << DECIM) - 16'd1)) == 16'd0);
+  wire [4*K-1:0] onehot = {{(4 * K - 1){1'b0}}, 1'b1} << i0;
 
   integer k;
   always @(posedge clk_i or negedge rst_ni) begin
@@ -123,9 +142,9 @@ module accumulate #(
       pair_den7_o <= {PDW{1'b0}};
       pair_num8_o <= {PNW{1'b0}};
       pair_den8_o <= {PDW{1'b0}};
-      av_q <= 4'b0000;
+      av_q <= {(4 * K){1'b0}};
       lfsr_q <= 16'hACE1;
-      for (k = 0; k < 4; k = k + 1) begin
+      for (k = 0; k < 4 * K; k = k + 1) begin
         ax_q[k] <= {PW{1'b0}};
         ay_q[k] <= {PW{1'b0}};
       end
@@ -137,12 +156,12 @@ module accumulate #(
       pair_den7_o <= do_pair ? q7_base + {{(PDW - SQW){1'b0}}, a7} : q7_base;
       pair_num8_o <= do_pair ? p8_base + {{(PNW - PQW){f8[PQW-1]}}, f8} : p8_base;
       pair_den8_o <= do_pair ? q8_base + {{(PDW - SQW){1'b0}}, a8} : q8_base;
+      av_q <= av | ((use_i && store) ? onehot : {(4 * K){1'b0}});
       if (use_i) begin
         lfsr_q <= lfsr_d;
         if (store) begin
-          ax_q[s_i] <= px_i;
-          ay_q[s_i] <= py_i;
-          av_q[s_i] <= 1'b1;
+          ax_q[i0] <= px_i;
+          ay_q[i0] <= py_i;
         end
       end
     end

@@ -29,7 +29,7 @@ module amrcomp_top (
   input  wire [AdcBits-1:0]   in_y_i;
   output reg                  out_valid_o;
   input  wire                 out_ready_i;
-  output reg  [7:0]           out_status_o;
+  output reg  [StatusW-1:0]   out_status_o;
   output reg  [AngleW-1:0]    out_theta_o;
   output reg  [CompW-1:0]     out_xca_o;
   output reg  [CompW-1:0]     out_yca_o;
@@ -42,6 +42,8 @@ module amrcomp_top (
   output wire [RW-1:0]        mean_r_o;
 
   assign in_ready_o = !out_valid_o || out_ready_i;
+  localparam [StatusW-1:0] StatusSaturated = {{(StatusW - 1){1'b0}}, 1'b1} << 5;
+  localparam [StatusW-1:0] StatusWeak = {{(StatusW - 1){1'b0}}, 1'b1} << 6;
   wire fire = in_valid_i && in_ready_o;
 
   // Input clamp is the identity here: the ports carry exactly AdcBits.
@@ -52,26 +54,36 @@ module amrcomp_top (
   wire saturated = (x == CODE_MAX) || (x == CODE_MIN) || (y == CODE_MAX) || (y == CODE_MIN);
 
   // Control.
-  wire covered, close, swap, first;
-  wire [7:0] seq_status;
-  wire sol_done, sol_ok, sol_nocov, sol_within;
-  sequencer #(.CW(CountW), .WINDOW(WindowLen), .MAXTICKS(MaxWindowTicks), .CONVWIN(ConvWindows)) u_seq (
-    .clk_i, .rst_ni, .en_i(fire), .covered_i(covered), .sol_done_i(sol_done), .sol_ok_i(sol_ok),
-    .sol_nocov_i(sol_nocov), .sol_within_i(sol_within), .close_o(close), .swap_o(swap), .first_o(first),
+  wire covered, handover, swap, restart, clear;
+  wire [1:0] gear;
+  wire [StatusW-1:0] seq_status;
+  wire sol_done, sol_update, sol_reject, sol_nocov, sol_conv;
+  wire [1:0] sol_next;
+  sequencer #(.CW(CountW), .WINDOW(WindowLen), .MAXTICKS(MaxWindowTicks), .SW(StatusW), .COARSE(Coarse[0])) u_seq (
+    .clk_i, .rst_ni, .en_i(fire), .covered_i(covered), .sol_done_i(sol_done), .sol_update_i(sol_update),
+    .sol_reject_i(sol_reject), .sol_nocov_i(sol_nocov), .sol_next_i(sol_next), .sol_conv_i(sol_conv),
+    .solve_o(handover), .swap_o(swap), .restart_o(restart), .clear_o(clear), .gear_o(gear),
     .status_o(seq_status)
   );
 
-  // Factor registers.
+  // The state in force (factor registers, drift loop, levels).
   wire signed [OffsetW-1:0] n_o1, n_o2, a_o1, a_o2, q_o1, q_o2;
   wire [GainW-1:0] n_g1, n_g2, a_g1, a_g2, q_g1, q_g2;
-  wire [TW-1:0] n_t, n_t1, a_t, a_t1, q_t, q_t1;
-  wire [RW-1:0] n_a1, n_a2, n_r, a_a1, a_a2, a_r, q_a1, q_a2, q_r;
-  factor_regs #(.OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .INIT_G(InitG), .INIT_T(InitT), .INIT_R(InitR)) u_fac (
+  wire [TW-1:0] n_t, n_t1, q_t, q_t1;
+  wire [RW-1:0] n_a1, n_a2, n_r, a_a1, a_a2, q_a1, q_a2, q_r;
+  wire signed [DriftOW-1:0] n_v1, n_v2, a_v1, a_v2;
+  wire signed [DriftAW-1:0] n_v3, n_v4, a_v3, a_v4;
+  wire [4:0] n_lvl, a_lvl;
+  wire [7:0] n_trk, a_trk, n_mlv, a_mlv;
+  factor_regs #(.OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .DOW(DriftOW), .DAW(DriftAW), .INIT_G(InitG),
+                .INIT_T(InitT), .INIT_R(InitR)) u_fac (
     .clk_i, .rst_ni, .swap_i(swap),
     .new_o1_i(n_o1), .new_o2_i(n_o2), .new_g1_i(n_g1), .new_g2_i(n_g2), .new_t_i(n_t), .new_t1_i(n_t1),
-    .new_a1_i(n_a1), .new_a2_i(n_a2), .new_r_i(n_r),
-    .act_o1_o(a_o1), .act_o2_o(a_o2), .act_g1_o(a_g1), .act_g2_o(a_g2), .act_t_o(a_t), .act_t1_o(a_t1),
-    .act_a1_o(a_a1), .act_a2_o(a_a2), .act_r_o(a_r),
+    .new_a1_i(n_a1), .new_a2_i(n_a2), .new_r_i(n_r), .new_v1_i(n_v1), .new_v2_i(n_v2), .new_v3_i(n_v3),
+    .new_v4_i(n_v4), .new_lvl_i(n_lvl), .new_trk_i(n_trk), .new_mlv_i(n_mlv),
+    .act_o1_o(a_o1), .act_o2_o(a_o2), .act_g1_o(a_g1), .act_g2_o(a_g2), .act_a1_o(a_a1), .act_a2_o(a_a2),
+    .act_v1_o(a_v1), .act_v2_o(a_v2), .act_v3_o(a_v3), .act_v4_o(a_v4), .act_lvl_o(a_lvl), .act_trk_o(a_trk),
+    .act_mlv_o(a_mlv),
     .o1_q(q_o1), .o2_q(q_o2), .g1_q(q_g1), .g2_q(q_g2), .t_q(q_t), .t1_q(q_t1), .a1_q(q_a1), .a2_q(q_a2), .r_q(q_r)
   );
   assign offset1_o = q_o1;
@@ -100,7 +112,25 @@ module amrcomp_top (
   wire [1:0] sec;
   sector_sel #(.W(CompW)) u_sec (.x_i(xca), .y_i(yca), .s_o(sec));
   coverage #(.CW(CountW)) u_cov (
-    .clk_i, .rst_ni, .en_i(fire), .restart_i(close), .visit_i(usable), .s_i(sec), .full_cycle_o(covered)
+    .clk_i, .rst_ni, .en_i(fire), .restart_i(clear), .visit_i(usable), .s_i(sec), .full_cycle_o(covered)
+  );
+
+  // The noise meter (every usable sample) and the step gate (what feeds the estimator).
+  wire [NoiseSumW-1:0] nsum;
+  wire [NoiseCountW-1:0] ncnt;
+  noise_meter #(.W(CompW), .R2W(NoiseR2W), .SW(NoiseSumW), .NW(NoiseCountW), .STEP(NoiseStep)) u_noise (
+    .clk_i, .rst_ni, .en_i(fire), .clear_i(clear), .gap_i(swap), .usable_i(usable), .x_i(xca), .y_i(yca),
+    .r2_i(r2), .sum_o(nsum), .count_o(ncnt)
+  );
+  wire feed;
+  step_gate #(.W(CompW), .MINSTEP(MinStep)) u_gate (
+    .clk_i, .rst_ni, .en_i(fire), .forget_i(restart), .usable_i(usable), .x_i(xca), .y_i(yca), .pass_o(feed)
+  );
+  wire signed [AdcBits-1:0] ex1, ey1, ex2, ey2, ex3, ey3, ex4, ey4;
+  wire [3:0] evld;
+  extremes #(.AW(AdcBits)) u_ext (
+    .clk_i, .rst_ni, .en_i(fire), .clear_i(clear), .visit_i(feed), .x_i(x), .y_i(y),
+    .x1_o(ex1), .y1_o(ey1), .x2_o(ex2), .y2_o(ey2), .x3_o(ex3), .y3_o(ey3), .x4_o(ex4), .y4_o(ey4), .vld_o(evld)
   );
 
   // Estimator points: round_sat_shr(vout*ca, EstDrop).
@@ -112,26 +142,34 @@ module amrcomp_top (
   wire [AccTriDenW-1:0] s_d;
   wire signed [AccPairNumW-1:0] s_n7, s_n8;
   wire [AccPairDenW-1:0] s_d7, s_d8;
-  accumulate #(.PW(PointW), .DECIM(AnchorDecim), .TNW(AccTriNumW), .TDW(AccTriDenW), .PNW(AccPairNumW),
-               .PDW(AccPairDenW)) u_acc (
-    .clk_i, .rst_ni, .en_i(fire), .clear_i(close), .use_i(usable), .s_i(sec), .px_i(px), .py_i(py),
-    .tri_num1_o(s_n1), .tri_num2_o(s_n2), .tri_den_o(s_d), .pair_num7_o(s_n7), .pair_den7_o(s_d7),
+  accumulate #(.PW(PointW), .DECIM(AnchorDecim), .SLOTS(AnchorSlots), .TNW(AccTriNumW), .TDW(AccTriDenW),
+               .PNW(AccPairNumW), .PDW(AccPairDenW)) u_acc (
+    .clk_i, .rst_ni, .en_i(fire), .clear_i(clear), .empty_i(restart), .use_i(feed), .s_i(sec), .px_i(px),
+    .py_i(py), .tri_num1_o(s_n1), .tri_num2_o(s_n2), .tri_den_o(s_d), .pair_num7_o(s_n7), .pair_den7_o(s_d7),
     .pair_num8_o(s_n8), .pair_den8_o(s_d8)
   );
 
   solver #(
     .OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .TNW(AccTriNumW), .TDW(AccTriDenW), .PNW(AccPairNumW),
     .PDW(AccPairDenW), .QCW(QCentreW), .QAW(QAxisW), .QRW(QRatioW), .QGW(QGainW), .SQW(SqrtW),
-    .NW(DivNumW), .DW(DivDenW), .QW(DivQW), .OF(OffsetFrac), .GF(GainFrac), .TF(TFrac), .RF(RFrac),
-    .DF(DivFrac), .AF(AxisFrac), .SHO(ShiftOffset), .SHA(ShiftA2), .SMOOTH(SmoothShift), .TOL(ConvTol)
+    .NW(DivNumW), .DW(DivDenW), .QW(DivQW), .MAW(MulAW), .MBW(MulBW), .MPW(MulPW), .XW(SeedXW),
+    .MW(SeedMW), .NNW(SeedNW), .EW(SeedEW), .AW(AdcBits), .CF(CompFrac), .OF(OffsetFrac), .GF(GainFrac),
+    .TF(TFrac), .RF(RFrac), .DF(DivFrac), .AF(AxisFrac), .SHO(ShiftOffset), .SHA(ShiftA2), .SMOOTH(SmoothShift),
+    .DRIFT(DriftShift), .REFINE(RefineTol), .REACQ(ReacqTol), .CONVTOL(ConvTol), .RH(SeedRhoFrac), .QRHOW(QRhoW),
+    .DOW(DriftOW), .DAW(DriftAW), .NSW(NoiseSumW), .NCW(NoiseCountW)
   ) u_solver (
-    .clk_i, .rst_ni, .start_i(close), .covered_i(covered), .first_i(first),
+    .clk_i, .rst_ni, .start_i(handover), .covered_i(covered), .gear_i(gear),
     .tri_num1_i(s_n1), .tri_num2_i(s_n2), .tri_den_i(s_d), .pair_num7_i(s_n7), .pair_den7_i(s_d7),
     .pair_num8_i(s_n8), .pair_den8_i(s_d8),
-    .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1),
-    .b_o1_i(a_o1), .b_o2_i(a_o2), .b_a1_i(a_a1), .b_a2_i(a_a2), .b_r_i(a_r),
-    .done_o(sol_done), .ok_o(sol_ok), .nocov_o(sol_nocov), .within_o(sol_within),
-    .o1_o(n_o1), .o2_o(n_o2), .g1_o(n_g1), .g2_o(n_g2), .t_o(n_t), .t1_o(n_t1), .a1_o(n_a1), .a2_o(n_a2), .r_o(n_r)
+    .ex1_i(ex1), .ey1_i(ey1), .ex2_i(ex2), .ey2_i(ey2), .ex3_i(ex3), .ey3_i(ey3), .ex4_i(ex4), .ey4_i(ey4),
+    .evld_i(evld), .nsum_i(nsum), .ncnt_i(ncnt),
+    .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1), .w_a1_i(q_a1), .w_a2_i(q_a2), .w_r_i(q_r),
+    .b_o1_i(a_o1), .b_o2_i(a_o2), .b_a1_i(a_a1), .b_a2_i(a_a2), .b_v1_i(a_v1), .b_v2_i(a_v2), .b_v3_i(a_v3),
+    .b_v4_i(a_v4), .b_lvl_i(a_lvl), .b_trk_i(a_trk), .b_mlv_i(a_mlv),
+    .done_o(sol_done), .update_o(sol_update), .reject_o(sol_reject), .nocov_o(sol_nocov), .next_o(sol_next),
+    .conv_o(sol_conv),
+    .o1_o(n_o1), .o2_o(n_o2), .g1_o(n_g1), .g2_o(n_g2), .t_o(n_t), .t1_o(n_t1), .a1_o(n_a1), .a2_o(n_a2),
+    .r_o(n_r), .v1_o(n_v1), .v2_o(n_v2), .v3_o(n_v3), .v4_o(n_v4), .lvl_o(n_lvl), .trk_o(n_trk), .mlv_o(n_mlv)
   );
 
   // The generated atan table, packed for the cordic's parameter.
@@ -152,13 +190,14 @@ module amrcomp_top (
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       out_valid_o <= 1'b0;
-      out_status_o <= 8'd0;
+      out_status_o <= {StatusW{1'b0}};
       out_theta_o <= {AngleW{1'b0}};
       out_xca_o <= {CompW{1'b0}};
       out_yca_o <= {CompW{1'b0}};
     end else if (fire) begin
       out_valid_o <= 1'b1;
-      out_status_o <= seq_status | (saturated ? 8'h20 : 8'h00) | (is_weak ? 8'h40 : 8'h00);
+      out_status_o <= seq_status | (saturated ? StatusSaturated : {StatusW{1'b0}})
+                    | (is_weak ? StatusWeak : {StatusW{1'b0}});
       out_theta_o <= theta;
       out_xca_o <= xca;
       out_yca_o <= yca;

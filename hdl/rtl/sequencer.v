@@ -1,81 +1,113 @@
-// sequencer: ticks, windows, the pending outcome and the status word
+// sequencer: ticks, windows, gears, the pending outcome and the status word
 // (model: online::sequencer::Sequencer). On a consumed sample at a tick
 // boundary (pos == WindowLen): the window closes if covered or at its last
-// tick; the outcome solved since the last close takes effect (swap_o, or a
-// rejection setting HOLD and its reason). status_o is this sample's status
-// before its own SATURATED/WEAK flags.
+// tick; the outcome solved since the last hand-over takes effect: an update
+// swaps the factors in (swap_o), and if it was solved in gear Seed it is an
+// acquisition swap (restart_o: anchors emptied, the open window dropped); a
+// re-acquisition keeps the factors and sets the gear to Seed; a rejection
+// sets HOLD and its reason. solve_o hands the closing window to the solver
+// unless the swap restarts. status_o is this sample's status before its own
+// SATURATED/WEAK flags.
 `default_nettype none
 module sequencer #(
   parameter integer CW = 17,           // counter width
-  parameter integer WINDOW = 1024,
-  parameter integer MAXTICKS = 16,
-  parameter integer CONVWIN = 48
+  parameter integer WINDOW = 512,
+  parameter integer MAXTICKS = 32,
+  parameter integer SW = 10,           // status width
+  parameter [0:0]   COARSE = 1'b0      // the configuration never sets CONVERGED
 ) (
-  input  wire       clk_i,
-  input  wire       rst_ni,
-  input  wire       en_i,          // a sample is consumed
-  input  wire       covered_i,     // the open window covers a full cycle (before this sample)
-  input  wire       sol_done_i,    // the solver finished
-  input  wire       sol_ok_i,
-  input  wire       sol_nocov_i,
-  input  wire       sol_within_i,
-  output wire       close_o,       // the window closes before this sample
-  output wire       swap_o,        // new factors take effect with this sample
-  output wire       first_o,       // INITIAL after this boundary (solver's first update)
-  output wire [7:0] status_o
+  input  wire          clk_i,
+  input  wire          rst_ni,
+  input  wire          en_i,          // a sample is consumed
+  input  wire          covered_i,     // the open window covers a full cycle (before this sample)
+  input  wire          sol_done_i,    // the solver finished
+  input  wire          sol_update_i,  // ... with new factors
+  input  wire          sol_reject_i,  // ... with a rejection (else: re-acquisition, no update)
+  input  wire          sol_nocov_i,   // reason of the rejection
+  input  wire [1:0]    sol_next_i,    // gear from the swap on
+  input  wire          sol_conv_i,    // CONVERGED from the swap on
+  output wire          solve_o,       // the window closing now goes to the solver
+  output wire          swap_o,        // new factors take effect with this sample
+  output wire          restart_o,     // acquisition swap: anchors emptied, window dropped
+  output wire          clear_o,       // the window's sums, extremes and noise sums restart
+  output wire [1:0]    gear_o,        // the gear the handed-over window is solved in
+  output wire [SW-1:0] status_o
 );
-  localparam [7:0] CONVERGED = 8'h01, UPDATED = 8'h02, HOLD = 8'h04, NO_COVERAGE = 8'h08,
-                   SINGULAR = 8'h10, INITIAL = 8'h80;
+  localparam [1:0] G_SEED = 2'd0, G_TRACK = 2'd2;  // and 1: refine
+  localparam integer B_CONV = 0, B_UPD = 1, B_HOLD = 2, B_NOCOV = 3, B_SING = 4, B_INIT = 7, B_ACQ = 8,
+                     B_COARSE = 9;
+
   reg [CW-1:0] pos_q;
   reg [8:0]    ticks_q;
-  reg [7:0]    state_q, settled_q;
-  reg          pend_q, pend_ok_q, pend_nocov_q, pend_within_q;
+  reg [SW-1:0] state_q;
+  reg [1:0]    gear_q;
+  reg          pend_q, pend_upd_q, pend_rej_q, pend_nocov_q, pend_conv_q;
+  reg [1:0]    pend_next_q;
 
   wire boundary = en_i && (pos_q == WINDOW[CW-1:0]);
   wire [8:0] ticks_n = ticks_q + 9'd1;
-  assign close_o = boundary && (covered_i || ticks_n >= MAXTICKS[8:0]);
-  assign swap_o = boundary && pend_q && pend_ok_q;
-  wire reject = boundary && pend_q && !pend_ok_q;
+  wire close = boundary && (covered_i || ticks_n >= MAXTICKS[8:0]);  // the window closes before this sample
+  wire applied = boundary && pend_q;
+  wire accept = applied && !pend_rej_q;
+  assign swap_o = accept && pend_upd_q;
+  assign restart_o = swap_o && (gear_q == G_SEED);
+  assign solve_o = close && !restart_o;
+  assign clear_o = close || restart_o;
+  wire [1:0] gear_d = accept ? pend_next_q : gear_q;
+  assign gear_o = gear_d;
 
-  reg [7:0] state_d, settled_d;
+  reg [SW-1:0] state_d;
   always @(*) begin
-    state_d = state_q & ~UPDATED;
-    settled_d = settled_q;
-    if (swap_o) begin
-      state_d = state_d & ~(HOLD | NO_COVERAGE | SINGULAR | INITIAL | CONVERGED);
-      settled_d = pend_within_q ? ((settled_q + 8'd1 > CONVWIN[7:0]) ? CONVWIN[7:0] : settled_q + 8'd1) : 8'd0;
-      if (settled_d >= CONVWIN[7:0]) state_d = state_d | CONVERGED;
-      state_d = state_d | UPDATED;
-    end else if (reject) begin
-      state_d = (state_d & ~(NO_COVERAGE | SINGULAR)) | HOLD | (pend_nocov_q ? NO_COVERAGE : SINGULAR);
+    state_d = state_q;
+    state_d[B_UPD] = 1'b0;
+    if (accept) begin
+      state_d[B_HOLD] = 1'b0;
+      state_d[B_NOCOV] = 1'b0;
+      state_d[B_SING] = 1'b0;
+      state_d[B_CONV] = pend_conv_q && !COARSE;
+      if (pend_upd_q) begin
+        state_d[B_INIT] = 1'b0;
+        state_d[B_UPD] = 1'b1;
+      end
+      state_d[B_ACQ] = (pend_next_q != G_TRACK);
+    end else if (applied) begin
+      state_d[B_HOLD] = 1'b1;
+      state_d[B_NOCOV] = pend_nocov_q;
+      state_d[B_SING] = !pend_nocov_q;
     end
   end
   assign status_o = en_i ? state_d : state_q;
-  assign first_o = (state_d & INITIAL) != 8'd0;
+
+  localparam [SW-1:0] RESET_STATE = ({{(SW - 1){1'b0}}, 1'b1} << B_INIT) | ({{(SW - 1){1'b0}}, 1'b1} << B_ACQ)
+                                  | ({{(SW - 1){1'b0}}, COARSE} << B_COARSE);
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       pos_q <= {CW{1'b0}};
       ticks_q <= 9'd0;
-      state_q <= INITIAL;
-      settled_q <= 8'd0;
+      state_q <= RESET_STATE;
+      gear_q <= G_SEED;
       pend_q <= 1'b0;
-      pend_ok_q <= 1'b0;
+      pend_upd_q <= 1'b0;
+      pend_rej_q <= 1'b0;
       pend_nocov_q <= 1'b0;
-      pend_within_q <= 1'b0;
+      pend_conv_q <= 1'b0;
+      pend_next_q <= G_SEED;
     end else begin
       if (en_i) begin
         pos_q <= boundary ? {{(CW - 1){1'b0}}, 1'b1} : pos_q + 1'b1;
-        ticks_q <= close_o ? 9'd0 : (boundary ? ticks_n : ticks_q);
+        ticks_q <= clear_o ? 9'd0 : (boundary ? ticks_n : ticks_q);
         state_q <= state_d;
-        settled_q <= settled_d;
+        gear_q <= gear_d;
         if (boundary) pend_q <= 1'b0;
       end
       if (sol_done_i) begin
         pend_q <= 1'b1;
-        pend_ok_q <= sol_ok_i;
+        pend_upd_q <= sol_update_i;
+        pend_rej_q <= sol_reject_i;
         pend_nocov_q <= sol_nocov_i;
-        pend_within_q <= sol_within_i;
+        pend_next_q <= sol_next_i;
+        pend_conv_q <= sol_conv_i;
       end
     end
   end

@@ -1,25 +1,42 @@
-// solver: the solver FSM (model: fxp::solver::solve), on one sequential
-// divider and one bit-serial square root, in the model's order:
-// checks; cu, cv, s1, s2 (rounded divisions); absolute estimates through
-// the window's factors W; smoothing from the active factors B; mean(R);
-// per bridge A^2/R, sqrt, 1/t; the settled test. done_o pulses with either
-// ok_o (new factors) or a rejection (nocov_o / singular).
+// solver: the solver FSM (model: fxp::solver::solve, fxp::extremes::seed,
+// fxp::levels, online::gears), in the model's order, on one shared signed
+// multiplier (one product a clock), the sequential divider and the
+// bit-serial square root:
+//   coverage check; the estimate (gear Seed: the conic through the window's
+//   four extreme samples; otherwise the paper's estimator from the sums:
+//   cu, cv, s1, s2 and the absolute estimates through W); the deviation and
+//   noise levels (one n a clock); the use of the window (whole, tracking with
+//   the smoothing schedule and the drift loop, or re-acquisition); mean(R);
+//   per bridge A^2/R, sqrt, 1/t; the running mean of the levels and
+//   CONVERGED. done_o pulses with update_o (new state), reject_o (nocov_o or
+//   singular) or neither (re-acquisition: next gear Seed, no update).
+// Products are exact: every operand fits the multiplier (MAW x MBW, signed;
+// the widths come from fxp::hdl::mul_widths), every result its register.
 `default_nettype none
 module solver #(
   parameter integer OFW = 24, parameter integer GW = 22, parameter integer TW = 22, parameter integer RW = 34,
   parameter integer TNW = 73, parameter integer TDW = 56, parameter integer PNW = 89, parameter integer PDW = 53,
   parameter integer QCW = 35, parameter integer QAW = 40, parameter integer QRW = 41, parameter integer QGW = 22,
   parameter integer SQW = 21,
-  parameter integer NW = 94, parameter integer DW = 56, parameter integer QW = 42,
+  parameter integer NW = 94, parameter integer DW = 71, parameter integer QW = 42,
+  parameter integer MAW = 64, parameter integer MBW = 35, parameter integer MPW = 99,
+  parameter integer XW = 19, parameter integer MW = 73, parameter integer NNW = 81,
+  parameter integer EW = 28,
+  parameter integer AW = 16, parameter integer CF = 6,
   parameter integer OF = 8, parameter integer GF = 20, parameter integer TF = 20, parameter integer RF = 2,
   parameter integer DF = 16, parameter integer AF = 4,
-  parameter integer SHO = 30, parameter integer SHA = 46, parameter integer SMOOTH = 3, parameter integer TOL = 8
+  parameter integer SHO = 30, parameter integer SHA = 46,
+  parameter integer SMOOTH = 3, parameter integer DRIFT = 6, parameter integer REFINE = 11,
+  parameter integer REACQ = 8, parameter integer CONVTOL = 15,
+  parameter integer RH = 20, parameter integer QRHOW = 24,
+  parameter integer DOW = 41, parameter integer DAW = 52,
+  parameter integer NSW = 64, parameter integer NCW = 15
 ) (
   input  wire                  clk_i,
   input  wire                  rst_ni,
   input  wire                  start_i,
   input  wire                  covered_i,
-  input  wire                  first_i,
+  input  wire [1:0]            gear_i,
   input  wire signed [TNW-1:0] tri_num1_i,
   input  wire signed [TNW-1:0] tri_num2_i,
   input  wire        [TDW-1:0] tri_den_i,
@@ -27,40 +44,91 @@ module solver #(
   input  wire        [PDW-1:0] pair_den7_i,
   input  wire signed [PNW-1:0] pair_num8_i,
   input  wire        [PDW-1:0] pair_den8_i,
+  // The window's extreme samples (x_max, y_max, x_min, y_min) and noise sums.
+  input  wire signed [AW-1:0]  ex1_i, input wire signed [AW-1:0] ey1_i,
+  input  wire signed [AW-1:0]  ex2_i, input wire signed [AW-1:0] ey2_i,
+  input  wire signed [AW-1:0]  ex3_i, input wire signed [AW-1:0] ey3_i,
+  input  wire signed [AW-1:0]  ex4_i, input wire signed [AW-1:0] ey4_i,
+  input  wire        [3:0]     evld_i,
+  input  wire        [NSW-1:0] nsum_i,
+  input  wire        [NCW-1:0] ncnt_i,
   // W: the factors the window used.
   input  wire signed [OFW-1:0] w_o1_i, input wire signed [OFW-1:0] w_o2_i,
   input  wire        [TW-1:0]  w_t_i,  input wire        [TW-1:0]  w_t1_i,
-  // B: the factors in force while solving.
+  input  wire        [RW-1:0]  w_a1_i, input wire        [RW-1:0]  w_a2_i, input wire [RW-1:0] w_r_i,
+  // B: the state in force while solving.
   input  wire signed [OFW-1:0] b_o1_i, input wire signed [OFW-1:0] b_o2_i,
-  input  wire        [RW-1:0]  b_a1_i, input wire        [RW-1:0]  b_a2_i, input wire [RW-1:0] b_r_i,
+  input  wire        [RW-1:0]  b_a1_i, input wire        [RW-1:0]  b_a2_i,
+  input  wire signed [DOW-1:0] b_v1_i, input wire signed [DOW-1:0] b_v2_i,
+  input  wire signed [DAW-1:0] b_v3_i, input wire signed [DAW-1:0] b_v4_i,
+  input  wire        [4:0]     b_lvl_i, input wire [7:0] b_trk_i, input wire [7:0] b_mlv_i,
   output reg                   done_o,
-  output reg                   ok_o,
+  output reg                   update_o,
+  output reg                   reject_o,
   output reg                   nocov_o,
-  output reg                   within_o,
+  output reg         [1:0]     next_o,
+  output reg                   conv_o,
   output reg  signed [OFW-1:0] o1_o, output reg signed [OFW-1:0] o2_o,
   output reg         [GW-1:0]  g1_o, output reg        [GW-1:0]  g2_o,
   output reg         [TW-1:0]  t_o,  output reg        [TW-1:0]  t1_o,
-  output reg         [RW-1:0]  a1_o, output reg        [RW-1:0]  a2_o, output reg [RW-1:0] r_o
+  output reg         [RW-1:0]  a1_o, output reg        [RW-1:0]  a2_o, output reg [RW-1:0] r_o,
+  output reg  signed [DOW-1:0] v1_o, output reg signed [DOW-1:0] v2_o,
+  output reg  signed [DAW-1:0] v3_o, output reg signed [DAW-1:0] v4_o,
+  output reg         [4:0]     lvl_o, output reg [7:0] trk_o, output reg [7:0] mlv_o
 );
+  localparam [1:0] G_SEED = 2'd0, G_REFINE = 2'd1, G_TRACK = 2'd2;
   localparam [4:0] S_IDLE = 5'd0, S_CHECK = 5'd1, S_CU = 5'd2, S_CV = 5'd3, S_S1 = 5'd4, S_S2 = 5'd5,
-                   S_EST = 5'd6, S_SMOOTH = 5'd7, S_Q1 = 5'd8, S_R1 = 5'd9, S_G1 = 5'd10, S_Q2 = 5'd11,
-                   S_R2 = 5'd12, S_G2 = 5'd13, S_CONV = 5'd14, S_WAIT = 5'd15;
+                   S_EST = 5'd6, S_SEED = 5'd7, S_LVL0 = 5'd8, S_LVL = 5'd9, S_USE = 5'd10, S_R = 5'd11,
+                   S_Q1 = 5'd12, S_R1 = 5'd13, S_G1 = 5'd14, S_Q2 = 5'd15, S_R2 = 5'd16, S_G2 = 5'd17,
+                   S_FIN = 5'd18, S_WAIT = 5'd19;
+  localparam integer DVW = RW + 34;         // shifted amplitude deviations in the level scan
+  localparam integer CMW = ((2 * OFW + 2) > (RW + 2 * OF + 1)) ? (2 * OFW + 2) : (RW + 2 * OF + 1);  // offset level test
+  localparam integer NRW = NSW + RW + 2;    // noise level bound
 
   reg [4:0] st_q, ret_q;
+  reg [5:0] k_q;      // seed step, level n
   // Latched inputs.
   reg signed [TNW-1:0] n1_q, n2_q;
   reg        [TDW-1:0] d_q;
   reg signed [PNW-1:0] n7_q, n8_q;
   reg        [PDW-1:0] d7_q, d8_q;
+  reg signed [AW-1:0]  ex1_q, ey1_q, ex2_q, ey2_q, ex3_q, ey3_q, ex4_q, ey4_q;
+  reg        [3:0]     evld_q;
+  reg        [NSW-1:0] nsum_q;
+  reg        [NCW-1:0] ncnt_q;
   reg signed [OFW-1:0] wo1_q, wo2_q, bo1_q, bo2_q;
   reg        [TW-1:0]  wt_q, wt1_q;
-  reg        [RW-1:0]  ba1_q, ba2_q, br_q;
-  reg                  cov_q, first_q, fail_q;
-  // Intermediate results.
+  reg        [RW-1:0]  wa1_q, wa2_q, wr_q, ba1_q, ba2_q;
+  reg signed [DOW-1:0] bv1_q, bv2_q;
+  reg signed [DAW-1:0] bv3_q, bv4_q;
+  reg        [4:0]     blvl_q;
+  reg        [7:0]     btrk_q, bmlv_q;
+  reg        [1:0]     gear_q;
+  reg                  cov_q, fail_q;
+  // The estimate and intermediate results.
   reg signed [QCW:0]   cu_q, cv_q;
   reg        [QAW-1:0] s1_q, s2_q;
   reg signed [OFW-1:0] eo1_q, eo2_q;
   reg        [RW-1:0]  ea1_q, ea2_q;
+  reg signed [XW-1:0]  sx_q, sy_q, p_q, q_q, ad_q, as_q, bd_q, bs_q;
+  reg signed [MW-1:0]  kpq_q, kab_q, dl_q, tmp_q, tmp2_q, u_q, v_q, w_q, z_q, m11_q, m12_q, m21_q, m22_q;
+  reg signed [NNW-1:0] nn_q;
+  reg        [QRHOW-1:0] rho_q;
+  reg signed [EW-1:0]  cu2_q, cv2_q, pp_q, ya_q, yb_q;
+  // Levels.
+  reg        [CMW-1:0] d2a_q, d2b_q, lim_q;
+  reg        [DVW-1:0] da1_q, da2_q;
+  reg        [NRW-1:0] nr_q;
+  reg                  drun_q, nrun_q;
+  reg        [4:0]     dlvl_q, nlvl_q;
+  reg        [1:0]     use_q;  // 0 whole, 1 track
+
+  // The shared multiplier.
+  reg  signed [MAW-1:0] ma;
+  reg  signed [MBW-1:0] mb;
+  wire signed [MPW-1:0] mp = ma * mb;
+  wire signed [MW-1:0]  mpm = mp[MW-1:0];   // products held in the MW-bit registers
+  wire signed [NNW-1:0] mpn = mp[NNW-1:0];
 
   // The shared divider and square root.
   reg           dv_start;
@@ -85,83 +153,165 @@ module solver #(
   wire [QW:0] rq_half = ({1'b0, dv_q} + {{QW{1'b0}}, 1'b1}) >> 1;
   wire [QW:0] rq_ones = ~({(QW + 1){1'b1}} << rq_bits);
   wire rq_fail = dv_ovf || dv_zero || (rq_half > rq_ones);
-  wire [QW:0] rq = (dv_ovf || dv_zero || (rq_half > rq_ones)) ? rq_ones : rq_half;
+  wire [QW:0] rq = rq_fail ? rq_ones : rq_half;
 
-  // Absolute estimates (model steps 3): o = sat(W.o + round_shift(c*W.t, SHO)), a^2 = sat_u(round_shift(s*W.t^2, SHA)).
-  localparam integer CPW = QCW + 1 + TW + 2;
-  function automatic signed [OFW-1:0] est_off(input signed [OFW-1:0] o, input signed [QCW:0] c, input [TW-1:0] t);
-    reg signed [CPW-1:0] p, r, s;
-    reg signed [CPW-1:0] maxv, minv;
+  // Round half up then drop s bits (model: arith::round_shr), s >= 0 a constant.
+  function automatic signed [MPW:0] rshr(input signed [MPW:0] x, input integer s);
+    rshr = (s == 0) ? x : ((x + ($signed({{MPW{1'b0}}, 1'b1}) <<< (s - 1))) >>> s);
+  endfunction
+  // Saturate to a signed OFW-bit offset.
+  function automatic signed [OFW-1:0] sat_o(input signed [MPW:0] x);
+    reg signed [MPW:0] maxv;
     begin
-      p = $signed({{(CPW - QCW - 1){c[QCW]}}, c}) * $signed({{(CPW - TW){1'b0}}, t});
-      r = (SHO == 0) ? p : ((p + ($signed({{(CPW - 1){1'b0}}, 1'b1}) <<< (SHO - 1))) >>> SHO);
-      s = r + $signed({{(CPW - OFW){o[OFW-1]}}, o});
-      maxv = $signed({{(CPW - OFW + 1){1'b0}}, {(OFW - 1){1'b1}}});
-      minv = ~maxv;
-      if (s > maxv) est_off = maxv[OFW-1:0];
-      else if (s < minv) est_off = minv[OFW-1:0];
-      else est_off = s[OFW-1:0];
+      maxv = $signed({{(MPW - OFW + 2){1'b0}}, {(OFW - 1){1'b1}}});
+      if (x > maxv) sat_o = maxv[OFW-1:0];
+      else if (x < ~maxv) sat_o = ~maxv[OFW-1:0];
+      else sat_o = x[OFW-1:0];
     end
   endfunction
-  localparam integer APW = QAW + 2 * TW;
-  function automatic [RW-1:0] est_amp(input [QAW-1:0] s, input [TW-1:0] t);
-    reg [APW-1:0] p, r;
-    begin
-      p = {{(2 * TW){1'b0}}, s} * {{(QAW + TW){1'b0}}, t} * {{(QAW + TW){1'b0}}, t};
-      r = (SHA == 0) ? p : ((p + ({{(APW - 1){1'b0}}, 1'b1} << (SHA - 1))) >> SHA);
-      if (r > {{(APW - RW){1'b0}}, {RW{1'b1}}}) est_amp = {RW{1'b1}};
-      else est_amp = r[RW-1:0];
-    end
+  // Saturate to an unsigned RW-bit register (negative to 0).
+  function automatic [RW-1:0] sat_r(input signed [MPW:0] x);
+    if (x < 0) sat_r = {RW{1'b0}};
+    else if (x > $signed({{(MPW - RW + 1){1'b0}}, {RW{1'b1}}})) sat_r = {RW{1'b1}};
+    else sat_r = x[RW-1:0];
   endfunction
-  // Smoothing: B + round_shr(est - B, SMOOTH), or est on the first update.
-  function automatic signed [RW+1:0] smooth(input signed [RW+1:0] b, input signed [RW+1:0] e, input f);
-    reg signed [RW+1:0] d;
+  function automatic [3:0] bitlen8(input [8:0] x);
+    integer i;
     begin
-      d = e - b;
-      if (f || SMOOTH == 0) smooth = e;
-      else smooth = b + ((d + ($signed({{(RW + 1){1'b0}}, 1'b1}) <<< (SMOOTH - 1))) >>> SMOOTH);
-    end
-  endfunction
-
-  wire signed [RW+1:0] so1 = smooth({{(RW + 2 - OFW){bo1_q[OFW-1]}}, bo1_q}, {{(RW + 2 - OFW){eo1_q[OFW-1]}}, eo1_q}, first_q);
-  wire signed [RW+1:0] so2 = smooth({{(RW + 2 - OFW){bo2_q[OFW-1]}}, bo2_q}, {{(RW + 2 - OFW){eo2_q[OFW-1]}}, eo2_q}, first_q);
-  wire signed [RW+1:0] sa1 = smooth({2'b00, ba1_q}, {2'b00, ea1_q}, first_q);
-  wire signed [RW+1:0] sa2 = smooth({2'b00, ba2_q}, {2'b00, ea2_q}, first_q);
-  wire        [RW+1:0] rsum = sa1 + sa2 + 1;
-
-  // The settled test (model step 6).
-  localparam integer DSW = 2 * OFW + 4;
-  function automatic off_ok(input signed [OFW-1:0] e, input signed [OFW-1:0] b, input [RW-1:0] r);
-    reg signed [OFW:0] d;
-    reg [DSW-1:0] d2;
-    reg [RW+2*OF-1:0] lim;
-    begin
-      d = $signed({e[OFW-1], e}) - $signed({b[OFW-1], b});
-      d2 = $signed({{(DSW - OFW - 1){d[OFW]}}, d}) * $signed({{(DSW - OFW - 1){d[OFW]}}, d});
-      lim = ({{(2 * OF){1'b0}}, r} << (2 * OF)) >> (RF + 2 * TOL);
-      off_ok = {{(RW + 2 * OF){1'b0}}, d2} <= {{DSW{1'b0}}, lim};
-    end
-  endfunction
-  function automatic amp_ok(input [RW-1:0] e, input [RW-1:0] b, input [RW-1:0] r);
-    reg [RW+TOL+1:0] d;
-    begin
-      d = (e >= b) ? {{(TOL + 2){1'b0}}, e - b} : {{(TOL + 2){1'b0}}, b - e};
-      amp_ok = (d << TOL) <= ({{(TOL + 2){1'b0}}, r} << 1);
+      bitlen8 = 4'd0;
+      for (i = 0; i < 9; i = i + 1) if (x[i]) bitlen8 = i[3:0] + 4'd1;
     end
   endfunction
 
   wire [TNW-1:0] an1 = n1_q[TNW-1] ? -n1_q : n1_q;
   wire [TNW-1:0] an2 = n2_q[TNW-1] ? -n2_q : n2_q;
+  wire [NNW-1:0] ann = nn_q[NNW-1] ? -nn_q : nn_q;
+
+  // Operands of the shared multiplier, by state and step.
+  always @(*) begin
+    ma = {MAW{1'b0}};
+    mb = {MBW{1'b0}};
+    case (st_q)
+      S_EST: case (k_q)
+        6'd0: begin ma = cu_q; mb = $signed({1'b0, wt_q}); end
+        6'd1: begin ma = cv_q; mb = $signed({1'b0, wt1_q}); end
+        6'd2: begin ma = $signed({1'b0, s1_q}); mb = $signed({1'b0, wt_q}); end
+        6'd3: begin ma = tmp_q; mb = $signed({1'b0, wt_q}); end
+        6'd4: begin ma = $signed({1'b0, s2_q}); mb = $signed({1'b0, wt1_q}); end
+        6'd5: begin ma = tmp_q; mb = $signed({1'b0, wt1_q}); end
+        default: ;
+      endcase
+      S_SEED: case (k_q)
+        6'd0: begin ma = p_q; mb = q_q; end
+        6'd1: begin ma = ad_q; mb = bd_q; end
+        6'd3: begin ma = p_q; mb = p_q; end
+        6'd4: begin ma = tmp_q; mb = dl_q; end
+        6'd5: begin ma = as_q; mb = bd_q; end
+        6'd6: begin ma = p_q; mb = bs_q; end
+        6'd7: begin ma = u_q; mb = v_q; end
+        6'd8: begin ma = as_q; mb = as_q; end
+        6'd9: begin ma = ad_q; mb = ad_q; end
+        6'd10: begin ma = tmp_q + tmp2_q; mb = dl_q; end
+        6'd11: begin ma = tmp_q; mb = kab_q; end
+        6'd12: begin ma = bs_q; mb = bs_q; end
+        6'd13: begin ma = bd_q; mb = bd_q; end
+        6'd14: begin ma = tmp_q + tmp2_q; mb = dl_q; end
+        6'd15: begin ma = tmp_q; mb = kab_q; end
+        6'd16: begin ma = q_q; mb = q_q; end
+        6'd17: begin ma = tmp_q; mb = dl_q; end
+        6'd18: begin ma = q_q; mb = bs_q; end
+        6'd19: begin ma = ad_q; mb = as_q; end
+        6'd20: begin ma = w_q; mb = z_q; end
+        6'd22: begin ma = sx_q; mb = dl_q; end
+        6'd23: begin ma = q_q; mb = as_q; end
+        6'd24: begin ma = tmp2_q; mb = $signed({1'b0, rho_q}); end
+        6'd25: begin ma = bd_q; mb = bs_q; end
+        6'd26: begin ma = tmp2_q - (u_q <<< RH); mb = ad_q; end
+        6'd28: begin ma = sy_q; mb = $signed({1'b0, rho_q}); end
+        6'd29: begin ma = tmp_q; mb = dl_q; end
+        6'd30: begin ma = z_q; mb = $signed({1'b0, rho_q}); end
+        6'd31: begin ma = (v_q <<< RH) - tmp2_q; mb = bd_q; end
+        6'd32: begin ma = dl_q; mb = $signed({1'b0, rho_q}); end
+        6'd35: begin ma = pp_q; mb = pp_q; end
+        6'd36: begin ma = cu2_q; mb = cu2_q; end
+        6'd37: begin ma = ya_q; mb = ya_q; end
+        6'd38: begin ma = yb_q; mb = yb_q; end
+        6'd39: begin ma = tmp2_q; mb = $signed({1'b0, rho_q}); end
+        default: ;
+      endcase
+      S_LVL0: case (k_q)
+        6'd0: begin ma = eo1_q - wo1_q; mb = eo1_q - wo1_q; end
+        6'd1: begin ma = eo2_q - wo2_q; mb = eo2_q - wo2_q; end
+        6'd2: begin ma = $signed({1'b0, wr_q}); mb = $signed({1'b0, ncnt_q}); end
+        default: ;
+      endcase
+      default: ;
+    endcase
+  end
+
+  // The use of the window and the tracking update (model: gears::use_of,
+  // solver step 4), from the levels and the estimate.
+  wire [3:0] tshift_w = bitlen8({1'b0, btrk_q} + 9'd1);
+  wire [3:0] tshift = (tshift_w > SMOOTH[3:0]) ? SMOOTH[3:0] : tshift_w;
+  wire [3:0] mshift_w = bitlen8({1'b0, btrk_q});
+  wire [3:0] mshift = (mshift_w > SMOOTH[3:0]) ? SMOOTH[3:0] : mshift_w;
+  wire use_whole = (gear_q == G_SEED) || ((gear_q == G_REFINE) && (dlvl_q < REFINE[4:0]) && ({1'b0, dlvl_q} > {1'b0, blvl_q} + 6'd1));
+  wire use_reacq = (gear_q == G_TRACK) && (dlvl_q < REACQ[4:0]);
+  localparam integer TKW = RW + DAW + 4;  // tracking arithmetic
+  function automatic signed [TKW-1:0] track(input signed [TKW-1:0] b, input signed [TKW-1:0] e,
+                                            input signed [TKW-1:0] v, input [3:0] sh);
+    reg signed [TKW-1:0] d, dv;
+    begin
+      d = e - b;
+      dv = $signed({TKW{1'b0}});
+      if (DRIFT != 0) dv = (v + ($signed({{(TKW - 1){1'b0}}, 1'b1}) <<< (DRIFT - 1))) >>> DRIFT;
+      track = b + ((d + ($signed({{(TKW - 1){1'b0}}, 1'b1}) <<< (sh - 4'd1))) >>> sh) + dv;
+    end
+  endfunction
+  function automatic signed [TKW-1:0] vsat(input signed [TKW-1:0] x, input integer bits);
+    reg signed [TKW-1:0] maxv;
+    begin
+      maxv = ($signed({{(TKW - 1){1'b0}}, 1'b1}) <<< (bits - 1)) - 1;
+      if (DRIFT == 0) vsat = {TKW{1'b0}};
+      else if (x > maxv) vsat = maxv;
+      else if (x < ~maxv) vsat = ~maxv;
+      else vsat = x;
+    end
+  endfunction
+  wire signed [TKW-1:0] nv1 = vsat($signed(bv1_q) + $signed(eo1_q) - $signed(wo1_q), DOW);
+  wire signed [TKW-1:0] nv2 = vsat($signed(bv2_q) + $signed(eo2_q) - $signed(wo2_q), DOW);
+  wire signed [TKW-1:0] nv3 = vsat($signed(bv3_q) + $signed({1'b0, ea1_q}) - $signed({1'b0, wa1_q}), DAW);
+  wire signed [TKW-1:0] nv4 = vsat($signed(bv4_q) + $signed({1'b0, ea2_q}) - $signed({1'b0, wa2_q}), DAW);
+  wire signed [TKW-1:0] tx1 = track($signed(bo1_q), $signed(eo1_q), nv1, tshift);
+  wire signed [TKW-1:0] tx2 = track($signed(bo2_q), $signed(eo2_q), nv2, tshift);
+  wire signed [TKW-1:0] tx3 = track($signed({1'b0, ba1_q}), $signed({1'b0, ea1_q}), nv3, tshift);
+  wire signed [TKW-1:0] tx4 = track($signed({1'b0, ba2_q}), $signed({1'b0, ea2_q}), nv4, tshift);
+  wire [RW+1:0] rsum = {2'b00, a1_o} + {2'b00, a2_o} + 1;
+  // The running mean of the levels: m + ((8*dev - m) >>> k).
+  wire signed [9:0] mdiff = $signed({2'b00, dlvl_q, 3'b000}) - $signed({2'b00, bmlv_q});
+  wire signed [9:0] mnew = $signed({2'b00, bmlv_q}) + (mdiff >>> mshift);
+  wire [4:0] need = (nlvl_q < CONVTOL[4:0]) ? nlvl_q : CONVTOL[4:0];
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      st_q <= S_IDLE; ret_q <= S_IDLE;
-      done_o <= 1'b0; ok_o <= 1'b0; nocov_o <= 1'b0; within_o <= 1'b0;
+      st_q <= S_IDLE; ret_q <= S_IDLE; k_q <= 6'd0;
+      done_o <= 1'b0; update_o <= 1'b0; reject_o <= 1'b0; nocov_o <= 1'b0; next_o <= G_SEED; conv_o <= 1'b0;
       o1_o <= '0; o2_o <= '0; g1_o <= '0; g2_o <= '0; t_o <= '0; t1_o <= '0; a1_o <= '0; a2_o <= '0; r_o <= '0;
+      v1_o <= '0; v2_o <= '0; v3_o <= '0; v4_o <= '0; lvl_o <= '0; trk_o <= '0; mlv_o <= '0;
       n1_q <= '0; n2_q <= '0; d_q <= '0; n7_q <= '0; n8_q <= '0; d7_q <= '0; d8_q <= '0;
+      ex1_q <= '0; ey1_q <= '0; ex2_q <= '0; ey2_q <= '0; ex3_q <= '0; ey3_q <= '0; ex4_q <= '0; ey4_q <= '0;
+      evld_q <= '0; nsum_q <= '0; ncnt_q <= '0;
       wo1_q <= '0; wo2_q <= '0; bo1_q <= '0; bo2_q <= '0; wt_q <= '0; wt1_q <= '0;
-      ba1_q <= '0; ba2_q <= '0; br_q <= '0; cov_q <= 1'b0; first_q <= 1'b0; fail_q <= 1'b0;
+      wa1_q <= '0; wa2_q <= '0; wr_q <= '0; ba1_q <= '0; ba2_q <= '0;
+      bv1_q <= '0; bv2_q <= '0; bv3_q <= '0; bv4_q <= '0; blvl_q <= '0; btrk_q <= '0; bmlv_q <= '0;
+      gear_q <= G_SEED; cov_q <= 1'b0; fail_q <= 1'b0;
       cu_q <= '0; cv_q <= '0; s1_q <= '0; s2_q <= '0; eo1_q <= '0; eo2_q <= '0; ea1_q <= '0; ea2_q <= '0;
+      sx_q <= '0; sy_q <= '0; p_q <= '0; q_q <= '0; ad_q <= '0; as_q <= '0; bd_q <= '0; bs_q <= '0;
+      kpq_q <= '0; kab_q <= '0; dl_q <= '0; tmp_q <= '0; tmp2_q <= '0; u_q <= '0; v_q <= '0; w_q <= '0; z_q <= '0;
+      m11_q <= '0; m12_q <= '0; m21_q <= '0; m22_q <= '0; nn_q <= '0; rho_q <= '0;
+      cu2_q <= '0; cv2_q <= '0; pp_q <= '0; ya_q <= '0; yb_q <= '0;
+      d2a_q <= '0; d2b_q <= '0; lim_q <= '0; da1_q <= '0; da2_q <= '0; nr_q <= '0;
+      drun_q <= 1'b0; nrun_q <= 1'b0; dlvl_q <= '0; nlvl_q <= '0; use_q <= '0;
       dv_start <= 1'b0; dv_num <= '0; dv_den <= '0; dv_qbits <= 7'd1; rq_bits <= 7'd1;
       sq_start <= 1'b0; sq_x <= '0;
     end else begin
@@ -172,23 +322,44 @@ module solver #(
         S_IDLE: if (start_i) begin
           n1_q <= tri_num1_i; n2_q <= tri_num2_i; d_q <= tri_den_i;
           n7_q <= pair_num7_i; n8_q <= pair_num8_i; d7_q <= pair_den7_i; d8_q <= pair_den8_i;
+          ex1_q <= ex1_i; ey1_q <= ey1_i; ex2_q <= ex2_i; ey2_q <= ey2_i;
+          ex3_q <= ex3_i; ey3_q <= ey3_i; ex4_q <= ex4_i; ey4_q <= ey4_i; evld_q <= evld_i;
+          nsum_q <= nsum_i; ncnt_q <= ncnt_i;
           wo1_q <= w_o1_i; wo2_q <= w_o2_i; wt_q <= w_t_i; wt1_q <= w_t1_i;
-          bo1_q <= b_o1_i; bo2_q <= b_o2_i; ba1_q <= b_a1_i; ba2_q <= b_a2_i; br_q <= b_r_i;
-          cov_q <= covered_i; first_q <= first_i; fail_q <= 1'b0;
+          wa1_q <= w_a1_i; wa2_q <= w_a2_i; wr_q <= w_r_i;
+          bo1_q <= b_o1_i; bo2_q <= b_o2_i; ba1_q <= b_a1_i; ba2_q <= b_a2_i;
+          bv1_q <= b_v1_i; bv2_q <= b_v2_i; bv3_q <= b_v3_i; bv4_q <= b_v4_i;
+          blvl_q <= b_lvl_i; btrk_q <= b_trk_i; bmlv_q <= b_mlv_i;
+          gear_q <= gear_i; cov_q <= covered_i; fail_q <= 1'b0;
           st_q <= S_CHECK;
         end
+        S_WAIT: if (dv_done) st_q <= ret_q;
         S_CHECK: begin
+          k_q <= 6'd0;
           if (!cov_q) begin
-            ok_o <= 1'b0; nocov_o <= 1'b1; done_o <= 1'b1; st_q <= S_IDLE;
+            update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b1; done_o <= 1'b1; st_q <= S_IDLE;
+          end else if (gear_q == G_SEED) begin
+            if (evld_q != 4'b1111) begin
+              update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+            end else begin
+              sx_q <= $signed(ex1_q) + $signed(ex3_q);
+              sy_q <= $signed(ey2_q) + $signed(ey4_q);
+              p_q <= $signed(ex1_q) - $signed(ex3_q);
+              q_q <= $signed(ey2_q) - $signed(ey4_q);
+              ad_q <= $signed(ey1_q) - $signed(ey3_q);
+              as_q <= $signed(ey1_q) + $signed(ey3_q) - $signed(ey2_q) - $signed(ey4_q);
+              bd_q <= $signed(ex2_q) - $signed(ex4_q);
+              bs_q <= $signed(ex2_q) + $signed(ex4_q) - $signed(ex1_q) - $signed(ex3_q);
+              st_q <= S_SEED;
+            end
           end else if (d_q == '0 || d7_q == '0 || d8_q == '0 || n7_q <= 0 || n8_q <= 0) begin
-            ok_o <= 1'b0; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+            update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
           end else begin
             dv_num <= {{(NW - TNW){1'b0}}, an1} << (DF + 1); dv_den <= {{(DW - TDW){1'b0}}, d_q};
             dv_qbits <= QCW[6:0] + 7'd1; rq_bits <= QCW[6:0]; dv_start <= 1'b1;
             ret_q <= S_CU; st_q <= S_WAIT;
           end
         end
-        S_WAIT: if (dv_done) st_q <= ret_q;
         S_CU: begin
           cu_q <= n1_q[TNW-1] ? -$signed({1'b0, rq[QCW-1:0]}) : $signed({1'b0, rq[QCW-1:0]});
           fail_q <= fail_q | rq_fail;
@@ -213,23 +384,200 @@ module solver #(
         S_S2: begin
           s2_q <= rq[QAW-1:0];
           if (fail_q | rq_fail | (rq == '0)) begin
-            ok_o <= 1'b0; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
-          end else st_q <= S_EST;
-        end
-        S_EST: begin
-          eo1_q <= est_off(wo1_q, cu_q, wt_q);
-          eo2_q <= est_off(wo2_q, cv_q, wt1_q);
-          ea1_q <= est_amp(s1_q, wt_q);
-          ea2_q <= est_amp(s2_q, wt1_q);
-          st_q <= S_SMOOTH;
-        end
-        S_SMOOTH: begin
-          o1_o <= so1[OFW-1:0]; o2_o <= so2[OFW-1:0];
-          a1_o <= sa1[RW-1:0]; a2_o <= sa2[RW-1:0]; r_o <= rsum[RW:1];
-          if (rsum[RW+1:1] == '0 || sa1 <= 0 || sa2 <= 0) begin
-            ok_o <= 1'b0; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+            update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
           end else begin
-            dv_num <= {{(NW - RW - 2 * TF - 1){1'b0}}, sa1[RW-1:0], {(2 * TF + 1){1'b0}}};
+            k_q <= 6'd0; st_q <= S_EST;
+          end
+        end
+        // Absolute estimates through W: o = sat(W.o + round_shift(c*W.t, SHO)), a^2 = sat_u(round_shift(s*W.t^2, SHA)).
+        S_EST: begin
+          k_q <= k_q + 6'd1;
+          case (k_q)
+            6'd0: eo1_q <= sat_o(rshr($signed({mp[MPW-1], mp}), SHO) + $signed(wo1_q));
+            6'd1: eo2_q <= sat_o(rshr($signed({mp[MPW-1], mp}), SHO) + $signed(wo2_q));
+            6'd2: tmp_q <= mpm;
+            6'd3: ea1_q <= sat_r(rshr($signed({mp[MPW-1], mp}), SHA));
+            6'd4: tmp_q <= mpm;
+            6'd5: begin ea2_q <= sat_r(rshr($signed({mp[MPW-1], mp}), SHA)); k_q <= 6'd0; st_q <= S_LVL0; end
+            default: ;
+          endcase
+        end
+        // The seed: the conic through the four extreme samples (model: fxp::extremes::seed).
+        S_SEED: begin
+          k_q <= k_q + 6'd1;
+          case (k_q)
+            6'd0: kpq_q <= mpm;
+            6'd1: kab_q <= mpm;
+            6'd2: begin
+              dl_q <= kpq_q - kab_q;
+              if (p_q <= 0 || q_q <= 0 || kpq_q - kab_q <= 0) begin
+                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+              end
+            end
+            6'd3: tmp_q <= mpm;
+            6'd4: m11_q <= mpm;
+            6'd5: u_q <= mpm;
+            6'd6: v_q <= mpm;
+            6'd7: m11_q <= m11_q - (mpm <<< 1);
+            6'd8: tmp_q <= mpm;
+            6'd9: tmp2_q <= mpm;
+            6'd10: m12_q <= mpm;
+            6'd11: m12_q <= m12_q + (mpm <<< 1);
+            6'd12: tmp_q <= mpm;
+            6'd13: tmp2_q <= mpm;
+            6'd14: m21_q <= mpm;
+            6'd15: m21_q <= m21_q + (mpm <<< 1);
+            6'd16: tmp_q <= mpm;
+            6'd17: m22_q <= mpm;
+            6'd18: w_q <= mpm;
+            6'd19: z_q <= mpm;
+            6'd20: m22_q <= m22_q - (mpm <<< 1);
+            6'd21: begin
+              if (m11_q - m21_q <= 0 || m22_q - m12_q <= 0) begin
+                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+              end else begin
+                dv_num <= {{(NW - MW){1'b0}}, m11_q - m21_q} << (RH + 1);
+                dv_den <= {{(DW - MW){1'b0}}, m22_q - m12_q};
+                dv_qbits <= QRHOW[6:0] + 7'd1; rq_bits <= QRHOW[6:0]; dv_start <= 1'b1;
+                ret_q <= S_SEED; st_q <= S_WAIT;
+              end
+            end
+            6'd22: begin
+              rho_q <= rq[QRHOW-1:0];
+              if (rq_fail || rq == '0) begin
+                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+              end
+              tmp_q <= mpm;
+            end
+            6'd23: tmp2_q <= mpm;
+            6'd24: tmp2_q <= mpm;
+            6'd25: u_q <= mpm;
+            6'd26: nn_q <= (tmp_q <<< RH) + mpn;
+            6'd27: begin
+              dv_num <= {{(NW - NNW){1'b0}}, ann} << (OF + 1);
+              dv_den <= {{(DW - MW){1'b0}}, dl_q} << (RH + 1);
+              dv_qbits <= OFW[6:0] + 7'd1; rq_bits <= OFW[6:0]; dv_start <= 1'b1;
+              ret_q <= S_SEED; st_q <= S_WAIT;
+            end
+            6'd28: begin
+              eo1_q <= sat_o(nn_q[NNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
+              fail_q <= rq_fail;
+              tmp_q <= mpm;
+            end
+            6'd29: tmp_q <= mpm;
+            6'd30: tmp2_q <= mpm;
+            6'd31: nn_q <= tmp_q + mpn;
+            6'd32: tmp2_q <= mpm;
+            6'd33: begin
+              dv_num <= {{(NW - NNW){1'b0}}, ann} << (OF + 1);
+              dv_den <= {{(DW - MW){1'b0}}, tmp2_q} << 1;
+              dv_qbits <= OFW[6:0] + 7'd1; rq_bits <= OFW[6:0]; dv_start <= 1'b1;
+              ret_q <= S_SEED; st_q <= S_WAIT;
+            end
+            6'd34: begin
+              if (fail_q || rq_fail) begin
+                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+              end
+              eo2_q <= sat_o(nn_q[NNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
+              cu2_q <= ($signed(eo1_q) <<< 1) - ($signed(sx_q) <<< OF);
+              cv2_q <= ($signed(sat_o(nn_q[NNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}))) <<< 1)
+                     - ($signed(sy_q) <<< OF);
+              pp_q <= $signed(p_q) <<< OF;
+            end
+            6'd35: begin
+              ya_q <= ((($signed(ey1_q) <<< 1) - $signed(sy_q)) <<< OF) - cv2_q;
+              yb_q <= ((($signed(ey3_q) <<< 1) - $signed(sy_q)) <<< OF) - cv2_q;
+              tmp_q <= mpm;
+            end
+            6'd36: tmp_q <= tmp_q + mpm;
+            6'd37: tmp2_q <= mpm;
+            6'd38: tmp2_q <= tmp2_q + mpm;
+            6'd39: begin
+              ea1_q <= sat_r(rshr(($signed({{(MPW + 1 - MW){tmp_q[MW-1]}}, tmp_q}) <<< (RH + 1))
+                                  + $signed({mp[MPW-1], mp}), 2 * OF + RH + 3 - RF));
+            end
+            6'd40: begin
+              if (ea1_q == '0) begin
+                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+              end else begin
+                dv_num <= {{(NW - RW){1'b0}}, ea1_q} << (RH + 1);
+                dv_den <= {{(DW - QRHOW){1'b0}}, rho_q};
+                dv_qbits <= RW[6:0] + 7'd1; rq_bits <= RW[6:0]; dv_start <= 1'b1;
+                ret_q <= S_SEED; st_q <= S_WAIT;
+              end
+            end
+            6'd41: begin
+              ea2_q <= rq[RW-1:0];
+              if (rq_fail || rq == '0) begin
+                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+              end else begin
+                k_q <= 6'd0; st_q <= S_LVL0;
+              end
+            end
+            default: ;
+          endcase
+        end
+        // The levels: squared offset deviations and the noise bound, then one n a clock.
+        S_LVL0: begin
+          k_q <= k_q + 6'd1;
+          case (k_q)
+            6'd0: d2a_q <= mp[CMW-1:0];
+            6'd1: d2b_q <= mp[CMW-1:0];
+            6'd2: begin
+              nr_q <= ({{(NRW - NCW - RW){1'b0}}, mp[NCW+RW-1:0]} << (2 + 2 * CF)) >> (1 + RF);
+              lim_q <= ({{(CMW - RW){1'b0}}, wr_q} << (2 * OF)) >> (RF + 2);
+              da1_q <= {{(DVW - RW){1'b0}}, (ea1_q >= wa1_q) ? ea1_q - wa1_q : wa1_q - ea1_q} << 1;
+              da2_q <= {{(DVW - RW){1'b0}}, (ea2_q >= wa2_q) ? ea2_q - wa2_q : wa2_q - ea2_q} << 1;
+              drun_q <= 1'b1;
+              nrun_q <= (ncnt_q != '0);
+              dlvl_q <= 5'd0;
+              nlvl_q <= (ncnt_q == '0) ? 5'd31 : 5'd0;
+              k_q <= 6'd1;
+              st_q <= S_LVL;
+            end
+            default: ;
+          endcase
+        end
+        S_LVL: begin
+          if (drun_q && d2a_q <= lim_q && d2b_q <= lim_q
+              && da1_q <= {{(DVW - RW - 1){1'b0}}, wr_q, 1'b0} && da2_q <= {{(DVW - RW - 1){1'b0}}, wr_q, 1'b0})
+            dlvl_q <= k_q[4:0];
+          else drun_q <= 1'b0;
+          if (nrun_q && {{(NRW - NSW){1'b0}}, nsum_q} <= nr_q) nlvl_q <= k_q[4:0];
+          else nrun_q <= 1'b0;
+          lim_q <= lim_q >> 2;
+          da1_q <= da1_q << 1;
+          da2_q <= da2_q << 1;
+          nr_q <= nr_q >> 1;
+          k_q <= k_q + 6'd1;
+          if (k_q == 6'd31) st_q <= S_USE;
+        end
+        S_USE: begin
+          if (use_reacq) begin
+            update_o <= 1'b0; reject_o <= 1'b0; nocov_o <= 1'b0; next_o <= G_SEED; conv_o <= 1'b0;
+            done_o <= 1'b1; st_q <= S_IDLE;
+          end else begin
+            use_q <= use_whole ? 2'd0 : 2'd1;
+            next_o <= use_whole ? G_REFINE : G_TRACK;
+            if (use_whole) begin
+              o1_o <= eo1_q; o2_o <= eo2_q; a1_o <= ea1_q; a2_o <= ea2_q;
+              v1_o <= '0; v2_o <= '0; v3_o <= '0; v4_o <= '0;
+            end else begin
+              o1_o <= sat_o($signed({{(MPW + 1 - TKW){tx1[TKW-1]}}, tx1}));
+              o2_o <= sat_o($signed({{(MPW + 1 - TKW){tx2[TKW-1]}}, tx2}));
+              a1_o <= sat_r($signed({{(MPW + 1 - TKW){tx3[TKW-1]}}, tx3}));
+              a2_o <= sat_r($signed({{(MPW + 1 - TKW){tx4[TKW-1]}}, tx4}));
+              v1_o <= nv1[DOW-1:0]; v2_o <= nv2[DOW-1:0]; v3_o <= nv3[DAW-1:0]; v4_o <= nv4[DAW-1:0];
+            end
+            st_q <= S_R;
+          end
+        end
+        S_R: begin
+          r_o <= rsum[RW:1];
+          if (rsum[RW+1:1] == '0 || a1_o == '0 || a2_o == '0) begin
+            update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+          end else begin
+            dv_num <= {{(NW - RW - 2 * TF - 1){1'b0}}, a1_o, {(2 * TF + 1){1'b0}}};
             dv_den <= {{(DW - RW){1'b0}}, rsum[RW:1]};
             dv_qbits <= QRW[6:0] + 7'd1; rq_bits <= QRW[6:0]; dv_start <= 1'b1;
             ret_q <= S_Q1; st_q <= S_WAIT;
@@ -268,12 +616,14 @@ module solver #(
         S_G2: begin
           g2_o <= rq[GW-1:0];
           fail_q <= fail_q | rq_fail | (t1_o == '0);
-          st_q <= S_CONV;
+          st_q <= S_FIN;
         end
-        S_CONV: begin
-          within_o <= !first_q && off_ok(eo1_q, bo1_q, br_q) && off_ok(eo2_q, bo2_q, br_q)
-                    && amp_ok(ea1_q, ba1_q, br_q) && amp_ok(ea2_q, ba2_q, br_q);
-          ok_o <= !fail_q; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+        S_FIN: begin
+          lvl_o <= dlvl_q;
+          trk_o <= (use_q == 2'd1) ? ((btrk_q == 8'd255) ? 8'd255 : btrk_q + 8'd1) : 8'd0;
+          mlv_o <= (use_q == 2'd1) ? mnew[7:0] : 8'd0;
+          conv_o <= (use_q == 2'd1) && ({1'b0, mnew[7:0]} >= {need, 3'b000});
+          update_o <= !fail_q; reject_o <= fail_q; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
         end
         default: st_q <= S_IDLE;
       endcase

@@ -9,6 +9,76 @@ use super::config::PipelineConfig;
 use super::cordic::CordicTable;
 use super::factors::FxFactors;
 
+/// The widths of the RTL solver's internal words (`hdl/rtl/solver.v`),
+/// from the bounds of `fxp::extremes` and `fxp::solver`: the seed's base
+/// terms, the m-terms (and every other product held in the same
+/// registers), the centre numerators, the doubled centre terms, the
+/// shared multiplier's operands (signed, the largest of each side over every
+/// product the FSM forms) and product, and the shared divider.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SolverWidths {
+    pub seed_x: u32,
+    pub seed_m: u32,
+    pub seed_n: u32,
+    pub seed_e: u32,
+    pub mul_a: u32,
+    pub mul_b: u32,
+    pub mul_p: u32,
+    pub div_num: u32,
+    pub div_den: u32,
+    pub div_q: u32,
+}
+
+/// [`SolverWidths`] of a configuration.
+pub fn solver_widths(cfg: &PipelineConfig) -> SolverWidths {
+    let f = cfg.formats();
+    let (a, h, o) = (cfg.adc_bits, super::config::SEED_RHO_FRAC, cfg.offset_frac_bits);
+    let seed_x = a + 3;
+    let seed_m = (4 * a + 9).max(2 * a + h + 10).max(2 * a + 2 * o + 10).max(f.q_axis + f.t + 2);
+    let seed_n = 3 * a + h + 13;
+    let seed_e = f.offset + 4;
+    let rho = f.q_rho + 1;
+    let max = |v: &[u32]| v.iter().copied().max().unwrap_or(1);
+    // (ma, mb) of every product, in the FSM's order (docs/fixed-point.md).
+    let prods = [
+        (f.q_centre + 1, f.t + 1),
+        (f.q_axis + 1, f.t + 1),
+        (f.q_axis + f.t + 2, f.t + 1),
+        (a + 1, a + 1),
+        (2 * a + 2, 2 * a + 2),
+        (a + 2, a + 2),
+        (2 * a + 3, 2 * a + 3),
+        (2 * a + 4, 2 * a + 2),
+        (a + 2, 2 * a + 2),
+        (2 * a + 3, rho),
+        (2 * a + h + 9, a + 1),
+        (a + h + 7, 2 * a + 2),
+        (2 * a + 2, rho),
+        (f.offset + 4, f.offset + 4),
+        (2 * a + 2 * o + 9, rho),
+        (f.offset + 1, f.offset + 1),
+        (f.r + 1, f.noise_count + 1),
+    ];
+    let mul_a = max(&prods.map(|p| p.0));
+    let mul_b = max(&prods.map(|p| p.1));
+    let cmw = (2 * f.offset + 2).max(f.r + 2 * o + 1);
+    let tkw = f.r + f.drift_a + 4;
+    let tsw = 2 * a + 2 * o + h + 12;
+    let mul_p = max(&[mul_a + mul_b, seed_m, seed_n, cmw, tkw, tsw]);
+    let div_num = max(&[
+        f.acc_tri_num + cfg.div_frac_bits + 1,
+        f.acc_pair_num + cfg.axis_frac_bits + 1,
+        f.r + 2 * cfg.t_frac_bits + 1,
+        cfg.t_frac_bits + cfg.gain_frac_bits + 2,
+        seed_m + h + 1,
+        seed_n + o + 1,
+        f.r + h + 1,
+    ]);
+    let div_den = max(&[f.acc_tri_den, f.acc_pair_den, f.r, f.sqrt, seed_m, 2 * a + h + 8, f.q_rho]);
+    let div_q = max(&[f.q_centre, f.q_axis, f.q_ratio, f.q_gain, f.q_rho, f.offset, f.r]) + 1;
+    SolverWidths { seed_x, seed_m, seed_n, seed_e, mul_a, mul_b, mul_p, div_num, div_den, div_q }
+}
+
 /// The header text.
 pub fn header(cfg: &PipelineConfig) -> String {
     let f = cfg.formats();
@@ -32,8 +102,12 @@ pub fn header(cfg: &PipelineConfig) -> String {
     p(&mut s, "CordicGuard", cfg.cordic_guard_bits as i64, "CORDIC guard bits");
     p(&mut s, "WindowLen", cfg.window_len as i64, "samples per tick");
     p(&mut s, "MaxWindowTicks", cfg.max_window_ticks as i64, "longest window, ticks");
-    p(&mut s, "SmoothShift", cfg.smoothing_shift as i64, "smoothing shift");
+    p(&mut s, "SmoothShift", cfg.smoothing_shift as i64, "tracking smoothing shift");
+    p(&mut s, "DriftShift", cfg.drift_shift as i64, "drift-loop shift (0: none)");
+    p(&mut s, "RefineTol", cfg.refine_tol_log2 as i64, "acquisition ends at this deviation level");
+    p(&mut s, "ReacqTol", cfg.reacquire_tol_log2 as i64, "tracking re-acquires below this level");
     p(&mut s, "AnchorDecim", cfg.anchor_decimation_log2 as i64, "anchor decimation log2");
+    p(&mut s, "AnchorSlots", cfg.anchor_slots_log2 as i64, "anchor slots per sector, log2");
     p(&mut s, "ConvTol", cfg.conv_tol_log2 as i64, "convergence tolerance log2");
     p(&mut s, "OffsetW", f.offset as i64, "offset registers, signed");
     p(&mut s, "XcW", f.xc as i64, "offset-compensated signal, signed");
@@ -63,25 +137,33 @@ pub fn header(cfg: &PipelineConfig) -> String {
     p(&mut s, "ShiftA2", f.shift_a2 as i64, "solver: s*t^2 -> A^2");
     let n = f.max_window_samples;
     p(&mut s, "CountW", (bit_len(n as u128) + 2) as i64, "window sample and coverage counters");
-    let div_num = [
-        f.acc_tri_num + cfg.div_frac_bits + 1,
-        f.acc_pair_num + cfg.axis_frac_bits + 1,
-        f.r + 2 * cfg.t_frac_bits + 1,
-        cfg.t_frac_bits + cfg.gain_frac_bits + 2,
-    ];
-    p(&mut s, "DivNumW", *div_num.iter().max().unwrap_or(&64) as i64, "shared divider numerator");
-    let div_den = [f.acc_tri_den, f.acc_pair_den, f.r, f.sqrt];
-    p(&mut s, "DivDenW", *div_den.iter().max().unwrap_or(&64) as i64, "shared divider denominator");
-    let div_q = [f.q_centre, f.q_axis, f.q_ratio, f.q_gain];
-    p(
-        &mut s,
-        "DivQW",
-        (*div_q.iter().max().unwrap_or(&64) + 1) as i64,
-        "shared divider quotient (one extra bit for rounding)",
-    );
+    let sw = solver_widths(cfg);
+    p(&mut s, "DivNumW", sw.div_num as i64, "shared divider numerator");
+    p(&mut s, "DivDenW", sw.div_den as i64, "shared divider denominator");
+    p(&mut s, "DivQW", sw.div_q as i64, "shared divider quotient (one extra bit for rounding)");
+    p(&mut s, "MulAW", sw.mul_a as i64, "shared multiplier, first operand, signed");
+    p(&mut s, "MulBW", sw.mul_b as i64, "shared multiplier, second operand, signed");
+    p(&mut s, "MulPW", sw.mul_p as i64, "shared multiplier product and the solver's widest word");
+    p(&mut s, "SeedXW", sw.seed_x as i64, "seed base terms (sums and differences of codes)");
+    p(&mut s, "SeedMW", sw.seed_m as i64, "seed m-terms and the solver's product registers");
+    p(&mut s, "SeedNW", sw.seed_n as i64, "seed centre numerators");
+    p(&mut s, "SeedEW", sw.seed_e as i64, "seed doubled centre terms");
+    p(&mut s, "SeedRhoFrac", super::config::SEED_RHO_FRAC as i64, "seed ratio A1^2/A2^2, fractional bits");
+    p(&mut s, "QRhoW", f.q_rho as i64, "seed ratio, unsigned");
+    p(&mut s, "DriftOW", f.drift_o as i64, "drift accumulators of the offsets, signed");
+    p(&mut s, "DriftAW", f.drift_a as i64, "drift accumulators of A^2, signed");
+    p(&mut s, "NoiseR2W", f.noise_r2 as i64, "noise meter r^2, unsigned");
+    p(&mut s, "NoiseSumW", f.noise_sum as i64, "noise meter sum");
+    p(&mut s, "NoiseCountW", f.noise_count as i64, "noise meter count");
+    p(&mut s, "StatusW", f.status as i64, "status word");
+    p(&mut s, "Coarse", cfg.coarse() as i64, "1: the angle output is too coarse for CONVERGED");
     let m = (cfg.min_amplitude_lsb as u128) << cfg.comp_frac_bits;
     let _ =
         writeln!(s, "localparam [2*CompW:0] MinR2 = {}'d{};  // (min_amplitude_lsb << CF)^2", 2 * f.comp + 1, m * m);
+    let st = (cfg.min_step_lsb as u128) << cfg.comp_frac_bits;
+    let _ = writeln!(s, "localparam [CompW:0] MinStep = {}'d{st};  // min_step_lsb << CF", f.comp + 1);
+    let ns = ((cfg.min_amplitude_lsb as u128) << cfg.comp_frac_bits) >> 2;
+    let _ = writeln!(s, "localparam [CompW:0] NoiseStep = {}'d{ns};  // (min_amplitude_lsb << CF) >> 2", f.comp + 1);
     let _ = writeln!(s, "localparam [GainW-1:0] InitG = {}'d{};  // g = 1", f.gain, init.g1);
     let _ = writeln!(s, "localparam [TW-1:0] InitT = {}'d{};  // t = 1", f.t, init.t);
     let _ = writeln!(s, "localparam [RW-1:0] InitR = {}'d{};  // initial_amplitude^2", f.r, init.mean_r);

@@ -1,0 +1,65 @@
+// noise_meter: the window's sum of |r2[n] - 2 r2[n-1] + r2[n-2]| over
+// consecutive usable samples that moved at most STEP (|dx| + |dy|) from the
+// one before, and its count (model: fxp::noise::FxNoiseMeter). gap_i (a
+// factor swap) breaks the run before this sample, as an unusable sample does
+// after it; clear_i restarts the sums before this sample.
+`default_nettype none
+module noise_meter #(
+  parameter integer W = 23,      // compensated signal width
+  parameter integer R2W = 47,    // r2 width, unsigned
+  parameter integer SW = 64,     // sum width
+  parameter integer NW = 15,     // count width
+  parameter [W:0]   STEP = 0
+) (
+  input  wire                clk_i,
+  input  wire                rst_ni,
+  input  wire                en_i,
+  input  wire                clear_i,
+  input  wire                gap_i,
+  input  wire                usable_i,
+  input  wire signed [W-1:0] x_i,
+  input  wire signed [W-1:0] y_i,
+  input  wire        [R2W-1:0] r2_i,
+  output reg         [SW-1:0] sum_o,
+  output reg         [NW-1:0] count_o
+);
+  reg [R2W-1:0] r1_q, r0_q;
+  reg signed [W-1:0] px_q, py_q;
+  reg [1:0] h_q;  // history valid: [0] newest
+  wire [1:0] h = gap_i ? 2'b00 : h_q;
+  wire signed [W:0] dx = $signed({x_i[W-1], x_i}) - $signed({px_q[W-1], px_q});
+  wire signed [W:0] dy = $signed({y_i[W-1], y_i}) - $signed({py_q[W-1], py_q});
+  wire [W:0] adx = dx[W] ? -dx : dx;
+  wire [W:0] ady = dy[W] ? -dy : dy;
+  wire [W+1:0] l1 = {1'b0, adx} + {1'b0, ady};
+  wire signed [R2W+2:0] d2 = $signed({3'b000, r2_i}) - $signed({2'b00, r1_q, 1'b0}) + $signed({3'b000, r0_q});
+  wire [R2W+2:0] ad2 = d2[R2W+2] ? -d2 : d2;
+  wire term = usable_i && h[0] && h[1] && l1 <= {1'b0, STEP};
+  wire [SW-1:0] sum_b = clear_i ? {SW{1'b0}} : sum_o;
+  wire [NW-1:0] cnt_b = clear_i ? {NW{1'b0}} : count_o;
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      r1_q <= {R2W{1'b0}};
+      r0_q <= {R2W{1'b0}};
+      px_q <= {W{1'b0}};
+      py_q <= {W{1'b0}};
+      h_q <= 2'b00;
+      sum_o <= {SW{1'b0}};
+      count_o <= {NW{1'b0}};
+    end else if (en_i) begin
+      sum_o <= term ? sum_b + {{(SW - R2W - 3){1'b0}}, ad2} : sum_b;
+      count_o <= term ? cnt_b + {{(NW - 1){1'b0}}, 1'b1} : cnt_b;
+      if (usable_i) begin
+        r1_q <= r2_i;
+        r0_q <= r1_q;
+        px_q <= x_i;
+        py_q <= y_i;
+        h_q <= {h[0], 1'b1};
+      end else begin
+        h_q <= 2'b00;
+      end
+    end
+  end
+endmodule
+`default_nettype wire
