@@ -20,9 +20,9 @@ fn any_config() -> impl Strategy<Value = PipelineConfig> {
     (
         (10u32..=20, 0u32..=12, 0u32..=6, 12u32..=26, 12u32..=26, 0u32..=6, 0u32..=6),
         (6u32..=20, 0u32..=10, 8u32..=28, 0u32..=6, 10u32..=24),
-        (64u32..=2048, 1u32..=32, 0u32..=6, 0u32..=5, 4u32..=14, 1u32..=60),
+        (64u32..=2048, 1u32..=32, 2u32..=6, 0u32..=12, 4u32..=16, 2u32..=12, 15u32..=24, 0u32..=5, 0u32..=3),
     )
-        .prop_map(|((adc, of, cf, gf, tf, rf, ed), (df, af, ni, cg, ab), (w, mt, sh, dec, tol, cw))| {
+        .prop_map(|((adc, of, cf, gf, tf, rf, ed), (df, af, ni, cg, ab), (w, mt, sh, dr, rt, ra, tol, dec, sl))| {
             let half = 1u32 << (adc - 1);
             PipelineConfig {
                 adc_bits: adc,
@@ -40,9 +40,12 @@ fn any_config() -> impl Strategy<Value = PipelineConfig> {
                 window_len: w,
                 max_window_ticks: mt,
                 smoothing_shift: sh,
-                anchor_decimation_log2: dec,
+                drift_shift: if dr < sh + 2 { 0 } else { dr },
+                refine_tol_log2: rt,
+                reacquire_tol_log2: ra,
                 conv_tol_log2: tol,
-                conv_windows: cw,
+                anchor_decimation_log2: dec,
+                anchor_slots_log2: sl,
                 min_amplitude_lsb: half / 8,
                 initial_amplitude_lsb: half * 2 / 3,
                 ..PipelineConfig::default()

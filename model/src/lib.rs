@@ -13,6 +13,7 @@ pub mod evalset;
 pub mod explore;
 pub mod fxp;
 pub mod geometry;
+pub mod goals;
 pub mod maxmin;
 pub mod metrics;
 pub mod online;

@@ -320,25 +320,33 @@ impl PipelineConfig {
         // The solver's cycle count must fit in one tick (sequential divider
         // and square root, one bit per clock, one sample per clock).
         let cycles = self.solver_cycles();
-        if cycles > self.window_len as u64 {
+        if cycles >= self.window_len as u64 {
             return Err(ModelError::field(
                 "window_len",
-                &format!("is {}, shorter than the {cycles} clocks the solver needs", self.window_len),
+                &format!(
+                    "is {}, must exceed the {cycles} clocks the solver takes (it must be done before the next tick)",
+                    self.window_len
+                ),
             ));
         }
         Ok(())
     }
 
-    /// Clocks the RTL solver (`hdl/rtl/solver.v`) needs, one sequential
-    /// divider and one bit-serial square root: a rounded division of a
-    /// q-bit quotient takes q + 1 steps plus 3 clocks of hand-over, a root
-    /// of r bits r + 2; 2 centre, 2 semi-axis, 2 A²/R and 2 gain divisions,
-    /// 2 roots, and 8 clocks for the checks, estimates, smoothing and the
-    /// settled test.
+    /// Clocks the RTL solver (`hdl/rtl/solver.v`) takes from its start to
+    /// its done pulse, the longer of its two paths, as measured on the
+    /// Verilated RTL (docs/fixed-point.md): a rounded division with a q-bit
+    /// quotient takes q + 4 clocks with its hand-over, a root of r bits
+    /// r + 2; the estimator path has 2 centre, 2 semi-axis divisions and 45
+    /// clocks of products, levels and bookkeeping; the seed path the ratio,
+    /// 2 offset and 1 squared-amplitude division and 77 clocks; both then
+    /// 2 A²/R and 2 gain divisions and 2 roots.
     pub fn solver_cycles(&self) -> u64 {
         let f = self.formats();
         let div = |q: u32| q as u64 + 4;
-        2 * div(f.q_centre) + 2 * div(f.q_axis) + 2 * div(f.q_ratio) + 2 * div(f.q_gain) + 2 * (f.sqrt as u64 + 2) + 8
+        let tail = 2 * div(f.q_ratio) + 2 * div(f.q_gain) + 2 * (f.sqrt as u64 + 2);
+        let sums = 2 * div(f.q_centre) + 2 * div(f.q_axis) + 45;
+        let seed = div(f.q_rho) + 2 * div(f.offset) + div(f.r) + 77;
+        sums.max(seed) + tail
     }
 
     /// The bound on the angle error the datapath adds to the f64 reference
