@@ -33,7 +33,7 @@ fn with(field: &str, value: u32) -> Option<PipelineConfig> {
 
 fn shrink_table(p: &Prepared) {
     let def = toml::Table::try_from(PipelineConfig::default()).expect("the default serialises");
-    let mut csv = String::from("field,value,max_deg,rms_deg,excess_max_deg,excess_rms_deg,unconverged\n");
+    let mut csv = String::from("field,value,max_deg,rms_deg,excess_max_deg,excess_rms_deg,settle_cycles,unsettled\n");
     for k in default_knobs() {
         let now = def.get(&k.field).and_then(|v| v.as_integer()).expect("a knob is a config field") as u32;
         let narrower: Vec<u32> = k.values().into_iter().skip_while(|&v| v != now).collect();
@@ -43,13 +43,13 @@ fn shrink_table(p: &Prepared) {
             .collect();
         for (v, a) in rows {
             eprintln!(
-                "wordlength {:>18} = {v:>2}: max {:.5}°, rms {:.5}°, excess max {:.5}° rms {:.5}°, {} unconverged",
-                k.field, a.max_deg, a.rms_deg, a.excess_max_deg, a.excess_rms_deg, a.unconverged
+                "wordlength {:>18} = {v:>2}: max {:.5}°, rms {:.5}°, excess max {:.5}° rms {:.5}°, settled by cycle {}, {} never",
+                k.field, a.max_deg, a.rms_deg, a.excess_max_deg, a.excess_rms_deg, a.settle_cycles, a.unsettled
             );
             let _ = writeln!(
                 csv,
-                "{},{v},{:.6},{:.6},{:.6},{:.6},{}",
-                k.field, a.max_deg, a.rms_deg, a.excess_max_deg, a.excess_rms_deg, a.unconverged
+                "{},{v},{:.6},{:.6},{:.6},{:.6},{},{}",
+                k.field, a.max_deg, a.rms_deg, a.excess_max_deg, a.excess_rms_deg, a.settle_cycles, a.unsettled
             );
         }
     }

@@ -39,6 +39,10 @@ pub struct ExploreArgs {
     /// Fmax, and bound it from above by Yosys `sta` (cell delays only).
     #[arg(long, conflicts_with = "no_synth")]
     pub(crate) fmax: bool,
+    /// With --target-error: also require every trace to have settled (every
+    /// cycle within 1.25× the oracle + 0.0005°) by electrical cycle N.
+    #[arg(long, value_name = "N", requires = "target_error")]
+    pub(crate) max_settle_cycles: Option<usize>,
     /// With --target-error: skip the co-simulation check of the result.
     #[arg(long, requires = "target_error")]
     pub(crate) no_cosim: bool,
@@ -386,8 +390,8 @@ fn write_outputs(
             r.acc.excess_rms_deg,
             r.acc.offset_err_lsb,
             r.acc.gain_err,
-            r.acc.convergence_samples,
-            r.acc.unconverged
+            r.acc.settle_cycles,
+            r.acc.unsettled
         );
         let _ = write!(s, ",{}", r.config_hash);
         match r.cost {
@@ -409,7 +413,7 @@ fn write_outputs(
         s
     };
     let header = format!(
-        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,convergence_samples,unconverged,config_hash,cells,lut4,carry,ff,dsp,fmax_mhz,sta_bound_mhz,cost_note",
+        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,settle_cycles,unsettled,config_hash,cells,lut4,carry,ff,dsp,fmax_mhz,sta_bound_mhz,cost_note",
         names.join(",")
     );
     let csv = std::iter::once(header.clone()).chain(rows.iter().map(line)).collect::<Vec<_>>().join("\n") + "\n";

@@ -9,7 +9,7 @@ use amrcomp_model::paper::{self, CaseResult, Table6, Table6Row};
 use anyhow::Context;
 use serde::Serialize;
 
-use crate::{plots, trace_io};
+use crate::{goals_report, plots, trace_io};
 
 #[derive(Serialize)]
 struct PaperOut<'a> {
@@ -17,6 +17,7 @@ struct PaperOut<'a> {
     table6: &'a Table6,
     stress: &'a [Score],
     bias: &'a [BiasRow],
+    goals: &'a amrcomp_model::goalset::Summary,
     setup: Setup,
 }
 
@@ -30,6 +31,9 @@ struct Setup {
     adc: &'static str,
 }
 
+fn cyc(c: Option<usize>) -> String {
+    c.map_or("never".into(), |v| v.to_string())
+}
 fn uv(v: f64) -> String {
     format!("{:.2}", v * 1e6)
 }
@@ -73,14 +77,14 @@ fn tables(cases: &[CaseResult], t6: &Table6) -> String {
         );
     }
     let _ = writeln!(s, "\n### Table IV: maximum angle error (degrees)\n");
-    let _ = writeln!(s, "Error1 uncompensated, Error2 offset compensated, Error3 offset and amplitude compensated. Batch = the paper's method on one cycle; online = the streaming calibrator (f64) after it reports convergence, beside the oracle (true factors) on the same samples; fixed-point = the bit-accurate model of the default pipeline configuration after its own convergence.\n");
-    let _ = writeln!(s, "| case | Error1 | paper | Error2 | paper | Error3 batch | paper | Error3 online | oracle | online converged at sample | Error3 fixed-point |");
-    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "Error1 uncompensated, Error2 offset compensated, Error3 offset and amplitude compensated. Batch = the paper's method on one cycle; online = the streaming calibrator (f64) from reset, its errors over the second half of the trace (the steady state) beside the oracle (true factors) on the same samples, the electrical cycle it settled in (every later cycle within 1.25× the oracle + 0.0005°) and the sample that first carried CONVERGED; fixed-point = the bit-accurate model of the default pipeline configuration on the same trace.\n");
+    let _ = writeln!(s, "| case | Error1 | paper | Error2 | paper | Error3 batch | paper | Error3 online | oracle | settled (cycle) | CONVERGED at sample | Error3 fixed-point | fixed settled (cycle) |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for c in cases {
         let p = &c.published;
         let _ = writeln!(
             s,
-            "| {} | {:.3} | {} | {:.3} | {} | {:.5} | {} | {:.5} | {:.5} | {} | {:.5} |",
+            "| {} | {:.3} | {} | {:.3} | {} | {:.5} | {} | {:.5} | {:.5} | {} | {} | {:.5} | {} |",
             c.case,
             c.error1_deg,
             p.error1_deg,
@@ -90,8 +94,10 @@ fn tables(cases: &[CaseResult], t6: &Table6) -> String {
             p.error3_deg,
             c.online.error3_deg,
             c.online.oracle_deg,
+            cyc(c.online.settled_cycle),
             c.online.converged_at.map_or("never".into(), |v| v.to_string()),
-            c.online.fixed_error3_deg
+            c.online.fixed_error3_deg,
+            cyc(c.online.fixed_settled_cycle)
         );
     }
     let _ = writeln!(s, "\n### Table VI: proposed method against max/min on the simulated sensor 1 (degrees)\n");
@@ -125,32 +131,33 @@ fn tables(cases: &[CaseResult], t6: &Table6) -> String {
 fn beyond(stress: &[Score], bias: &[BiasRow]) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "### Online calibrator on the stress set (16-bit ADC, noise, varying speed, reversals, stand-stills, drift, imbalance)\n");
-    let _ = writeln!(s, "Max and rms angle error after the calibrator first reports convergence, beside the oracle (each sample compensated with the true offsets and amplitudes of that instant) over the same samples; the fixed-point columns score the bit-accurate model from its own convergence.\n");
+    let _ = writeln!(s, "From reset: the electrical cycle each run settled in (every later cycle within 1.25× the oracle + 0.0005°), the first sample carrying CONVERGED, and the max angle error over the second half of the trace beside the oracle's (each sample compensated with the true offsets and amplitudes of that instant) on the same samples, for the f64 calibrator and the bit-accurate model.\n");
     let _ = writeln!(
         s,
-        "| trace | samples | updates | converged at | max (deg) | oracle max | ratio | rms (deg) | oracle rms | fixed-point max | fixed-point ratio |"
+        "| trace | samples | samples/cycle | settled (cycle) | CONVERGED at | 2nd-half max (deg) | oracle | ratio | fixed settled | fixed CONVERGED at | fixed ratio |"
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|");
     for r in stress {
+        let (f, x) = (&r.float, &r.fixed);
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {:.5} | {:.5} | {:.3} | {:.5} | {:.5} | {:.5} | {:.3} |",
+            "| {} | {} | {:.0} | {} | {} | {:.5} | {:.5} | {:.3} | {} | {} | {:.3} |",
             r.name,
             r.samples,
-            r.updates,
-            r.converged_at.map_or("never".into(), |v| v.to_string()),
-            r.max_deg,
-            r.oracle_max_deg,
+            r.samples_per_cycle,
+            cyc(f.settled_cycle),
+            cyc(f.first_converged),
+            f.half_max_deg,
+            f.half_oracle_deg,
             r.ratio(),
-            r.rms_deg,
-            r.oracle_rms_deg,
-            r.fixed_max_deg,
+            cyc(x.settled_cycle),
+            cyc(x.first_converged),
             r.fixed_ratio()
         );
     }
     let _ = writeln!(s, "\n### Phase shift α and harmonics: measured bias of the online calibrator\n");
     let _ = writeln!(s, "Paper case 5, no noise, 16-bit ADC, one impairment at a time. The oracle uses the true offsets and amplitudes and so keeps the error the impairment itself causes.\n");
-    let _ = writeln!(s, "| impairment | offset1 bias (µV) | offset2 bias (µV) | A1/A2 bias | converged at | max (deg) | oracle max (deg) |");
+    let _ = writeln!(s, "| impairment | offset1 bias (µV) | offset2 bias (µV) | A1/A2 bias | CONVERGED at | 2nd-half max (deg) | oracle (deg) |");
     let _ = writeln!(s, "|---|---|---|---|---|---|---|");
     for r in bias {
         let _ = writeln!(
@@ -160,7 +167,7 @@ fn beyond(stress: &[Score], bias: &[BiasRow]) -> String {
             r.offset_bias_v[0] * 1e6,
             r.offset_bias_v[1] * 1e6,
             r.ratio_bias,
-            r.converged_at.map_or("never (errors over the 2nd half)".into(), |v| v.to_string()),
+            r.converged_at.map_or("never".into(), |v| v.to_string()),
             r.max_deg,
             r.oracle_max_deg
         );
@@ -184,9 +191,12 @@ pub fn paper(out: &Path, json: bool) -> anyhow::Result<()> {
     std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create folder", out.display()))?;
     plots::spectra_svg(&out.join("fig5_spectrum.svg"), &spectra)?;
     plots::lissajous_svg(&out.join("fig6_lissajous.svg"), &liss)?;
-    let tables = format!("{}\n{}", tables(&cases, &t6), beyond(&stress, &bias));
+    let goals = amrcomp_model::goalset::measure(&cfg)?;
+    goals_report::convergence_figure(&out.join("fig_convergence.svg"), &cases, &stress)?;
+    let tables =
+        format!("{}\n{}\n{}", tables(&cases, &t6), beyond(&stress, &bias), goals_report::markdown(&goals, &cfg));
     let report = format!(
-        "# Reproduction of the paper's experiments\n\nGenerated by `amrcomp paper`. Set-up: electrical frequency {} Hz, sample rate {} Hz ({} samples a cycle), 16-bit ±0.1 V ADC, no noise. The batch method runs on one recorded cycle; the online calibrator on {} samples at {} Hz with its default settings. Every number below comes from this run; the paper's values are the comparison columns.\n\n{tables}\n## Fig. 5: angle-error spectrum of case 5\n\n![Fig. 5](fig5_spectrum.svg)\n\n## Fig. 6: Lissajous curves of case 5\n\n![Fig. 6](fig6_lissajous.svg)\n",
+        "# Reproduction of the paper's experiments\n\nGenerated by `amrcomp paper`. Set-up: electrical frequency {} Hz, sample rate {} Hz ({} samples a cycle), 16-bit ±0.1 V ADC, no noise. The batch method runs on one recorded cycle; the online calibrator on {} samples at {} Hz with its default settings. Every number below comes from this run; the paper's values are the comparison columns.\n\n{tables}\n## Convergence from reset\n\nMax angle error per electrical cycle from reset, f64 calibrator (solid), fixed-point model (thin) and oracle (grey), for the paper's cases and the stress set.\n\n![Convergence](fig_convergence.svg)\n\n## Fig. 5: angle-error spectrum of case 5\n\n![Fig. 5](fig5_spectrum.svg)\n\n## Fig. 6: Lissajous curves of case 5\n\n![Fig. 6](fig6_lissajous.svg)\n",
         paper::F_ELEC_HZ,
         paper::FS_HZ,
         paper::CYCLE,
@@ -200,6 +210,7 @@ pub fn paper(out: &Path, json: bool) -> anyhow::Result<()> {
             table6: &t6,
             stress: &stress,
             bias: &bias,
+            goals: &goals,
             setup: Setup {
                 f_elec_hz: paper::F_ELEC_HZ,
                 sample_rate_hz: paper::FS_HZ,

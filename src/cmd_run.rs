@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use amrcomp_model::{eval, metrics, status, CalibratorConfig};
+use amrcomp_model::{eval, status, CalibratorConfig};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
@@ -37,20 +37,6 @@ pub struct RunArgs {
 }
 
 #[derive(Serialize)]
-struct ErrorsOut {
-    uncompensated: f64,
-    offset_compensated: Option<f64>,
-    compensated: Option<f64>,
-    compensated_rms: Option<f64>,
-    /// The oracle (true factors of each sample) over the same samples as
-    /// `compensated`, when the trace carries the true parameters.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    oracle: Option<f64>,
-    /// Where the errors after compensation are taken from.
-    note: String,
-}
-
-#[derive(Serialize)]
 struct Summary {
     samples: usize,
     updates: u64,
@@ -58,8 +44,12 @@ struct Summary {
     t: [f64; 2],
     mean_r_v2: f64,
     converged_at_sample: Option<u64>,
+    /// First sample of the electrical cycle from which the run stays settled
+    /// (when the trace has theta_deg).
     #[serde(skip_serializing_if = "Option::is_none")]
-    error_deg: Option<ErrorsOut>,
+    settled_at_sample: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error_deg: Option<eval::Errors>,
     /// The fixed engine's factor registers, raw integers (formats in docs/fixed-point.md).
     #[serde(skip_serializing_if = "Option::is_none")]
     raw_factors: Option<amrcomp_model::fxp::FxFactors>,
@@ -100,25 +90,7 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         })?;
     }
     let f = run.factors;
-    let error_deg = eval::errors(&tr, &run).map(|e| {
-        let conv = run.converged_at.is_some();
-        ErrorsOut {
-            uncompensated: e.uncompensated,
-            offset_compensated: conv.then_some(e.offset_compensated),
-            compensated: conv.then_some(e.compensated),
-            compensated_rms: conv.then_some(e.compensated_rms),
-            oracle: truth.as_ref().filter(|_| conv).map(|t| {
-                let th = eval::oracle_theta(&tr, t);
-                metrics::max_abs_err_deg(&th, tr.theta_deg.as_deref().unwrap_or(&[]), e.from_sample)
-            }),
-            note: match run.converged_at {
-                Some(c) => {
-                    format!("uncompensated over all samples; the others over samples {c}.. (from first convergence)")
-                }
-                None => "the calibrator never reported convergence: no error after compensation".into(),
-            },
-        }
-    });
+    let error_deg = eval::errors(&tr, &run, truth.as_ref());
     let s = Summary {
         samples: tr.len(),
         updates: run.updates,
@@ -126,6 +98,7 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         t: [f.t, f.t1],
         mean_r_v2: f.mean_r_v2,
         converged_at_sample: run.converged_at,
+        settled_at_sample: error_deg.and_then(|e| e.settled_at_sample),
         error_deg,
         raw_factors,
     };
@@ -151,15 +124,29 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         None => println!("converged at  never"),
     }
     if let Some(e) = &s.error_deg {
-        let f = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.5}"));
-        println!(
-            "max angle error (deg): uncompensated {:.5}, offset-compensated {}, compensated {}{}",
-            e.uncompensated,
-            f(e.offset_compensated),
-            f(e.compensated),
-            e.oracle.map_or(String::new(), |o| format!(", oracle {o:.5}"))
-        );
-        println!("  ({})", e.note);
+        match (e.settled_cycle, e.settled_at_sample) {
+            (Some(c), Some(n)) => println!("settled at    sample {n} (electrical cycle {c}; against the {})", e.settle_reference),
+            _ => println!("settled at    never (against the {})", e.settle_reference),
+        }
+        println!("max angle error (deg): uncompensated {:.5} (all samples)", e.uncompensated);
+        let ranges = [
+            ("after settling", e.after_settle),
+            ("after cycle 4", e.after_cycle_4),
+            ("second half", e.second_half),
+            ("after CONVERGED", e.after_converged),
+        ];
+        for (what, r) in ranges {
+            match r {
+                Some(r) => println!(
+                    "  {what:<16} compensated {:.5}, offset-compensated {:.5}{}  (samples {}..)",
+                    r.compensated,
+                    r.offset_compensated,
+                    r.oracle.map_or(String::new(), |o| format!(", oracle {o:.5}")),
+                    r.from_sample
+                ),
+                None => println!("  {what:<16} -  (no such samples)"),
+            }
+        }
     }
     Ok(())
 }

@@ -92,6 +92,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
     );
     let search = Search {
         target_deg: target,
+        max_settle_cycles: a.max_settle_cycles,
         metric: a.metric,
         base,
         knobs,

@@ -13,6 +13,7 @@ mod cmd_search;
 mod cmd_simulate;
 mod cost;
 mod estimate;
+mod goals_report;
 mod hexwords;
 mod plots;
 mod search;

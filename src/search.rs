@@ -57,6 +57,8 @@ impl Metric {
 /// What the search is given.
 pub struct Search<'a> {
     pub target_deg: f64,
+    /// Every trace must have settled by this electrical cycle.
+    pub max_settle_cycles: Option<usize>,
     pub metric: Metric,
     /// Fields fixed over the defaults.
     pub base: BTreeMap<String, u32>,
@@ -80,7 +82,8 @@ pub struct Step {
     pub max_deg: f64,
     pub rms_deg: f64,
     pub excess_max_deg: f64,
-    pub unconverged: usize,
+    pub settle_cycles: usize,
+    pub unsettled: usize,
     pub ok: bool,
     pub note: String,
 }
@@ -128,7 +131,8 @@ impl Search<'_> {
     }
 
     fn meets(&self, a: &Accuracy) -> bool {
-        a.unconverged == 0 && self.metric.of(a) <= self.target_deg
+        self.metric.of(a) <= self.target_deg
+            && self.max_settle_cycles.is_none_or(|n| a.unsettled == 0 && a.settle_cycles <= n)
     }
 
     fn point(&self, knobs: &BTreeMap<String, u32>) -> BTreeMap<String, u32> {
@@ -178,10 +182,11 @@ impl Search<'_> {
         let start_acc = score(&start_cfg, self.set).map_err(anyhow::Error::msg)?;
         if !self.meets(&start_acc) {
             return Err(NoSolution(format!(
-                "even the wide start misses the target: {} {:.5}° ({} traces unconverged) > {}°",
+                "even the wide start misses the target: {} {:.5}° (settled by cycle {}, {} traces never) > {}°",
                 self.metric.column(),
                 self.metric.of(&start_acc),
-                start_acc.unconverged,
+                start_acc.settle_cycles,
+                start_acc.unsettled,
                 self.target_deg
             ))
             .into());
@@ -192,11 +197,12 @@ impl Search<'_> {
         if !self.meets(&start_full) {
             return Err(NoSolution(format!(
                 "even the wide start misses the target in the full evaluation (longer traces, fresh noise): \
-                 {} {:.5}° ({} traces unconverged) > {}°; with noisy traces and --metric max that is their \
-                 noise floor (--metric excess leaves it out)",
+                 {} {:.5}° (settled by cycle {}, {} traces never) > {}°; with noisy traces and --metric max that \
+                 is their noise floor (--metric excess leaves it out)",
                 self.metric.column(),
                 self.metric.of(&start_full),
-                start_full.unconverged,
+                start_full.settle_cycles,
+                start_full.unsettled,
                 self.target_deg
             ))
             .into());
@@ -383,7 +389,8 @@ fn push(
             max_deg: a.map_or(nan, |a| a.max_deg),
             rms_deg: a.map_or(nan, |a| a.rms_deg),
             excess_max_deg: a.map_or(nan, |a| a.excess_max_deg),
-            unconverged: a.map_or(0, |a| a.unconverged),
+            settle_cycles: a.map_or(0, |a| a.settle_cycles),
+            unsettled: a.map_or(0, |a| a.unsettled),
             ok,
             note: note.to_string(),
         });
@@ -392,18 +399,20 @@ fn push(
 
 /// The trail as CSV.
 pub fn trail_csv(trail: &[Step]) -> String {
-    let mut s = String::from("eval,phase,field,value,max_deg,rms_deg,excess_max_deg,unconverged,meets_target,note\n");
+    let mut s =
+        String::from("eval,phase,field,value,max_deg,rms_deg,excess_max_deg,settle_cycles,unsettled,meets_target,note\n");
     for (i, t) in trail.iter().enumerate() {
         let _ = writeln!(
             s,
-            "{i},{},{},{},{:.6},{:.6},{:.6},{},{},{}",
+            "{i},{},{},{},{:.6},{:.6},{:.6},{},{},{},{}",
             t.phase,
             t.field,
             t.value,
             t.max_deg,
             t.rms_deg,
             t.excess_max_deg,
-            t.unconverged,
+            t.settle_cycles,
+            t.unsettled,
             t.ok,
             t.note.replace(',', ";")
         );

@@ -1,5 +1,7 @@
 //! Running a trace through the calibrator and scoring it.
 
+use serde::Serialize;
+
 use crate::error::ModelError;
 use crate::metrics::{max_abs_err_deg, rms_err_deg, theta_deg};
 use crate::online::{Calibrator, CalibratorConfig, Output};
@@ -26,34 +28,86 @@ pub fn run(trace: &Trace, cfg: &CalibratorConfig) -> Result<Run, ModelError> {
     Ok(Run { outputs, factors: cal.factors(), updates: cal.updates(), converged_at: cal.first_converged() })
 }
 
-/// Max angle errors of a run against the true angle, degrees.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Errors of a run over one range of samples (from `from_sample` to the
+/// end), degrees.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct RangeErrors {
+    pub from_sample: usize,
+    /// Max |error| of the compensated θ, and its rms.
+    pub compensated: f64,
+    pub compensated_rms: f64,
+    /// Max |error| with the offsets compensated only.
+    pub offset_compensated: f64,
+    /// Max |error| of the oracle over the same samples, when the trace
+    /// carries its true parameters.
+    pub oracle: Option<f64>,
+}
+
+/// Angle errors of a run against the true angle, scored from reset.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Errors {
     /// Raw atan2 of the uncompensated trace, all samples.
     pub uncompensated: f64,
-    /// Offset-only compensation with the factors in force, from convergence on.
-    pub offset_compensated: f64,
-    /// Full compensation, from convergence on.
-    pub compensated: f64,
-    /// RMS of the full compensation, from convergence on.
-    pub compensated_rms: f64,
-    /// First sample the errors after compensation are taken from.
-    pub from_sample: usize,
+    /// The first electrical cycle from which every cycle's max error stays
+    /// within 1.25× the reference's + 0.0005° ([`crate::settle`]), and its
+    /// first sample; `None`: never.
+    pub settled_cycle: Option<usize>,
+    pub settled_at_sample: Option<usize>,
+    /// What the cycles are compared with: `"oracle"` (true factors of each
+    /// instant, when the trace carries them) or `"steady state"` (the run's
+    /// own median per-cycle max over the second half, when it does not).
+    pub settle_reference: &'static str,
+    /// The same errors over fixed ranges: from the settled cycle on, from
+    /// electrical cycle 4 on, over the second half, and from the first
+    /// CONVERGED sample on; `None` when the range is empty.
+    pub after_settle: Option<RangeErrors>,
+    pub after_cycle_4: Option<RangeErrors>,
+    pub second_half: Option<RangeErrors>,
+    pub after_converged: Option<RangeErrors>,
 }
 
-/// Scores a run; `None` when the trace has no true angle.
-pub fn errors(trace: &Trace, run: &Run) -> Option<Errors> {
-    let truth = trace.theta_deg.as_ref()?;
+/// Scores a run from reset; `None` when the trace has no true angle.
+/// `truth` (the true offsets and amplitudes of each sample) adds the oracle.
+pub fn errors(trace: &Trace, run: &Run, truth: Option<&TrueParams>) -> Option<Errors> {
+    let theta = trace.theta_deg.as_ref()?;
+    let n = trace.len();
     let raw: Vec<f64> = trace.vout1.iter().zip(&trace.vout2).map(|(&a, &b)| theta_deg(a, b)).collect();
-    let from = run.converged_at.map_or(trace.len(), |c| c as usize);
     let oc: Vec<f64> = run.outputs.iter().map(|o| theta_deg(o.vout1c, o.vout2c)).collect();
     let th: Vec<f64> = run.outputs.iter().map(|o| o.theta_deg).collect();
+    let oracle = truth.map(|t| oracle_theta(trace, t));
+    let (cycles, reference) = match &oracle {
+        Some(o) => (crate::settle::cycle_errors(theta, &th, o), "oracle"),
+        None => {
+            // No oracle: each cycle against the run's own steady state.
+            let mut c = crate::settle::cycle_errors(theta, &th, &th);
+            let half = c.start.partition_point(|&s| s < n / 2);
+            let mut tail: Vec<f64> = c.max_deg[half..].to_vec();
+            tail.sort_by(f64::total_cmp);
+            let med = tail.get(tail.len() / 2).copied().unwrap_or(0.0);
+            c.oracle_max_deg.iter_mut().for_each(|v| *v = med);
+            (c, "steady state")
+        }
+    };
+    let settled_cycle = cycles.settled();
+    let range = |from: Option<usize>| {
+        let from = from.filter(|&f| f < n)?;
+        Some(RangeErrors {
+            from_sample: from,
+            compensated: max_abs_err_deg(&th, theta, from)?,
+            compensated_rms: rms_err_deg(&th, theta, from)?,
+            offset_compensated: max_abs_err_deg(&oc, theta, from)?,
+            oracle: oracle.as_ref().and_then(|o| max_abs_err_deg(o, theta, from)),
+        })
+    };
     Some(Errors {
-        uncompensated: max_abs_err_deg(&raw, truth, 0),
-        offset_compensated: max_abs_err_deg(&oc, truth, from),
-        compensated: max_abs_err_deg(&th, truth, from),
-        compensated_rms: rms_err_deg(&th, truth, from),
-        from_sample: from,
+        uncompensated: max_abs_err_deg(&raw, theta, 0)?,
+        settled_cycle,
+        settled_at_sample: settled_cycle.map(|c| cycles.start[c]),
+        settle_reference: reference,
+        after_settle: range(settled_cycle.map(|c| cycles.start[c])),
+        after_cycle_4: range(cycles.start.get(4).copied()),
+        second_half: range(Some(n / 2)),
+        after_converged: range(run.converged_at.map(|c| c as usize)),
     })
 }
 

@@ -10,7 +10,8 @@ use serde::Serialize;
 use crate::error::ModelError;
 use crate::eval;
 use crate::fxp::PipelineConfig;
-use crate::metrics::{max_abs_err_deg, rms_err_deg};
+use crate::goals::{self, Engine, Scored};
+use crate::metrics::max_abs_err_deg;
 use crate::online::CalibratorConfig;
 use crate::sensor::{Bridge, Drift, DriftModel, Segment, SensorSpec};
 use crate::Adc;
@@ -122,33 +123,30 @@ pub fn stress_set() -> Vec<(&'static str, SensorSpec)> {
     ]
 }
 
-/// Score of one trace.
+/// Score of one trace, from reset: when it settles, and the errors over
+/// the second half beside the oracle's (each sample compensated with the
+/// true offsets and amplitudes of that instant) on the same samples; also
+/// when CONVERGED first came and whether it was ever dishonest.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Score {
     pub name: String,
     pub samples: usize,
-    pub updates: u64,
-    pub converged_at: Option<u64>,
-    /// Max |error| after convergence, calibrator and oracle, degrees.
-    pub max_deg: f64,
-    pub oracle_max_deg: f64,
-    pub rms_deg: f64,
-    pub oracle_rms_deg: f64,
-    /// The fixed-point model, over the samples from its own convergence.
-    pub fixed_converged_at: Option<u64>,
-    pub fixed_max_deg: f64,
-    pub fixed_oracle_max_deg: f64,
+    pub samples_per_cycle: f64,
+    /// The f64 calibrator.
+    pub float: Scored,
+    /// The fixed-point model.
+    pub fixed: Scored,
 }
 
 impl Score {
-    /// Calibrator max error over the oracle's.
+    /// Calibrator second-half max error over the oracle's.
     pub fn ratio(&self) -> f64 {
-        self.max_deg / self.oracle_max_deg
+        self.float.half_ratio()
     }
 
-    /// Fixed-point max error over the oracle's.
+    /// Fixed-point second-half max error over the oracle's.
     pub fn fixed_ratio(&self) -> f64 {
-        self.fixed_max_deg / self.fixed_oracle_max_deg
+        self.fixed.half_ratio()
     }
 }
 
@@ -159,26 +157,17 @@ impl Score {
 /// Invalid sensor or config.
 pub fn score(name: &str, spec: &SensorSpec, cfg: &PipelineConfig) -> Result<Score, ModelError> {
     let sim = spec.simulate()?;
-    let run = eval::run(&sim.trace, &cfg.calibrator_config())?;
-    let fx = eval::run_fixed(&sim.trace, cfg)?;
-    let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
-    let from = run.converged_at.map_or(sim.trace.len(), |c| c as usize);
-    let ffrom = fx.run.converged_at.map_or(sim.trace.len(), |c| c as usize);
-    let th: Vec<f64> = run.outputs.iter().map(|o| o.theta_deg).collect();
-    let fth: Vec<f64> = fx.run.outputs.iter().map(|o| o.theta_deg).collect();
-    let or = eval::oracle_theta(&sim.trace, &sim.truth);
+    let go = |e: Engine| -> Result<Scored, ModelError> {
+        let (th, st, acq) = goals::run(&sim, cfg, e)?;
+        Ok(goals::score(&sim, &th, &st, acq))
+    };
+    let float = go(Engine::Float)?;
     Ok(Score {
         name: name.to_string(),
         samples: sim.trace.len(),
-        updates: run.updates,
-        converged_at: run.converged_at,
-        max_deg: max_abs_err_deg(&th, truth, from),
-        oracle_max_deg: max_abs_err_deg(&or, truth, from),
-        rms_deg: rms_err_deg(&th, truth, from),
-        oracle_rms_deg: rms_err_deg(&or, truth, from),
-        fixed_converged_at: fx.run.converged_at,
-        fixed_max_deg: max_abs_err_deg(&fth, truth, ffrom),
-        fixed_oracle_max_deg: max_abs_err_deg(&or, truth, ffrom),
+        samples_per_cycle: float.samples_per_cycle,
+        fixed: go(Engine::Fixed)?,
+        float,
     })
 }
 
@@ -190,10 +179,9 @@ pub struct BiasRow {
     pub offset_bias_v: [f64; 2],
     /// Final (A1/A2 implied by t/t1) over the true A1/A2, minus 1.
     pub ratio_bias: f64,
-    /// First sample flagged converged; when never, the errors are taken
-    /// over the second half of the trace.
+    /// First sample flagged converged.
     pub converged_at: Option<u64>,
-    /// Max error after convergence, calibrator and oracle, degrees.
+    /// Max error over the second half of the trace, calibrator and oracle, degrees.
     pub max_deg: f64,
     pub oracle_max_deg: f64,
 }
@@ -229,7 +217,7 @@ pub fn bias_study(cfg: &CalibratorConfig) -> Result<Vec<BiasRow>, ModelError> {
             let sim = s.simulate()?;
             let run = eval::run(&sim.trace, cfg)?;
             let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
-            let from = run.converged_at.map_or(sim.trace.len() / 2, |c| c as usize);
+            let from = sim.trace.len() / 2;
             let th: Vec<f64> = run.outputs.iter().map(|o| o.theta_deg).collect();
             let or = eval::oracle_theta(&sim.trace, &sim.truth);
             let f = run.factors;
@@ -239,8 +227,8 @@ pub fn bias_study(cfg: &CalibratorConfig) -> Result<Vec<BiasRow>, ModelError> {
                 offset_bias_v: [f.offset1_v - s.bridge1.offset_v, f.offset2_v - s.bridge2.offset_v],
                 ratio_bias: (a1 / a2) / (s.bridge1.amplitude_v / s.bridge2.amplitude_v) - 1.0,
                 converged_at: run.converged_at,
-                max_deg: max_abs_err_deg(&th, truth, from),
-                oracle_max_deg: max_abs_err_deg(&or, truth, from),
+                max_deg: max_abs_err_deg(&th, truth, from).unwrap_or(f64::NAN),
+                oracle_max_deg: max_abs_err_deg(&or, truth, from).unwrap_or(f64::NAN),
             })
         })
         .collect()

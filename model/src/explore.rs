@@ -1,9 +1,11 @@
 //! Word-length exploration: the accuracy of a pipeline configuration over an
 //! evaluation set (the paper's five cases and simulated stress traces).
 //!
-//! For each trace the fixed-point model runs from reset; the metrics are
-//! taken after the model first reports convergence (a trace on which it
-//! never converges counts as a failure and contributes its whole length).
+//! For each trace the fixed-point model runs from reset; the error metrics
+//! are taken over the second half of each trace (a fixed range, whatever
+//! the model reports), and each trace's settle cycle (the first electrical
+//! cycle from which every cycle's max error stays within 1.25× the
+//! oracle's + 0.0005°, [`crate::settle`]) is reported beside them.
 
 use serde::Serialize;
 
@@ -101,25 +103,25 @@ pub fn default_knobs() -> Vec<Knob> {
 /// Accuracy of one configuration over a set.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Accuracy {
-    /// Largest |θ error| after convergence over all traces, degrees.
+    /// Largest |θ error| over the second half of every trace, degrees.
     pub max_deg: f64,
-    /// RMS θ error after convergence over all traces, degrees.
+    /// RMS θ error over the second half of every trace, degrees.
     pub rms_deg: f64,
-    /// Largest |θ − θ_oracle| after convergence: the error the pipeline adds
+    /// Largest |θ − θ_oracle| over the second halves: the error the pipeline adds
     /// to the oracle (each analog sample compensated in f64 with the true
     /// offsets and amplitudes of its instant), so sensor noise, harmonics
     /// and α, which the oracle sees too, drop out. Degrees.
     pub excess_max_deg: f64,
-    /// RMS of θ − θ_oracle after convergence, degrees.
+    /// RMS of θ − θ_oracle over the second halves, degrees.
     pub excess_rms_deg: f64,
     /// Largest |final offset − true offset|, ADC LSB.
     pub offset_err_lsb: f64,
     /// Largest |final A1/A2 over the true one − 1|.
     pub gain_err: f64,
-    /// Latest first-convergence sample over the traces.
-    pub convergence_samples: u64,
-    /// Traces on which the model never reported convergence.
-    pub unconverged: usize,
+    /// Latest settle cycle over the traces that settle.
+    pub settle_cycles: usize,
+    /// Traces that never settle (their last cycle is over the bound).
+    pub unsettled: usize,
 }
 
 /// Simulated traces of a set, ready to be scored many times.
@@ -166,8 +168,8 @@ pub struct Partial {
     n: usize,
     offset_err_lsb: f64,
     gain_err: f64,
-    convergence_samples: u64,
-    unconverged: usize,
+    settle_cycles: usize,
+    unsettled: usize,
 }
 
 impl Partial {
@@ -181,8 +183,8 @@ impl Partial {
             n: self.n + o.n,
             offset_err_lsb: self.offset_err_lsb.max(o.offset_err_lsb),
             gain_err: self.gain_err.max(o.gain_err),
-            convergence_samples: self.convergence_samples.max(o.convergence_samples),
-            unconverged: self.unconverged + o.unconverged,
+            settle_cycles: self.settle_cycles.max(o.settle_cycles),
+            unsettled: self.unsettled + o.unsettled,
         }
     }
 
@@ -195,8 +197,8 @@ impl Partial {
             excess_rms_deg: if self.n > 0 { (self.excess_sq / self.n as f64).sqrt() } else { f64::NAN },
             offset_err_lsb: self.offset_err_lsb,
             gain_err: self.gain_err,
-            convergence_samples: self.convergence_samples,
-            unconverged: self.unconverged,
+            settle_cycles: self.settle_cycles,
+            unsettled: self.unsettled,
         }
     }
 }
@@ -214,14 +216,12 @@ pub fn trace_accuracy(cfg: &PipelineConfig, p: &Prepared, i: usize) -> Result<Pa
     let mut a = Partial::default();
     let run = eval::run_fixed(&sim.trace, cfg)?;
     let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
-    let from = match run.run.converged_at {
-        Some(c) => c as usize,
-        None => {
-            a.unconverged = 1;
-            0
-        }
-    };
-    a.convergence_samples = run.run.converged_at.unwrap_or(sim.trace.len() as u64);
+    let th: Vec<f64> = run.run.outputs.iter().map(|o| o.theta_deg).collect();
+    match crate::settle::cycle_errors(truth, &th, oracle).settled() {
+        Some(c) => a.settle_cycles = c,
+        None => a.unsettled = 1,
+    }
+    let from = sim.trace.len() / 2;
     for ((o, &t), &r) in run.run.outputs.iter().zip(truth).zip(oracle).skip(from) {
         let e = wrap_err_deg(o.theta_deg, t);
         a.max_deg = a.max_deg.max(e.abs());

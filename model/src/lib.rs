@@ -14,6 +14,7 @@ pub mod explore;
 pub mod fxp;
 pub mod geometry;
 pub mod goals;
+pub mod goalset;
 pub mod maxmin;
 pub mod metrics;
 pub mod online;

@@ -31,23 +31,28 @@ pub fn wrap_err_deg(a: f64, b: f64) -> f64 {
     (a - b + 90.0).rem_euclid(180.0) - 90.0
 }
 
-/// Largest |wrapped error| over the samples from `start`, degrees; 0 for none.
-pub fn max_abs_err_deg(est: &[f64], truth: &[f64], start: usize) -> f64 {
-    est.iter().zip(truth).skip(start).map(|(&e, &t)| wrap_err_deg(e, t).abs()).fold(0.0, f64::max)
+/// Largest |wrapped error| over the samples from `start`, degrees; `None`
+/// when there is no sample from `start` on (an empty range has no max, and
+/// reading it as 0 would pass any bound).
+///
+/// ```
+/// use amrcomp_model::metrics::max_abs_err_deg;
+/// assert_eq!(max_abs_err_deg(&[1.0, 2.5], &[1.0, 2.0], 0), Some(0.5));
+/// assert_eq!(max_abs_err_deg(&[1.0, 2.5], &[1.0, 2.0], 2), None);
+/// ```
+pub fn max_abs_err_deg(est: &[f64], truth: &[f64], start: usize) -> Option<f64> {
+    let n = est.len().min(truth.len());
+    (start < n).then(|| est[start..n].iter().zip(&truth[start..n]).map(|(&e, &t)| wrap_err_deg(e, t).abs()).fold(0.0, f64::max))
 }
 
-/// RMS of the wrapped error over the samples from `start`, degrees.
-pub fn rms_err_deg(est: &[f64], truth: &[f64], start: usize) -> f64 {
-    let (s, n) = est
-        .iter()
-        .zip(truth)
-        .skip(start)
-        .fold((0.0, 0usize), |(s, n), (&e, &t)| (s + wrap_err_deg(e, t).powi(2), n + 1));
-    if n == 0 {
-        0.0
-    } else {
-        (s / n as f64).sqrt()
-    }
+/// RMS of the wrapped error over the samples from `start`, degrees; `None`
+/// for an empty range.
+pub fn rms_err_deg(est: &[f64], truth: &[f64], start: usize) -> Option<f64> {
+    let n = est.len().min(truth.len());
+    (start < n).then(|| {
+        let s: f64 = est[start..n].iter().zip(&truth[start..n]).map(|(&e, &t)| wrap_err_deg(e, t).powi(2)).sum();
+        (s / (n - start) as f64).sqrt()
+    })
 }
 
 /// One line of an angle-error spectrum.

@@ -18,6 +18,7 @@ use crate::eval;
 use crate::fxp::PipelineConfig;
 use crate::maxmin;
 use crate::metrics::{error_spectrum, max_abs_err_deg, theta_deg, wrap_err_deg, SpectrumLine};
+
 use crate::sensor::{Bridge, Harmonic, SensorSpec, Trace};
 
 /// Electrical frequency of the paper's simulations, Hz.
@@ -88,8 +89,34 @@ pub fn case_sensor(c: &PaperCase, speed_hz: f64, samples: usize) -> SensorSpec {
     SensorSpec::simple(c.offset_v[0], c.offset_v[1], c.amplitude_v[0], c.amplitude_v[1], speed_hz, FS_HZ, samples)
 }
 
-/// The online calibrator on a case.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+/// Max angle error per electrical cycle from reset, the calibrator's (f64
+/// and fixed-point) and the oracle's, for the convergence figure.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Convergence {
+    pub float_deg: Vec<f64>,
+    pub fixed_deg: Vec<f64>,
+    pub oracle_deg: Vec<f64>,
+}
+
+/// Cycles of [`Convergence`] kept for the figure.
+pub const CONVERGENCE_CYCLES: usize = 40;
+
+impl Convergence {
+    /// The first [`CONVERGENCE_CYCLES`] cycles of two scored runs of one trace.
+    pub fn of(float: &crate::goals::Scored, fixed: &crate::goals::Scored) -> Self {
+        let k = CONVERGENCE_CYCLES.min(float.cycles.len()).min(fixed.cycles.len());
+        Convergence {
+            float_deg: float.cycles.max_deg[..k].to_vec(),
+            fixed_deg: fixed.cycles.max_deg[..k].to_vec(),
+            oracle_deg: float.cycles.oracle_max_deg[..k].to_vec(),
+        }
+    }
+}
+
+/// The online calibrator on a case, scored from reset: the errors are over
+/// the second half of the trace (the steady state), beside the cycle the
+/// run settled in and the first CONVERGED sample.
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct OnlineResult {
     pub offset_after_v: [f64; 2],
     pub amplitude_after_v: [f64; 2],
@@ -97,11 +124,15 @@ pub struct OnlineResult {
     pub error3_deg: f64,
     /// The oracle (true offsets and amplitudes) over the same samples.
     pub oracle_deg: f64,
+    pub settled_cycle: Option<usize>,
     pub converged_at: Option<u64>,
     pub updates: u64,
     /// The bit-accurate fixed-point model on the same trace.
     pub fixed_error3_deg: f64,
+    pub fixed_settled_cycle: Option<usize>,
     pub fixed_converged_at: Option<u64>,
+    /// Per-cycle errors from reset.
+    pub convergence: Convergence,
 }
 
 /// Results of one case.
@@ -207,25 +238,34 @@ pub fn run_case(c: &PaperCase, cfg: &PipelineConfig) -> Result<CaseResult, Model
 }
 
 fn run_online(c: &PaperCase, cfg: &PipelineConfig) -> Result<OnlineResult, ModelError> {
+    use crate::goals;
     let sim = case_sensor(c, F_ONLINE_HZ, ONLINE_SAMPLES).simulate()?;
     let run = eval::run(&sim.trace, &cfg.calibrator_config())?;
     let fx = eval::run_fixed(&sim.trace, cfg)?;
-    let ef = eval::errors(&sim.trace, &fx.run).ok_or_else(|| ModelError::Degenerate("no true angle".into()))?;
-    let e = eval::errors(&sim.trace, &run).ok_or_else(|| ModelError::Degenerate("no true angle".into()))?;
-    let oracle = eval::oracle_theta(&sim.trace, &sim.truth);
-    let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
+    let none = || ModelError::Degenerate("no true angle".into());
+    let e = eval::errors(&sim.trace, &run, Some(&sim.truth)).ok_or_else(none)?;
+    let ef = eval::errors(&sim.trace, &fx.run, Some(&sim.truth)).ok_or_else(none)?;
+    let (h, hf) = (e.second_half.ok_or_else(none)?, ef.second_half.ok_or_else(none)?);
+    let scored = |r: &eval::Run, acq| {
+        let th: Vec<f64> = r.outputs.iter().map(|o| o.theta_deg).collect();
+        let st: Vec<u16> = r.outputs.iter().map(|o| o.status).collect();
+        goals::score(&sim, &th, &st, acq)
+    };
     let f = run.factors;
     let (a1, a2) = (c.amplitude_v[0] / f.t, c.amplitude_v[1] / f.t1);
     Ok(OnlineResult {
         offset_after_v: [c.offset_v[0] - f.offset1_v, c.offset_v[1] - f.offset2_v],
         amplitude_after_v: [a1, a2],
-        error2_deg: e.offset_compensated,
-        error3_deg: e.compensated,
-        oracle_deg: max_abs_err_deg(&oracle, truth, e.from_sample),
+        error2_deg: h.offset_compensated,
+        error3_deg: h.compensated,
+        oracle_deg: h.oracle.unwrap_or(f64::NAN),
+        settled_cycle: e.settled_cycle,
         converged_at: run.converged_at,
         updates: run.updates,
-        fixed_error3_deg: ef.compensated,
+        fixed_error3_deg: hf.compensated,
+        fixed_settled_cycle: ef.settled_cycle,
         fixed_converged_at: fx.run.converged_at,
+        convergence: Convergence::of(&scored(&run, 1), &scored(&fx.run, 1)),
     })
 }
 
@@ -340,13 +380,15 @@ fn table6_row(tr: &Trace, keep: &[usize]) -> Result<Table6Row, ModelError> {
     // samples acquired, the angle error is what the sensor then shows everywhere.
     let [e1, e2, e3] = stage_errors(tr, &bf);
     let truth = tr.theta_deg.as_deref().unwrap_or(&[]);
-    let e = |f: &dyn Fn(f64, f64) -> (f64, f64)| max_abs_err_deg(&thetas(tr, f), truth, 0);
+    let e = |f: &dyn Fn(f64, f64) -> (f64, f64)| {
+        max_abs_err_deg(&thetas(tr, f), truth, 0).ok_or_else(|| ModelError::Degenerate("empty cycle".into()))
+    };
     Ok(Table6Row {
         e1_deg: max_abs(&e1),
         e2_deg: max_abs(&e2),
         e3_deg: max_abs(&e3),
-        e4_deg: e(&|a, b| mm.offset_only(a, b)),
-        e5_deg: e(&|a, b| mm.compensate(a, b)),
+        e4_deg: e(&|a, b| mm.offset_only(a, b))?,
+        e5_deg: e(&|a, b| mm.compensate(a, b))?,
     })
 }
 
