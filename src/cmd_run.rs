@@ -125,7 +125,9 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     }
     if let Some(e) = &s.error_deg {
         match (e.settled_cycle, e.settled_at_sample) {
-            (Some(c), Some(n)) => println!("settled at    sample {n} (electrical cycle {c}; against the {})", e.settle_reference),
+            (Some(c), Some(n)) => {
+                println!("settled at    sample {n} (electrical cycle {c}; against the {})", e.settle_reference)
+            }
             _ => println!("settled at    never (against the {})", e.settle_reference),
         }
         println!("max angle error (deg): uncompensated {:.5} (all samples)", e.uncompensated);

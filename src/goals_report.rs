@@ -42,7 +42,14 @@ pub fn markdown(g: &Summary, cfg: &PipelineConfig) -> String {
     let _ = writeln!(s, "| samples/cycle | limit (cycles) | settled f64 | settled fixed |");
     let _ = writeln!(s, "|---|---|---|---|");
     for r in g.clean.iter().step_by(4) {
-        let _ = writeln!(s, "| {:.1} | {} | {} | {} |", r.samples_per_cycle, r.limit_cycles, opt(r.run.float.settled_cycle), opt(r.run.fixed.settled_cycle));
+        let _ = writeln!(
+            s,
+            "| {:.1} | {} | {} | {} |",
+            r.samples_per_cycle,
+            r.limit_cycles,
+            opt(r.run.float.settled_cycle),
+            opt(r.run.fixed.settled_cycle)
+        );
     }
     let runs = || g.noisy.iter().flat_map(|r| [&r.run.float, &r.run.fixed]);
     let late = worst(runs(), |r| r.settled_cycle.map(|c| c as f64));
@@ -50,8 +57,13 @@ pub fn markdown(g: &Summary, cfg: &PipelineConfig) -> String {
     let _ = writeln!(s, "\n**Goal 2**, {} noisy traces (5–20 µV rms, 300–2300 Hz with a wobble, a reversal through a stand-still, reverse rotation): latest settle at cycle {} (goal 8); second half at most {:.3} of the 1.15× oracle + 0.0005° bound.\n", g.noisy.len(), late.map_or("never".into(), |v| format!("{v:.0}")), margin.unwrap_or(f64::NAN));
     let _ = writeln!(s, "**Goal 3**, tracking a linear offset drift (noise 10 µV rms): max error over the second half of 80 000 samples over the oracle's, f64 / fixed-point.\n");
     let spcs: Vec<f64> = g.drift.iter().map(|r| r.samples_per_cycle).collect();
-    let spcs: Vec<f64> = spcs.iter().copied().enumerate().filter(|(i, v)| !spcs[..*i].contains(v)).map(|(_, v)| v).collect();
-    let _ = writeln!(s, "| drift per 80 000 samples | {} |", spcs.iter().map(|v| format!("{v:.0} samples/cycle")).collect::<Vec<_>>().join(" | "));
+    let spcs: Vec<f64> =
+        spcs.iter().copied().enumerate().filter(|(i, v)| !spcs[..*i].contains(v)).map(|(_, v)| v).collect();
+    let _ = writeln!(
+        s,
+        "| drift per 80 000 samples | {} |",
+        spcs.iter().map(|v| format!("{v:.0} samples/cycle")).collect::<Vec<_>>().join(" | ")
+    );
     let _ = writeln!(s, "|---|{}", "---|".repeat(spcs.len()));
     for chunk in g.drift.chunks(spcs.len()) {
         let cells: Vec<String> = chunk.iter().map(|r| format!("{:.2} / {:.2}", r.float_ratio, r.fixed_ratio)).collect();
@@ -61,15 +73,30 @@ pub fn markdown(g: &Summary, cfg: &PipelineConfig) -> String {
     let _ = writeln!(s, "| samples/cycle | noise (µV) | cycles after the step | re-acquisitions |");
     let _ = writeln!(s, "|---|---|---|---|");
     for r in &g.steps {
-        let _ = writeln!(s, "| {:.0} | {:.0} | {} / {} | {} / {} |", r.samples_per_cycle, r.noise_v * 1e6, opt(r.float_cycles), opt(r.fixed_cycles), r.run.float.acquisitions - 1, r.run.fixed.acquisitions - 1);
+        let _ = writeln!(
+            s,
+            "| {:.0} | {:.0} | {} / {} | {} / {} |",
+            r.samples_per_cycle,
+            r.noise_v * 1e6,
+            opt(r.float_cycles),
+            opt(r.fixed_cycles),
+            r.run.float.acquisitions - 1,
+            r.run.fixed.acquisitions - 1
+        );
     }
     let h = &g.honesty;
-    let steady = || g.clean.iter().map(|r| &r.run).chain(g.noisy.iter().map(|r| &r.run)).flat_map(|p| [&p.float, &p.fixed]);
+    let steady =
+        || g.clean.iter().map(|r| &r.run).chain(g.noisy.iter().map(|r| &r.run)).flat_map(|p| [&p.float, &p.fixed]);
     let dishonest = steady().filter(|r| r.dishonest_samples > 0).count();
-    let stale_of = |r: &amrcomp_model::goalset::StepRow| r.run.float.dishonest_samples.max(r.run.fixed.dishonest_samples);
+    let stale_of =
+        |r: &amrcomp_model::goalset::StepRow| r.run.float.dishonest_samples.max(r.run.fixed.dishonest_samples);
     let stale = g.steps.iter().map(stale_of).max().unwrap_or(0);
     let stale_cycles = g.steps.iter().map(|r| stale_of(r) as f64 / r.samples_per_cycle).fold(0.0, f64::max);
-    let conv: Vec<String> = g.paper_converged_cycles.iter().map(|c| c.map(|v| v.map_or("never".into(), |v| format!("{v:.1}"))).join(" / ")).collect();
+    let conv: Vec<String> = g
+        .paper_converged_cycles
+        .iter()
+        .map(|c| c.map(|v| v.map_or("never".into(), |v| format!("{v:.1}"))).join(" / "))
+        .collect();
     let _ = writeln!(s, "\n**Goal 5**, CONVERGED honest (never set on a sample whose error exceeds 2× the oracle's max of its cycle + 0.002°): {dishonest} dishonest runs among the {} runs of goals 1 and 2; after a step, CONVERGED stays set until the change is detected, for at most {stale} samples ({stale_cycles:.1} cycles at most) over the bound; over {} runs of random valid configurations (word lengths, CORDIC length, smoothing, drift loop, thresholds, windows) on a clean, a noisy and a drifting trace, {} set CONVERGED, {} had a COARSE angle output and never did, {} were dishonest. First CONVERGED on the paper's noise-free cases, in cycles (f64 / fixed): {}.\n", g.clean.len() * 2 + g.noisy.len() * 2, h.runs, h.converged_runs, h.coarse_runs, h.dishonest_runs, conv.join(", "));
     s
 }
@@ -86,7 +113,10 @@ pub fn convergence_figure(path: &Path, cases: &[CaseResult], stress: &[Score]) -
     let stress_conv: Vec<(String, Convergence)> =
         stress.iter().map(|s| (s.name.clone(), Convergence::of(&s.float, &s.fixed))).collect();
     let panels: [Panel; 2] = [
-        ("paper cases (noise-free, 500 samples a cycle)", cases.iter().map(|c| (format!("case {}", c.case), &c.online.convergence)).collect()),
+        (
+            "paper cases (noise-free, 500 samples a cycle)",
+            cases.iter().map(|c| (format!("case {}", c.case), &c.online.convergence)).collect(),
+        ),
         ("stress set (noise, varying speed, drift)", stress_conv.iter().map(|(n, c)| (n.clone(), c)).collect()),
     ];
     let e = |e: &dyn std::fmt::Display| anyhow::anyhow!("{}: cannot draw: {e}", path.display());
@@ -119,7 +149,9 @@ pub fn convergence_figure(path: &Path, cases: &[CaseResult], stress: &[Score]) -
                 .label(name.as_str())
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], col.stroke_width(2)));
             chart.draw_series(LineSeries::new(pts(&c.fixed_deg), col.stroke_width(1))).map_err(|x| e(&x))?;
-            chart.draw_series(LineSeries::new(pts(&c.oracle_deg), RGBColor(160, 160, 160).stroke_width(1))).map_err(|x| e(&x))?;
+            chart
+                .draw_series(LineSeries::new(pts(&c.oracle_deg), RGBColor(160, 160, 160).stroke_width(1)))
+                .map_err(|x| e(&x))?;
         }
         chart
             .configure_series_labels()

@@ -399,8 +399,9 @@ fn push(
 
 /// The trail as CSV.
 pub fn trail_csv(trail: &[Step]) -> String {
-    let mut s =
-        String::from("eval,phase,field,value,max_deg,rms_deg,excess_max_deg,settle_cycles,unsettled,meets_target,note\n");
+    let mut s = String::from(
+        "eval,phase,field,value,max_deg,rms_deg,excess_max_deg,settle_cycles,unsettled,meets_target,note\n",
+    );
     for (i, t) in trail.iter().enumerate() {
         let _ = writeln!(
             s,

@@ -132,13 +132,21 @@ fn simulate_then_run_json() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    for k in ["samples", "updates", "offset_v", "t", "mean_r_v2", "error_deg"] {
+    for k in
+        ["samples", "updates", "offset_v", "t", "mean_r_v2", "error_deg", "settled_at_sample", "converged_at_sample"]
+    {
         assert!(v.get(k).is_some(), "missing {k} in {v}");
     }
     assert_eq!(v["samples"], 200_000);
-    let e3 = v["error_deg"]["compensated"].as_f64().unwrap();
-    let e1 = v["error_deg"]["uncompensated"].as_f64().unwrap();
+    let e = &v["error_deg"];
+    let e3 = e["second_half"]["compensated"].as_f64().unwrap();
+    let e1 = e["uncompensated"].as_f64().unwrap();
     assert!(e3 < e1 / 100.0, "{v}");
+    // Scored from reset, against the oracle the simulated trace carries.
+    assert_eq!(e["settle_reference"], "oracle");
+    assert!(e["second_half"]["oracle"].as_f64().unwrap() <= e3);
+    assert!(v["settled_at_sample"].as_u64().unwrap() < 20_000, "{v}");
+    assert!(e["after_cycle_4"]["from_sample"].as_u64().unwrap() < 2_100, "{v}");
     let csv = std::fs::read_to_string(&out).unwrap();
     assert!(csv.starts_with("theta_deg,vout1ca,vout2ca,status\n"));
     assert_eq!(csv.lines().count(), 200_001);

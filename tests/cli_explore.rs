@@ -132,7 +132,10 @@ fn target_search_prints_only_a_verified_config_that_meets_the_target() {
     let mut set = explore::default_set(120_000);
     set.retain(|t| t.name.starts_with("paper-case"));
     let a = explore::accuracy(&cfg, &explore::prepare(&set).unwrap()).unwrap();
-    assert!(a.max_deg <= 0.01 && a.unsettled == 0, "{a:?}");
+    // (Errors over the second half of each trace; a 0.01° target allows an
+    // angle coarser than the oracle-relative settle bound, which is asked
+    // for only with --max-settle-cycles.)
+    assert!(a.max_deg <= 0.01, "{a:?}");
     // Each field stopped where one step narrower missed the target (on the
     // search set, or in the full evaluation), or at the end of its range.
     let trail = std::fs::read_to_string(out.join("trail.csv")).unwrap();

@@ -47,7 +47,7 @@ fn config_check_names_field_and_bound() {
     let o = amrcomp(&["config", "--check", p.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     let e = err(&o);
-    assert!(e.contains("c.toml") && e.contains("window_len") && e.contains("solver needs"), "{e}");
+    assert!(e.contains("c.toml") && e.contains("window_len") && e.contains("clocks the solver takes"), "{e}");
     std::fs::write(&p, "adc_bits = 30\n").unwrap();
     let e = err(&amrcomp(&["config", "--check", p.to_str().unwrap()]));
     assert!(e.contains("adc_bits") && e.contains("8..=24"), "{e}");
@@ -65,7 +65,7 @@ fn run_fixed_json_has_raw_factors() {
     assert!(o.status.success(), "{}", err(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert!(v["raw_factors"]["g1"].is_u64(), "{v}");
-    assert!(v["error_deg"]["compensated"].as_f64().unwrap() < 0.0015, "{v}");
+    assert!(v["error_deg"]["second_half"]["compensated"].as_f64().unwrap() < 0.0015, "{v}");
 }
 
 #[test]

@@ -222,15 +222,19 @@ fn accumulators_hold_whole_windows_of_extreme_input() {
     assert_eq!(*cal.sums(), Default::default());
 }
 
-/// The fixed model meets the accuracy target on the paper's cases too.
+/// The fixed model meets the accuracy target on the paper's cases too,
+/// over a fixed range (the second half: never empty, whatever the model
+/// reports), and settles.
 #[test]
 fn paper_cases_within_target() {
     let c = PipelineConfig::default();
     for case in amrcomp_model::paper::cases() {
-        let tr = amrcomp_model::paper::case_sensor(&case, 2000.0, 300_000).simulate().unwrap().trace;
-        let fx = eval::run_fixed(&tr, &c).unwrap();
-        let e = eval::errors(&tr, &fx.run).unwrap();
-        assert!(e.compensated <= 0.0015, "case {}: {}", case.case, e.compensated);
+        let sim = amrcomp_model::paper::case_sensor(&case, 2000.0, 300_000).simulate().unwrap();
+        let fx = eval::run_fixed(&sim.trace, &c).unwrap();
+        let e = eval::errors(&sim.trace, &fx.run, Some(&sim.truth)).unwrap();
+        let h = e.second_half.expect("the second half is never empty");
+        assert!(h.compensated <= 0.0015, "case {}: {}", case.case, h.compensated);
+        assert!(e.settled_cycle.is_some_and(|k| k <= 10), "case {}: settled {:?}", case.case, e.settled_cycle);
     }
 }
 

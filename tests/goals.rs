@@ -152,7 +152,11 @@ fn paper_cases_converge_within_ten_cycles() {
         for e in [Engine::Float, Engine::Fixed] {
             let s = goals::run_and_score(&paper::case_sensor(&case, 1997.0, 40_000), &c, e).unwrap();
             let first = s.first_converged.expect("converges");
-            assert!(first as f64 <= 10.0 * s.samples_per_cycle, "case {} {e:?}: CONVERGED at sample {first}", case.case);
+            assert!(
+                first as f64 <= 10.0 * s.samples_per_cycle,
+                "case {} {e:?}: CONVERGED at sample {first}",
+                case.case
+            );
             assert_eq!(s.dishonest_samples, 0);
         }
     }

@@ -7,7 +7,7 @@
 module tb_golden;
   `include "amrcomp_cfg.vh"
   localparam integer InW = 2 * AdcBits;
-  localparam integer OutW = 8 + AngleW + 2 * CompW;
+  localparam integer OutW = StatusW + AngleW + 2 * CompW;
   localparam integer MaxN = 4194304;
 
   reg clk = 1'b0;
@@ -22,7 +22,7 @@ module tb_golden;
   reg [AdcBits-1:0] in_x, in_y;
   wire out_valid;
   reg out_ready;
-  wire [7:0] st;
+  wire [StatusW-1:0] st;
   wire [AngleW-1:0] th;
   wire [CompW-1:0] xa, ya;
   wire [OffsetW-1:0] o1, o2;

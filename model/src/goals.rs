@@ -92,7 +92,8 @@ pub fn run(sim: &Simulated, cfg: &PipelineConfig, engine: Engine) -> Result<(Vec
     Ok(match engine {
         Engine::Float => {
             let mut cal = Calibrator::new(cfg.calibrator_config())?;
-            let (th, st) = tr.vout1.iter().zip(&tr.vout2).map(|(&a, &b)| cal.step(a, b)).map(|o| (o.theta_deg, o.status)).unzip();
+            let (th, st) =
+                tr.vout1.iter().zip(&tr.vout2).map(|(&a, &b)| cal.step(a, b)).map(|o| (o.theta_deg, o.status)).unzip();
             (th, st, cal.acquisitions())
         }
         Engine::Fixed => {
@@ -120,7 +121,8 @@ pub fn score(sim: &Simulated, theta: &[f64], status: &[u16], acquisitions: u64) 
     let cycles = cycle_errors(truth, theta, &oracle);
     let n = truth.len();
     let half = n / 2;
-    let mx = |v: &[f64]| v[half..].iter().zip(&truth[half..]).map(|(&e, &t)| wrap_err_deg(e, t).abs()).fold(0.0, f64::max);
+    let mx =
+        |v: &[f64]| v[half..].iter().zip(&truth[half..]).map(|(&e, &t)| wrap_err_deg(e, t).abs()).fold(0.0, f64::max);
     let (mut conv, mut bad, mut first_bad, mut first_conv) = (0, 0, None, None);
     let mut k = 0;
     for i in 0..n {
@@ -180,7 +182,14 @@ fn sensor(o: [f64; 2], a: [f64; 2], noise: f64, seed: u64, start: f64, rotation:
 /// at `start` degrees, for `samples` samples.
 pub fn clean(a1: f64, ratio: f64, o: [f64; 2], spc: f64, start: f64, samples: usize) -> SensorSpec {
     let dur = samples as f64 / FS_HZ;
-    sensor([o[0] * a1, o[1] * a1], [a1, a1 * ratio], 0.0, 0, start, vec![Segment::Constant { speed_hz: FS_HZ / spc, duration_s: dur }])
+    sensor(
+        [o[0] * a1, o[1] * a1],
+        [a1, a1 * ratio],
+        0.0,
+        0,
+        start,
+        vec![Segment::Constant { speed_hz: FS_HZ / spc, duration_s: dur }],
+    )
 }
 
 /// Goal 2's family: noise `noise` V rms, mean speed `f0` Hz with a wobble, a
@@ -260,14 +269,14 @@ impl Draw {
     }
 
     /// The next number in [0, 1).
-    pub fn next(&mut self) -> f64 {
+    pub fn uniform(&mut self) -> f64 {
         self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
 
     /// The next number in [lo, hi).
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
+        lo + (hi - lo) * self.uniform()
     }
 }
 

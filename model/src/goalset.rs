@@ -195,7 +195,7 @@ fn honesty(base: &PipelineConfig, d: &mut Draw) -> Result<Honesty, ModelError> {
     let mut tried = 0;
     while h.runs < 24 * 3 * 2 && tried < 1000 {
         tried += 1;
-        let pick = |d: &mut Draw, lo: u32, hi: u32| lo + (d.next() * (hi - lo + 1) as f64) as u32;
+        let pick = |d: &mut Draw, lo: u32, hi: u32| lo + (d.uniform() * (hi - lo + 1) as f64) as u32;
         let sh = pick(d, 2, 8);
         let dr = pick(d, 0, 16);
         let c = PipelineConfig {

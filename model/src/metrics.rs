@@ -42,7 +42,9 @@ pub fn wrap_err_deg(a: f64, b: f64) -> f64 {
 /// ```
 pub fn max_abs_err_deg(est: &[f64], truth: &[f64], start: usize) -> Option<f64> {
     let n = est.len().min(truth.len());
-    (start < n).then(|| est[start..n].iter().zip(&truth[start..n]).map(|(&e, &t)| wrap_err_deg(e, t).abs()).fold(0.0, f64::max))
+    (start < n).then(|| {
+        est[start..n].iter().zip(&truth[start..n]).map(|(&e, &t)| wrap_err_deg(e, t).abs()).fold(0.0, f64::max)
+    })
 }
 
 /// RMS of the wrapped error over the samples from `start`, degrees; `None`

@@ -58,7 +58,8 @@ pub struct CycleErrors {
 pub fn cycle_errors(truth: &[f64], theta: &[f64], oracle: &[f64]) -> CycleErrors {
     let start = cycle_starts(truth);
     let n = truth.len().min(theta.len()).min(oracle.len());
-    let mut c = CycleErrors { start: start.clone(), max_deg: vec![0.0; start.len()], oracle_max_deg: vec![0.0; start.len()] };
+    let mut c =
+        CycleErrors { start: start.clone(), max_deg: vec![0.0; start.len()], oracle_max_deg: vec![0.0; start.len()] };
     for k in 0..start.len() {
         let end = start.get(k + 1).copied().unwrap_or(n).min(n);
         for i in start[k].min(n)..end {
@@ -118,7 +119,7 @@ mod tests {
         // 10 samples a cycle forward (18° of θ each), 5 samples still, back.
         let mut th: Vec<f64> = (0..25).map(|i| (i as f64 * 18.0).rem_euclid(180.0)).collect();
         let last = *th.last().unwrap();
-        th.extend(std::iter::repeat(last).take(5));
+        th.extend(std::iter::repeat_n(last, 5));
         th.extend((1..=10).map(|i| (last - i as f64 * 18.0).rem_euclid(180.0)));
         let s = cycle_starts(&th);
         assert_eq!(s, vec![0, 10, 20, 35]);

@@ -289,7 +289,11 @@ impl PipelineConfig {
             ("t_frac_bits", f.r + 2 * self.t_frac_bits + 1, "the A²/R divider's numerator"),
             ("axis_frac_bits", f.q_axis + 2 * f.t, "the s·t² product"),
             ("adc_bits", 4 * self.adc_bits + 7 + SEED_RHO_FRAC, "the seed's ratio numerator"),
-            ("offset_frac_bits", 3 * self.adc_bits + SEED_RHO_FRAC + 8 + self.offset_frac_bits, "the seed's centre numerator"),
+            (
+                "offset_frac_bits",
+                3 * self.adc_bits + SEED_RHO_FRAC + 8 + self.offset_frac_bits,
+                "the seed's centre numerator",
+            ),
             (
                 "offset_frac_bits",
                 2 * self.adc_bits + 2 * self.offset_frac_bits + SEED_RHO_FRAC + 10,
@@ -412,7 +416,6 @@ impl PipelineConfig {
             min_step_v: self.min_step_lsb as f64 * self.lsb_v(),
             adc: Some(self.adc()),
             initial: crate::Factors { offset1_v: 0.0, offset2_v: 0.0, t: 1.0, t1: 1.0, mean_r_v2: a * a },
-            ..crate::CalibratorConfig::default()
         }
     }
 }

@@ -24,7 +24,6 @@
 //! near the sensor, and the triples then refine them in a plane where the
 //! curve is nearly a circle (`docs/online-calibrator.md`).
 
-
 /// The four extreme samples of a window, generic over the number type.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Extremes<T> {
@@ -136,7 +135,8 @@ mod tests {
             let p = d.to_radians();
             (0.003 + 0.07 * p.cos(), -0.002 + 0.055 * p.sin())
         };
-        let e = Extremes { x_max: Some(pt(21.0)), y_max: Some(pt(70.0)), x_min: Some(pt(163.0)), y_min: Some(pt(295.0)) };
+        let e =
+            Extremes { x_max: Some(pt(21.0)), y_max: Some(pt(70.0)), x_min: Some(pt(163.0)), y_min: Some(pt(295.0)) };
         let (o1, o2, a1, a2) = seed(&e).unwrap();
         assert!((o1 - 0.003).abs() < 1e-15 && (o2 + 0.002).abs() < 1e-15, "{o1} {o2}");
         assert!((a1 - 0.07 * 0.07).abs() < 1e-15 && (a2 - 0.055 * 0.055).abs() < 1e-15, "{a1} {a2}");

@@ -54,10 +54,10 @@ use crate::error::ModelError;
 use crate::metrics::theta_deg;
 use accumulate::{accumulate, SectorRegs, Sums};
 use compensate::compensate;
+use extremes::Extremes;
 use factors::{ActiveFactors, Factors};
 use sector::sector;
 use sequencer::Sequencer;
-use extremes::Extremes;
 use solver::{solve, FactorState, SolverParams, Window};
 
 /// Status bits of an [`Output`].

@@ -67,13 +67,7 @@ pub struct FactorState {
 impl FactorState {
     /// The state after reset: the given factors, no drift.
     pub fn initial(f: Factors) -> Self {
-        FactorState {
-            f,
-            drift: [0.0; 4],
-            mean_level: 0,
-            level: 0,
-            tracked: 0,
-        }
+        FactorState { f, drift: [0.0; 4], mean_level: 0, level: 0, tracked: 0 }
     }
 }
 
@@ -94,13 +88,7 @@ pub struct Window<'a> {
 }
 
 /// Solves one window (steps 1–6 above).
-pub fn solve(
-    win: &Window,
-    w: &FactorState,
-    b: &FactorState,
-    gear: Gear,
-    p: &SolverParams,
-) -> Result<Solution, Reject> {
+pub fn solve(win: &Window, w: &FactorState, b: &FactorState, gear: Gear, p: &SolverParams) -> Result<Solution, Reject> {
     if !win.covered {
         return Err(Reject::NoCoverage);
     }
@@ -150,14 +138,10 @@ pub fn solve(
         return Err(Reject::Singular);
     }
     let tracking = u == Use::Track;
-    let mean_level = if tracking { gears::mean_level(b.mean_level, dev, p.gears.smoothing_shift, b.tracked) } else { 0 };
-    let state = FactorState {
-        f,
-        drift,
-        mean_level,
-        level: dev,
-        tracked: if tracking { (b.tracked + 1).min(255) } else { 0 },
-    };
+    let mean_level =
+        if tracking { gears::mean_level(b.mean_level, dev, p.gears.smoothing_shift, b.tracked) } else { 0 };
+    let state =
+        FactorState { f, drift, mean_level, level: dev, tracked: if tracking { (b.tracked + 1).min(255) } else { 0 } };
     let need = p.gears.conv_tol_log2.min(win.noise.level(wf.mean_r_v2));
     let converged = tracking && mean_level >= 8 * need;
     Ok(Solution { update: Some(state), next: gears::next_gear(gear, u), converged })
