@@ -142,7 +142,7 @@ fn target_search_prints_only_a_verified_config_that_meets_the_target() {
     for (field, v, end) in [("cordic_iterations", cfg.cordic_iterations, 8), ("angle_bits", cfg.angle_bits, 12)] {
         let missed = trail.lines().any(|l| {
             let c: Vec<&str> = l.split(',').collect();
-            c.len() > 8 && c[2] == field && c[3].parse::<u32>().is_ok_and(|x| x < v) && c[8] == "false"
+            c.len() > 9 && c[2] == field && c[3].parse::<u32>().is_ok_and(|x| x < v) && c[9] == "false"
         });
         let widened = trail.lines().any(|l| l.contains(&format!(",widen,{field},{v},")));
         assert!(v == end || missed || widened, "{field} = {v}: nothing narrower was refused\n{trail}");
