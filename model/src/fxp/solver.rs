@@ -156,7 +156,8 @@ pub fn solve(
         tracked: if tracking { (b.tracked + 1).min(255) } else { 0 },
         mean_level,
     };
-    let need = cfg.conv_tol_log2.min(noise_level(win.noise.sum, win.noise.count, w.f.mean_r, cfg));
+    let need =
+        cfg.conv_tol_log2.min(noise_level(win.noise.sum.unsigned_abs(), u64::from(win.noise.count), w.f.mean_r, cfg));
     let converged = tracking && mean_level >= 8 * need;
     Ok(Solution { update: Some(state), next: gears::next_gear(gear, u), converged })
 }

@@ -271,7 +271,7 @@ pub struct Calibrator {
     regs: SectorRegs<f64>,
     sums: Sums,
     extremes: Extremes<f64>,
-    noise: noise::NoiseMeter,
+    noise: noise::NoiseMeter<f64, f64>,
     last_used: Option<(f64, f64)>,
     seq: Sequencer<FactorState>,
 }

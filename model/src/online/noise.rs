@@ -17,42 +17,55 @@
 //! No qualifying sample (very fast rotation) reads as no noise: the
 //! strictest tolerance.
 
-/// The meter of one window (f64).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct NoiseMeter {
+use num_traits::{Signed, Zero};
+
+/// The meter of one window, generic over the coordinate type `P` and the
+/// radius² type `R` (f64 here; integers in [`crate::fxp::noise`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NoiseMeter<P, R> {
     /// r² and the point of the last two usable samples, newest first.
-    hist: [Option<(f64, (f64, f64))>; 2],
+    hist: [Option<(R, (P, P))>; 2],
     /// Σ|Δ²r²| and the number of terms.
-    pub sum: f64,
+    pub sum: R,
     pub count: u32,
 }
 
-impl NoiseMeter {
+impl<P, R: Zero> Default for NoiseMeter<P, R> {
+    fn default() -> Self {
+        NoiseMeter { hist: [None, None], sum: R::zero(), count: 0 }
+    }
+}
+
+impl<P: Copy + Signed + PartialOrd, R: Copy + Signed> NoiseMeter<P, R> {
     /// Takes in a usable compensated sample `p` with radius² `r2`;
     /// `max_step` is the largest |Δx| + |Δy| that counts.
     #[inline]
-    pub fn visit(&mut self, p: (f64, f64), r2: f64, max_step: f64) {
+    pub fn visit(&mut self, p: (P, P), r2: R, max_step: P) {
         if let [Some((r1, p1)), Some((r0, _))] = self.hist {
             if (p.0 - p1.0).abs() + (p.1 - p1.1).abs() <= max_step {
-                self.sum += (r2 - 2.0 * r1 + r0).abs();
+                self.sum = self.sum + (r2 - r1 - r1 + r0).abs();
                 self.count += 1;
             }
         }
         self.hist = [Some((r2, p)), self.hist[0]];
     }
 
-    /// Breaks the run of consecutive samples (an unusable sample).
+    /// Breaks the run of consecutive samples (an unusable sample, a factor
+    /// swap).
     #[inline]
     pub fn gap(&mut self) {
         self.hist = [None, None];
     }
 
-    /// Starts a new window (the run of samples goes on).
+    /// Starts a new window (the run of samples goes on): clears the sum and
+    /// the count only.
     pub fn restart(&mut self) {
-        self.sum = 0.0;
+        self.sum = R::zero();
         self.count = 0;
     }
+}
 
+impl NoiseMeter<f64, f64> {
     /// The window's noise level relative to radius² `r`.
     pub fn level(&self, r: f64) -> u32 {
         if self.count == 0 {
@@ -68,7 +81,7 @@ mod tests {
 
     #[test]
     fn reads_the_noise_of_a_circle() {
-        let mut m = NoiseMeter::default();
+        let mut m = NoiseMeter::<f64, f64>::default();
         let mut s = 1u64;
         for k in 0..2000 {
             s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);

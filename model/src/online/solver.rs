@@ -83,7 +83,7 @@ pub struct SolverParams {
 pub struct Window<'a> {
     pub sums: &'a Sums,
     pub extremes: &'a Extremes<f64>,
-    pub noise: &'a super::noise::NoiseMeter,
+    pub noise: &'a super::noise::NoiseMeter<f64, f64>,
     pub covered: bool,
 }
 
