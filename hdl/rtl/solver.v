@@ -292,6 +292,22 @@ module solver #(
   wire signed [9:0] mnew = $signed({2'b00, bmlv_q}) + (mdiff >>> mshift);
   wire [4:0] need = (nlvl_q < CONVTOL[4:0]) ? nlvl_q : CONVTOL[4:0];
 
+  // Starts the divider on dv_num / dv_den (set beside the call) for a
+  // rounded quotient of qbits bits; the FSM waits and resumes at ret.
+  task automatic divide(input [6:0] qbits, input [4:0] ret);
+    begin
+      dv_qbits <= qbits + 7'd1; rq_bits <= qbits; dv_start <= 1'b1;
+      ret_q <= ret; st_q <= S_WAIT;
+    end
+  endtask
+
+  // Ends the window without new factors (nocov: it lacked coverage).
+  task automatic reject(input nocov);
+    begin
+      update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= nocov; done_o <= 1'b1; st_q <= S_IDLE;
+    end
+  endtask
+
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       st_q <= S_IDLE; ret_q <= S_IDLE; k_q <= 6'd0;
@@ -337,10 +353,10 @@ module solver #(
         S_CHECK: begin
           k_q <= 6'd0;
           if (!cov_q) begin
-            update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b1; done_o <= 1'b1; st_q <= S_IDLE;
+            reject(1'b1);
           end else if (gear_q == G_SEED) begin
             if (evld_q != 4'b1111) begin
-              update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+              reject(1'b0);
             end else begin
               sx_q <= $signed(ex1_q) + $signed(ex3_q);
               sy_q <= $signed(ey2_q) + $signed(ey4_q);
@@ -353,38 +369,34 @@ module solver #(
               st_q <= S_SEED;
             end
           end else if (d_q == '0 || d7_q == '0 || d8_q == '0 || n7_q <= 0 || n8_q <= 0) begin
-            update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+            reject(1'b0);
           end else begin
             dv_num <= {{(NW - TNW){1'b0}}, an1} << (DF + 1); dv_den <= {{(DW - TDW){1'b0}}, d_q};
-            dv_qbits <= QCW[6:0] + 7'd1; rq_bits <= QCW[6:0]; dv_start <= 1'b1;
-            ret_q <= S_CU; st_q <= S_WAIT;
+            divide(QCW[6:0], S_CU);
           end
         end
         S_CU: begin
           cu_q <= n1_q[TNW-1] ? -$signed({1'b0, rq[QCW-1:0]}) : $signed({1'b0, rq[QCW-1:0]});
           fail_q <= fail_q | rq_fail;
           dv_num <= {{(NW - TNW){1'b0}}, an2} << (DF + 1); dv_den <= {{(DW - TDW){1'b0}}, d_q};
-          dv_qbits <= QCW[6:0] + 7'd1; rq_bits <= QCW[6:0]; dv_start <= 1'b1;
-          ret_q <= S_CV; st_q <= S_WAIT;
+          divide(QCW[6:0], S_CV);
         end
         S_CV: begin
           cv_q <= n2_q[TNW-1] ? -$signed({1'b0, rq[QCW-1:0]}) : $signed({1'b0, rq[QCW-1:0]});
           fail_q <= fail_q | rq_fail;
           dv_num <= {{(NW - PNW){1'b0}}, n7_q} << (AF + 1); dv_den <= {{(DW - PDW){1'b0}}, d7_q};
-          dv_qbits <= QAW[6:0] + 7'd1; rq_bits <= QAW[6:0]; dv_start <= 1'b1;
-          ret_q <= S_S1; st_q <= S_WAIT;
+          divide(QAW[6:0], S_S1);
         end
         S_S1: begin
           s1_q <= rq[QAW-1:0];
           fail_q <= fail_q | rq_fail | (rq == '0);
           dv_num <= {{(NW - PNW){1'b0}}, n8_q} << (AF + 1); dv_den <= {{(DW - PDW){1'b0}}, d8_q};
-          dv_qbits <= QAW[6:0] + 7'd1; rq_bits <= QAW[6:0]; dv_start <= 1'b1;
-          ret_q <= S_S2; st_q <= S_WAIT;
+          divide(QAW[6:0], S_S2);
         end
         S_S2: begin
           s2_q <= rq[QAW-1:0];
           if (fail_q | rq_fail | (rq == '0)) begin
-            update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+            reject(1'b0);
           end else begin
             k_q <= 6'd0; st_q <= S_EST;
           end
@@ -411,7 +423,7 @@ module solver #(
             6'd2: begin
               dl_q <= kpq_q - kab_q;
               if (p_q <= 0 || q_q <= 0 || kpq_q - kab_q <= 0) begin
-                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+                reject(1'b0);
               end
             end
             6'd3: tmp_q <= mpm;
@@ -434,18 +446,17 @@ module solver #(
             6'd20: m22_q <= m22_q - (mpm <<< 1);
             6'd21: begin
               if (m11_q - m21_q <= 0 || m22_q - m12_q <= 0) begin
-                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+                reject(1'b0);
               end else begin
                 dv_num <= {{(NW - MW){1'b0}}, m11_q - m21_q} << (RH + 1);
                 dv_den <= {{(DW - MW){1'b0}}, m22_q - m12_q};
-                dv_qbits <= QRHOW[6:0] + 7'd1; rq_bits <= QRHOW[6:0]; dv_start <= 1'b1;
-                ret_q <= S_SEED; st_q <= S_WAIT;
+                divide(QRHOW[6:0], S_SEED);
               end
             end
             6'd22: begin
               rho_q <= rq[QRHOW-1:0];
               if (rq_fail || rq == '0) begin
-                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+                reject(1'b0);
               end
               tmp_q <= mpm;
             end
@@ -456,8 +467,7 @@ module solver #(
             6'd27: begin
               dv_num <= {{(NW - NNW){1'b0}}, ann} << (OF + 1);
               dv_den <= {{(DW - MW){1'b0}}, dl_q} << (RH + 1);
-              dv_qbits <= OFW[6:0] + 7'd1; rq_bits <= OFW[6:0]; dv_start <= 1'b1;
-              ret_q <= S_SEED; st_q <= S_WAIT;
+              divide(OFW[6:0], S_SEED);
             end
             6'd28: begin
               eo1_q <= sat_o(nn_q[NNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
@@ -471,12 +481,11 @@ module solver #(
             6'd33: begin
               dv_num <= {{(NW - NNW){1'b0}}, ann} << (OF + 1);
               dv_den <= {{(DW - MW){1'b0}}, tmp2_q} << 1;
-              dv_qbits <= OFW[6:0] + 7'd1; rq_bits <= OFW[6:0]; dv_start <= 1'b1;
-              ret_q <= S_SEED; st_q <= S_WAIT;
+              divide(OFW[6:0], S_SEED);
             end
             6'd34: begin
               if (fail_q || rq_fail) begin
-                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+                reject(1'b0);
               end
               eo2_q <= sat_o(nn_q[NNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
               cu2_q <= ($signed(eo1_q) <<< 1) - ($signed(sx_q) <<< OF);
@@ -498,18 +507,17 @@ module solver #(
             end
             6'd40: begin
               if (ea1_q == '0) begin
-                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+                reject(1'b0);
               end else begin
                 dv_num <= {{(NW - RW){1'b0}}, ea1_q} << (RH + 1);
                 dv_den <= {{(DW - QRHOW){1'b0}}, rho_q};
-                dv_qbits <= RW[6:0] + 7'd1; rq_bits <= RW[6:0]; dv_start <= 1'b1;
-                ret_q <= S_SEED; st_q <= S_WAIT;
+                divide(RW[6:0], S_SEED);
               end
             end
             6'd41: begin
               ea2_q <= rq[RW-1:0];
               if (rq_fail || rq == '0) begin
-                update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+                reject(1'b0);
               end else begin
                 k_q <= 6'd0; st_q <= S_LVL0;
               end
@@ -575,12 +583,11 @@ module solver #(
         S_R: begin
           r_o <= rsum[RW:1];
           if (rsum[RW+1:1] == '0 || a1_o == '0 || a2_o == '0) begin
-            update_o <= 1'b0; reject_o <= 1'b1; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
+            reject(1'b0);
           end else begin
             dv_num <= {{(NW - RW - 2 * TF - 1){1'b0}}, a1_o, {(2 * TF + 1){1'b0}}};
             dv_den <= {{(DW - RW){1'b0}}, rsum[RW:1]};
-            dv_qbits <= QRW[6:0] + 7'd1; rq_bits <= QRW[6:0]; dv_start <= 1'b1;
-            ret_q <= S_Q1; st_q <= S_WAIT;
+            divide(QRW[6:0], S_Q1);
           end
         end
         S_Q1: begin
@@ -591,16 +598,14 @@ module solver #(
           t_o <= {{(TW - SQW){1'b0}}, sq_root};
           dv_num <= {{(NW - TF - GF - 2){1'b0}}, 1'b1, {(TF + GF + 1){1'b0}}};
           dv_den <= {{(DW - SQW){1'b0}}, sq_root};
-          dv_qbits <= QGW[6:0] + 7'd1; rq_bits <= QGW[6:0]; dv_start <= 1'b1;
-          ret_q <= S_G1; st_q <= S_WAIT;
+          divide(QGW[6:0], S_G1);
         end
         S_G1: begin
           g1_o <= rq[GW-1:0];
           fail_q <= fail_q | rq_fail | (t_o == '0);
           dv_num <= {{(NW - RW - 2 * TF - 1){1'b0}}, a2_o, {(2 * TF + 1){1'b0}}};
           dv_den <= {{(DW - RW){1'b0}}, r_o};
-          dv_qbits <= QRW[6:0] + 7'd1; rq_bits <= QRW[6:0]; dv_start <= 1'b1;
-          ret_q <= S_Q2; st_q <= S_WAIT;
+          divide(QRW[6:0], S_Q2);
         end
         S_Q2: begin
           fail_q <= fail_q | rq_fail;
@@ -610,8 +615,7 @@ module solver #(
           t1_o <= {{(TW - SQW){1'b0}}, sq_root};
           dv_num <= {{(NW - TF - GF - 2){1'b0}}, 1'b1, {(TF + GF + 1){1'b0}}};
           dv_den <= {{(DW - SQW){1'b0}}, sq_root};
-          dv_qbits <= QGW[6:0] + 7'd1; rq_bits <= QGW[6:0]; dv_start <= 1'b1;
-          ret_q <= S_G2; st_q <= S_WAIT;
+          divide(QGW[6:0], S_G2);
         end
         S_G2: begin
           g2_o <= rq[GW-1:0];
