@@ -35,6 +35,8 @@ pub fn config(a: &ConfigArgs) -> anyhow::Result<()> {
             println!("# {line}");
         }
         println!("# solver_cycles = {}", cfg.solver_cycles());
+        println!("# cordic_per_clock = {}", cfg.cordic_per_clock());
+        println!("# latency_clocks = {}", cfg.latency_clocks());
     }
     Ok(())
 }

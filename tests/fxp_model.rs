@@ -256,3 +256,23 @@ fn interface_formats_convert_to_fixed() {
     assert_eq!(th, fixed::FixedU64::<U20>::from_num(0.5));
     assert_eq!(amrcomp_model::fxp::factors::theta_code_deg(&c, 1 << 19), 90.0);
 }
+
+/// The folded CORDIC's schedule: `k = cordic_per_clock` iterations a clock
+/// finish the `n` iterations within the sample's clocks (the first loads),
+/// with the fewest iterations a clock that do.
+#[test]
+fn folded_cordic_fits_the_interval() {
+    for n in 4..=32u32 {
+        for ii in 1..=64u32 {
+            let c = PipelineConfig { cordic_iterations: n, clocks_per_sample: ii, ..PipelineConfig::default() };
+            let (k, lat) = (c.cordic_per_clock(), c.latency_clocks());
+            if ii == 1 {
+                assert_eq!((k, lat), (n, 1));
+                continue;
+            }
+            assert!(k >= 1 && lat <= ii, "n {n} ii {ii}: k {k} latency {lat}");
+            assert_eq!(lat, 1 + n.div_ceil(k), "n {n} ii {ii}");
+            assert!(k == 1 || (k - 1) * (ii - 1) < n, "n {n} ii {ii}: k {k} is more than needed");
+        }
+    }
+}

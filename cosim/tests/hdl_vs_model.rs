@@ -123,7 +123,7 @@ fn compare(name: &str, c: &Case) -> Result<(usize, u64), String> {
     let mut cycles = 0usize;
     while got < input.len() {
         cycles += 1;
-        if cycles > 4 * input.len() + 1000 {
+        if cycles > 4 * cfg.clocks_per_sample as usize * input.len() + 1000 {
             return Err(format!("{name}: stalled at output {got} of {}", input.len()));
         }
         if c.reset_at == Some(sent) && got == sent {
@@ -200,8 +200,39 @@ fn reacquisition_after_a_step_matches() {
 }
 
 #[test]
-fn all_three_configs_are_built() {
+fn all_four_configs_are_built() {
     let mut c = configs();
     c.sort();
-    assert_eq!(c, ["default", "narrow", "wide"]);
+    assert_eq!(c, ["default", "folded", "narrow", "wide"]);
+}
+
+/// The schedule of every configuration, with the input always valid and
+/// the output always ready: a sample is taken every `clocks_per_sample`
+/// clocks from the first, and each one's output fires
+/// `latency_clocks` clocks after the clock that took it.
+#[test]
+fn schedule_follows_the_config() {
+    for name in configs() {
+        let mut hdl = Hdl::new(name).expect("built");
+        let cfg = hdl.config().clone();
+        let (ii, lat) = (cfg.clocks_per_sample as usize, cfg.latency_clocks() as usize);
+        assert!(lat <= ii.max(1), "{name}: latency {lat} exceeds the interval {ii}");
+        let (mut taken, mut fired) = (Vec::new(), Vec::new());
+        for c in 0..12 * ii + 40 {
+            let cy = hdl.cycle(true, 1000 + c as i64, -700, true);
+            if cy.consumed {
+                taken.push(c);
+            }
+            if cy.output.is_some() {
+                fired.push(c);
+            }
+        }
+        let want: Vec<usize> = (0..taken.len()).map(|k| k * ii).collect();
+        assert_eq!(taken, want, "{name}: clocks at which samples were taken");
+        let n = fired.len();
+        assert!(n + 1 >= taken.len() && n <= taken.len(), "{name}: {n} outputs for {} samples", taken.len());
+        for (k, &f) in fired.iter().enumerate() {
+            assert_eq!(f, taken[k] + lat, "{name}: output {k} fired at clock {f}, sample taken at {}", taken[k]);
+        }
+    }
 }

@@ -2,10 +2,18 @@
 //
 // Interface: a valid/ready stream of ADC code pairs in, a valid/ready stream
 // of (status, theta, vout1ca, vout2ca) out, the factors in force as outputs.
-// One sample per clock (II = 1); latency one clock (input to output
-// register). A sample is consumed when in_valid_i && in_ready_o; in_ready_o
-// is low only while an output waits for out_ready_i, so back-pressure loses
-// and duplicates nothing. The solver runs in the background on its own
+// A sample is consumed when in_valid_i && in_ready_o, and every state update
+// it causes happens at that edge; back-pressure loses and duplicates
+// nothing. The schedule is ClocksPerSample (II):
+// * II = 1: one sample a clock, combinational CORDIC; the output register
+//   loads at the edge that takes the sample. in_ready_o is low only while
+//   an output waits for out_ready_i.
+// * II >= 2: the CORDIC is folded (CordicPerClock iterations a clock).
+//   The edge that takes a sample loads status, vout1ca, vout2ca into the
+//   output register and starts the CORDIC; out_valid_o and theta follow at
+//   the edge of its last iterations (PipelineConfig::latency_clocks edges
+//   in all). in_ready_o is high only once II clocks have passed since the
+//   last sample was taken and no output waits. The solver runs in the background on its own
 // sequential divider and square root and finishes within one tick (the
 // configuration is validated for it). rst_ni (asynchronous, active low)
 // restores the state after reset: initial factors, empty window, INITIAL.
@@ -41,7 +49,12 @@ module amrcomp_top (
   output wire [TW-1:0]        t1_o;
   output wire [RW-1:0]        mean_r_o;
 
-  assign in_ready_o = !out_valid_o || out_ready_i;
+  // The schedule: clocks since the last sample was taken (0: ready).
+  localparam integer Folded = (ClocksPerSample > 1) ? 1 : 0;
+  localparam integer PhaseW = $clog2(ClocksPerSample + 1);
+  localparam [PhaseW-1:0] LastPhase = ClocksPerSample[PhaseW-1:0] - 1'b1;
+  reg [PhaseW-1:0] phase_q;
+  assign in_ready_o = (phase_q == {PhaseW{1'b0}}) && (!out_valid_o || out_ready_i);
   localparam [StatusW-1:0] StatusSaturated = {{(StatusW - 1){1'b0}}, 1'b1} << 5;
   localparam [StatusW-1:0] StatusWeak = {{(StatusW - 1){1'b0}}, 1'b1} << 6;
   wire fire = in_valid_i && in_ready_o;
@@ -182,27 +195,37 @@ module amrcomp_top (
   endfunction
   localparam [CordicIter*CordicZW-1:0] AtanTable = atan_table(0);
   wire [AngleW-1:0] theta;
-  cordic #(.IW(CompW), .XW(CordicW), .ZW(CordicZW), .AW(AngleW), .G(CordicGuard), .N(CordicIter), .ATAN(AtanTable))
-    u_cordic (
-    .x_i(xca), .y_i(yca), .theta_o(theta)
+  wire theta_done;
+  cordic #(.InW(CompW), .XyW(CordicW), .ZW(CordicZW), .AngleW(AngleW), .Guard(CordicGuard), .Iter(CordicIter),
+           .Folded(Folded), .PerClock(CordicPerClock), .Atan(AtanTable)) u_cordic (
+    .clk_i, .rst_ni, .start_i(fire), .x_i(xca), .y_i(yca), .done_o(theta_done), .theta_o(theta)
   );
 
+  wire [PhaseW-1:0] phase_d = fire ? ((Folded != 0) ? {{(PhaseW - 1){1'b0}}, 1'b1} : {PhaseW{1'b0}})
+                            : (phase_q == {PhaseW{1'b0}} || phase_q == LastPhase) ? {PhaseW{1'b0}}
+                            : phase_q + 1'b1;
+  // The output register: status and vout*ca at the edge that takes the
+  // sample, theta and out_valid_o when the CORDIC is done (the same edge
+  // when not folded). An output waiting at a taking edge is consumed then.
+  wire out_valid_d = theta_done || (out_valid_o && !out_ready_i);
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
+      phase_q <= {PhaseW{1'b0}};
       out_valid_o <= 1'b0;
       out_status_o <= {StatusW{1'b0}};
       out_theta_o <= {AngleW{1'b0}};
       out_xca_o <= {CompW{1'b0}};
       out_yca_o <= {CompW{1'b0}};
-    end else if (fire) begin
-      out_valid_o <= 1'b1;
-      out_status_o <= seq_status | (saturated ? StatusSaturated : {StatusW{1'b0}})
-                    | (is_weak ? StatusWeak : {StatusW{1'b0}});
-      out_theta_o <= theta;
-      out_xca_o <= xca;
-      out_yca_o <= yca;
-    end else if (out_ready_i) begin
-      out_valid_o <= 1'b0;
+    end else begin
+      phase_q <= phase_d;
+      out_valid_o <= out_valid_d;
+      if (fire) begin
+        out_status_o <= seq_status | (saturated ? StatusSaturated : {StatusW{1'b0}})
+                      | (is_weak ? StatusWeak : {StatusW{1'b0}});
+        out_xca_o <= xca;
+        out_yca_o <= yca;
+      end
+      if (theta_done) out_theta_o <= theta;
     end
   end
 endmodule

@@ -89,7 +89,7 @@ module tb_golden;
           $fatal(1);
         end
       end
-      if (cycles > 4 * n + 100000) begin
+      if (cycles > 4 * ClocksPerSample * n + 100000) begin
         $display("FAIL: timeout after %0d cycles, %0d outputs", cycles, i_out);
         $fatal(1);
       end

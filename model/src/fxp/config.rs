@@ -74,6 +74,12 @@ pub struct PipelineConfig {
     pub min_step_lsb: u32,
     /// Amplitude assumed by the factors after reset (t = t1 = 1), LSB; 1..=2^(adc_bits−1).
     pub initial_amplitude_lsb: u32,
+    /// The RTL's schedule: at most one sample every `clocks_per_sample`
+    /// clocks (the initiation interval); 1..=64. 1: one sample a clock with
+    /// a combinational CORDIC; N ≥ 2: the CORDIC folded, running
+    /// [`PipelineConfig::cordic_per_clock`] iterations a clock. Timing only:
+    /// every output is the same whatever the schedule (docs/hdl.md).
+    pub clocks_per_sample: u32,
 }
 
 impl Default for PipelineConfig {
@@ -104,6 +110,7 @@ impl Default for PipelineConfig {
             min_amplitude_lsb: 3277,
             min_step_lsb: 66,
             initial_amplitude_lsb: 22282,
+            clocks_per_sample: 1,
         }
     }
 }
@@ -266,6 +273,7 @@ impl PipelineConfig {
         range("angle_bits", self.angle_bits, 8, 28)?;
         range("window_len", self.window_len, 64, 1 << 20)?;
         range("max_window_ticks", self.max_window_ticks, 1, 256)?;
+        range("clocks_per_sample", self.clocks_per_sample, 1, 64)?;
         self.calibrator_config().validate()?;
         let half = 1u32 << (self.adc_bits - 1);
         range("min_amplitude_lsb", self.min_amplitude_lsb, 0, half)?;
@@ -322,18 +330,44 @@ impl PipelineConfig {
             return Err(ModelError::field("cordic_guard_bits", "CORDIC registers would exceed 62 bits"));
         }
         // The solver's cycle count must fit in one tick (sequential divider
-        // and square root, one bit per clock, one sample per clock).
+        // and square root, one bit per clock; a tick is at least
+        // window_len · clocks_per_sample clocks).
         let cycles = self.solver_cycles();
-        if cycles >= self.window_len as u64 {
+        let tick = self.window_len as u64 * self.clocks_per_sample as u64;
+        if cycles >= tick {
             return Err(ModelError::field(
                 "window_len",
                 &format!(
-                    "is {}, must exceed the {cycles} clocks the solver takes (it must be done before the next tick)",
-                    self.window_len
+                    "is {}, so a tick is {tick} clocks at {} clock(s) a sample; it must exceed the {cycles} clocks \
+                     the solver takes (it must be done before the next tick)",
+                    self.window_len, self.clocks_per_sample
                 ),
             ));
         }
         Ok(())
+    }
+
+    /// CORDIC iterations the RTL does per clock: all of them (combinational)
+    /// when `clocks_per_sample` is 1, else `⌈n / (clocks_per_sample − 1)⌉`,
+    /// so that the folded CORDIC finishes within the clocks of a sample
+    /// (the clock that takes the sample loads it).
+    pub fn cordic_per_clock(&self) -> u32 {
+        match self.clocks_per_sample {
+            0 | 1 => self.cordic_iterations,
+            ii => self.cordic_iterations.div_ceil(ii - 1),
+        }
+    }
+
+    /// Rising edges from the one that takes a sample to the one that loads
+    /// its output register, both counted: 1 when `clocks_per_sample` is 1,
+    /// else the edge that loads the CORDIC and `⌈n / cordic_per_clock⌉`
+    /// edges of iterations, the last of which loads the output register
+    /// (at most `clocks_per_sample`).
+    pub fn latency_clocks(&self) -> u32 {
+        match self.clocks_per_sample {
+            0 | 1 => 1,
+            _ => 1 + self.cordic_iterations.div_ceil(self.cordic_per_clock()),
+        }
     }
 
     /// Clocks the RTL solver (`hdl/rtl/solver.v`) takes from its start to

@@ -100,6 +100,8 @@ pub fn header(cfg: &PipelineConfig) -> String {
     p(&mut s, "AxisFrac", cfg.axis_frac_bits as i64, "AF");
     p(&mut s, "CordicIter", cfg.cordic_iterations as i64, "CORDIC iterations");
     p(&mut s, "CordicGuard", cfg.cordic_guard_bits as i64, "CORDIC guard bits");
+    p(&mut s, "ClocksPerSample", cfg.clocks_per_sample as i64, "initiation interval (1: combinational CORDIC)");
+    p(&mut s, "CordicPerClock", cfg.cordic_per_clock() as i64, "CORDIC iterations a clock");
     p(&mut s, "WindowLen", cfg.window_len as i64, "samples per tick");
     p(&mut s, "MaxWindowTicks", cfg.max_window_ticks as i64, "longest window, ticks");
     p(&mut s, "SmoothShift", cfg.smoothing_shift as i64, "tracking smoothing shift");
