@@ -106,7 +106,7 @@ impl Default for PipelineConfig {
             reacquire_tol_log2: 8,
             conv_tol_log2: 15,
             anchor_decimation_log2: 3,
-            anchor_slots_log2: 2,
+            anchor_slots_log2: 3,
             min_amplitude_lsb: 3277,
             min_step_lsb: 66,
             initial_amplitude_lsb: 22282,

@@ -18,12 +18,16 @@
 //!    2. the solver's outcome from the previous tick (if a window closed
 //!       there) takes effect: on success the new factors become the active
 //!       ones (atomic swap of all five) and this sample carries
-//!       [`status::UPDATED`]; on rejection the factors are kept and
-//!       [`status::HOLD`] is set with its reason;
-//!    3. if a window closed in step 1.1, the solver starts on it (smoothing
+//!       [`status::UPDATED`]; unless the swap is an acquisition's (which
+//!       empties them), the anchor registers move by the offsets' change
+//!       times the old gains, so that they stay on the plane in force; on
+//!       rejection the factors are kept and [`status::HOLD`] is set with
+//!       its reason;
+//!    3. the offsets move by their per-tick ramp ([`drift`]);
+//!    4. if a window closed in step 1.1, the solver starts on it (smoothing
 //!       towards its estimate from the factors just made active) and will
 //!       finish by the next tick: the solver always has one whole tick;
-//!    4. if a window closed, the sums and the coverage span are cleared and
+//!    5. if a window closed, the sums and the coverage span are cleared and
 //!       a new window opens with this sample; otherwise the open window
 //!       goes on accumulating.
 //! 2. The sample is compensated with the active factors.
@@ -39,6 +43,7 @@
 
 pub mod accumulate;
 pub mod compensate;
+pub mod drift;
 pub mod extremes;
 pub mod factors;
 pub mod gears;
@@ -175,7 +180,7 @@ impl Default for CalibratorConfig {
             reacquire_tol_log2: 8,
             conv_tol_log2: 15,
             anchor_decimation_log2: 3,
-            anchor_slots_log2: 2,
+            anchor_slots_log2: 3,
             min_amplitude_v: 0.01,
             min_step_v: 0.2e-3,
             adc: Some(Adc::default()),
@@ -333,10 +338,16 @@ impl Calibrator {
         if let Some(tick) = self.seq.begin_sample() {
             // 1.1: the state the closing window's last samples used.
             let window = self.state;
-            // 1.2: the swap.
+            // 1.2: the swap; the anchors follow the offsets unless emptied.
             if let Some(s) = tick.swap_in {
+                let old = self.active;
                 self.state = s;
                 self.active = ActiveFactors::new(s.f);
+                if !tick.restart {
+                    let d1 = (old.f.offset1_v - s.f.offset1_v) * old.g1;
+                    let d2 = (old.f.offset2_v - s.f.offset2_v) * old.g2;
+                    self.regs.shift_all(d1, d2);
+                }
                 // The radius jumps with the factors: no second difference across.
                 self.noise.gap();
             }
@@ -344,9 +355,22 @@ impl Calibrator {
                 self.regs.clear();
                 self.last_used = None;
             }
-            // 1.3, 1.4: solve the handed-over window, open the next.
+            // 1.3: the offsets' ramp.
+            let ramp = [self.state.drift[0], self.state.drift[1]];
+            if ramp != [0.0; 2] {
+                self.state.f.offset1_v += ramp[0];
+                self.state.f.offset2_v += ramp[1];
+                self.active = ActiveFactors::new(self.state.f);
+            }
+            // 1.4, 1.5: solve the handed-over window, open the next.
             if let Some(covered) = tick.solve {
-                let win = Window { sums: &self.sums, extremes: &self.extremes, noise: &self.noise, covered };
+                let win = Window {
+                    sums: &self.sums,
+                    extremes: &self.extremes,
+                    noise: &self.noise,
+                    covered,
+                    ticks: tick.window_ticks,
+                };
                 self.seq.set_pending(solve(&win, &window, &self.state, self.seq.gear(), &self.solver));
             }
             if tick.solve.is_some() || tick.restart {

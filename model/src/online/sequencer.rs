@@ -70,6 +70,8 @@ pub struct Tick<F> {
     /// window sums (the open window, compensated with the factors just
     /// replaced, is dropped; so is a window closing now).
     pub restart: bool,
+    /// Ticks the window handed over to `solve` spans (1..=max_window_ticks).
+    pub window_ticks: u32,
 }
 
 /// The control state.
@@ -155,11 +157,12 @@ impl<F: Copy> Sequencer<F> {
             None => {}
         }
         let solve = (close && !restart).then_some(covered);
+        let window_ticks = self.ticks;
         if close || restart {
             self.coverage.restart();
             self.ticks = 0;
         }
-        Some(Tick { solve, swap_in, restart })
+        Some(Tick { solve, swap_in, restart, window_ticks })
     }
 
     /// Marks the configuration as too coarse to vouch for CONVERGED: the

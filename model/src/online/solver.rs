@@ -23,12 +23,16 @@
 //! 4. The new state:
 //!    * [`Use::Whole`]: `E` itself, no drift;
 //!    * [`Use::Reacquire`]: no update;
-//!    * [`Use::Track`]: per factor `x ∈ {o1, o2, a1², a2²}`, the drift loop
-//!      `v ← B.v + (x_E − W.x)·2^−drift_shift` and
-//!      `x ← B.x + (x_E − B.x)·2^−shift + v` ([`gears::tracking_shift`]).
-//!      The drift term `v` integrates the deviation from the window's own
-//!      factors, so a linear drift is followed without lag (the estimate is
-//!      one and a half windows old when it is swapped in).
+//!    * [`Use::Track`], with the shifts `l`, `sh`, `j` of a window of `n`
+//!      ticks ([`drift::Shifts`]):
+//!      - offsets ([`drift`]): the detector steps on `e = x_E − W.x`; slow,
+//!        `r ← B.r + e·2^−j / n`, `x ← B.x + (x_E − B.x)·2^−sh`; engaged
+//!        with gains `(α, β)`, `ν = x_E − B.x`, `r ← B.r + ν·2^−β / n`,
+//!        `x ← B.x + ν·2^−α + ν·2^−(β+1)`. The ramp `r` moves the offset
+//!        at every tick, so a linear drift is followed without lag;
+//!      - squared amplitudes: the drift loop
+//!        `v ← B.v + (x_E − W.x)·2^−drift_shift`,
+//!        `x ← B.x + (x_E − B.x)·2^−sh + v`.
 //! 5. `mean(R) = (a1² + a2²) / 2`, `t = sqrt(a1² / mean(R))`,
 //!    `t1 = sqrt(a2² / mean(R))`; reject when not finite and positive.
 //! 6. CONVERGED from the swap on: [`gears::converged`].
@@ -39,6 +43,7 @@
 //! factors, and a relative correction would be applied twice.
 
 use super::accumulate::Sums;
+use super::drift::{Detector, Shifts};
 use super::extremes::{seed, Extremes};
 use super::factors::Factors;
 use super::gears::{self, GearParams, Use};
@@ -53,8 +58,11 @@ pub use super::sequencer::Reject;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FactorState {
     pub f: Factors,
-    /// Drift loop per window for o1, o2 (V) and a1², a2² (V²).
+    /// The offsets' ramps per tick (V) and the squared amplitudes' drift
+    /// loop per window (V²): o1, o2, a1², a2².
     pub drift: [f64; 4],
+    /// The offsets' drift detectors.
+    pub detect: [Detector; 2],
     /// Running mean of the deviation levels since the acquisition ended,
     /// eighths of a level: what CONVERGED is judged on.
     pub mean_level: u32,
@@ -67,7 +75,7 @@ pub struct FactorState {
 impl FactorState {
     /// The state after reset: the given factors, no drift.
     pub fn initial(f: Factors) -> Self {
-        FactorState { f, drift: [0.0; 4], mean_level: 0, level: 0, tracked: 0 }
+        FactorState { f, drift: [0.0; 4], detect: [Detector::default(); 2], mean_level: 0, level: 0, tracked: 0 }
     }
 }
 
@@ -79,12 +87,20 @@ pub struct SolverParams {
     pub drift_shift: Option<u32>,
 }
 
+impl SolverParams {
+    fn shifts(&self, tracked: u32, ticks: u32) -> Shifts {
+        Shifts::of(self.gears.smoothing_shift, self.drift_shift.unwrap_or(0), tracked, ticks)
+    }
+}
+
 /// What a window holds for the solver.
 pub struct Window<'a> {
     pub sums: &'a Sums,
     pub extremes: &'a Extremes<f64>,
     pub noise: &'a super::noise::NoiseMeter<f64, f64>,
     pub covered: bool,
+    /// Ticks the window spans.
+    pub ticks: u32,
 }
 
 /// Solves one window (steps 1–6 above).
@@ -115,21 +131,35 @@ pub fn solve(win: &Window, w: &FactorState, b: &FactorState, gear: Gear, p: &Sol
     let x_e = [est.0, est.1, est.2, est.3];
     let dev = gears::level_of(deviation(&x_e, &x_w, wf.mean_r_v2));
     let u = gears::use_of(gear, dev, b.level, &p.gears);
-    let (x, drift) = match u {
+    let noise = win.noise.level(wf.mean_r_v2);
+    let p2 = |n: u32| (-(n as f64)).exp2();
+    let (x, drift, detect) = match u {
         Use::Reacquire => return Ok(Solution { update: None, next: Gear::Seed, converged: false }),
-        Use::Whole => (x_e, [0.0; 4]),
+        Use::Whole => (x_e, [0.0; 4], [Detector::default(); 2]),
         Use::Track => {
-            let k = (-(gears::tracking_shift(p.gears.smoothing_shift, b.tracked) as f64)).exp2();
+            let sh = p.shifts(b.tracked, win.ticks);
+            let n = win.ticks.max(1) as f64;
             let mut v = [0.0; 4];
             let mut x = [0.0; 4];
-            for i in 0..4 {
+            let mut det = b.detect;
+            for i in 0..2 {
+                let (e, nu) = (x_e[i] - x_w[i], x_e[i] - x_b[i]);
+                let lev = gears::level_of(e.abs() / wf.mean_r_v2.sqrt());
+                det[i] = b.detect[i].step(lev, e > 0.0, noise, &sh);
+                (v[i], x[i]) = match (det[i].gains(&sh), sh.j) {
+                    (Some((a, bb)), _) => (b.drift[i] + nu * p2(bb) / n, x_b[i] + nu * p2(a) + nu * p2(bb + 1)),
+                    (None, Some(j)) => (b.drift[i] + e * p2(j) / n, x_b[i] + nu * p2(sh.sh)),
+                    (None, None) => (0.0, x_b[i] + nu * p2(sh.sh)),
+                };
+            }
+            for i in 2..4 {
                 v[i] = match p.drift_shift {
-                    Some(j) => b.drift[i] + (x_e[i] - x_w[i]) * (-(j as f64)).exp2(),
+                    Some(j) => b.drift[i] + (x_e[i] - x_w[i]) * p2(j),
                     None => 0.0,
                 };
-                x[i] = x_b[i] + (x_e[i] - x_b[i]) * k + v[i];
+                x[i] = x_b[i] + (x_e[i] - x_b[i]) * p2(sh.sh) + v[i];
             }
-            (x, v)
+            (x, v, det)
         }
     };
     let r = 0.5 * (x[2] + x[3]);
@@ -141,8 +171,8 @@ pub fn solve(win: &Window, w: &FactorState, b: &FactorState, gear: Gear, p: &Sol
     let mean_level =
         if tracking { gears::mean_level(b.mean_level, dev, p.gears.smoothing_shift, b.tracked) } else { 0 };
     let state =
-        FactorState { f, drift, mean_level, level: dev, tracked: if tracking { (b.tracked + 1).min(255) } else { 0 } };
-    let need = p.gears.conv_tol_log2.min(win.noise.level(wf.mean_r_v2));
+        FactorState { f, drift, detect, mean_level, level: dev, tracked: if tracking { (b.tracked + 1).min(255) } else { 0 } };
+    let need = p.gears.conv_tol_log2.min(noise);
     let converged = tracking && mean_level >= 8 * need;
     Ok(Solution { update: Some(state), next: gears::next_gear(gear, u), converged })
 }
