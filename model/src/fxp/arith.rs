@@ -96,6 +96,12 @@ pub fn wrap_u(x: i128, bits: u32) -> i128 {
     x & umax(bits)
 }
 
+/// Wrap to a signed `bits`-bit word (modulo `2^bits`, two's complement).
+#[inline]
+pub fn wrap_s(x: i128, bits: u32) -> i128 {
+    (x << (128 - bits)) >> (128 - bits)
+}
+
 /// Number of bits of the unsigned value `n` (`0` for 0): `ceil(log2(n+1))`.
 #[inline]
 pub fn bit_len(n: u128) -> u32 {

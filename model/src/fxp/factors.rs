@@ -8,6 +8,7 @@ use serde::Serialize;
 use super::arith::{smax, smin, umax};
 use super::config::PipelineConfig;
 use crate::error::ModelError;
+use crate::online::drift::Detector;
 use crate::Factors;
 
 /// Raw factor registers. Formats: offsets signed LSB·2^−OF; gains g = 1/t
@@ -32,11 +33,17 @@ pub struct FxFactors {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub struct FxState {
     pub f: FxFactors,
-    /// Drift-loop accumulators: the sums of `x_E − W.x` since the
-    /// acquisition for o1, o2 (`Formats::drift_o`) and A1², A2²
-    /// (`Formats::drift_a`), in the units of the factor registers; the drift
-    /// applied per window is `round_shr(v, drift_shift)`.
+    /// The offsets' ramps per tick, signed `Formats::drift_o` bits in
+    /// offset LSB·2^−16 ([`crate::online::drift::RAMP_FRAC`]), and the squared amplitudes' drift-loop
+    /// accumulators (the sums of `x_E − W.x` since the acquisition, signed
+    /// `Formats::drift_a` bits in register units, applied per window as
+    /// `round_shr(v, drift_shift)`): o1, o2, A1², A2².
     pub drift: [i64; 4],
+    /// The offsets' fraction registers below the offset LSB, unsigned
+    /// `RAMP_FRAC` bits (0 after a swap).
+    pub frac: [u32; 2],
+    /// The offsets' drift detectors ([`crate::online::drift`]).
+    pub detect: [Detector; 2],
     /// Deviation level of the estimate the factors came from (5 bits).
     pub level: u32,
     /// Tracking updates since the acquisition, saturated at 255 (8 bits).
@@ -48,7 +55,7 @@ pub struct FxState {
 impl FxState {
     /// The state after reset: `f`, no drift, level 0.
     pub fn initial(f: FxFactors) -> Self {
-        FxState { f, drift: [0; 4], level: 0, tracked: 0, mean_level: 0 }
+        FxState { f, drift: [0; 4], frac: [0; 2], detect: [Detector::default(); 2], level: 0, tracked: 0, mean_level: 0 }
     }
 }
 

@@ -8,6 +8,7 @@ use super::arith::bit_len;
 use super::config::PipelineConfig;
 use super::cordic::CordicTable;
 use super::factors::FxFactors;
+use crate::online::drift::RAMP_FRAC;
 
 /// The widths of the RTL solver's internal words (`hdl/rtl/solver.v`),
 /// from the bounds of `fxp::extremes` and `fxp::solver`: the seed's base
@@ -58,6 +59,7 @@ pub fn solver_widths(cfg: &PipelineConfig) -> SolverWidths {
         (2 * a + 2 * o + 9, rho),
         (f.offset + 1, f.offset + 1),
         (f.r + 1, f.noise_count + 1),
+        (f.offset + 1, f.gain + 1),
     ];
     let mul_a = max(&prods.map(|p| p.0));
     let mul_b = max(&prods.map(|p| p.1));
@@ -73,9 +75,11 @@ pub fn solver_widths(cfg: &PipelineConfig) -> SolverWidths {
         seed_m + h + 1,
         seed_n + o + 1,
         f.r + h + 1,
+        f.offset + 1 + RAMP_FRAC + 1,
     ]);
-    let div_den = max(&[f.acc_tri_den, f.acc_pair_den, f.r, f.sqrt, seed_m, 2 * a + h + 8, f.q_rho]);
-    let div_q = max(&[f.q_centre, f.q_axis, f.q_ratio, f.q_gain, f.q_rho, f.offset, f.r]) + 1;
+    let ramp_den = bit_len(cfg.max_window_ticks as u128) + cfg.drift_shift;
+    let div_den = max(&[f.acc_tri_den, f.acc_pair_den, f.r, f.sqrt, seed_m, 2 * a + h + 8, f.q_rho, ramp_den]);
+    let div_q = max(&[f.q_centre, f.q_axis, f.q_ratio, f.q_gain, f.q_rho, f.offset, f.r, f.drift_o]) + 1;
     SolverWidths { seed_x, seed_m, seed_n, seed_e, mul_a, mul_b, mul_p, div_num, div_den, div_q }
 }
 

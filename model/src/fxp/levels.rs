@@ -28,6 +28,14 @@ pub fn deviation_level(e: &[i128; 4], w: &[i128; 4], r: u64, cfg: &PipelineConfi
     })
 }
 
+/// The level of one offset's deviation `e` (the offset half of
+/// [`deviation_level`]).
+pub fn offset_level(e: i128, r: u64, cfg: &PipelineConfig) -> u32 {
+    let lim = (r as i128) << (2 * cfg.offset_frac_bits);
+    let d2 = e * e;
+    level(|n| d2 <= lim >> (cfg.r_frac_bits + 2 * n))
+}
+
 /// The noise level of a window against the window's `r`.
 pub fn noise_level(sum: u128, count: u64, r: u64, cfg: &PipelineConfig) -> u32 {
     if count == 0 {

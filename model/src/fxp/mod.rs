@@ -41,7 +41,7 @@ pub mod solver;
 pub mod sqrt;
 
 use accumulate::{accumulate, FxSums};
-use arith::round_sat_shr;
+use arith::{round_sat_shr, round_shr, sat_s, wrap_s};
 use compensate::{gain_mul, offset_sub};
 pub use config::{Formats, PipelineConfig};
 use cordic::CordicTable;
@@ -51,6 +51,7 @@ use solver::FxWindow;
 
 use crate::error::ModelError;
 use crate::online::accumulate::SectorRegs;
+use crate::online::drift::RAMP_FRAC;
 use crate::online::extremes::Extremes;
 use crate::online::sector::sector;
 use crate::online::sequencer::Sequencer;
@@ -186,15 +187,39 @@ impl FxCalibrator {
         if let Some(tick) = self.seq.begin_sample() {
             let window = self.state;
             if let Some(s) = tick.swap_in {
+                let old = self.state.f;
                 self.state = s;
                 self.noise.gap();
+                if !tick.restart {
+                    // The anchor move: round_shr((o_old − o_new)·g_old, GS + ED),
+                    // added modulo 2^point (the RTL keeps it as one register).
+                    let sh = self.gain_shift + self.cfg.est_drop_bits;
+                    let pw = self.f.point;
+                    let d = |o: i64, n: i64, g: u64| wrap_s(round_shr((o - n) as i128 * g as i128, sh), pw);
+                    let (dx, dy) = (d(old.offset1, s.f.offset1, old.g1), d(old.offset2, s.f.offset2, old.g2));
+                    self.regs.map_all(|(x, y)| (wrap_s(x as i128 + dx, pw) as i64, wrap_s(y as i128 + dy, pw) as i64));
+                }
             }
             if tick.restart {
                 self.regs.clear();
                 self.last_used = None;
             }
+            // The ramp: (o·2^16 + frac) + r, saturated to offset + 16 bits.
+            let st = &mut self.state;
+            for (i, o) in [&mut st.f.offset1, &mut st.f.offset2].into_iter().enumerate() {
+                let ext = ((*o as i128) << RAMP_FRAC) + st.frac[i] as i128 + st.drift[i] as i128;
+                let ext = sat_s(ext, self.f.offset + RAMP_FRAC).0;
+                *o = (ext >> RAMP_FRAC) as i64;
+                st.frac[i] = (ext & ((1 << RAMP_FRAC) - 1)) as u32;
+            }
             if let Some(covered) = tick.solve {
-                let win = FxWindow { sums: &self.sums, extremes: &self.extremes, noise: &self.noise, covered };
+                let win = FxWindow {
+                    sums: &self.sums,
+                    extremes: &self.extremes,
+                    noise: &self.noise,
+                    covered,
+                    ticks: tick.window_ticks,
+                };
                 let out = solver::solve(&win, &window, &self.state, self.seq.gear(), &self.cfg, &self.f);
                 self.seq.set_pending(out);
             }

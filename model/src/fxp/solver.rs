@@ -20,10 +20,19 @@
 //! 4. the new registers:
 //!    * whole: `x = E`, drift accumulators 0;
 //!    * re-acquire: no update, next gear `Seed`;
-//!    * track, per register `x ∈ {o1, o2, A1², A2²}`: `v = sat(B.v + (x_E − W.x))`
-//!      (`drift_o`/`drift_a` bits; stays 0 without a drift loop), then
-//!      `x = B.x + round_shr(x_E − B.x, shift) + round_shr(v, drift_shift)`
-//!      with `shift` from [`gears::tracking_shift`];
+//!    * track, with the shifts `sh`, `j` of a window of `n` ticks
+//!      ([`Shifts`]) and `ν = x_E − B.x`, `e = x_E − W.x`:
+//!      - per offset: the detector steps on [`offset_level`]`(e, W.mean_r)`,
+//!        the sign of `e` and the window's noise level; engaged with gains
+//!        `(α, β)`: `r = sat(B.r + div_round_s(ν·2^16, n·2^β))`,
+//!        `x = B.x + round_shr(ν, α) + round_shr(ν, β + 1)`; slow:
+//!        `r = sat(B.r + div_round_s(e·2^16, n·2^j))`,
+//!        `x = B.x + round_shr(ν, sh)`; no drift loop: `r = 0`, the same
+//!        `x` (`r` is signed `drift_o` bits, offset LSB·2^−16; the quotient
+//!        has at most `drift_o` bits, so the divider never overflows);
+//!      - per squared amplitude: `v = sat(B.v + e)` (`drift_a` bits; 0
+//!        without a drift loop),
+//!        `x = B.x + round_shr(ν, sh) + round_shr(v, drift_shift)`;
 //!
 //!    then `o = sat(x, offset)`, `A² = sat_u(x, r)`;
 //! 5. `mean_r = (A1² + A2² + 1) >> 1`; `q1 = div_round_u(A1² · 2^(2TF), mean_r)`
@@ -40,10 +49,11 @@ use super::arith::{round_shift, round_shr, sat_s, sat_u};
 use super::config::{Formats, PipelineConfig};
 use super::divider::{div_round_s, div_round_u};
 use super::factors::{FxFactors, FxState};
-use super::levels::{deviation_level, noise_level};
+use super::levels::{deviation_level, noise_level, offset_level};
 use super::noise::FxNoiseMeter;
 use super::sqrt::isqrt;
 use crate::online::extremes::Extremes;
+use crate::online::drift::{Detector, Shifts, RAMP_FRAC};
 use crate::online::gears::{self, Use};
 use crate::online::sequencer::{Gear, Reject, Solution};
 
@@ -53,6 +63,8 @@ pub struct FxWindow<'a> {
     pub extremes: &'a Extremes<i64>,
     pub noise: &'a FxNoiseMeter,
     pub covered: bool,
+    /// Ticks the window spans.
+    pub ticks: u32,
 }
 
 /// The estimate of step 2 from the sums, through the window's factors.
@@ -101,21 +113,36 @@ pub fn solve(
     let dev = deviation_level(&est, &xw, w.f.mean_r, cfg);
     let gp = cfg.gear_params();
     let u = gears::use_of(gear, dev, b.level, &gp);
-    let (x, drift) = match u {
+    let noise = noise_level(win.noise.sum.unsigned_abs(), u64::from(win.noise.count), w.f.mean_r, cfg);
+    let (x, drift, detect) = match u {
         Use::Reacquire => return Ok(Solution { update: None, next: Gear::Seed, converged: false }),
-        Use::Whole => (est, [0i64; 4]),
+        Use::Whole => (est, [0i64; 4], [Detector::default(); 2]),
         Use::Track => {
-            let shift = gears::tracking_shift(cfg.smoothing_shift, b.tracked);
-            let j = cfg.drift_shift;
+            let sh = Shifts::of(cfg.smoothing_shift, cfg.drift_shift, b.tracked, win.ticks);
+            let n = win.ticks.max(1) as u128;
+            let d = cfg.drift_shift;
             let mut x = [0i128; 4];
             let mut v = [0i64; 4];
-            for i in 0..4 {
-                let bits = if i < 2 { f.drift_o } else { f.drift_a };
-                let vi = if j > 0 { sat_s(b.drift[i] as i128 + (est[i] - xw[i]), bits).0 } else { 0 };
-                v[i] = vi as i64;
-                x[i] = xb[i] + round_shr(est[i] - xb[i], shift) + if j > 0 { round_shr(vi, j) } else { 0 };
+            let mut det = b.detect;
+            let ramp = |r: i64, num: i128, s: u32| {
+                let (q, _) = div_round_s(num << RAMP_FRAC, n << s, f.drift_o);
+                sat_s(r as i128 + q, f.drift_o).0 as i64
+            };
+            for i in 0..2 {
+                let (e, nu) = (est[i] - xw[i], est[i] - xb[i]);
+                det[i] = b.detect[i].step(offset_level(e, w.f.mean_r, cfg), e > 0, noise, &sh);
+                (v[i], x[i]) = match (det[i].gains(&sh), sh.j) {
+                    (Some((a, bb)), _) => (ramp(b.drift[i], nu, bb), xb[i] + round_shr(nu, a) + round_shr(nu, bb + 1)),
+                    (None, Some(j)) => (ramp(b.drift[i], e, j), xb[i] + round_shr(nu, sh.sh)),
+                    (None, None) => (0, xb[i] + round_shr(nu, sh.sh)),
+                };
             }
-            (x, v)
+            for i in 2..4 {
+                let vi = if d > 0 { sat_s(b.drift[i] as i128 + (est[i] - xw[i]), f.drift_a).0 } else { 0 };
+                v[i] = vi as i64;
+                x[i] = xb[i] + round_shr(est[i] - xb[i], sh.sh) + if d > 0 { round_shr(vi, d) } else { 0 };
+            }
+            (x, v, det)
         }
     };
     let (o1, o2) = (sat_s(x[0], f.offset).0, sat_s(x[1], f.offset).0);
@@ -152,12 +179,13 @@ pub fn solve(
     let state = FxState {
         f: factors,
         drift,
+        frac: [0; 2],
+        detect,
         level: dev,
         tracked: if tracking { (b.tracked + 1).min(255) } else { 0 },
         mean_level,
     };
-    let need =
-        cfg.conv_tol_log2.min(noise_level(win.noise.sum.unsigned_abs(), u64::from(win.noise.count), w.f.mean_r, cfg));
+    let need = cfg.conv_tol_log2.min(noise);
     let converged = tracking && mean_level >= 8 * need;
     Ok(Solution { update: Some(state), next: gears::next_gear(gear, u), converged })
 }

@@ -81,14 +81,11 @@ impl<T: Copy> SectorRegs<T> {
         (self.regs[(s + 1) % 4][self.slot], self.regs[(s + 2) % 4][self.slot])
     }
 
-    /// Moves every stored point by `(dx, dy)` (wrapping, for integers):
-    /// the anchors re-expressed under offsets that changed at a swap.
-    pub fn shift_all(&mut self, dx: T, dy: T)
-    where
-        T: Wrapping,
-    {
+    /// Maps every stored point (the anchor move at a swap: the f64
+    /// calibrator adds, the fixed-point one adds modulo the point width).
+    pub fn map_all(&mut self, f: impl Fn((T, T)) -> (T, T)) {
         for r in self.regs.iter_mut().flatten().flatten() {
-            *r = (r.0.wrapping_plus(dx), r.1.wrapping_plus(dy));
+            *r = f(*r);
         }
     }
 
@@ -100,24 +97,6 @@ impl<T: Copy> SectorRegs<T> {
         if r.is_none() || self.lfsr & self.mask == 0 {
             *r = Some(p);
         }
-    }
-}
-
-/// Addition of an anchor move: plain for f64, modulo the register width
-/// for the fixed-point points (the width is applied by the owner).
-pub trait Wrapping: Copy {
-    fn wrapping_plus(self, d: Self) -> Self;
-}
-
-impl Wrapping for f64 {
-    fn wrapping_plus(self, d: f64) -> f64 {
-        self + d
-    }
-}
-
-impl Wrapping for i64 {
-    fn wrapping_plus(self, d: i64) -> i64 {
-        self.wrapping_add(d)
     }
 }
 

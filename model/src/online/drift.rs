@@ -53,6 +53,9 @@ pub const K0: u32 = 3;
 pub const MAX_K: u32 = 31;
 /// Saturation of the run counter.
 pub const MAX_RUN: u32 = 15;
+/// Fractional bits of the fixed-point ramp and of the offsets' fraction
+/// registers (offset LSB·2^−16).
+pub const RAMP_FRAC: u32 = 16;
 
 /// `round(log2 n)` for `n ≥ 1` (0 for 0): the `m` with
 /// `2^(m−½) ≤ n < 2^(m+½)`, i.e. `2^(2m−1) ≤ n² < 2^(2m+1)`.
@@ -108,7 +111,7 @@ impl Shifts {
 }
 
 /// One offset's detector and schedule state.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub struct Detector {
     /// Sign of `e` of the last windows above the noise: −1, +1, or 0.
     pub sign: i8,

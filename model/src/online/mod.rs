@@ -346,7 +346,7 @@ impl Calibrator {
                 if !tick.restart {
                     let d1 = (old.f.offset1_v - s.f.offset1_v) * old.g1;
                     let d2 = (old.f.offset2_v - s.f.offset2_v) * old.g2;
-                    self.regs.shift_all(d1, d2);
+                    self.regs.map_all(|(x, y)| (x + d1, y + d2));
                 }
                 // The radius jumps with the factors: no second difference across.
                 self.noise.gap();
