@@ -200,10 +200,10 @@ fn reacquisition_after_a_step_matches() {
 }
 
 #[test]
-fn all_four_configs_are_built() {
+fn all_five_configs_are_built() {
     let mut c = configs();
     c.sort();
-    assert_eq!(c, ["default", "folded", "narrow", "wide"]);
+    assert_eq!(c, ["default", "folded", "narrow", "tight", "wide"]);
 }
 
 /// The schedule of every configuration, with the input always valid and
@@ -235,4 +235,32 @@ fn schedule_follows_the_config() {
             assert_eq!(f, taken[k] + lat, "{name}: output {k} fired at clock {f}, sample taken at {}", taken[k]);
         }
     }
+}
+
+/// `tight` has the shortest tick validation allows (one clock more than
+/// `solver_cycles()`); streamed with no gaps, a tick is exactly that many
+/// clocks, so an RTL solver slower than the formula lands its result a tick
+/// late and the outputs differ. The trace acquires, tracks with a drift
+/// (the longest path: the ramps' divisions) and re-acquires after a step.
+#[test]
+fn solver_fits_the_shortest_tick() {
+    let cfg = amrcomp_cosim::config("tight").expect("built");
+    assert_eq!(cfg.window_len as u64, cfg.solver_cycles() + 1, "tight.toml must sit at the bound");
+    let c = Case {
+        o1: -2.0e-3,
+        o2: 1.0e-3,
+        a1: 0.07,
+        ratio: 1.1,
+        noise: 10e-6,
+        seed: 11,
+        speed: 1200.0,
+        start: 10.0,
+        drift: 2e-4,
+        step: true,
+        len: 60_000,
+        gaps: 0,
+        reset_at: None,
+    };
+    let (n, acq) = compare("tight", &c).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((n, acq), (c.len, 2));
 }

@@ -9,7 +9,11 @@
 // reg[s+1][j] is valid; then p replaces reg[s][j] if it is empty or the new
 // LFSR's low AnchorDecim bits are zero. clear_i empties the sums and
 // empty_i the anchors before this sample (a window closed; an acquisition
-// swap). Widths: docs/fixed-point.md.
+// swap). move_i moves every anchor by (dx_i, dy_i) before this sample
+// (model: the anchor move at a tracking swap, modulo 2^PW): the move is
+// kept in one register pair (mx, my) that every stored point is relative
+// to, so that a point reads as reg + m and is stored as p - m, all modulo
+// 2^PW. Widths: docs/fixed-point.md.
 `default_nettype none
 module accumulate #(
   parameter integer PW = 19,
@@ -26,6 +30,9 @@ module accumulate #(
   input  wire                  clear_i,  // the window closed before it
   input  wire                  empty_i,  // the anchors are emptied before it
   input  wire                  use_i,    // it feeds the estimator
+  input  wire                  move_i,   // the anchors move by (dx_i, dy_i) before it
+  input  wire signed [PW-1:0]  dx_i,
+  input  wire signed [PW-1:0]  dy_i,
   input  wire        [1:0]     s_i,
   input  wire signed [PW-1:0]  px_i,
   input  wire signed [PW-1:0]  py_i,
@@ -59,8 +66,11 @@ module accumulate #(
   endfunction
   wire [IW-1:0] i0 = index(s_i, slot), i1 = index(s1, slot), i2 = index(s2, slot);
   wire [4*K-1:0] av = empty_i ? {(4 * K){1'b0}} : av_q;
-  wire signed [PW-1:0] bx = ax_q[i1], by = ay_q[i1];
-  wire signed [PW-1:0] cx = ax_q[i2], cy = ay_q[i2];
+  reg  signed [PW-1:0] mx_q, my_q;
+  wire signed [PW-1:0] mx = move_i ? mx_q + dx_i : mx_q;
+  wire signed [PW-1:0] my = move_i ? my_q + dy_i : my_q;
+  wire signed [PW-1:0] bx = ax_q[i1] + mx, by = ay_q[i1] + my;
+  wire signed [PW-1:0] cx = ax_q[i2] + mx, cy = ay_q[i2] + my;
   wire b_vld = av[i1];
   wire c_vld = av[i2];
 
@@ -144,6 +154,8 @@ module accumulate #(
       pair_den8_o <= {PDW{1'b0}};
       av_q <= {(4 * K){1'b0}};
       lfsr_q <= 16'hACE1;
+      mx_q <= {PW{1'b0}};
+      my_q <= {PW{1'b0}};
       for (k = 0; k < 4 * K; k = k + 1) begin
         ax_q[k] <= {PW{1'b0}};
         ay_q[k] <= {PW{1'b0}};
@@ -157,11 +169,13 @@ module accumulate #(
       pair_num8_o <= do_pair ? p8_base + {{(PNW - PQW){f8[PQW-1]}}, f8} : p8_base;
       pair_den8_o <= do_pair ? q8_base + {{(PDW - SQW){1'b0}}, a8} : q8_base;
       av_q <= av | ((use_i && store) ? onehot : {(4 * K){1'b0}});
+      mx_q <= mx;
+      my_q <= my;
       if (use_i) begin
         lfsr_q <= lfsr_d;
         if (store) begin
-          ax_q[i0] <= px_i;
-          ay_q[i0] <= py_i;
+          ax_q[i0] <= px_i - mx;
+          ay_q[i0] <= py_i - my;
         end
       end
     end

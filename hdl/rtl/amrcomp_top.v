@@ -67,7 +67,8 @@ module amrcomp_top (
   wire saturated = (x == CODE_MAX) || (x == CODE_MIN) || (y == CODE_MAX) || (y == CODE_MIN);
 
   // Control.
-  wire covered, handover, swap, restart, clear;
+  wire covered, handover, swap, restart, clear, tick;
+  wire [8:0] win_ticks;
   wire [1:0] gear;
   wire [StatusW-1:0] seq_status;
   wire sol_done, sol_update, sol_reject, sol_nocov, sol_conv;
@@ -75,7 +76,8 @@ module amrcomp_top (
   sequencer #(.CW(CountW), .WINDOW(WindowLen), .MAXTICKS(MaxWindowTicks), .SW(StatusW), .COARSE(Coarse[0])) u_seq (
     .clk_i, .rst_ni, .en_i(fire), .covered_i(covered), .sol_done_i(sol_done), .sol_update_i(sol_update),
     .sol_reject_i(sol_reject), .sol_nocov_i(sol_nocov), .sol_next_i(sol_next), .sol_conv_i(sol_conv),
-    .solve_o(handover), .swap_o(swap), .restart_o(restart), .clear_o(clear), .gear_o(gear),
+    .solve_o(handover), .swap_o(swap), .restart_o(restart), .clear_o(clear), .tick_o(tick),
+    .win_ticks_o(win_ticks), .gear_o(gear),
     .status_o(seq_status)
   );
 
@@ -88,9 +90,11 @@ module amrcomp_top (
   wire signed [DriftAW-1:0] n_v3, n_v4, a_v3, a_v4;
   wire [4:0] n_lvl, a_lvl;
   wire [7:0] n_trk, a_trk, n_mlv, a_mlv;
-  factor_regs #(.OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .DOW(DriftOW), .DAW(DriftAW), .INIT_G(InitG),
-                .INIT_T(InitT), .INIT_R(InitR)) u_fac (
-    .clk_i, .rst_ni, .swap_i(swap),
+  wire [DetectW-1:0] n_det1, n_det2, a_det1, a_det2;
+  factor_regs #(.OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .DOW(DriftOW), .DAW(DriftAW), .RampF(RampFrac),
+                .DetW(DetectW), .INIT_G(InitG), .INIT_T(InitT), .INIT_R(InitR)) u_fac (
+    .clk_i, .rst_ni, .swap_i(swap), .tick_i(tick), .new_det1_i(n_det1), .new_det2_i(n_det2),
+    .act_det1_o(a_det1), .act_det2_o(a_det2),
     .new_o1_i(n_o1), .new_o2_i(n_o2), .new_g1_i(n_g1), .new_g2_i(n_g2), .new_t_i(n_t), .new_t1_i(n_t1),
     .new_a1_i(n_a1), .new_a2_i(n_a2), .new_r_i(n_r), .new_v1_i(n_v1), .new_v2_i(n_v2), .new_v3_i(n_v3),
     .new_v4_i(n_v4), .new_lvl_i(n_lvl), .new_trk_i(n_trk), .new_mlv_i(n_mlv),
@@ -151,16 +155,28 @@ module amrcomp_top (
   round_sat_shr #(.IW(CompW), .SH(EstDrop), .OW(PointW)) u_px (.x_i(xca), .y_o(px));
   round_sat_shr #(.IW(CompW), .SH(EstDrop), .OW(PointW)) u_py (.x_i(yca), .y_o(py));
 
+  wire signed [PointW-1:0] n_dx, n_dy;
   wire signed [AccTriNumW-1:0] s_n1, s_n2;
   wire [AccTriDenW-1:0] s_d;
   wire signed [AccPairNumW-1:0] s_n7, s_n8;
   wire [AccPairDenW-1:0] s_d7, s_d8;
   accumulate #(.PW(PointW), .DECIM(AnchorDecim), .SLOTS(AnchorSlots), .TNW(AccTriNumW), .TDW(AccTriDenW),
                .PNW(AccPairNumW), .PDW(AccPairDenW)) u_acc (
-    .clk_i, .rst_ni, .en_i(fire), .clear_i(clear), .empty_i(restart), .use_i(feed), .s_i(sec), .px_i(px),
+    .clk_i, .rst_ni, .en_i(fire), .clear_i(clear), .empty_i(restart), .use_i(feed),
+    .move_i(swap && !restart), .dx_i(n_dx), .dy_i(n_dy), .s_i(sec), .px_i(px),
     .py_i(py), .tri_num1_o(s_n1), .tri_num2_o(s_n2), .tri_den_o(s_d), .pair_num7_o(s_n7), .pair_den7_o(s_d7),
     .pair_num8_o(s_n8), .pair_den8_o(s_d8)
   );
+
+  // The generated alpha-beta shift table, packed for the solver's parameter.
+  function automatic [(DetectMaxK+2)*10-1:0] ab_table(input integer unused);
+    integer k;
+    begin
+      ab_table = {((DetectMaxK + 2) * 10){1'b0}};
+      for (k = 1; k <= DetectMaxK + 1; k = k + 1) ab_table[k*10 +: 10] = ab_shifts(k[5:0] + 6'd0 * unused[5:0]);
+    end
+  endfunction
+  localparam [(DetectMaxK+2)*10-1:0] AbTable = ab_table(0);
 
   solver #(
     .OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .TNW(AccTriNumW), .TDW(AccTriDenW), .PNW(AccPairNumW),
@@ -169,7 +185,9 @@ module amrcomp_top (
     .MW(SeedMW), .NNW(SeedNW), .EW(SeedEW), .AW(AdcBits), .CF(CompFrac), .OF(OffsetFrac), .GF(GainFrac),
     .TF(TFrac), .RF(RFrac), .DF(DivFrac), .AF(AxisFrac), .SHO(ShiftOffset), .SHA(ShiftA2), .SMOOTH(SmoothShift),
     .DRIFT(DriftShift), .REFINE(RefineTol), .REACQ(ReacqTol), .CONVTOL(ConvTol), .RH(SeedRhoFrac), .QRHOW(QRhoW),
-    .DOW(DriftOW), .DAW(DriftAW), .NSW(NoiseSumW), .NCW(NoiseCountW)
+    .DOW(DriftOW), .DAW(DriftAW), .NSW(NoiseSumW), .NCW(NoiseCountW), .PW(PointW), .GS(GainShift),
+    .ED(EstDrop), .RampF(RampFrac), .DetW(DetectW), .MARGIN(DetectMargin), .FLOOR(DetectFloor),
+    .RUN(DetectRun), .K0(DetectK0), .MAXK(DetectMaxK), .AB(AbTable)
   ) u_solver (
     .clk_i, .rst_ni, .start_i(handover), .covered_i(covered), .gear_i(gear),
     .tri_num1_i(s_n1), .tri_num2_i(s_n2), .tri_den_i(s_d), .pair_num7_i(s_n7), .pair_den7_i(s_d7),
@@ -178,11 +196,13 @@ module amrcomp_top (
     .evld_i(evld), .nsum_i(nsum), .ncnt_i(ncnt),
     .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1), .w_a1_i(q_a1), .w_a2_i(q_a2), .w_r_i(q_r),
     .b_o1_i(a_o1), .b_o2_i(a_o2), .b_a1_i(a_a1), .b_a2_i(a_a2), .b_v1_i(a_v1), .b_v2_i(a_v2), .b_v3_i(a_v3),
-    .b_v4_i(a_v4), .b_lvl_i(a_lvl), .b_trk_i(a_trk), .b_mlv_i(a_mlv),
+    .b_v4_i(a_v4), .b_lvl_i(a_lvl), .b_trk_i(a_trk), .b_mlv_i(a_mlv), .b_g1_i(a_g1), .b_g2_i(a_g2),
+    .b_det1_i(a_det1), .b_det2_i(a_det2), .n_i(win_ticks),
     .done_o(sol_done), .update_o(sol_update), .reject_o(sol_reject), .nocov_o(sol_nocov), .next_o(sol_next),
     .conv_o(sol_conv),
     .o1_o(n_o1), .o2_o(n_o2), .g1_o(n_g1), .g2_o(n_g2), .t_o(n_t), .t1_o(n_t1), .a1_o(n_a1), .a2_o(n_a2),
-    .r_o(n_r), .v1_o(n_v1), .v2_o(n_v2), .v3_o(n_v3), .v4_o(n_v4), .lvl_o(n_lvl), .trk_o(n_trk), .mlv_o(n_mlv)
+    .r_o(n_r), .v1_o(n_v1), .v2_o(n_v2), .v3_o(n_v3), .v4_o(n_v4), .lvl_o(n_lvl), .trk_o(n_trk), .mlv_o(n_mlv),
+    .det1_o(n_det1), .det2_o(n_det2), .dx_o(n_dx), .dy_o(n_dy)
   );
 
   // The generated atan table, packed for the cordic's parameter.

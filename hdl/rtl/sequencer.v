@@ -6,8 +6,9 @@
 // acquisition swap (restart_o: anchors emptied, the open window dropped); a
 // re-acquisition keeps the factors and sets the gear to Seed; a rejection
 // sets HOLD and its reason. solve_o hands the closing window to the solver
-// unless the swap restarts. status_o is this sample's status before its own
-// SATURATED/WEAK flags.
+// unless the swap restarts, with the ticks the window spans (win_ticks_o).
+// tick_o marks the sample at a tick boundary (the offsets' ramp steps).
+// status_o is this sample's status before its own SATURATED/WEAK flags.
 `default_nettype none
 module sequencer #(
   parameter integer CW = 17,           // counter width
@@ -30,6 +31,8 @@ module sequencer #(
   output wire          swap_o,        // new factors take effect with this sample
   output wire          restart_o,     // acquisition swap: anchors emptied, window dropped
   output wire          clear_o,       // the window's sums, extremes and noise sums restart
+  output wire          tick_o,        // the sample starts a tick
+  output wire [8:0]    win_ticks_o,   // ticks of the window closing now
   output wire [1:0]    gear_o,        // the gear the handed-over window is solved in
   output wire [SW-1:0] status_o
 );
@@ -46,6 +49,8 @@ module sequencer #(
 
   wire boundary = en_i && (pos_q == WINDOW[CW-1:0]);
   wire [8:0] ticks_n = ticks_q + 9'd1;
+  assign tick_o = boundary;
+  assign win_ticks_o = ticks_n;
   wire close = boundary && (covered_i || ticks_n >= MAXTICKS[8:0]);  // the window closes before this sample
   wire applied = boundary && pend_q;
   wire accept = applied && !pend_rej_q;

@@ -6,7 +6,10 @@
 //   four extreme samples; otherwise the paper's estimator from the sums:
 //   cu, cv, s1, s2 and the absolute estimates through W); the deviation and
 //   noise levels (one n a clock); the use of the window (whole, tracking with
-//   the smoothing schedule and the drift loop, or re-acquisition); mean(R);
+//   the per-tick shifts, the offsets' drift detectors and ramps, the
+//   amplitudes' drift loop, or re-acquisition); the anchor move
+//   round_shr((B.o - o)*B.g, GS + ED) mod 2^PW; the offsets' ramps (two
+//   divisions by n*2^s); mean(R);
 //   per bridge A^2/R, sqrt, 1/t; the running mean of the levels and
 //   CONVERGED. done_o pulses with update_o (new state), reject_o (nocov_o or
 //   singular) or neither (re-acquisition: next gear Seed, no update).
@@ -30,7 +33,14 @@ module solver #(
   parameter integer REACQ = 8, parameter integer CONVTOL = 15,
   parameter integer RH = 20, parameter integer QRHOW = 24,
   parameter integer DOW = 41, parameter integer DAW = 52,
-  parameter integer NSW = 64, parameter integer NCW = 15
+  parameter integer NSW = 64, parameter integer NCW = 15,
+  parameter integer PW = 19, parameter integer GS = 22, parameter integer ED = 4,
+  parameter integer RampF = 16, parameter integer DetW = 11,
+  parameter integer MARGIN = 2, parameter integer FLOOR = 12, parameter integer RUN = 3,
+  parameter integer K0 = 3, parameter integer MAXK = 31,
+  // The alpha-beta shifts {a, b} after k windows, k = 0..MAXK+1, 10 bits each
+  // at [k*10 +: 10] (generated: amrcomp_cfg.vh's ab_shifts, packed by the top).
+  parameter [(MAXK+2)*10-1:0] AB = {((MAXK + 2) * 10){1'b0}}
 ) (
   input  wire                  clk_i,
   input  wire                  rst_ni,
@@ -62,6 +72,9 @@ module solver #(
   input  wire signed [DOW-1:0] b_v1_i, input wire signed [DOW-1:0] b_v2_i,
   input  wire signed [DAW-1:0] b_v3_i, input wire signed [DAW-1:0] b_v4_i,
   input  wire        [4:0]     b_lvl_i, input wire [7:0] b_trk_i, input wire [7:0] b_mlv_i,
+  input  wire        [GW-1:0]  b_g1_i, input wire        [GW-1:0]  b_g2_i,
+  input  wire        [DetW-1:0] b_det1_i, input wire     [DetW-1:0] b_det2_i,
+  input  wire        [8:0]     n_i,     // ticks of the window
   output reg                   done_o,
   output reg                   update_o,
   output reg                   reject_o,
@@ -74,13 +87,15 @@ module solver #(
   output reg         [RW-1:0]  a1_o, output reg        [RW-1:0]  a2_o, output reg [RW-1:0] r_o,
   output reg  signed [DOW-1:0] v1_o, output reg signed [DOW-1:0] v2_o,
   output reg  signed [DAW-1:0] v3_o, output reg signed [DAW-1:0] v4_o,
-  output reg         [4:0]     lvl_o, output reg [7:0] trk_o, output reg [7:0] mlv_o
+  output reg         [4:0]     lvl_o, output reg [7:0] trk_o, output reg [7:0] mlv_o,
+  output reg         [DetW-1:0] det1_o, output reg     [DetW-1:0] det2_o,
+  output reg  signed [PW-1:0]  dx_o, output reg signed [PW-1:0] dy_o
 );
   localparam [1:0] G_SEED = 2'd0, G_REFINE = 2'd1, G_TRACK = 2'd2;
   localparam [4:0] S_IDLE = 5'd0, S_CHECK = 5'd1, S_CU = 5'd2, S_CV = 5'd3, S_S1 = 5'd4, S_S2 = 5'd5,
                    S_EST = 5'd6, S_SEED = 5'd7, S_LVL0 = 5'd8, S_LVL = 5'd9, S_USE = 5'd10, S_R = 5'd11,
                    S_Q1 = 5'd12, S_R1 = 5'd13, S_G1 = 5'd14, S_Q2 = 5'd15, S_R2 = 5'd16, S_G2 = 5'd17,
-                   S_FIN = 5'd18, S_WAIT = 5'd19;
+                   S_FIN = 5'd18, S_WAIT = 5'd19, S_DLT = 5'd20, S_RP1 = 5'd21, S_RP2 = 5'd22;
   localparam integer DVW = RW + 34;         // shifted amplitude deviations in the level scan
   localparam integer CMW = ((2 * OFW + 2) > (RW + 2 * OF + 1)) ? (2 * OFW + 2) : (RW + 2 * OF + 1);  // offset level test
   localparam integer NRW = NSW + RW + 2;    // noise level bound
@@ -103,6 +118,9 @@ module solver #(
   reg signed [DAW-1:0] bv3_q, bv4_q;
   reg        [4:0]     blvl_q;
   reg        [7:0]     btrk_q, bmlv_q;
+  reg        [GW-1:0]  bg1_q, bg2_q;
+  reg        [DetW-1:0] bdet1_q, bdet2_q;
+  reg        [8:0]     n_q;
   reg        [1:0]     gear_q;
   reg                  cov_q, fail_q;
   // The estimate and intermediate results.
@@ -119,8 +137,8 @@ module solver #(
   reg        [CMW-1:0] d2a_q, d2b_q, lim_q;
   reg        [DVW-1:0] da1_q, da2_q;
   reg        [NRW-1:0] nr_q;
-  reg                  drun_q, nrun_q;
-  reg        [4:0]     dlvl_q, nlvl_q;
+  reg                  drun_q, nrun_q, e1run_q, e2run_q;
+  reg        [4:0]     dlvl_q, nlvl_q, e1lvl_q, e2lvl_q;
   reg        [1:0]     use_q;  // 0 whole, 1 track
 
   // The shared multiplier.
@@ -239,6 +257,11 @@ module solver #(
         6'd39: begin ma = tmp2_q; mb = $signed({1'b0, rho_q}); end
         default: ;
       endcase
+      S_DLT: case (k_q)
+        6'd0: begin ma = $signed(bo1_q) - $signed(o1_o); mb = $signed({1'b0, bg1_q}); end
+        6'd1: begin ma = $signed(bo2_q) - $signed(o2_o); mb = $signed({1'b0, bg2_q}); end
+        default: ;
+      endcase
       S_LVL0: case (k_q)
         6'd0: begin ma = eo1_q - wo1_q; mb = eo1_q - wo1_q; end
         6'd1: begin ma = eo2_q - wo2_q; mb = eo2_q - wo2_q; end
@@ -278,14 +301,90 @@ module solver #(
       else vsat = x;
     end
   endfunction
-  wire signed [TKW-1:0] nv1 = vsat($signed(bv1_q) + $signed(eo1_q) - $signed(wo1_q), DOW);
-  wire signed [TKW-1:0] nv2 = vsat($signed(bv2_q) + $signed(eo2_q) - $signed(wo2_q), DOW);
   wire signed [TKW-1:0] nv3 = vsat($signed(bv3_q) + $signed({1'b0, ea1_q}) - $signed({1'b0, wa1_q}), DAW);
   wire signed [TKW-1:0] nv4 = vsat($signed(bv4_q) + $signed({1'b0, ea2_q}) - $signed({1'b0, wa2_q}), DAW);
-  wire signed [TKW-1:0] tx1 = track($signed(bo1_q), $signed(eo1_q), nv1, tshift);
-  wire signed [TKW-1:0] tx2 = track($signed(bo2_q), $signed(eo2_q), nv2, tshift);
-  wire signed [TKW-1:0] tx3 = track($signed({1'b0, ba1_q}), $signed({1'b0, ea1_q}), nv3, tshift);
-  wire signed [TKW-1:0] tx4 = track($signed({1'b0, ba2_q}), $signed({1'b0, ea2_q}), nv4, tshift);
+  wire signed [TKW-1:0] tx3 = track($signed({1'b0, ba1_q}), $signed({1'b0, ea1_q}), nv3, shv[3:0]);
+  wire signed [TKW-1:0] tx4 = track($signed({1'b0, ba2_q}), $signed({1'b0, ea2_q}), nv4, shv[3:0]);
+
+  // The per-tick shifts of a window of n ticks (model: drift::Shifts):
+  // l = round(log2 n), sh = max(1, tshift - l), j = max(DRIFT - l, max(1, SMOOTH - l) + 2).
+  function automatic [3:0] rlog2(input [8:0] n);
+    integer i;
+    reg [3:0] m;
+    reg [17:0] sq;
+    begin
+      m = 4'd0;
+      for (i = 0; i < 9; i = i + 1) if (n[i]) m = i[3:0];
+      sq = {9'd0, n} * {9'd0, n};
+      rlog2 = (n <= 9'd1) ? 4'd0 : ((sq >= (18'd1 << (2 * m + 1))) ? m + 4'd1 : m);
+    end
+  endfunction
+  wire [4:0] ll = {1'b0, rlog2(n_q)};
+  wire [4:0] shv = ({1'b0, tshift} > ll + 5'd1) ? {1'b0, tshift} - ll : 5'd1;
+  wire [4:0] jfl = ((SMOOTH[4:0] > ll + 5'd1) ? SMOOTH[4:0] - ll : 5'd1) + 5'd2;
+  wire [4:0] jdr = (DRIFT[4:0] > ll) ? DRIFT[4:0] - ll : 5'd0;
+  wire [4:0] jv = (jdr > jfl) ? jdr : jfl;
+
+  // The offsets' drift detectors (model: drift::Detector::step): state
+  // {k[4:0], run[3:0], sign[1:0]}, sign 01 +, 11 -, 00 none.
+  function automatic [DetW-1:0] detect(input [DetW-1:0] d, input [4:0] lev, input pos, input [4:0] noise);
+    reg above;
+    reg [1:0] sg, sgn;
+    reg [3:0] run;
+    reg [5:0] k;
+    reg [9:0] ab;
+    begin
+      above = ({1'b0, lev} + MARGIN[5:0] <= {1'b0, noise}) && (lev <= FLOOR[4:0]);
+      sg = pos ? 2'b01 : 2'b11;
+      if (above && sg == d[1:0]) begin
+        sgn = sg; run = (d[5:2] == 4'd15) ? 4'd15 : d[5:2] + 4'd1;
+      end else if (above) begin
+        sgn = sg; run = 4'd1;
+      end else begin
+        sgn = 2'b00; run = 4'd0;
+      end
+      k = 6'd0;
+      if (d[10:6] != 5'd0) begin
+        k = {1'b0, d[10:6]} + 6'd1;
+        ab = AB[k*10 +: 10];
+        if (k > MAXK[5:0] || DRIFT == 0 || (ab[4:0] >= jv && ab[9:5] >= shv)) k = 6'd0;
+      end
+      if (k == 6'd0 && d[10:6] == 5'd0 && {2'b00, run} >= RUN[5:0] && DRIFT != 0) begin
+        k = K0[5:0]; run = 4'd0;
+      end
+      detect = {k[4:0], run, sgn};
+    end
+  endfunction
+  // Round half up, then drop s bits, s a variable (model: arith::round_shr).
+  function automatic signed [TKW-1:0] rsv(input signed [TKW-1:0] x, input [5:0] s);
+    rsv = (s == 6'd0) ? x : ((x + ($signed({{(TKW - 1){1'b0}}, 1'b1}) <<< (s - 6'd1))) >>> s);
+  endfunction
+  wire signed [OFW:0] nu1 = $signed(eo1_q) - $signed(bo1_q);
+  wire signed [OFW:0] nu2 = $signed(eo2_q) - $signed(bo2_q);
+  wire signed [OFW:0] de1 = $signed(eo1_q) - $signed(wo1_q);
+  wire signed [OFW:0] de2 = $signed(eo2_q) - $signed(wo2_q);
+  wire [DetW-1:0] dn1 = detect(bdet1_q, e1lvl_q, de1 > 0, nlvl_q);
+  wire [DetW-1:0] dn2 = detect(bdet2_q, e2lvl_q, de2 > 0, nlvl_q);
+  wire eng1 = dn1[10:6] != 5'd0;
+  wire eng2 = dn2[10:6] != 5'd0;
+  wire [9:0] ab1 = AB[dn1[10:6]*10 +: 10];
+  wire [9:0] ab2 = AB[dn2[10:6]*10 +: 10];
+  wire [4:0] ga1 = (ab1[9:5] < shv) ? ab1[9:5] : shv, gb1 = (ab1[4:0] < jv) ? ab1[4:0] : jv;
+  wire [4:0] ga2 = (ab2[9:5] < shv) ? ab2[9:5] : shv, gb2 = (ab2[4:0] < jv) ? ab2[4:0] : jv;
+  wire signed [TKW-1:0] nu1w = nu1, nu2w = nu2;
+  wire signed [TKW-1:0] tx1 = $signed(bo1_q) + (eng1 ? rsv(nu1w, {1'b0, ga1}) + rsv(nu1w, {1'b0, gb1} + 6'd1)
+                                                     : rsv(nu1w, {1'b0, shv}));
+  wire signed [TKW-1:0] tx2 = $signed(bo2_q) + (eng2 ? rsv(nu2w, {1'b0, ga2}) + rsv(nu2w, {1'b0, gb2} + 6'd1)
+                                                     : rsv(nu2w, {1'b0, shv}));
+  // The ramp divisions: |num| * 2^RampF / (n * 2^s), num = nu engaged, e slow.
+  wire signed [OFW:0] rn1 = eng1 ? nu1 : de1, rn2 = eng2 ? nu2 : de2;
+  wire [4:0] rs1 = eng1 ? gb1 : jv, rs2 = eng2 ? gb2 : jv;
+  wire [OFW:0] ra1 = rn1[OFW] ? -rn1 : rn1, ra2 = rn2[OFW] ? -rn2 : rn2;
+  wire signed [TKW-1:0] rq_s1 = rn1[OFW] ? -$signed({1'b0, rq}) : $signed({1'b0, rq});
+  wire signed [TKW-1:0] rq_s2 = rn2[OFW] ? -$signed({1'b0, rq}) : $signed({1'b0, rq});
+  wire signed [TKW-1:0] rv1 = vsat($signed(bv1_q) + rq_s1, DOW);
+  wire signed [TKW-1:0] rv2 = vsat($signed(bv2_q) + rq_s2, DOW);
+  wire signed [MPW:0] dmove = rshr($signed({mp[MPW-1], mp}), GS + ED);
   wire [RW+1:0] rsum = {2'b00, a1_o} + {2'b00, a2_o} + 1;
   // The running mean of the levels: m + ((8*dev - m) >>> k).
   wire signed [9:0] mdiff = $signed({2'b00, dlvl_q, 3'b000}) - $signed({2'b00, bmlv_q});
@@ -314,6 +413,9 @@ module solver #(
       done_o <= 1'b0; update_o <= 1'b0; reject_o <= 1'b0; nocov_o <= 1'b0; next_o <= G_SEED; conv_o <= 1'b0;
       o1_o <= '0; o2_o <= '0; g1_o <= '0; g2_o <= '0; t_o <= '0; t1_o <= '0; a1_o <= '0; a2_o <= '0; r_o <= '0;
       v1_o <= '0; v2_o <= '0; v3_o <= '0; v4_o <= '0; lvl_o <= '0; trk_o <= '0; mlv_o <= '0;
+      det1_o <= '0; det2_o <= '0; dx_o <= '0; dy_o <= '0;
+      bg1_q <= '0; bg2_q <= '0; bdet1_q <= '0; bdet2_q <= '0; n_q <= '0;
+      e1run_q <= 1'b0; e2run_q <= 1'b0; e1lvl_q <= '0; e2lvl_q <= '0;
       n1_q <= '0; n2_q <= '0; d_q <= '0; n7_q <= '0; n8_q <= '0; d7_q <= '0; d8_q <= '0;
       ex1_q <= '0; ey1_q <= '0; ex2_q <= '0; ey2_q <= '0; ex3_q <= '0; ey3_q <= '0; ex4_q <= '0; ey4_q <= '0;
       evld_q <= '0; nsum_q <= '0; ncnt_q <= '0;
@@ -346,6 +448,7 @@ module solver #(
           bo1_q <= b_o1_i; bo2_q <= b_o2_i; ba1_q <= b_a1_i; ba2_q <= b_a2_i;
           bv1_q <= b_v1_i; bv2_q <= b_v2_i; bv3_q <= b_v3_i; bv4_q <= b_v4_i;
           blvl_q <= b_lvl_i; btrk_q <= b_trk_i; bmlv_q <= b_mlv_i;
+          bg1_q <= b_g1_i; bg2_q <= b_g2_i; bdet1_q <= b_det1_i; bdet2_q <= b_det2_i; n_q <= n_i;
           gear_q <= gear_i; cov_q <= covered_i; fail_q <= 1'b0;
           st_q <= S_CHECK;
         end
@@ -537,8 +640,12 @@ module solver #(
               da1_q <= {{(DVW - RW){1'b0}}, (ea1_q >= wa1_q) ? ea1_q - wa1_q : wa1_q - ea1_q} << 1;
               da2_q <= {{(DVW - RW){1'b0}}, (ea2_q >= wa2_q) ? ea2_q - wa2_q : wa2_q - ea2_q} << 1;
               drun_q <= 1'b1;
+              e1run_q <= 1'b1;
+              e2run_q <= 1'b1;
               nrun_q <= (ncnt_q != '0);
               dlvl_q <= 5'd0;
+              e1lvl_q <= 5'd0;
+              e2lvl_q <= 5'd0;
               nlvl_q <= (ncnt_q == '0) ? 5'd31 : 5'd0;
               k_q <= 6'd1;
               st_q <= S_LVL;
@@ -551,6 +658,10 @@ module solver #(
               && da1_q <= {{(DVW - RW - 1){1'b0}}, wr_q, 1'b0} && da2_q <= {{(DVW - RW - 1){1'b0}}, wr_q, 1'b0})
             dlvl_q <= k_q[4:0];
           else drun_q <= 1'b0;
+          if (e1run_q && d2a_q <= lim_q) e1lvl_q <= k_q[4:0];
+          else e1run_q <= 1'b0;
+          if (e2run_q && d2b_q <= lim_q) e2lvl_q <= k_q[4:0];
+          else e2run_q <= 1'b0;
           if (nrun_q && {{(NRW - NSW){1'b0}}, nsum_q} <= nr_q) nlvl_q <= k_q[4:0];
           else nrun_q <= 1'b0;
           lim_q <= lim_q >> 2;
@@ -567,18 +678,48 @@ module solver #(
           end else begin
             use_q <= use_whole ? 2'd0 : 2'd1;
             next_o <= use_whole ? G_REFINE : G_TRACK;
+            v1_o <= '0; v2_o <= '0;
             if (use_whole) begin
               o1_o <= eo1_q; o2_o <= eo2_q; a1_o <= ea1_q; a2_o <= ea2_q;
-              v1_o <= '0; v2_o <= '0; v3_o <= '0; v4_o <= '0;
+              v3_o <= '0; v4_o <= '0; det1_o <= '0; det2_o <= '0;
             end else begin
               o1_o <= sat_o($signed({{(MPW + 1 - TKW){tx1[TKW-1]}}, tx1}));
               o2_o <= sat_o($signed({{(MPW + 1 - TKW){tx2[TKW-1]}}, tx2}));
               a1_o <= sat_r($signed({{(MPW + 1 - TKW){tx3[TKW-1]}}, tx3}));
               a2_o <= sat_r($signed({{(MPW + 1 - TKW){tx4[TKW-1]}}, tx4}));
-              v1_o <= nv1[DOW-1:0]; v2_o <= nv2[DOW-1:0]; v3_o <= nv3[DAW-1:0]; v4_o <= nv4[DAW-1:0];
+              v3_o <= nv3[DAW-1:0]; v4_o <= nv4[DAW-1:0];
+              det1_o <= dn1; det2_o <= dn2;
             end
-            st_q <= S_R;
+            k_q <= 6'd0;
+            st_q <= S_DLT;
           end
+        end
+        // The anchor move, then (tracking with a drift loop) the ramps.
+        S_DLT: begin
+          k_q <= k_q + 6'd1;
+          case (k_q)
+            6'd0: dx_o <= dmove[PW-1:0];
+            default: begin
+              dy_o <= dmove[PW-1:0];
+              if (use_q == 2'd1 && DRIFT != 0) begin
+                dv_num <= {{(NW - OFW - 1){1'b0}}, ra1} << (RampF + 1);
+                dv_den <= {{(DW - 9){1'b0}}, n_q} << rs1;
+                divide(DOW[6:0], S_RP1);
+              end else begin
+                st_q <= S_R;
+              end
+            end
+          endcase
+        end
+        S_RP1: begin
+          v1_o <= rv1[DOW-1:0];
+          dv_num <= {{(NW - OFW - 1){1'b0}}, ra2} << (RampF + 1);
+          dv_den <= {{(DW - 9){1'b0}}, n_q} << rs2;
+          divide(DOW[6:0], S_RP2);
+        end
+        S_RP2: begin
+          v2_o <= rv2[DOW-1:0];
+          st_q <= S_R;
         end
         S_R: begin
           r_o <= rsum[RW:1];

@@ -188,5 +188,32 @@ pub fn header(cfg: &PipelineConfig) -> String {
     let _ = writeln!(s, "    endcase");
     let _ = writeln!(s, "  end");
     let _ = writeln!(s, "endfunction");
+    drift_rules(&mut s);
     s
+}
+
+/// The drift detector's constants and the α-β shift table
+/// ([`crate::online::drift`]).
+fn drift_rules(s: &mut String) {
+    use crate::online::drift::{ab_shifts, FLOOR, K0, MARGIN, MAX_K, RUN};
+    let p = |s: &mut String, name: &str, v: u32, what: &str| {
+        let _ = writeln!(s, "localparam integer {name} = {v};  // {what}");
+    };
+    p(s, "RampFrac", RAMP_FRAC, "ramp and offset fraction bits");
+    p(s, "DetectW", 11, "detector state: k [10:6], run [5:2], sign [1:0] (01 +, 11 -, 00 none)");
+    p(s, "DetectMargin", MARGIN, "levels below the noise level that count");
+    p(s, "DetectFloor", FLOOR, "largest deviation level that counts");
+    p(s, "DetectRun", RUN, "windows in a row that engage");
+    p(s, "DetectK0", K0, "k at engagement");
+    p(s, "DetectMaxK", MAX_K, "largest k");
+    let _ = writeln!(s, "// The alpha-beta gains 2^-a, 2^-b after k windows (drift::ab_shifts): {{a, b}}, 5 bits each.");
+    let _ = writeln!(s, "function automatic [9:0] ab_shifts(input [5:0] k);");
+    let _ = writeln!(s, "  case (k)");
+    for k in 1..=MAX_K + 1 {
+        let (a, b) = ab_shifts(k);
+        let _ = writeln!(s, "    6'd{k}: ab_shifts = {{5'd{a}, 5'd{b}}};");
+    }
+    let _ = writeln!(s, "    default: ab_shifts = {{5'd31, 5'd31}};");
+    let _ = writeln!(s, "  endcase");
+    let _ = writeln!(s, "endfunction");
 }
