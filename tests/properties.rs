@@ -109,20 +109,27 @@ proptest! {
     }
 }
 
-/// A converged calibrator keeps its factors exactly through a stand-still.
+/// A converged calibrator keeps its factors exactly through a stand-still
+/// once the window that saw no rotation is rejected (HOLD): the offsets'
+/// ramps extrapolate a drift only while windows are accepted.
 #[test]
 fn stand_still_after_convergence_keeps_factors() {
     let mut s = SensorSpec::simple(2e-3, -1e-3, 68e-3, 60e-3, 1997.0, 1e6, 0);
     s.noise_rms_v = 20e-6;
     s.rotation = vec![Segment::Constant { speed_hz: 1997.0, duration_s: 0.2 }, Segment::Hold { duration_s: 0.1 }];
     let tr = s.simulate().unwrap().trace;
-    let mut cal = Calibrator::new(CalibratorConfig::default()).unwrap();
+    let cfg = CalibratorConfig::default();
+    let tick = cfg.window_len as usize;
+    let limit = 200_000 + (cfg.max_window_ticks as usize + 2) * tick;
+    let mut cal = Calibrator::new(cfg).unwrap();
     let mut before: Option<Factors> = None;
     for (i, (&a, &b)) in tr.vout1.iter().zip(&tr.vout2).enumerate() {
         let o = cal.step(a, b);
-        // The last window with rotation closes at the first tick after the
-        // hold starts; its result lands one tick later. From then on nothing moves.
-        if i == 200_000 + 2 * 1024 + 1024 {
+        // The first window without rotation is rejected at most
+        // max_window_ticks + 2 ticks into the hold; from then on nothing moves.
+        if before.is_none() && o.status & status::HOLD != 0 {
+            assert!(i > 200_000, "HOLD at sample {i} before the stand-still");
+            assert!(i <= limit, "no HOLD within a window of the stand-still (sample {i})");
             before = Some(cal.factors());
         }
         if let Some(f) = before {

@@ -42,8 +42,8 @@ fn codes(cfg: &amrcomp_model::fxp::PipelineConfig, p: &Case) -> Vec<(i64, i64)> 
         }),
         rotation: vec![
             Segment::Constant { speed_hz: p.speed, duration_s: p.len as f64 * 0.4e-6 },
-            Segment::Hold { duration_s: p.len as f64 * 0.1e-6 },
-            Segment::Ramp { from_hz: p.speed, to_hz: -p.speed, duration_s: p.len as f64 * 0.5e-6 },
+            Segment::Hold { duration_s: p.len as f64 * p.hold * 1e-6 },
+            Segment::Ramp { from_hz: p.speed, to_hz: -p.speed, duration_s: p.len as f64 * (0.6 - p.hold) * 1e-6 },
         ],
         adc: None,
     };
@@ -66,6 +66,8 @@ struct Case {
     len: usize,
     gaps: u8,
     reset_at: Option<usize>,
+    /// Fraction of the trace the rotor stands still after the first 40 %.
+    hold: f64,
 }
 
 fn case() -> impl Strategy<Value = Case> {
@@ -95,6 +97,7 @@ fn case() -> impl Strategy<Value = Case> {
             len,
             gaps,
             reset_at,
+            hold: 0.1,
         })
 }
 
@@ -191,6 +194,7 @@ fn reacquisition_after_a_step_matches() {
         len: 60_000,
         gaps: 3,
         reset_at: None,
+        hold: 0.1,
     };
     for name in configs() {
         let (n, acq) = compare(name, &c).unwrap_or_else(|e| panic!("{e}"));
@@ -260,7 +264,35 @@ fn solver_fits_the_shortest_tick() {
         len: 60_000,
         gaps: 0,
         reset_at: None,
+        hold: 0.1,
     };
     let (n, acq) = compare("tight", &c).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!((n, acq), (c.len, 2));
+}
+
+/// A long stand-still while tracking a drift: every configuration's window
+/// is rejected for lack of coverage (HOLD), the offsets' ramps stop, and
+/// the RTL follows the model through the hold and the restart of rotation.
+#[test]
+fn stand_still_stops_the_ramps() {
+    let c = Case {
+        o1: 1.0e-3,
+        o2: 2.0e-3,
+        a1: 0.06,
+        ratio: 1.15,
+        noise: 5e-6,
+        seed: 3,
+        speed: 2300.0,
+        start: 120.0,
+        drift: 3e-4,
+        step: false,
+        len: 180_000,
+        gaps: 1,
+        reset_at: None,
+        hold: 0.45,
+    };
+    for name in configs() {
+        let (n, _) = compare(name, &c).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(n, c.len);
+    }
 }

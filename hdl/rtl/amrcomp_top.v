@@ -67,7 +67,7 @@ module amrcomp_top (
   wire saturated = (x == CODE_MAX) || (x == CODE_MIN) || (y == CODE_MAX) || (y == CODE_MIN);
 
   // Control.
-  wire covered, handover, swap, restart, clear, tick;
+  wire covered, handover, swap, restart, clear, tick, hold;
   wire [8:0] win_ticks;
   wire [1:0] gear;
   wire [StatusW-1:0] seq_status;
@@ -76,7 +76,7 @@ module amrcomp_top (
   sequencer #(.CW(CountW), .WINDOW(WindowLen), .MAXTICKS(MaxWindowTicks), .SW(StatusW), .COARSE(Coarse[0])) u_seq (
     .clk_i, .rst_ni, .en_i(fire), .covered_i(covered), .sol_done_i(sol_done), .sol_update_i(sol_update),
     .sol_reject_i(sol_reject), .sol_nocov_i(sol_nocov), .sol_next_i(sol_next), .sol_conv_i(sol_conv),
-    .solve_o(handover), .swap_o(swap), .restart_o(restart), .clear_o(clear), .tick_o(tick),
+    .solve_o(handover), .swap_o(swap), .restart_o(restart), .clear_o(clear), .tick_o(tick), .hold_o(hold),
     .win_ticks_o(win_ticks), .gear_o(gear),
     .status_o(seq_status)
   );
@@ -93,7 +93,7 @@ module amrcomp_top (
   wire [DetectW-1:0] n_det1, n_det2, a_det1, a_det2;
   factor_regs #(.OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .DOW(DriftOW), .DAW(DriftAW), .RampF(RampFrac),
                 .DetW(DetectW), .INIT_G(InitG), .INIT_T(InitT), .INIT_R(InitR)) u_fac (
-    .clk_i, .rst_ni, .swap_i(swap), .tick_i(tick), .new_det1_i(n_det1), .new_det2_i(n_det2),
+    .clk_i, .rst_ni, .swap_i(swap), .tick_i(tick && !hold), .new_det1_i(n_det1), .new_det2_i(n_det2),
     .act_det1_o(a_det1), .act_det2_o(a_det2),
     .new_o1_i(n_o1), .new_o2_i(n_o2), .new_g1_i(n_g1), .new_g2_i(n_g2), .new_t_i(n_t), .new_t1_i(n_t1),
     .new_a1_i(n_a1), .new_a2_i(n_a2), .new_r_i(n_r), .new_v1_i(n_v1), .new_v2_i(n_v2), .new_v3_i(n_v3),

@@ -3,7 +3,8 @@
 // nine factor registers, the four drift-loop accumulators, the deviation
 // level of the estimate they came from, the count of tracking updates and
 // the running mean of the levels, the offsets' drift detectors. At a tick
-// (tick_i, after the swap if any) the offsets move by their ramps v1, v2
+// without HOLD (tick_i, after the swap if any) the offsets move by their
+// ramps v1, v2
 // (model: fxp::FxCalibrator::step): {o, frac} + v saturated to OFW + RampF
 // bits, frac the offsets' RampF fraction bits (0 after a swap). act_* is
 // the set that sample uses; *_q are the registers before it.
@@ -94,8 +95,10 @@ module factor_regs #(
         lvl_q <= new_lvl_i; trk_q <= new_trk_i; mlv_q <= new_mlv_i;
         det1_q <= new_det1_i; det2_q <= new_det2_i;
       end
-      if (tick_i) begin
-        o1_q <= act_o1_o; o2_q <= act_o2_o; f1_q <= ext1[RampF-1:0]; f2_q <= ext2[RampF-1:0];
+      if (swap_i || tick_i) begin
+        o1_q <= act_o1_o; o2_q <= act_o2_o;
+        f1_q <= tick_i ? ext1[RampF-1:0] : {RampF{1'b0}};
+        f2_q <= tick_i ? ext2[RampF-1:0] : {RampF{1'b0}};
       end
     end
   end

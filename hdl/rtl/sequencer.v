@@ -7,7 +7,8 @@
 // re-acquisition keeps the factors and sets the gear to Seed; a rejection
 // sets HOLD and its reason. solve_o hands the closing window to the solver
 // unless the swap restarts, with the ticks the window spans (win_ticks_o).
-// tick_o marks the sample at a tick boundary (the offsets' ramp steps).
+// tick_o marks the sample at a tick boundary (the offsets' ramp steps
+// unless hold_o: the last window was rejected).
 // status_o is this sample's status before its own SATURATED/WEAK flags.
 `default_nettype none
 module sequencer #(
@@ -32,6 +33,7 @@ module sequencer #(
   output wire          restart_o,     // acquisition swap: anchors emptied, window dropped
   output wire          clear_o,       // the window's sums, extremes and noise sums restart
   output wire          tick_o,        // the sample starts a tick
+  output wire          hold_o,        // HOLD after this sample's outcome (the ramps stop)
   output wire [8:0]    win_ticks_o,   // ticks of the window closing now
   output wire [1:0]    gear_o,        // the gear the handed-over window is solved in
   output wire [SW-1:0] status_o
@@ -82,6 +84,7 @@ module sequencer #(
     end
   end
   assign status_o = en_i ? state_d : state_q;
+  assign hold_o = state_d[B_HOLD];
 
   localparam [SW-1:0] RESET_STATE = ({{(SW - 1){1'b0}}, 1'b1} << B_INIT) | ({{(SW - 1){1'b0}}, 1'b1} << B_ACQ)
                                   | ({{(SW - 1){1'b0}}, COARSE} << B_COARSE);

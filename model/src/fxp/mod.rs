@@ -204,9 +204,10 @@ impl FxCalibrator {
                 self.regs.clear();
                 self.last_used = None;
             }
-            // The ramp: (o·2^16 + frac) + r, saturated to offset + 16 bits.
+            // The ramp (unless HOLD): (o·2^16 + frac) + r, saturated to offset + 16 bits.
             let st = &mut self.state;
-            for (i, o) in [&mut st.f.offset1, &mut st.f.offset2].into_iter().enumerate() {
+            let ramping = !self.seq.holding();
+            for (i, o) in [&mut st.f.offset1, &mut st.f.offset2].into_iter().enumerate().filter(|_| ramping) {
                 let ext = ((*o as i128) << RAMP_FRAC) + st.frac[i] as i128 + st.drift[i] as i128;
                 let ext = sat_s(ext, self.f.offset + RAMP_FRAC).0;
                 *o = (ext >> RAMP_FRAC) as i64;

@@ -23,7 +23,10 @@
 //!       times the old gains, so that they stay on the plane in force; on
 //!       rejection the factors are kept and [`status::HOLD`] is set with
 //!       its reason;
-//!    3. the offsets move by their per-tick ramp ([`drift`]);
+//!    3. the offsets move by their per-tick ramp ([`drift`]), unless
+//!       [`status::HOLD`] is set: the ramp extrapolates a drift only while
+//!       the windows are accepted, so a stand-still or degenerate input
+//!       freezes the offsets one window after the last accepted one;
 //!    4. if a window closed in step 1.1, the solver starts on it (smoothing
 //!       towards its estimate from the factors just made active) and will
 //!       finish by the next tick: the solver always has one whole tick;
@@ -355,9 +358,9 @@ impl Calibrator {
                 self.regs.clear();
                 self.last_used = None;
             }
-            // 1.3: the offsets' ramp.
+            // 1.3: the offsets' ramp, unless HOLD (a rejected window).
             let ramp = [self.state.drift[0], self.state.drift[1]];
-            if ramp != [0.0; 2] {
+            if ramp != [0.0; 2] && !self.seq.holding() {
                 self.state.f.offset1_v += ramp[0];
                 self.state.f.offset2_v += ramp[1];
                 self.active = ActiveFactors::new(self.state.f);

@@ -186,6 +186,12 @@ impl<F: Copy> Sequencer<F> {
         self.gear
     }
 
+    /// HOLD is set (after this tick's outcome): the last window was
+    /// rejected, so the offsets' ramps stop until one is accepted.
+    pub fn holding(&self) -> bool {
+        self.state & status::HOLD != 0
+    }
+
     #[inline]
     /// Ends the sample: its status word, given its own flags
     /// ([`status::SATURATED`], [`status::WEAK`]).
