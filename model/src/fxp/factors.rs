@@ -55,7 +55,15 @@ pub struct FxState {
 impl FxState {
     /// The state after reset: `f`, no drift, level 0.
     pub fn initial(f: FxFactors) -> Self {
-        FxState { f, drift: [0; 4], frac: [0; 2], detect: [Detector::default(); 2], level: 0, tracked: 0, mean_level: 0 }
+        FxState {
+            f,
+            drift: [0; 4],
+            frac: [0; 2],
+            detect: [Detector::default(); 2],
+            level: 0,
+            tracked: 0,
+            mean_level: 0,
+        }
     }
 }
 

@@ -206,7 +206,8 @@ fn drift_rules(s: &mut String) {
     p(s, "DetectRun", RUN, "windows in a row that engage");
     p(s, "DetectK0", K0, "k at engagement");
     p(s, "DetectMaxK", MAX_K, "largest k");
-    let _ = writeln!(s, "// The alpha-beta gains 2^-a, 2^-b after k windows (drift::ab_shifts): {{a, b}}, 5 bits each.");
+    let _ =
+        writeln!(s, "// The alpha-beta gains 2^-a, 2^-b after k windows (drift::ab_shifts): {{a, b}}, 5 bits each.");
     let _ = writeln!(s, "function automatic [9:0] ab_shifts(input [5:0] k);");
     let _ = writeln!(s, "  case (k)");
     for k in 1..=MAX_K + 1 {

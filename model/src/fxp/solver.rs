@@ -52,8 +52,8 @@ use super::factors::{FxFactors, FxState};
 use super::levels::{deviation_level, noise_level, offset_level};
 use super::noise::FxNoiseMeter;
 use super::sqrt::isqrt;
-use crate::online::extremes::Extremes;
 use crate::online::drift::{Detector, Shifts, RAMP_FRAC};
+use crate::online::extremes::Extremes;
 use crate::online::gears::{self, Use};
 use crate::online::sequencer::{Gear, Reject, Solution};
 

@@ -170,8 +170,14 @@ pub fn solve(win: &Window, w: &FactorState, b: &FactorState, gear: Gear, p: &Sol
     let tracking = u == Use::Track;
     let mean_level =
         if tracking { gears::mean_level(b.mean_level, dev, p.gears.smoothing_shift, b.tracked) } else { 0 };
-    let state =
-        FactorState { f, drift, detect, mean_level, level: dev, tracked: if tracking { (b.tracked + 1).min(255) } else { 0 } };
+    let state = FactorState {
+        f,
+        drift,
+        detect,
+        mean_level,
+        level: dev,
+        tracked: if tracking { (b.tracked + 1).min(255) } else { 0 },
+    };
     let need = p.gears.conv_tol_log2.min(noise);
     let converged = tracking && mean_level >= 8 * need;
     Ok(Solution { update: Some(state), next: gears::next_gear(gear, u), converged })
