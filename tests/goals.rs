@@ -57,11 +57,11 @@ proptest! {
     }
 
     /// Goal 3: a linear offset drift of 1 mV per 80 000 samples on a noisy
-    /// sensor (10–20 µV rms) at 400 to 800 samples a cycle: the second half
-    /// within 1.2× the oracle (docs/online-calibrator.md has the tracking
-    /// error against drift rate and speed beyond that).
+    /// sensor (10–20 µV rms) at 400 to 4000 samples a cycle: the second
+    /// half within 1.2× the oracle (docs/online-calibrator.md has the
+    /// tracking error against drift rate and speed).
     #[test]
-    fn linear_drift_is_followed(noise in 10e-6f64..20e-6, spc in 400.0f64..800.0, seed: u64, e in engine()) {
+    fn linear_drift_is_followed(noise in 10e-6f64..20e-6, spc in 400.0f64..4000.0, seed: u64, e in engine()) {
         let c = PipelineConfig::default();
         let s = goals::run_and_score(&goals::drifting(1e-3, noise, spc, 80_000, seed), &c, e).unwrap();
         prop_assert!(s.half_ratio() <= 1.2, "{e:?}: second half {:.3}× the oracle", s.half_ratio());

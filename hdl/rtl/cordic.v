@@ -83,42 +83,30 @@ module cordic #(
   wire signed [ZW:0] zr = ({z_d[ZW-1], z_d} + Half) >>> Guard;
   assign theta_o = zr[AngleW-1:0];
 
-  generate
-    if (Folded != 0) begin : g_folded
-      wire last = idx_q + PerClock[IdxW-1:0] >= Iter[IdxW-1:0];
-      assign done_o = busy_q && last;
-      always @(posedge clk_i or negedge rst_ni) begin
-        if (!rst_ni) begin
-          busy_q <= 1'b0;
-          idx_q <= {IdxW{1'b0}};
-          x_q <= {XyW{1'b0}};
-          y_q <= {XyW{1'b0}};
-          z_q <= {ZW{1'b0}};
-        end else if (busy_q) begin
-          busy_q <= !last;
-          idx_q <= idx_q + PerClock[IdxW-1:0];
-          x_q <= x_d;
-          y_q <= y_d;
-          z_q <= z_d;
-        end else if (start_i) begin
-          busy_q <= 1'b1;
-          idx_q <= {IdxW{1'b0}};
-          x_q <= x0;
-          y_q <= y0;
-          z_q <= z0;
-        end
-      end
-    end else begin : g_comb
-      assign done_o = start_i;
-      wire unused_clk = clk_i ^ rst_ni ^ busy_q;  // no registers when combinational
-      always @* begin
-        busy_q = 1'b0;
-        idx_q = {IdxW{1'b0}};
-        x_q = {XyW{1'b0}};
-        y_q = {XyW{1'b0}};
-        z_q = {ZW{1'b0}};
-      end
+  // Folded: the x/y/z registers, loaded by start_i and stepped while busy.
+  // Not folded, they are never loaded (constant, removed by synthesis).
+  wire last = idx_q + PerClock[IdxW-1:0] >= Iter[IdxW-1:0];
+  assign done_o = (Folded != 0) ? busy_q && last : start_i;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      busy_q <= 1'b0;
+      idx_q <= {IdxW{1'b0}};
+      x_q <= {XyW{1'b0}};
+      y_q <= {XyW{1'b0}};
+      z_q <= {ZW{1'b0}};
+    end else if (Folded != 0 && busy_q) begin
+      busy_q <= !last;
+      idx_q <= idx_q + PerClock[IdxW-1:0];
+      x_q <= x_d;
+      y_q <= y_d;
+      z_q <= z_d;
+    end else if (Folded != 0 && start_i) begin
+      busy_q <= 1'b1;
+      idx_q <= {IdxW{1'b0}};
+      x_q <= x0;
+      y_q <= y0;
+      z_q <= z0;
     end
-  endgenerate
+  end
 endmodule
 `default_nettype wire
