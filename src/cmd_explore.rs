@@ -352,9 +352,13 @@ pub(crate) fn eval_set(ev: &Evaluation, sweep: &Path, samples: usize, reseed: u6
     Ok(set)
 }
 
-/// Points not dominated in (error, LUT4): indices into `rows`.
-fn pareto(rows: &[Row], metric: Metric) -> Vec<usize> {
-    let key = |r: &Row| r.cost.map(|c| (metric.of(&r.acc), c.lut4));
+/// An area measure of a cost (LUT4, transistors).
+type Area = fn(&crate::cost::Cost) -> u64;
+
+/// Points not dominated in (error, area): indices into `rows`; `area` is
+/// LUT4 for the iCE40 front, transistors for the ASIC one.
+fn pareto(rows: &[Row], metric: Metric, area: Area) -> Vec<usize> {
+    let key = |r: &Row| r.cost.map(|c| (metric.of(&r.acc), area(&c)));
     (0..rows.len())
         .filter(|&i| {
             let Some((e, l)) = key(&rows[i]) else { return false };
@@ -396,7 +400,11 @@ fn write_outputs(
         let _ = write!(s, ",{}", r.config_hash);
         match r.cost {
             Some(c) => {
-                let _ = write!(s, ",{},{},{},{},{},", c.cells, c.lut4, c.carry, c.ff, c.dsp);
+                let _ = write!(
+                    s,
+                    ",{},{},{},{},{},{},{},",
+                    c.cells, c.lut4, c.carry, c.ff, c.dsp, c.transistors, c.asic_ge
+                );
                 if let Some(f) = r.fmax_mhz {
                     let _ = write!(s, "{f:.2}");
                 }
@@ -407,13 +415,13 @@ fn write_outputs(
                 let _ = write!(s, ",{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
             }
             None => {
-                let _ = write!(s, ",,,,,,,,{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
+                let _ = write!(s, ",,,,,,,,,,{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
             }
         }
         s
     };
     let header = format!(
-        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,settle_cycles,unsettled,config_hash,cells,lut4,carry,ff,dsp,fmax_mhz,sta_bound_mhz,cost_note",
+        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,settle_cycles,unsettled,config_hash,cells,lut4,carry,ff,dsp,transistors,asic_ge,fmax_mhz,sta_bound_mhz,cost_note",
         names.join(",")
     );
     let csv = std::iter::once(header.clone()).chain(rows.iter().map(line)).collect::<Vec<_>>().join("\n") + "\n";
@@ -422,20 +430,31 @@ fn write_outputs(
         &serde_json::json!({ "points": rows, "rejected": rejected.iter().map(|(p, e)| serde_json::json!({"fields": p, "reason": e})).collect::<Vec<_>>() }),
     )?;
     trace_io::write_atomically(&out.join("results.json"), |w| w.write_all(json.as_bytes()))?;
-    let front = pareto(rows, metric);
-    let pcsv =
-        std::iter::once(header).chain(front.iter().map(|&i| line(&rows[i]))).collect::<Vec<_>>().join("\n") + "\n";
-    trace_io::write_atomically(&out.join("pareto.csv"), |w| w.write_all(pcsv.as_bytes()))?;
-    crate::plots::pareto_svg(
-        &out.join("pareto.svg"),
-        &rows.iter().filter_map(|r| r.cost.map(|c| (c.lut4 as f64, metric.of(&r.acc)))).collect::<Vec<_>>(),
-        &front
-            .iter()
-            .filter_map(|&i| rows[i].cost.map(|c| (c.lut4 as f64, metric.of(&rows[i].acc))))
-            .collect::<Vec<_>>(),
-        0.0017,
-        metric == Metric::Excess,
-    )?;
+    let front = pareto(rows, metric, |c| c.lut4);
+    let fronts: [(&str, &str, Area, &[usize]); 2] = [
+        ("pareto", "iCE40 LUT4 (synth_ice40 -dsp)", |c| c.lut4, &front),
+        (
+            "pareto_asic",
+            "NAND2 equivalents (generic synth, stat -tech cmos)",
+            |c| c.asic_ge,
+            &pareto(rows, metric, |c| c.asic_ge),
+        ),
+    ];
+    for (name, axis, area, front) in fronts {
+        let pcsv =
+            std::iter::once(header.clone()).chain(front.iter().map(|&i| line(&rows[i]))).collect::<Vec<_>>().join("\n")
+                + "\n";
+        trace_io::write_atomically(&out.join(format!("{name}.csv")), |w| w.write_all(pcsv.as_bytes()))?;
+        let point = |r: &Row| r.cost.map(|c| (area(&c) as f64, metric.of(&r.acc)));
+        crate::plots::pareto_svg(
+            &out.join(format!("{name}.svg")),
+            axis,
+            &rows.iter().filter_map(point).collect::<Vec<_>>(),
+            &front.iter().filter_map(|&i| point(&rows[i])).collect::<Vec<_>>(),
+            0.0017,
+            metric == Metric::Excess,
+        )?;
+    }
     let mut md = String::new();
     let _ = writeln!(
         md,

@@ -1,7 +1,9 @@
-//! Silicon cost of a configuration from Yosys: generic `synth` cell count and
-//! `synth_ice40 -dsp` LUT4, carry, flip-flop and DSP counts, cached by the
-//! hash of the generated header and the RTL sources, so a rerun costs
-//! nothing.
+//! Silicon cost of a configuration from Yosys: generic `synth` cell count,
+//! `synth_ice40 -dsp` LUT4, carry, flip-flop and DSP counts, and an ASIC
+//! figure from the same generic netlist (Yosys's `stat -tech cmos`
+//! transistor estimate of its gates, and NAND2 equivalents with the
+//! flip-flops, which that estimate leaves out), cached by the hash of the
+//! generated header and the RTL sources, so a rerun costs nothing.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -19,7 +21,17 @@ pub struct Cost {
     pub carry: u64,
     pub ff: u64,
     pub dsp: u64,
+    /// `stat -tech cmos` of the generic `synth` netlist: CMOS transistors
+    /// of its gates (multipliers as gates; flip-flops not counted).
+    pub transistors: u64,
+    /// NAND2 equivalents: `⌈transistors / 4⌉ + FF_GE ·` the generic
+    /// netlist's flip-flops: a technology-independent relative ASIC area.
+    pub asic_ge: u64,
 }
+
+/// NAND2 equivalents of one flip-flop with asynchronous reset in
+/// [`Cost::asic_ge`] (standard-cell DFFs with reset are about 5.5–7).
+pub const FF_GE: u64 = 6;
 
 /// The program to run for an EDA tool: `name`, or the value of
 /// `AMRCOMP_<NAME>` (upper case, `-` as `_`) when set, e.g.
@@ -107,9 +119,9 @@ pub fn cost(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Cost> {
     std::fs::create_dir_all(&dir).with_context(|| format!("{}: cannot create", dir.display()))?;
     std::fs::write(dir.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(cfg))?;
     let read = read_command(&dir)?;
-    let run = |script: &str, stat: &str| -> anyhow::Result<String> {
+    let run = |script: &str, stat: &str, opts: &str| -> anyhow::Result<String> {
         let out = Command::new(tool("yosys"))
-            .args(["-q", "-p", &format!("{read}; {script}; tee -q -o {} stat", dir.join(stat).display())])
+            .args(["-q", "-p", &format!("{read}; {script}; tee -q -o {} stat {opts}", dir.join(stat).display())])
             .output()
             .context("running yosys")?;
         if !out.status.success() {
@@ -117,9 +129,20 @@ pub fn cost(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Cost> {
         }
         Ok(std::fs::read_to_string(dir.join(stat))?)
     };
-    let generic = run("synth -top amrcomp_top", "generic.stat")?;
-    let ice =
-        run(&format!("synth_ice40 -dsp -top amrcomp_top -json {}", dir.join("ice40.json").display()), "ice40.stat")?;
+    let generic = run("synth -top amrcomp_top", "generic.stat", "-tech cmos")?;
+    let ice = run(
+        &format!("synth_ice40 -dsp -top amrcomp_top -json {}", dir.join("ice40.json").display()),
+        "ice40.stat",
+        "",
+    )?;
+    // The last section of a hierarchical stat is the whole design's.
+    let whole = generic.rsplit("=== design hierarchy ===").next().unwrap_or(&generic);
+    let transistors = whole
+        .lines()
+        .filter(|l| l.contains("Estimated number of transistors:"))
+        .find_map(|l| l.split_whitespace().next_back().and_then(|n| n.trim_end_matches('+').parse::<u64>().ok()))
+        .context("yosys stat -tech cmos printed no transistor estimate")?;
+    let flops = count(whole, "$_DFF") + count(whole, "$_SDFF") + count(whole, "$_ALDFF") + count(whole, "$_DLATCH");
     // The last "Number of cells" is the whole hierarchy's.
     let cells = generic
         .lines()
@@ -133,6 +156,8 @@ pub fn cost(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Cost> {
         carry: count(&ice, "SB_CARRY"),
         ff: count(&ice, "SB_DFF"),
         dsp: count(&ice, "SB_MAC16"),
+        transistors,
+        asic_ge: transistors.div_ceil(4) + FF_GE * flops,
     };
     std::fs::write(&file, serde_json::to_string(&c)?)?;
     Ok(c)

@@ -86,12 +86,14 @@ pub fn lissajous_svg(path: &Path, l: &Lissajous) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Pareto plot: max error against LUT4, the front marked, a reference line.
+/// Pareto plot: max error against an area (`axis`: "iCE40 LUT4 (…)" or
+/// "NAND2 equivalents (…)"), the front marked, a reference line.
 ///
 /// # Errors
 /// Drawing or writing failures.
 pub fn pareto_svg(
     path: &Path,
+    axis: &str,
     all: &[(f64, f64)],
     front: &[(f64, f64)],
     reference_deg: f64,
@@ -107,7 +109,7 @@ pub fn pareto_svg(
     let ymax = all.iter().map(|p| p.1).filter(|e| e.is_finite()).fold(reference_deg, f64::max) * 1.5;
     let ymin = all.iter().map(|p| p.1).filter(|e| *e > 0.0).fold(reference_deg, f64::min) * 0.7;
     let mut chart = ChartBuilder::on(&root)
-        .caption(format!("{what} against iCE40 LUT4 (synth_ice40 -dsp)"), ("sans-serif", 18))
+        .caption(format!("{what} against {axis}"), ("sans-serif", 18))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(70)
@@ -115,7 +117,7 @@ pub fn pareto_svg(
         .map_err(|e| err(e, path))?;
     chart
         .configure_mesh()
-        .x_desc("LUT4")
+        .x_desc(axis.split(" (").next().unwrap_or(axis))
         .y_desc(if excess { "max excess error (deg)" } else { "max error (deg)" })
         .x_label_formatter(&|x| format!("{x:.0}"))
         .draw()

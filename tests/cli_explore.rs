@@ -22,7 +22,9 @@ fn sweep_writes_every_output_and_lists_rejected_points() {
     let out = dir.path().join("x");
     let o = amrcomp(&["explore", "--sweep", &s, "--out", out.to_str().unwrap(), "--no-synth"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    for f in ["results.csv", "results.json", "pareto.csv", "pareto.svg", "report.md"] {
+    for f in
+        ["results.csv", "results.json", "pareto.csv", "pareto.svg", "pareto_asic.csv", "pareto_asic.svg", "report.md"]
+    {
         assert!(out.join(f).exists(), "{f}");
     }
     let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
@@ -83,7 +85,11 @@ fn missing_tools_leave_the_accuracy_sweep_running_and_say_why() {
     std::fs::create_dir_all(&cache).unwrap();
     for p in v["points"].as_array().unwrap() {
         let key = p["config_hash"].as_str().unwrap();
-        std::fs::write(cache.join(format!("{key}.json")), r#"{"cells":10,"lut4":7,"carry":3,"ff":2,"dsp":1}"#).unwrap();
+        std::fs::write(
+            cache.join(format!("{key}.json")),
+            r#"{"cells":10,"lut4":7,"carry":3,"ff":2,"dsp":1,"transistors":40,"asic_ge":22}"#,
+        )
+        .unwrap();
     }
     let o = amrcomp_env(
         &["explore", "--sweep", &s, "--out", out.to_str().unwrap(), "--fmax", "--cache", cache.to_str().unwrap()],
@@ -92,7 +98,7 @@ fn missing_tools_leave_the_accuracy_sweep_running_and_say_why() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
     for l in csv.lines().skip(1) {
-        assert!(l.contains(",10,7,3,2,1,,,fmax: /nonexistent/nextpnr-ice40 not found"), "{l}");
+        assert!(l.contains(",10,7,3,2,1,40,22,,,fmax: /nonexistent/nextpnr-ice40 not found"), "{l}");
         assert!(l.contains("; sta: no iCE40 netlist in"), "{l}");
     }
 }
