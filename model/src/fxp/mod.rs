@@ -205,13 +205,14 @@ impl FxCalibrator {
                 self.last_used = None;
             }
             // The ramp (unless HOLD): (o·2^16 + frac) + r, saturated to offset + 16 bits.
-            let st = &mut self.state;
-            let ramping = !self.seq.holding();
-            for (i, o) in [&mut st.f.offset1, &mut st.f.offset2].into_iter().enumerate().filter(|_| ramping) {
-                let ext = ((*o as i128) << RAMP_FRAC) + st.frac[i] as i128 + st.drift[i] as i128;
-                let ext = sat_s(ext, self.f.offset + RAMP_FRAC).0;
-                *o = (ext >> RAMP_FRAC) as i64;
-                st.frac[i] = (ext & ((1 << RAMP_FRAC) - 1)) as u32;
+            if !self.seq.holding() {
+                let st = &mut self.state;
+                for (i, o) in [&mut st.f.offset1, &mut st.f.offset2].into_iter().enumerate() {
+                    let ext = ((*o as i128) << RAMP_FRAC) + st.frac[i] as i128 + st.drift[i] as i128;
+                    let ext = sat_s(ext, self.f.offset + RAMP_FRAC).0;
+                    *o = (ext >> RAMP_FRAC) as i64;
+                    st.frac[i] = (ext & ((1 << RAMP_FRAC) - 1)) as u32;
+                }
             }
             if let Some(covered) = tick.solve {
                 let win = FxWindow {
