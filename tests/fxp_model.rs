@@ -257,22 +257,30 @@ fn interface_formats_convert_to_fixed() {
     assert_eq!(amrcomp_model::fxp::factors::theta_code_deg(&c, 1 << 19), 90.0);
 }
 
-/// The folded CORDIC's schedule: `k = cordic_per_clock` iterations a clock
-/// finish the `n` iterations within the sample's clocks (the first loads),
-/// with the fewest iterations a clock that do.
+/// The folded CORDIC's schedule: `k = cordic_per_clock` iterations a clock,
+/// loaded at the step edge, finish an edge before the next sample can be
+/// taken, with the fewest iterations a clock that do; schedules between the
+/// parallel one and the folded minimum are refused, naming the field.
 #[test]
 fn folded_cordic_fits_the_interval() {
+    use amrcomp_model::fxp::config::{FOLD_MIN_CLOCKS, FOLD_STEP_EDGES};
     for n in 4..=32u32 {
         for ii in 1..=64u32 {
             let c = PipelineConfig { cordic_iterations: n, clocks_per_sample: ii, ..PipelineConfig::default() };
+            if (2..FOLD_MIN_CLOCKS).contains(&ii) {
+                let e = c.validate().expect_err("a schedule below the folded minimum");
+                assert!(e.to_string().contains("clocks_per_sample"), "{e}");
+                continue;
+            }
             let (k, lat) = (c.cordic_per_clock(), c.latency_clocks());
             if ii == 1 {
                 assert_eq!((k, lat), (n, 1));
                 continue;
             }
-            assert!(k >= 1 && lat <= ii, "n {n} ii {ii}: k {k} latency {lat}");
-            assert_eq!(lat, 1 + n.div_ceil(k), "n {n} ii {ii}");
-            assert!(k == 1 || (k - 1) * (ii - 1) < n, "n {n} ii {ii}: k {k} is more than needed");
+            let edges = n.div_ceil(k);
+            assert_eq!(lat, 1 + FOLD_STEP_EDGES + edges, "n {n} ii {ii}");
+            assert!(FOLD_STEP_EDGES + edges < ii, "n {n} ii {ii}: k {k} latency {lat}");
+            assert!(k == 1 || FOLD_STEP_EDGES + n.div_ceil(k - 1) >= ii, "n {n} ii {ii}: k {k} is more than needed");
         }
     }
 }

@@ -8,12 +8,19 @@
 // * II = 1: one sample a clock, combinational CORDIC; the output register
 //   loads at the edge that takes the sample. in_ready_o is low only while
 //   an output waits for out_ready_i.
-// * II >= 2: the CORDIC is folded (CordicPerClock iterations a clock).
-//   The edge that takes a sample loads status, vout1ca, vout2ca into the
-//   output register and starts the CORDIC; out_valid_o and theta follow at
-//   the edge of its last iterations (PipelineConfig::latency_clocks edges
-//   in all). in_ready_o is high only once II clocks have passed since the
-//   last sample was taken and no output waits. The solver runs in the background on its own
+// * II >= FoldSums + 1 (folded): the edge that takes a sample latches it
+//   with the factors and the control of that edge (the sequencer and the
+//   factor registers step at it); the compensation x_c*g1, y_c*g2 and
+//   r^2 = x^2 + y^2 run on one shared FoldMulW x FoldMulW multiplier in the
+//   next clocks, and FoldStep edges later the step edge does everything
+//   else the parallel datapath does at the taking edge (coverage, noise
+//   meter, step gate, extremes, anchors), loads status, vout1ca, vout2ca
+//   into the output register and starts the CORDIC (CordicPerClock
+//   iterations a clock); out_valid_o and theta follow at its last
+//   iterations (PipelineConfig::latency_clocks edges in all). The triple and
+//   pair terms follow on the same multiplier (accumulate_fold), done before
+//   the next sample can be taken. in_ready_o is high only once II clocks
+//   have passed since the last sample was taken and no output waits. The solver runs in the background on its own
 // sequential divider and square root and finishes within one tick (the
 // configuration is validated for it). rst_ni (asynchronous, active low)
 // restores the state after reset: initial factors, empty window, INITIAL.
@@ -50,7 +57,7 @@ module amrcomp_top (
   output wire [RW-1:0]        mean_r_o;
 
   // The schedule: clocks since the last sample was taken (0: ready).
-  localparam integer Folded = (ClocksPerSample > 1) ? 1 : 0;
+  localparam integer Folded = (ClocksPerSample > 1) ? 1 : 0;  // validated: 1 or > FoldSums
   localparam integer PhaseW = $clog2(ClocksPerSample + 1);
   localparam [PhaseW-1:0] LastPhase = ClocksPerSample[PhaseW-1:0] - 1'b1;
   reg [PhaseW-1:0] phase_q;
@@ -64,7 +71,9 @@ module amrcomp_top (
   wire signed [AdcBits-1:0] y = in_y_i;
   localparam signed [AdcBits-1:0] CODE_MAX = {1'b0, {(AdcBits - 1){1'b1}}};
   localparam signed [AdcBits-1:0] CODE_MIN = {1'b1, {(AdcBits - 1){1'b0}}};
-  wire saturated = (x == CODE_MAX) || (x == CODE_MIN) || (y == CODE_MAX) || (y == CODE_MIN);
+  function automatic at_rail(input signed [AdcBits-1:0] a, input signed [AdcBits-1:0] b);
+    at_rail = (a == CODE_MAX) || (a == CODE_MIN) || (b == CODE_MAX) || (b == CODE_MIN);
+  endfunction
 
   // Control.
   wire covered, handover, swap, restart, clear, tick, hold;
@@ -111,42 +120,133 @@ module amrcomp_top (
   assign t1_o = q_t1;
   assign mean_r_o = q_r;
 
-  // Datapath: offset_sub, gain_mul (with the factors this sample uses).
-  wire signed [XcW-1:0] xc, yc;
-  offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osx (.x_i(x), .o_i(a_o1), .xc_o(xc));
-  offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osy (.x_i(y), .o_i(a_o2), .xc_o(yc));
+  // The datapath up to vout*ca and r^2, and the step: the edge at which
+  // the sample steps everything below the sequencer, with the control of
+  // its taking edge (c_*).
+  wire step, saturated;
   wire signed [CompW-1:0] xca, yca;
-  gain_mul #(.XCW(XcW), .GW(GainW), .SH(GainShift), .CW(CompW)) u_gmx (.xc_i(xc), .g_i(a_g1), .xca_o(xca));
-  gain_mul #(.XCW(XcW), .GW(GainW), .SH(GainShift), .CW(CompW)) u_gmy (.xc_i(yc), .g_i(a_g2), .xca_o(yca));
+  wire [2*CompW:0] r2;
+  wire c_clear, c_restart, c_swap;
+  wire [StatusW-1:0] c_status;
+  wire signed [PointW-1:0] c_dx, c_dy;
+  wire signed [AdcBits-1:0] c_x, c_y;  // the sample's codes at the step
+  wire signed [FoldMulW-1:0] acc_ma, acc_mb;  // the folded terms' multiplier operands
+  wire signed [2*FoldMulW-1:0] mp;             // the shared multiplier's product register
+  wire signed [PointW-1:0] n_dx, n_dy;
+  generate
+    if (Folded == 0) begin : g_par
+      // Parallel: offset_sub, gain_mul and r^2 at the taking edge.
+      wire signed [XcW-1:0] xc, yc;
+      offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osx (.x_i(x), .o_i(a_o1), .xc_o(xc));
+      offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osy (.x_i(y), .o_i(a_o2), .xc_o(yc));
+      gain_mul #(.XCW(XcW), .GW(GainW), .SH(GainShift), .CW(CompW)) u_gmx (.xc_i(xc), .g_i(a_g1), .xca_o(xca));
+      gain_mul #(.XCW(XcW), .GW(GainW), .SH(GainShift), .CW(CompW)) u_gmy (.xc_i(yc), .g_i(a_g2), .xca_o(yca));
+      wire signed [2*CompW:0] xx = $signed({{(CompW + 1){xca[CompW-1]}}, xca}) * $signed({{(CompW + 1){xca[CompW-1]}}, xca});
+      wire signed [2*CompW:0] yy = $signed({{(CompW + 1){yca[CompW-1]}}, yca}) * $signed({{(CompW + 1){yca[CompW-1]}}, yca});
+      assign r2 = xx + yy;
+      assign step = fire;
+      assign {c_x, c_y} = {x, y};
+      assign saturated = at_rail(x, y);
+      assign {c_clear, c_restart, c_swap, c_status, c_dx, c_dy} = {clear, restart, swap, seq_status, n_dx, n_dy};
+      assign mp = {(2 * FoldMulW){1'b0}};
+    end else begin : g_fold
+      // Folded: the sample and the control of its taking edge latched; the
+      // four products on the shared multiplier in front clocks 1..4, the
+      // step at front edge FoldStep (r^2 = x^2 + the product in flight).
+      localparam integer M = FoldMulW;
+      reg [2:0] f_q;  // front clock: 0 idle, 1..FoldStep
+      reg signed [AdcBits-1:0] x_q, y_q;
+      reg signed [OffsetW-1:0] o1_q, o2_q;
+      reg [GainW-1:0] g1_q, g2_q;
+      reg signed [CompW-1:0] xca_q, yca_q;
+      reg [2*CompW:0] xx_q;
+      reg cl_q, rs_q, sw_q;
+      reg [StatusW-1:0] st_q;
+      reg signed [PointW-1:0] dx_q, dy_q;
+      wire signed [XcW-1:0] xc, yc;
+      offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osx (.x_i(x_q), .o_i(o1_q), .xc_o(xc));
+      offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osy (.x_i(y_q), .o_i(o2_q), .xc_o(yc));
+      reg signed [M-1:0] ma, mb;
+      reg signed [2*M-1:0] mp_q;
+      // The operands extended to M bits (sign, or zero for the gains).
+      wire [M+XcW-1:0] xc_m = {{M{xc[XcW-1]}}, xc}, yc_m = {{M{yc[XcW-1]}}, yc};
+      wire [M+GainW-1:0] g1_m = {{M{1'b0}}, g1_q}, g2_m = {{M{1'b0}}, g2_q};
+      wire [M+CompW-1:0] xa_m = {{M{xca_q[CompW-1]}}, xca_q}, ya_m = {{M{yca_q[CompW-1]}}, yca_q};
+      always @(*) begin
+        case (f_q)
+          3'd1: begin ma = xc_m[M-1:0]; mb = g1_m[M-1:0]; end
+          3'd2: begin ma = yc_m[M-1:0]; mb = g2_m[M-1:0]; end
+          3'd3: begin ma = xa_m[M-1:0]; mb = xa_m[M-1:0]; end
+          3'd4: begin ma = ya_m[M-1:0]; mb = ya_m[M-1:0]; end
+          default: begin ma = acc_ma; mb = acc_mb; end
+        endcase
+      end
+      always @(posedge clk_i) mp_q <= ma * mb;
+      assign mp = mp_q;
+      // gain_mul's rounding and saturation of the product in flight.
+      wire signed [CompW-1:0] rs;
+      round_sat_shr #(.IW(2 * M), .SH(GainShift), .OW(CompW)) u_round (.x_i(mp_q), .y_o(rs));
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          f_q <= 3'd0;
+          x_q <= {AdcBits{1'b0}}; y_q <= {AdcBits{1'b0}};
+          o1_q <= {OffsetW{1'b0}}; o2_q <= {OffsetW{1'b0}};
+          g1_q <= {GainW{1'b0}}; g2_q <= {GainW{1'b0}};
+          xca_q <= {CompW{1'b0}}; yca_q <= {CompW{1'b0}};
+          xx_q <= {(2 * CompW + 1){1'b0}};
+          {cl_q, rs_q, sw_q} <= 3'b000;
+          st_q <= {StatusW{1'b0}};
+          dx_q <= {PointW{1'b0}}; dy_q <= {PointW{1'b0}};
+        end else begin
+          f_q <= fire ? 3'd1 : ((f_q == 3'd0 || f_q == FoldStep[2:0]) ? 3'd0 : f_q + 3'd1);
+          if (fire) begin
+            x_q <= x; y_q <= y;
+            o1_q <= a_o1; o2_q <= a_o2;
+            g1_q <= a_g1; g2_q <= a_g2;
+            {cl_q, rs_q, sw_q} <= {clear, restart, swap};
+            st_q <= seq_status;
+            dx_q <= n_dx; dy_q <= n_dy;
+          end
+          if (f_q == 3'd2) xca_q <= rs;
+          if (f_q == 3'd3) yca_q <= rs;
+          if (f_q == 3'd4) xx_q <= mp_q[2*CompW:0];
+        end
+      end
+      assign xca = xca_q;
+      assign yca = yca_q;
+      assign r2 = xx_q + mp_q[2*CompW:0];
+      assign step = (f_q == FoldStep[2:0]);
+      assign {c_x, c_y} = {x_q, y_q};
+      assign saturated = at_rail(x_q, y_q);
+      assign {c_clear, c_restart, c_swap, c_status, c_dx, c_dy} = {cl_q, rs_q, sw_q, st_q, dx_q, dy_q};
+    end
+  endgenerate
 
   // Usable: not saturated, radius at least the minimum amplitude.
-  wire signed [2*CompW:0] xx = $signed({{(CompW + 1){xca[CompW-1]}}, xca}) * $signed({{(CompW + 1){xca[CompW-1]}}, xca});
-  wire signed [2*CompW:0] yy = $signed({{(CompW + 1){yca[CompW-1]}}, yca}) * $signed({{(CompW + 1){yca[CompW-1]}}, yca});
-  wire [2*CompW:0] r2 = xx + yy;
   wire is_weak = !saturated && (r2 < MinR2);
   wire usable = !saturated && !is_weak;
 
   wire [1:0] sec;
   sector_sel #(.W(CompW)) u_sec (.x_i(xca), .y_i(yca), .s_o(sec));
   coverage #(.CW(CountW)) u_cov (
-    .clk_i, .rst_ni, .en_i(fire), .restart_i(clear), .visit_i(usable), .s_i(sec), .full_cycle_o(covered)
+    .clk_i, .rst_ni, .en_i(step), .restart_i(c_clear), .visit_i(usable), .s_i(sec), .full_cycle_o(covered)
   );
 
   // The noise meter (every usable sample) and the step gate (what feeds the estimator).
   wire [NoiseSumW-1:0] nsum;
   wire [NoiseCountW-1:0] ncnt;
   noise_meter #(.W(CompW), .R2W(NoiseR2W), .SW(NoiseSumW), .NW(NoiseCountW), .STEP(NoiseStep)) u_noise (
-    .clk_i, .rst_ni, .en_i(fire), .clear_i(clear), .gap_i(swap), .usable_i(usable), .x_i(xca), .y_i(yca),
+    .clk_i, .rst_ni, .en_i(step), .clear_i(c_clear), .gap_i(c_swap), .usable_i(usable), .x_i(xca), .y_i(yca),
     .r2_i(r2), .sum_o(nsum), .count_o(ncnt)
   );
   wire feed;
   step_gate #(.W(CompW), .MINSTEP(MinStep)) u_gate (
-    .clk_i, .rst_ni, .en_i(fire), .forget_i(restart), .usable_i(usable), .x_i(xca), .y_i(yca), .pass_o(feed)
+    .clk_i, .rst_ni, .en_i(step), .forget_i(c_restart), .usable_i(usable), .x_i(xca), .y_i(yca), .pass_o(feed)
   );
   wire signed [AdcBits-1:0] ex1, ey1, ex2, ey2, ex3, ey3, ex4, ey4;
   wire [3:0] evld;
   extremes #(.AW(AdcBits)) u_ext (
-    .clk_i, .rst_ni, .en_i(fire), .clear_i(clear), .visit_i(feed), .x_i(x), .y_i(y),
+    .clk_i, .rst_ni, .en_i(step), .clear_i(c_clear), .visit_i(feed), .x_i(c_x), .y_i(c_y),
     .x1_o(ex1), .y1_o(ey1), .x2_o(ex2), .y2_o(ey2), .x3_o(ex3), .y3_o(ey3), .x4_o(ex4), .y4_o(ey4), .vld_o(evld)
   );
 
@@ -155,18 +255,31 @@ module amrcomp_top (
   round_sat_shr #(.IW(CompW), .SH(EstDrop), .OW(PointW)) u_px (.x_i(xca), .y_o(px));
   round_sat_shr #(.IW(CompW), .SH(EstDrop), .OW(PointW)) u_py (.x_i(yca), .y_o(py));
 
-  wire signed [PointW-1:0] n_dx, n_dy;
   wire signed [AccTriNumW-1:0] s_n1, s_n2;
   wire [AccTriDenW-1:0] s_d;
   wire signed [AccPairNumW-1:0] s_n7, s_n8;
   wire [AccPairDenW-1:0] s_d7, s_d8;
-  accumulate #(.PW(PointW), .DECIM(AnchorDecim), .SLOTS(AnchorSlots), .TNW(AccTriNumW), .TDW(AccTriDenW),
-               .PNW(AccPairNumW), .PDW(AccPairDenW)) u_acc (
-    .clk_i, .rst_ni, .en_i(fire), .clear_i(clear), .empty_i(restart), .use_i(feed),
-    .move_i(swap && !restart), .dx_i(n_dx), .dy_i(n_dy), .s_i(sec), .px_i(px),
-    .py_i(py), .tri_num1_o(s_n1), .tri_num2_o(s_n2), .tri_den_o(s_d), .pair_num7_o(s_n7), .pair_den7_o(s_d7),
-    .pair_num8_o(s_n8), .pair_den8_o(s_d8)
-  );
+  generate
+    if (Folded == 0) begin : g_acc
+      accumulate #(.PW(PointW), .DECIM(AnchorDecim), .SLOTS(AnchorSlots), .TNW(AccTriNumW), .TDW(AccTriDenW),
+                   .PNW(AccPairNumW), .PDW(AccPairDenW)) u_acc (
+        .clk_i, .rst_ni, .en_i(step), .clear_i(c_clear), .empty_i(c_restart), .use_i(feed),
+        .move_i(c_swap && !c_restart), .dx_i(c_dx), .dy_i(c_dy), .s_i(sec), .px_i(px),
+        .py_i(py), .tri_num1_o(s_n1), .tri_num2_o(s_n2), .tri_den_o(s_d), .pair_num7_o(s_n7), .pair_den7_o(s_d7),
+        .pair_num8_o(s_n8), .pair_den8_o(s_d8)
+      );
+      assign {acc_ma, acc_mb} = {(2 * FoldMulW){1'b0}};
+    end else begin : g_acc_fold
+      accumulate_fold #(.PW(PointW), .DECIM(AnchorDecim), .SLOTS(AnchorSlots), .TNW(AccTriNumW),
+                        .TDW(AccTriDenW), .PNW(AccPairNumW), .PDW(AccPairDenW), .MulW(FoldMulW)) u_acc (
+        .clk_i, .rst_ni, .en_i(step), .clear_i(c_clear), .empty_i(c_restart), .use_i(feed),
+        .move_i(c_swap && !c_restart), .dx_i(c_dx), .dy_i(c_dy), .s_i(sec), .px_i(px),
+        .py_i(py), .mul_a_o(acc_ma), .mul_b_o(acc_mb), .p_i(mp),
+        .tri_num1_o(s_n1), .tri_num2_o(s_n2), .tri_den_o(s_d), .pair_num7_o(s_n7), .pair_den7_o(s_d7),
+        .pair_num8_o(s_n8), .pair_den8_o(s_d8)
+      );
+    end
+  endgenerate
 
   // The generated alpha-beta shift table, packed for the solver's parameter.
   function automatic [(DetectMaxK+2)*10-1:0] ab_table(input integer unused);
@@ -187,7 +300,7 @@ module amrcomp_top (
     .DRIFT(DriftShift), .REFINE(RefineTol), .REACQ(ReacqTol), .CONVTOL(ConvTol), .RH(SeedRhoFrac), .QRHOW(QRhoW),
     .DOW(DriftOW), .DAW(DriftAW), .NSW(NoiseSumW), .NCW(NoiseCountW), .PW(PointW), .GS(GainShift),
     .ED(EstDrop), .RampF(RampFrac), .DetW(DetectW), .MARGIN(DetectMargin), .FLOOR(DetectFloor),
-    .RUN(DetectRun), .K0(DetectK0), .MAXK(DetectMaxK), .AB(AbTable)
+    .RUN(DetectRun), .K0(DetectK0), .MAXK(DetectMaxK), .AB(AbTable), .Serial(Folded)
   ) u_solver (
     .clk_i, .rst_ni, .start_i(handover), .covered_i(covered), .gear_i(gear),
     .tri_num1_i(s_n1), .tri_num2_i(s_n2), .tri_den_i(s_d), .pair_num7_i(s_n7), .pair_den7_i(s_d7),
@@ -218,15 +331,14 @@ module amrcomp_top (
   wire theta_done;
   cordic #(.InW(CompW), .XyW(CordicW), .ZW(CordicZW), .AngleW(AngleW), .Guard(CordicGuard), .Iter(CordicIter),
            .Folded(Folded), .PerClock(CordicPerClock), .Atan(AtanTable)) u_cordic (
-    .clk_i, .rst_ni, .start_i(fire), .x_i(xca), .y_i(yca), .done_o(theta_done), .theta_o(theta)
+    .clk_i, .rst_ni, .start_i(step), .x_i(xca), .y_i(yca), .done_o(theta_done), .theta_o(theta)
   );
 
   wire [PhaseW-1:0] phase_d = fire ? ((Folded != 0) ? {{(PhaseW - 1){1'b0}}, 1'b1} : {PhaseW{1'b0}})
                             : (phase_q == {PhaseW{1'b0}} || phase_q == LastPhase) ? {PhaseW{1'b0}}
                             : phase_q + 1'b1;
-  // The output register: status and vout*ca at the edge that takes the
-  // sample, theta and out_valid_o when the CORDIC is done (the same edge
-  // when not folded). An output waiting at a taking edge is consumed then.
+  // The output register: status and vout*ca at the step edge, theta and
+  // out_valid_o when the CORDIC is done (the same edge when not folded). An output waiting at a taking edge is consumed then.
   wire out_valid_d = theta_done || (out_valid_o && !out_ready_i);
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -239,8 +351,8 @@ module amrcomp_top (
     end else begin
       phase_q <= phase_d;
       out_valid_o <= out_valid_d;
-      if (fire) begin
-        out_status_o <= seq_status | (saturated ? StatusSaturated : {StatusW{1'b0}})
+      if (step) begin
+        out_status_o <= c_status | (saturated ? StatusSaturated : {StatusW{1'b0}})
                       | (is_weak ? StatusWeak : {StatusW{1'b0}});
         out_xca_o <= xca;
         out_yca_o <= yca;

@@ -38,6 +38,7 @@ module solver #(
   parameter integer RampF = 16, parameter integer DetW = 11,
   parameter integer MARGIN = 2, parameter integer FLOOR = 12, parameter integer RUN = 3,
   parameter integer K0 = 3, parameter integer MAXK = 31,
+  parameter integer Serial = 0,  // 1: the serial multiplier (the folded schedule)
   // The alpha-beta shifts {a, b} after k windows, k = 0..MAXK+1, 10 bits each
   // at [k*10 +: 10] (generated: amrcomp_cfg.vh's ab_shifts, packed by the top).
   parameter [(MAXK+2)*10-1:0] AB = {((MAXK + 2) * 10){1'b0}}
@@ -141,10 +142,26 @@ module solver #(
   reg        [4:0]     dlvl_q, nlvl_q, e1lvl_q, e2lvl_q;
   reg        [1:0]     use_q;  // 0 whole, 1 track
 
-  // The shared multiplier.
+  // The shared multiplier: one product a clock (Serial = 0), or serial,
+  // one bit of mb a clock (mul_serial), the FSM stalled until its product
+  // is ready (MBW + 1 clocks more a product).
+  reg                   mul_use;  // this state and step form a product
   reg  signed [MAW-1:0] ma;
   reg  signed [MBW-1:0] mb;
-  wire signed [MPW-1:0] mp = ma * mb;
+  wire signed [MPW-1:0] mp;
+  wire                  stall;
+  generate
+    if (Serial == 0) begin : g_mul
+      assign mp = ma * mb;
+      assign stall = 1'b0;
+    end else begin : g_mul_serial
+      wire rdy;
+      mul_serial #(.AW(MAW), .BW(MBW), .PW(MPW)) u_mul (
+        .clk_i, .rst_ni, .req_i(mul_use), .a_i(ma), .b_i(mb), .p_o(mp), .rdy_o(rdy)
+      );
+      assign stall = mul_use && !rdy;
+    end
+  endgenerate
   wire signed [MW-1:0]  mpm = mp[MW-1:0];   // products held in the MW-bit registers
   wire signed [NNW-1:0] mpn = mp[NNW-1:0];
 
@@ -207,65 +224,66 @@ module solver #(
 
   // Operands of the shared multiplier, by state and step.
   always @(*) begin
+    mul_use = 1'b0;
     ma = {MAW{1'b0}};
     mb = {MBW{1'b0}};
     case (st_q)
       S_EST: case (k_q)
-        6'd0: begin ma = cu_q; mb = $signed({1'b0, wt_q}); end
-        6'd1: begin ma = cv_q; mb = $signed({1'b0, wt1_q}); end
-        6'd2: begin ma = $signed({1'b0, s1_q}); mb = $signed({1'b0, wt_q}); end
-        6'd3: begin ma = tmp_q; mb = $signed({1'b0, wt_q}); end
-        6'd4: begin ma = $signed({1'b0, s2_q}); mb = $signed({1'b0, wt1_q}); end
-        6'd5: begin ma = tmp_q; mb = $signed({1'b0, wt1_q}); end
+        6'd0: begin mul_use = 1'b1; ma = cu_q; mb = $signed({1'b0, wt_q}); end
+        6'd1: begin mul_use = 1'b1; ma = cv_q; mb = $signed({1'b0, wt1_q}); end
+        6'd2: begin mul_use = 1'b1; ma = $signed({1'b0, s1_q}); mb = $signed({1'b0, wt_q}); end
+        6'd3: begin mul_use = 1'b1; ma = tmp_q; mb = $signed({1'b0, wt_q}); end
+        6'd4: begin mul_use = 1'b1; ma = $signed({1'b0, s2_q}); mb = $signed({1'b0, wt1_q}); end
+        6'd5: begin mul_use = 1'b1; ma = tmp_q; mb = $signed({1'b0, wt1_q}); end
         default: ;
       endcase
       S_SEED: case (k_q)
-        6'd0: begin ma = p_q; mb = q_q; end
-        6'd1: begin ma = ad_q; mb = bd_q; end
-        6'd3: begin ma = p_q; mb = p_q; end
-        6'd4: begin ma = tmp_q; mb = dl_q; end
-        6'd5: begin ma = as_q; mb = bd_q; end
-        6'd6: begin ma = p_q; mb = bs_q; end
-        6'd7: begin ma = u_q; mb = v_q; end
-        6'd8: begin ma = as_q; mb = as_q; end
-        6'd9: begin ma = ad_q; mb = ad_q; end
-        6'd10: begin ma = tmp_q + tmp2_q; mb = dl_q; end
-        6'd11: begin ma = tmp_q; mb = kab_q; end
-        6'd12: begin ma = bs_q; mb = bs_q; end
-        6'd13: begin ma = bd_q; mb = bd_q; end
-        6'd14: begin ma = tmp_q + tmp2_q; mb = dl_q; end
-        6'd15: begin ma = tmp_q; mb = kab_q; end
-        6'd16: begin ma = q_q; mb = q_q; end
-        6'd17: begin ma = tmp_q; mb = dl_q; end
-        6'd18: begin ma = q_q; mb = bs_q; end
-        6'd19: begin ma = ad_q; mb = as_q; end
-        6'd20: begin ma = w_q; mb = z_q; end
-        6'd22: begin ma = sx_q; mb = dl_q; end
-        6'd23: begin ma = q_q; mb = as_q; end
-        6'd24: begin ma = tmp2_q; mb = $signed({1'b0, rho_q}); end
-        6'd25: begin ma = bd_q; mb = bs_q; end
-        6'd26: begin ma = tmp2_q - (u_q <<< RH); mb = ad_q; end
-        6'd28: begin ma = sy_q; mb = $signed({1'b0, rho_q}); end
-        6'd29: begin ma = tmp_q; mb = dl_q; end
-        6'd30: begin ma = z_q; mb = $signed({1'b0, rho_q}); end
-        6'd31: begin ma = (v_q <<< RH) - tmp2_q; mb = bd_q; end
-        6'd32: begin ma = dl_q; mb = $signed({1'b0, rho_q}); end
-        6'd35: begin ma = pp_q; mb = pp_q; end
-        6'd36: begin ma = cu2_q; mb = cu2_q; end
-        6'd37: begin ma = ya_q; mb = ya_q; end
-        6'd38: begin ma = yb_q; mb = yb_q; end
-        6'd39: begin ma = tmp2_q; mb = $signed({1'b0, rho_q}); end
+        6'd0: begin mul_use = 1'b1; ma = p_q; mb = q_q; end
+        6'd1: begin mul_use = 1'b1; ma = ad_q; mb = bd_q; end
+        6'd3: begin mul_use = 1'b1; ma = p_q; mb = p_q; end
+        6'd4: begin mul_use = 1'b1; ma = tmp_q; mb = dl_q; end
+        6'd5: begin mul_use = 1'b1; ma = as_q; mb = bd_q; end
+        6'd6: begin mul_use = 1'b1; ma = p_q; mb = bs_q; end
+        6'd7: begin mul_use = 1'b1; ma = u_q; mb = v_q; end
+        6'd8: begin mul_use = 1'b1; ma = as_q; mb = as_q; end
+        6'd9: begin mul_use = 1'b1; ma = ad_q; mb = ad_q; end
+        6'd10: begin mul_use = 1'b1; ma = tmp_q + tmp2_q; mb = dl_q; end
+        6'd11: begin mul_use = 1'b1; ma = tmp_q; mb = kab_q; end
+        6'd12: begin mul_use = 1'b1; ma = bs_q; mb = bs_q; end
+        6'd13: begin mul_use = 1'b1; ma = bd_q; mb = bd_q; end
+        6'd14: begin mul_use = 1'b1; ma = tmp_q + tmp2_q; mb = dl_q; end
+        6'd15: begin mul_use = 1'b1; ma = tmp_q; mb = kab_q; end
+        6'd16: begin mul_use = 1'b1; ma = q_q; mb = q_q; end
+        6'd17: begin mul_use = 1'b1; ma = tmp_q; mb = dl_q; end
+        6'd18: begin mul_use = 1'b1; ma = q_q; mb = bs_q; end
+        6'd19: begin mul_use = 1'b1; ma = ad_q; mb = as_q; end
+        6'd20: begin mul_use = 1'b1; ma = w_q; mb = z_q; end
+        6'd22: begin mul_use = 1'b1; ma = sx_q; mb = dl_q; end
+        6'd23: begin mul_use = 1'b1; ma = q_q; mb = as_q; end
+        6'd24: begin mul_use = 1'b1; ma = tmp2_q; mb = $signed({1'b0, rho_q}); end
+        6'd25: begin mul_use = 1'b1; ma = bd_q; mb = bs_q; end
+        6'd26: begin mul_use = 1'b1; ma = tmp2_q - (u_q <<< RH); mb = ad_q; end
+        6'd28: begin mul_use = 1'b1; ma = sy_q; mb = $signed({1'b0, rho_q}); end
+        6'd29: begin mul_use = 1'b1; ma = tmp_q; mb = dl_q; end
+        6'd30: begin mul_use = 1'b1; ma = z_q; mb = $signed({1'b0, rho_q}); end
+        6'd31: begin mul_use = 1'b1; ma = (v_q <<< RH) - tmp2_q; mb = bd_q; end
+        6'd32: begin mul_use = 1'b1; ma = dl_q; mb = $signed({1'b0, rho_q}); end
+        6'd35: begin mul_use = 1'b1; ma = pp_q; mb = pp_q; end
+        6'd36: begin mul_use = 1'b1; ma = cu2_q; mb = cu2_q; end
+        6'd37: begin mul_use = 1'b1; ma = ya_q; mb = ya_q; end
+        6'd38: begin mul_use = 1'b1; ma = yb_q; mb = yb_q; end
+        6'd39: begin mul_use = 1'b1; ma = tmp2_q; mb = $signed({1'b0, rho_q}); end
         default: ;
       endcase
       S_DLT: case (k_q)
-        6'd0: begin ma = $signed(bo1_q) - $signed(o1_o); mb = $signed({1'b0, bg1_q}); end
-        6'd1: begin ma = $signed(bo2_q) - $signed(o2_o); mb = $signed({1'b0, bg2_q}); end
+        6'd0: begin mul_use = 1'b1; ma = $signed(bo1_q) - $signed(o1_o); mb = $signed({1'b0, bg1_q}); end
+        6'd1: begin mul_use = 1'b1; ma = $signed(bo2_q) - $signed(o2_o); mb = $signed({1'b0, bg2_q}); end
         default: ;
       endcase
       S_LVL0: case (k_q)
-        6'd0: begin ma = eo1_q - wo1_q; mb = eo1_q - wo1_q; end
-        6'd1: begin ma = eo2_q - wo2_q; mb = eo2_q - wo2_q; end
-        6'd2: begin ma = $signed({1'b0, wr_q}); mb = $signed({1'b0, ncnt_q}); end
+        6'd0: begin mul_use = 1'b1; ma = eo1_q - wo1_q; mb = eo1_q - wo1_q; end
+        6'd1: begin mul_use = 1'b1; ma = eo2_q - wo2_q; mb = eo2_q - wo2_q; end
+        6'd2: begin mul_use = 1'b1; ma = $signed({1'b0, wr_q}); mb = $signed({1'b0, ncnt_q}); end
         default: ;
       endcase
       default: ;
@@ -311,12 +329,15 @@ module solver #(
   function automatic [3:0] rlog2(input [8:0] n);
     integer i;
     reg [3:0] m;
-    reg [17:0] sq;
+    reg [8:0] t;  // ceil(sqrt(2) * 2^m): n^2 >= 2^(2m+1) iff n >= t
     begin
       m = 4'd0;
       for (i = 0; i < 9; i = i + 1) if (n[i]) m = i[3:0];
-      sq = {9'd0, n} * {9'd0, n};
-      rlog2 = (n <= 9'd1) ? 4'd0 : ((sq >= (18'd1 << (2 * m + 1))) ? m + 4'd1 : m);
+      case (m)
+        4'd0: t = 9'd2; 4'd1: t = 9'd3; 4'd2: t = 9'd6; 4'd3: t = 9'd12; 4'd4: t = 9'd23;
+        4'd5: t = 9'd46; 4'd6: t = 9'd91; 4'd7: t = 9'd182; default: t = 9'd363;
+      endcase
+      rlog2 = (n <= 9'd1) ? 4'd0 : ((n >= t) ? m + 4'd1 : m);
     end
   endfunction
   wire [4:0] ll = {1'b0, rlog2(n_q)};
@@ -436,7 +457,7 @@ module solver #(
       done_o <= 1'b0;
       dv_start <= 1'b0;
       sq_start <= 1'b0;
-      case (st_q)
+      if (!stall) case (st_q)
         S_IDLE: if (start_i) begin
           n1_q <= tri_num1_i; n2_q <= tri_num2_i; d_q <= tri_den_i;
           n7_q <= pair_num7_i; n8_q <= pair_num8_i; d7_q <= pair_den7_i; d8_q <= pair_den8_i;

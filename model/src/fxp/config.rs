@@ -195,6 +195,22 @@ pub const COARSE_BOUND_DEG: f64 = 0.001;
 /// Fractional bits of the seed's ratio ρ = A1²/A2² (`docs/fixed-point.md`).
 pub const SEED_RHO_FRAC: u32 = 20;
 
+/// The folded datapath (`clocks_per_sample` ≥ [`FOLD_MIN_CLOCKS`]): rising
+/// edges after the one that takes a sample to the one that steps the state
+/// with it. The four products of the compensation (x_c·g1, y_c·g2, x², y²)
+/// run on the shared multiplier in the clocks between (docs/hdl.md).
+pub const FOLD_STEP_EDGES: u32 = 5;
+
+/// The folded datapath: edges after the one that takes a sample to the one
+/// that adds its triple and pair terms to the window sums (twenty passes of
+/// the shared multiplier after the step; docs/hdl.md). The next sample may
+/// be taken one edge later at the earliest.
+pub const FOLD_SUM_EDGES: u32 = FOLD_STEP_EDGES + 24;
+
+/// The shortest folded schedule, clocks a sample: 1 (the parallel datapath)
+/// or at least this.
+pub const FOLD_MIN_CLOCKS: u32 = FOLD_SUM_EDGES + 1;
+
 fn range(name: &str, v: u32, lo: u32, hi: u32) -> Result<(), ModelError> {
     if (lo..=hi).contains(&v) {
         Ok(())
@@ -274,6 +290,16 @@ impl PipelineConfig {
         range("window_len", self.window_len, 64, 1 << 20)?;
         range("max_window_ticks", self.max_window_ticks, 1, 256)?;
         range("clocks_per_sample", self.clocks_per_sample, 1, 64)?;
+        if (2..FOLD_MIN_CLOCKS).contains(&self.clocks_per_sample) {
+            return Err(ModelError::field(
+                "clocks_per_sample",
+                &format!(
+                    "is {}: it must be 1 (the parallel datapath) or at least {FOLD_MIN_CLOCKS} (the folded one, whose \
+                     shared multiplier takes {FOLD_SUM_EDGES} clocks a sample)",
+                    self.clocks_per_sample
+                ),
+            ));
+        }
         self.calibrator_config().validate()?;
         let half = 1u32 << (self.adc_bits - 1);
         range("min_amplitude_lsb", self.min_amplitude_lsb, 0, half)?;
@@ -347,26 +373,33 @@ impl PipelineConfig {
         Ok(())
     }
 
+    /// True when the RTL is the folded datapath (`clocks_per_sample` ≥ 2,
+    /// which validation raises to at least [`FOLD_MIN_CLOCKS`]).
+    pub fn folded(&self) -> bool {
+        self.clocks_per_sample > 1
+    }
+
     /// CORDIC iterations the RTL does per clock: all of them (combinational)
-    /// when `clocks_per_sample` is 1, else `⌈n / (clocks_per_sample − 1)⌉`,
-    /// so that the folded CORDIC finishes within the clocks of a sample
-    /// (the clock that takes the sample loads it).
+    /// when `clocks_per_sample` is 1, else `⌈n / (clocks_per_sample − 1 −
+    /// FOLD_STEP_EDGES)⌉`, so that the folded CORDIC, loaded at the step
+    /// edge, is done an edge before the next sample can be taken.
     pub fn cordic_per_clock(&self) -> u32 {
         match self.clocks_per_sample {
             0 | 1 => self.cordic_iterations,
-            ii => self.cordic_iterations.div_ceil(ii - 1),
+            ii => self.cordic_iterations.div_ceil(ii.saturating_sub(1 + FOLD_STEP_EDGES).max(1)),
         }
     }
 
     /// Rising edges from the one that takes a sample to the one that loads
     /// its output register, both counted: 1 when `clocks_per_sample` is 1,
-    /// else the edge that loads the CORDIC and `⌈n / cordic_per_clock⌉`
-    /// edges of iterations, the last of which loads the output register
-    /// (at most `clocks_per_sample`).
+    /// else the taking edge, [`FOLD_STEP_EDGES`] to the step edge (which
+    /// loads the CORDIC) and `⌈n / cordic_per_clock⌉` edges of iterations,
+    /// the last of which loads the output register (less than
+    /// `clocks_per_sample`).
     pub fn latency_clocks(&self) -> u32 {
         match self.clocks_per_sample {
             0 | 1 => 1,
-            _ => 1 + self.cordic_iterations.div_ceil(self.cordic_per_clock()),
+            _ => 1 + FOLD_STEP_EDGES + self.cordic_iterations.div_ceil(self.cordic_per_clock()),
         }
     }
 
@@ -380,14 +413,18 @@ impl PipelineConfig {
     /// 2 offset and 1 squared-amplitude division and 79 clocks; both then
     /// 2 A²/R and 2 gain divisions and 2 roots. `cosim/configs/tight.toml`
     /// runs the RTL with a tick one clock longer than this count (one clock
-    /// more in the RTL fails it).
+    /// more in the RTL fails it). Folded, the solver's multiplier is serial
+    /// (one bit of its second operand a clock): each of the 11 products of
+    /// the estimator path and the 40 of the seed path takes `MulBW + 1`
+    /// clocks more.
     pub fn solver_cycles(&self) -> u64 {
         let f = self.formats();
         let div = |q: u32| q as u64 + 4;
+        let mul = if self.folded() { super::hdl::solver_widths(self).mul_b as u64 + 1 } else { 0 };
         let tail = 2 * div(f.q_ratio) + 2 * div(f.q_gain) + 2 * (f.sqrt as u64 + 2);
         let ramps = if self.drift_shift > 0 { 2 * div(f.drift_o) } else { 0 };
-        let sums = 2 * div(f.q_centre) + 2 * div(f.q_axis) + 47 + ramps;
-        let seed = div(f.q_rho) + 2 * div(f.offset) + div(f.r) + 79;
+        let sums = 2 * div(f.q_centre) + 2 * div(f.q_axis) + 47 + ramps + 11 * mul;
+        let seed = div(f.q_rho) + 2 * div(f.offset) + div(f.r) + 79 + 40 * mul;
         sums.max(seed) + tail
     }
 

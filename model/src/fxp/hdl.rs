@@ -106,6 +106,10 @@ pub fn header(cfg: &PipelineConfig) -> String {
     p(&mut s, "CordicGuard", cfg.cordic_guard_bits as i64, "CORDIC guard bits");
     p(&mut s, "ClocksPerSample", cfg.clocks_per_sample as i64, "initiation interval (1: combinational CORDIC)");
     p(&mut s, "CordicPerClock", cfg.cordic_per_clock() as i64, "CORDIC iterations a clock");
+    p(&mut s, "FoldStep", super::config::FOLD_STEP_EDGES as i64, "folded: edges from taking a sample to its step");
+    p(&mut s, "FoldSums", super::config::FOLD_SUM_EDGES as i64, "folded: edges from taking a sample to its sums");
+    let fold_mul = [f.xc, f.gain + 1, f.comp, f.point + 2].into_iter().max().unwrap_or(1);
+    p(&mut s, "FoldMulW", fold_mul as i64, "folded: the shared multiplier's operands, signed");
     p(&mut s, "WindowLen", cfg.window_len as i64, "samples per tick");
     p(&mut s, "MaxWindowTicks", cfg.max_window_ticks as i64, "longest window, ticks");
     p(&mut s, "SmoothShift", cfg.smoothing_shift as i64, "tracking smoothing shift");
