@@ -68,6 +68,12 @@ fn main() {
         }
         let dir = out.join(&name);
         let obj = dir.join("obj");
+        // Start from an empty folder: Verilator names its C++ files by a
+        // hash of their contents, so files of an earlier build would be
+        // compiled beside the new ones.
+        if obj.exists() {
+            std::fs::remove_dir_all(&obj).unwrap_or_else(|e| fail(&format!("{}: {e}", obj.display())));
+        }
         std::fs::create_dir_all(&obj).unwrap_or_else(|e| fail(&format!("{}: {e}", obj.display())));
         std::fs::write(dir.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(&cfg))
             .unwrap_or_else(|e| fail(&format!("header: {e}")));

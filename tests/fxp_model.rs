@@ -284,3 +284,19 @@ fn folded_cordic_fits_the_interval() {
         }
     }
 }
+
+/// The solver's clock budget of the default on both schedules (the numbers
+/// docs/fixed-point.md and docs/hdl.md quote): 491 clocks at one sample a
+/// clock (the estimator path, measured on the RTL by `cosim`'s `tight`);
+/// folded, each of the seed path's 40 products and the estimator path's 11
+/// takes `MulBW + 1` = 36 clocks more on the serial multiplier.
+#[test]
+fn solver_budget_of_the_default() {
+    let folded = PipelineConfig::default();
+    let parallel = PipelineConfig { clocks_per_sample: 1, ..PipelineConfig::default() };
+    assert_eq!(folded.clocks_per_sample, 32);
+    assert_eq!(parallel.solver_cycles(), 491);
+    assert_eq!(folded.solver_cycles(), (491 + 11 * 36u64).max(389 + 40 * 36));
+    assert_eq!(folded.solver_cycles(), 1829);
+    assert!(folded.validate().is_ok() && parallel.validate().is_ok());
+}

@@ -97,12 +97,14 @@ void FN(cycle)(Inst* s, int in_valid, int64_t x, int64_t y, int out_ready, AmrOu
 
 // The same clock loop entirely in C++ (no FFI per cycle), for measuring
 // the harness overhead: streams n code pairs with in_valid and out_ready
-// high and returns the XOR of all theta outputs.
+// high (a pair stays presented until it is taken, every clocks_per_sample
+// clocks) and returns the XOR of all theta outputs.
 uint64_t FN(run_direct)(Inst* s, const int64_t* xy, uint64_t n) {
   uint64_t acc = 0;
   AmrOut o;
-  for (uint64_t i = 0; i < n; ++i) {
+  for (uint64_t i = 0; i < n;) {
     FN(cycle)(s, 1, xy[2 * i], xy[2 * i + 1], 1, &o);
+    if (o.in_ready) ++i;
     if (o.out_fire) acc ^= o.theta;
   }
   return acc;

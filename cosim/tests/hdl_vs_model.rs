@@ -207,7 +207,7 @@ fn reacquisition_after_a_step_matches() {
 fn all_five_configs_are_built() {
     let mut c = configs();
     c.sort();
-    assert_eq!(c, ["default", "folded", "narrow", "tight", "wide"]);
+    assert_eq!(c, ["default", "narrow", "parallel", "tight", "wide"]);
 }
 
 /// The schedule of every configuration, with the input always valid and

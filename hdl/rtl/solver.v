@@ -194,20 +194,21 @@ module solver #(
   function automatic signed [MPW:0] rshr(input signed [MPW:0] x, input integer s);
     rshr = (s == 0) ? x : ((x + ($signed({{MPW{1'b0}}, 1'b1}) <<< (s - 1))) >>> s);
   endfunction
-  // Saturate to a signed OFW-bit offset.
+  // Saturate to a signed OFW-bit offset: out of range iff the bits above
+  // the offset's sign are not all copies of the sign.
   function automatic signed [OFW-1:0] sat_o(input signed [MPW:0] x);
-    reg signed [MPW:0] maxv;
+    reg signed [OFW-1:0] maxv;
     begin
-      maxv = $signed({{(MPW - OFW + 2){1'b0}}, {(OFW - 1){1'b1}}});
-      if (x > maxv) sat_o = maxv[OFW-1:0];
-      else if (x < ~maxv) sat_o = ~maxv[OFW-1:0];
+      maxv = {1'b0, {(OFW - 1){1'b1}}};
+      if (!x[MPW] && (|x[MPW-1:OFW-1])) sat_o = maxv;
+      else if (x[MPW] && !(&x[MPW-1:OFW-1])) sat_o = ~maxv;
       else sat_o = x[OFW-1:0];
     end
   endfunction
   // Saturate to an unsigned RW-bit register (negative to 0).
   function automatic [RW-1:0] sat_r(input signed [MPW:0] x);
-    if (x < 0) sat_r = {RW{1'b0}};
-    else if (x > $signed({{(MPW - RW + 1){1'b0}}, {RW{1'b1}}})) sat_r = {RW{1'b1}};
+    if (x[MPW]) sat_r = {RW{1'b0}};
+    else if (|x[MPW-1:RW]) sat_r = {RW{1'b1}};
     else sat_r = x[RW-1:0];
   endfunction
   function automatic [3:0] bitlen8(input [8:0] x);
@@ -299,30 +300,56 @@ module solver #(
   wire use_whole = (gear_q == G_SEED) || ((gear_q == G_REFINE) && (dlvl_q < REFINE[4:0]) && ({1'b0, dlvl_q} > {1'b0, blvl_q} + 6'd1));
   wire use_reacq = (gear_q == G_TRACK) && (dlvl_q < REACQ[4:0]);
   localparam integer TKW = RW + DAW + 4;  // tracking arithmetic
-  function automatic signed [TKW-1:0] track(input signed [TKW-1:0] b, input signed [TKW-1:0] e,
-                                            input signed [TKW-1:0] v, input [3:0] sh);
-    reg signed [TKW-1:0] d, dv;
+  // b + round_shr(e - b, sh) + round_shr(v, DRIFT), b and e unsigned RW-bit:
+  // the variable shift on the RW + 2 bits that e - b needs.
+  localparam integer TDW2 = (RW + 2 > OFW + 2) ? RW + 2 : OFW + 2;
+  // Round half up, then drop s bits, s a variable (model: arith::round_shr),
+  // on the TDW2 bits of a difference: ((x >>> (s - 1)) + 1) >>> 1, the
+  // same integer as (x + 2^(s-1)) >>> s, with one variable shift.
+  function automatic signed [TDW2-1:0] rsn(input signed [TDW2-1:0] x, input [5:0] s);
+    reg signed [TDW2:0] y;
     begin
-      d = e - b;
+      y = $signed({x[TDW2-1], x}) >>> (s - 6'd1);
+      y = y + $signed({{TDW2{1'b0}}, 1'b1});
+      rsn = (s == 6'd0) ? x : y[TDW2:1];
+    end
+  endfunction
+  function automatic signed [TKW-1:0] track(input [RW-1:0] b, input [RW-1:0] e,
+                                            input signed [TKW-1:0] v, input [3:0] sh);
+    reg signed [TDW2-1:0] d, r;
+    reg signed [TKW-1:0] dv, bw, dw;
+    begin
+      d = $signed({2'b00, e}) - $signed({2'b00, b});
       dv = $signed({TKW{1'b0}});
       if (DRIFT != 0) dv = (v + ($signed({{(TKW - 1){1'b0}}, 1'b1}) <<< (DRIFT - 1))) >>> DRIFT;
-      track = b + ((d + ($signed({{(TKW - 1){1'b0}}, 1'b1}) <<< (sh - 4'd1))) >>> sh) + dv;
+      bw = $signed({{(TKW - RW){1'b0}}, b});
+      r = rsn(d, {2'b00, sh});
+      dw = $signed({{(TKW - TDW2){r[TDW2-1]}}, r});
+      track = bw + dw + dv;
     end
   endfunction
   function automatic signed [TKW-1:0] vsat(input signed [TKW-1:0] x, input integer bits);
     reg signed [TKW-1:0] maxv;
+    reg hi_any, hi_all;
+    integer i;
     begin
       maxv = ($signed({{(TKW - 1){1'b0}}, 1'b1}) <<< (bits - 1)) - 1;
+      hi_any = 1'b0;
+      hi_all = 1'b1;
+      for (i = 0; i < TKW - 1; i = i + 1) if (i >= bits - 1) begin
+        hi_any = hi_any | x[i];
+        hi_all = hi_all & x[i];
+      end
       if (DRIFT == 0) vsat = {TKW{1'b0}};
-      else if (x > maxv) vsat = maxv;
-      else if (x < ~maxv) vsat = ~maxv;
+      else if (!x[TKW-1] && hi_any) vsat = maxv;
+      else if (x[TKW-1] && !hi_all) vsat = ~maxv;
       else vsat = x;
     end
   endfunction
   wire signed [TKW-1:0] nv3 = vsat($signed(bv3_q) + $signed({1'b0, ea1_q}) - $signed({1'b0, wa1_q}), DAW);
   wire signed [TKW-1:0] nv4 = vsat($signed(bv4_q) + $signed({1'b0, ea2_q}) - $signed({1'b0, wa2_q}), DAW);
-  wire signed [TKW-1:0] tx3 = track($signed({1'b0, ba1_q}), $signed({1'b0, ea1_q}), nv3, shv[3:0]);
-  wire signed [TKW-1:0] tx4 = track($signed({1'b0, ba2_q}), $signed({1'b0, ea2_q}), nv4, shv[3:0]);
+  wire signed [TKW-1:0] tx3 = track(ba1_q, ea1_q, nv3, shv[3:0]);
+  wire signed [TKW-1:0] tx4 = track(ba2_q, ea2_q, nv4, shv[3:0]);
 
   // The per-tick shifts of a window of n ticks (model: drift::Shifts):
   // l = round(log2 n), sh = max(1, tshift - l), j = max(DRIFT - l, max(1, SMOOTH - l) + 2).
@@ -376,10 +403,6 @@ module solver #(
       detect = {k[4:0], run, sgn};
     end
   endfunction
-  // Round half up, then drop s bits, s a variable (model: arith::round_shr).
-  function automatic signed [TKW-1:0] rsv(input signed [TKW-1:0] x, input [5:0] s);
-    rsv = (s == 6'd0) ? x : ((x + ($signed({{(TKW - 1){1'b0}}, 1'b1}) <<< (s - 6'd1))) >>> s);
-  endfunction
   wire signed [OFW:0] nu1 = $signed(eo1_q) - $signed(bo1_q);
   wire signed [OFW:0] nu2 = $signed(eo2_q) - $signed(bo2_q);
   wire signed [OFW:0] de1 = $signed(eo1_q) - $signed(wo1_q);
@@ -392,11 +415,17 @@ module solver #(
   wire [9:0] ab2 = AB[dn2[10:6]*10 +: 10];
   wire [4:0] ga1 = (ab1[9:5] < shv) ? ab1[9:5] : shv, gb1 = (ab1[4:0] < jv) ? ab1[4:0] : jv;
   wire [4:0] ga2 = (ab2[9:5] < shv) ? ab2[9:5] : shv, gb2 = (ab2[4:0] < jv) ? ab2[4:0] : jv;
-  wire signed [TKW-1:0] nu1w = nu1, nu2w = nu2;
-  wire signed [TKW-1:0] tx1 = $signed(bo1_q) + (eng1 ? rsv(nu1w, {1'b0, ga1}) + rsv(nu1w, {1'b0, gb1} + 6'd1)
-                                                     : rsv(nu1w, {1'b0, shv}));
-  wire signed [TKW-1:0] tx2 = $signed(bo2_q) + (eng2 ? rsv(nu2w, {1'b0, ga2}) + rsv(nu2w, {1'b0, gb2} + 6'd1)
-                                                     : rsv(nu2w, {1'b0, shv}));
+  // The offsets' tracking update: B.o + round_shr(nu, a) + round_shr(nu, b + 1)
+  // engaged, else B.o + round_shr(nu, sh); nu has OFW + 1 bits (<= TDW2).
+  wire signed [TDW2-1:0] nu1n = {{(TDW2 - OFW - 1){nu1[OFW]}}, nu1}, nu2n = {{(TDW2 - OFW - 1){nu2[OFW]}}, nu2};
+  function automatic signed [TKW-1:0] wide(input signed [TDW2-1:0] x);
+    wide = {{(TKW - TDW2){x[TDW2-1]}}, x};
+  endfunction
+  wire signed [TKW-1:0] bo1w = {{(TKW - OFW){bo1_q[OFW-1]}}, bo1_q}, bo2w = {{(TKW - OFW){bo2_q[OFW-1]}}, bo2_q};
+  wire signed [TKW-1:0] tx1 = bo1w + (eng1 ? wide(rsn(nu1n, {1'b0, ga1})) + wide(rsn(nu1n, {1'b0, gb1} + 6'd1))
+                                           : wide(rsn(nu1n, {1'b0, shv})));
+  wire signed [TKW-1:0] tx2 = bo2w + (eng2 ? wide(rsn(nu2n, {1'b0, ga2})) + wide(rsn(nu2n, {1'b0, gb2} + 6'd1))
+                                           : wide(rsn(nu2n, {1'b0, shv})));
   // The ramp divisions: |num| * 2^RampF / (n * 2^s), num = nu engaged, e slow.
   wire signed [OFW:0] rn1 = eng1 ? nu1 : de1, rn2 = eng2 ? nu2 : de2;
   wire [4:0] rs1 = eng1 ? gb1 : jv, rs2 = eng2 ? gb2 : jv;

@@ -75,10 +75,12 @@ pub struct PipelineConfig {
     /// Amplitude assumed by the factors after reset (t = t1 = 1), LSB; 1..=2^(adc_bits−1).
     pub initial_amplitude_lsb: u32,
     /// The RTL's schedule: at most one sample every `clocks_per_sample`
-    /// clocks (the initiation interval); 1..=64. 1: one sample a clock with
-    /// a combinational CORDIC; N ≥ 2: the CORDIC folded, running
-    /// [`PipelineConfig::cordic_per_clock`] iterations a clock. Timing only:
-    /// every output is the same whatever the schedule (docs/hdl.md).
+    /// clocks (the initiation interval); 1 or [`FOLD_MIN_CLOCKS`]..=64.
+    /// 1: the parallel datapath, one sample a clock, combinational; N ≥ 30
+    /// (default 32): the folded one, a shared multiplier over the sample's
+    /// clocks and the CORDIC running [`PipelineConfig::cordic_per_clock`]
+    /// iterations a clock. Timing only: every output is the same whatever
+    /// the schedule (docs/hdl.md).
     pub clocks_per_sample: u32,
 }
 
@@ -110,7 +112,7 @@ impl Default for PipelineConfig {
             min_amplitude_lsb: 3277,
             min_step_lsb: 66,
             initial_amplitude_lsb: 22282,
-            clocks_per_sample: 1,
+            clocks_per_sample: 32,
         }
     }
 }
