@@ -296,7 +296,9 @@ fn solver_budget_of_the_default() {
     let parallel = PipelineConfig { clocks_per_sample: 1, ..PipelineConfig::default() };
     assert_eq!(folded.clocks_per_sample, 32);
     assert_eq!(parallel.solver_cycles(), 491);
-    assert_eq!(folded.solver_cycles(), (491 + 11 * 36u64).max(389 + 40 * 36));
-    assert_eq!(folded.solver_cycles(), 1829);
+    let (sums, seed) = (491 + 11 * 36u64, 389 + 40 * 36u64);
+    assert!(seed > sums, "the seed path is the longer when folded");
+    assert_eq!(folded.solver_cycles(), seed);
+    assert_eq!(seed, 1829);
     assert!(folded.validate().is_ok() && parallel.validate().is_ok());
 }
