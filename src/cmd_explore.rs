@@ -402,8 +402,8 @@ fn write_outputs(
             Some(c) => {
                 let _ = write!(
                     s,
-                    ",{},{},{},{},{},{},{},",
-                    c.cells, c.lut4, c.carry, c.ff, c.dsp, c.transistors, c.asic_ge
+                    ",{},{},{},{},{},{},{},{},",
+                    c.cells, c.lut4, c.carry, c.ff, c.dsp, c.bram, c.transistors, c.asic_ge
                 );
                 if let Some(f) = r.fmax_mhz {
                     let _ = write!(s, "{f:.2}");
@@ -415,13 +415,13 @@ fn write_outputs(
                 let _ = write!(s, ",{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
             }
             None => {
-                let _ = write!(s, ",,,,,,,,,,{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
+                let _ = write!(s, ",,,,,,,,,,,{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
             }
         }
         s
     };
     let header = format!(
-        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,settle_cycles,unsettled,config_hash,cells,lut4,carry,ff,dsp,transistors,asic_ge,fmax_mhz,sta_bound_mhz,cost_note",
+        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,settle_cycles,unsettled,config_hash,cells,lut4,carry,ff,dsp,bram,transistors,asic_ge,fmax_mhz,sta_bound_mhz,cost_note",
         names.join(",")
     );
     let csv = std::iter::once(header.clone()).chain(rows.iter().map(line)).collect::<Vec<_>>().join("\n") + "\n";

@@ -196,9 +196,9 @@ fn report(
         Ok(c) => {
             let _ = writeln!(
                 md,
-                "\nsynth_ice40 -dsp of the result: {} LUT4, {} carry, {} flip-flops, {} DSP; generic synth {} cells; \
-                 ASIC {} NAND2 equivalents.",
-                c.lut4, c.carry, c.ff, c.dsp, c.cells, c.asic_ge
+                "\nsynth_ice40 -dsp of the result: {} LUT4, {} carry, {} flip-flops, {} DSP, {} block RAM; generic synth \
+                 {} cells; ASIC {} NAND2 equivalents.",
+                c.lut4, c.carry, c.ff, c.dsp, c.bram, c.cells, c.asic_ge
             );
         }
         Err(e) => {

@@ -21,6 +21,8 @@ pub struct Cost {
     pub carry: u64,
     pub ff: u64,
     pub dsp: u64,
+    /// Block RAMs (SB_RAM40_4K, 4 kbit each; the UP5K has 30).
+    pub bram: u64,
     /// `stat -tech cmos` of the generic `synth` netlist: CMOS transistors
     /// of its gates (multipliers as gates; flip-flops not counted).
     pub transistors: u64,
@@ -156,6 +158,7 @@ pub fn cost(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Cost> {
         carry: count(&ice, "SB_CARRY"),
         ff: count(&ice, "SB_DFF"),
         dsp: count(&ice, "SB_MAC16"),
+        bram: count(&ice, "SB_RAM40_4K"),
         transistors,
         asic_ge: transistors.div_ceil(4) + FF_GE * flops,
     };

@@ -97,8 +97,8 @@ fn synth(config: Option<&std::path::Path>, cache: &std::path::Path, estimate: bo
     }
     let c = cost::cost(&cfg, cache)?;
     println!(
-        "config {}: synth cells {}; synth_ice40 -dsp: LUT4 {}, carry {}, flip-flops {}, DSP {}; ASIC: {} NAND2 equivalents ({} gate transistors)",
-        name, c.cells, c.lut4, c.carry, c.ff, c.dsp, c.asic_ge, c.transistors
+        "config {}: synth cells {}; synth_ice40 -dsp: LUT4 {}, carry {}, flip-flops {}, DSP {}, block RAM {}; ASIC: {} NAND2 equivalents ({} gate transistors)",
+        name, c.cells, c.lut4, c.carry, c.ff, c.dsp, c.bram, c.asic_ge, c.transistors
     );
     Ok(())
 }

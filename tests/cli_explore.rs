@@ -17,7 +17,7 @@ fn sweep_writes_every_output_and_lists_rejected_points() {
     let dir = tempfile::tempdir().unwrap();
     let s = sweep(
         dir.path(),
-        "[vary]\nest_drop_bits = [2, 4]\nwindow_len = [128, 1024]\n[evaluation]\nsamples = 120000\nstress = false\n",
+        "[base]\nclocks_per_sample = 1\n[vary]\nest_drop_bits = [2, 4]\nwindow_len = [128, 1024]\n[evaluation]\nsamples = 120000\nstress = false\n",
     );
     let out = dir.path().join("x");
     let o = amrcomp(&["explore", "--sweep", &s, "--out", out.to_str().unwrap(), "--no-synth"]);
@@ -87,7 +87,7 @@ fn missing_tools_leave_the_accuracy_sweep_running_and_say_why() {
         let key = p["config_hash"].as_str().unwrap();
         std::fs::write(
             cache.join(format!("{key}.json")),
-            r#"{"cells":10,"lut4":7,"carry":3,"ff":2,"dsp":1,"transistors":40,"asic_ge":22}"#,
+            r#"{"cells":10,"lut4":7,"carry":3,"ff":2,"dsp":1,"bram":0,"transistors":40,"asic_ge":22}"#,
         )
         .unwrap();
     }
@@ -98,7 +98,7 @@ fn missing_tools_leave_the_accuracy_sweep_running_and_say_why() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
     for l in csv.lines().skip(1) {
-        assert!(l.contains(",10,7,3,2,1,40,22,,,fmax: /nonexistent/nextpnr-ice40 not found"), "{l}");
+        assert!(l.contains(",10,7,3,2,1,0,40,22,,,fmax: /nonexistent/nextpnr-ice40 not found"), "{l}");
         assert!(l.contains("; sta: no iCE40 netlist in"), "{l}");
     }
 }
