@@ -133,6 +133,12 @@ struct Row {
     fmax_mhz: Option<f64>,
     /// The Yosys `sta` bound on Fmax: cell delays only (with `--fmax`).
     sta_bound_mhz: Option<f64>,
+    /// The schedule (initiation interval) of the point.
+    clocks_per_sample: u32,
+    /// Throughput at the routed Fmax, M samples/s: `fmax_mhz / clocks_per_sample`.
+    msps: Option<f64>,
+    /// Throughput at the `sta` bound, M samples/s (an upper bound).
+    sta_bound_msps: Option<f64>,
     cost_note: Option<String>,
 }
 
@@ -271,7 +277,7 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
         .collect();
     bar.finish_and_clear();
     let mut rows = Vec::new();
-    for (((i, p, _), acc), key) in valid.iter().zip(accs).zip(&keys) {
+    for (((i, p, c), acc), key) in valid.iter().zip(accs).zip(&keys) {
         let acc = acc.map_err(|e| anyhow::anyhow!("point {i}: {e}"))?;
         let pc = costs.get(key.as_str()).cloned().unwrap_or_default();
         rows.push(Row {
@@ -282,6 +288,9 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
             cost: pc.cost,
             fmax_mhz: pc.fmax_mhz,
             sta_bound_mhz: pc.sta_bound_mhz,
+            clocks_per_sample: c.clocks_per_sample,
+            msps: pc.fmax_mhz.map(|f| f / c.clocks_per_sample as f64),
+            sta_bound_msps: pc.sta_bound_mhz.map(|f| f / c.clocks_per_sample as f64),
             cost_note: pc.note,
         });
     }
@@ -412,16 +421,29 @@ fn write_outputs(
                 if let Some(f) = r.sta_bound_mhz {
                     let _ = write!(s, "{f:.2}");
                 }
+                let _ = write!(s, ",{},", r.clocks_per_sample);
+                if let Some(f) = r.msps {
+                    let _ = write!(s, "{f:.3}");
+                }
+                let _ = write!(s, ",");
+                if let Some(f) = r.sta_bound_msps {
+                    let _ = write!(s, "{f:.3}");
+                }
                 let _ = write!(s, ",{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
             }
             None => {
-                let _ = write!(s, ",,,,,,,,,,,{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
+                let _ = write!(
+                    s,
+                    ",,,,,,,,,,,{},,,{}",
+                    r.clocks_per_sample,
+                    r.cost_note.clone().unwrap_or_default().replace(',', ";")
+                );
             }
         }
         s
     };
     let header = format!(
-        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,settle_cycles,unsettled,config_hash,cells,lut4,carry,ff,dsp,bram,transistors,asic_ge,fmax_mhz,sta_bound_mhz,cost_note",
+        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,settle_cycles,unsettled,config_hash,cells,lut4,carry,ff,dsp,bram,transistors,asic_ge,fmax_mhz,sta_bound_mhz,clocks_per_sample,msps,sta_bound_msps,cost_note",
         names.join(",")
     );
     let csv = std::iter::once(header.clone()).chain(rows.iter().map(line)).collect::<Vec<_>>().join("\n") + "\n";

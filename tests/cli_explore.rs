@@ -98,7 +98,7 @@ fn missing_tools_leave_the_accuracy_sweep_running_and_say_why() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
     for l in csv.lines().skip(1) {
-        assert!(l.contains(",10,7,3,2,1,0,40,22,,,fmax: /nonexistent/nextpnr-ice40 not found"), "{l}");
+        assert!(l.contains(",10,7,3,2,1,0,40,22,,,32,,,fmax: /nonexistent/nextpnr-ice40 not found"), "{l}");
         assert!(l.contains("; sta: no iCE40 netlist in"), "{l}");
     }
 }

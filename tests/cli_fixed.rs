@@ -43,11 +43,17 @@ fn config_default_round_trips() {
 fn config_check_names_field_and_bound() {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("c.toml");
-    std::fs::write(&p, "window_len = 128\n").unwrap();
+    std::fs::write(&p, "clocks_per_sample = 1\nwindow_len = 128\n").unwrap();
     let o = amrcomp(&["config", "--check", p.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     let e = err(&o);
     assert!(e.contains("c.toml") && e.contains("window_len") && e.contains("clocks the solver takes"), "{e}");
+    // Between the parallel schedule and the folded minimum.
+    std::fs::write(&p, "clocks_per_sample = 8\n").unwrap();
+    let o = amrcomp(&["config", "--check", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = err(&o);
+    assert!(e.contains("clocks_per_sample") && e.contains("at least 30"), "{e}");
     std::fs::write(&p, "adc_bits = 30\n").unwrap();
     let e = err(&amrcomp(&["config", "--check", p.to_str().unwrap()]));
     assert!(e.contains("adc_bits") && e.contains("8..=24"), "{e}");
