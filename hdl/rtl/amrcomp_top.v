@@ -2,9 +2,10 @@
 //
 // Interface: a valid/ready stream of ADC code pairs in, a valid/ready stream
 // of (status, theta, vout1ca, vout2ca) out, the factors in force as outputs.
-// A sample is consumed when in_valid_i && in_ready_o, and every state update
-// it causes happens at that edge; back-pressure loses and duplicates
-// nothing. The schedule is ClocksPerSample (II):
+// A sample is consumed when in_valid_i && in_ready_o; every state update it
+// causes happens at that edge (II = 1) or before the next sample can be
+// taken (folded); back-pressure loses and duplicates nothing. The schedule
+// is ClocksPerSample (II):
 // * II = 1: one sample a clock, combinational CORDIC; the output register
 //   loads at the edge that takes the sample. in_ready_o is low only while
 //   an output waits for out_ready_i.
@@ -20,9 +21,10 @@
 //   iterations (PipelineConfig::latency_clocks edges in all). The triple and
 //   pair terms follow on the same multiplier (accumulate_fold), done before
 //   the next sample can be taken. in_ready_o is high only once II clocks
-//   have passed since the last sample was taken and no output waits. The solver runs in the background on its own
-// sequential divider and square root and finishes within one tick (the
-// configuration is validated for it). rst_ni (asynchronous, active low)
+//   have passed since the last sample was taken and no output waits.
+// The solver runs in the background on its own sequential divider and
+// square root (and, folded, its serial multiplier) and finishes within one
+// tick (the configuration is validated for it). rst_ni (asynchronous, active low)
 // restores the state after reset: initial factors, empty window, INITIAL.
 //
 // Widths and constants come from the generated header amrcomp_cfg.vh
