@@ -388,6 +388,8 @@ fn write_outputs(
     metric: Metric,
 ) -> anyhow::Result<()> {
     let names: Vec<&str> = axes.iter().map(|(k, _)| k.as_str()).collect();
+    // The schedule's own column, unless the sweep varies it (then it is an axis).
+    let ii_col = !names.contains(&"clocks_per_sample");
     let line = |r: &Row| {
         let mut s = String::new();
         let _ = write!(s, "{}", r.point);
@@ -421,7 +423,10 @@ fn write_outputs(
                 if let Some(f) = r.sta_bound_mhz {
                     let _ = write!(s, "{f:.2}");
                 }
-                let _ = write!(s, ",{},", r.clocks_per_sample);
+                if ii_col {
+                    let _ = write!(s, ",{}", r.clocks_per_sample);
+                }
+                let _ = write!(s, ",");
                 if let Some(f) = r.msps {
                     let _ = write!(s, "{f:.3}");
                 }
@@ -432,19 +437,19 @@ fn write_outputs(
                 let _ = write!(s, ",{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
             }
             None => {
-                let _ = write!(
-                    s,
-                    ",,,,,,,,,,,{},,,{}",
-                    r.clocks_per_sample,
-                    r.cost_note.clone().unwrap_or_default().replace(',', ";")
-                );
+                let _ = write!(s, ",,,,,,,,,,,");
+                if ii_col {
+                    let _ = write!(s, "{},", r.clocks_per_sample);
+                }
+                let _ = write!(s, ",,{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
             }
         }
         s
     };
     let header = format!(
-        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,settle_cycles,unsettled,config_hash,cells,lut4,carry,ff,dsp,bram,transistors,asic_ge,fmax_mhz,sta_bound_mhz,clocks_per_sample,msps,sta_bound_msps,cost_note",
-        names.join(",")
+        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,settle_cycles,unsettled,config_hash,cells,lut4,carry,ff,dsp,bram,transistors,asic_ge,fmax_mhz,sta_bound_mhz,{}msps,sta_bound_msps,cost_note",
+        names.join(","),
+        if ii_col { "clocks_per_sample," } else { "" }
     );
     let csv = std::iter::once(header.clone()).chain(rows.iter().map(line)).collect::<Vec<_>>().join("\n") + "\n";
     trace_io::write_atomically(&out.join("results.csv"), |w| w.write_all(csv.as_bytes()))?;

@@ -348,6 +348,9 @@ module solver #(
   endfunction
   wire signed [TKW-1:0] nv3 = vsat($signed(bv3_q) + $signed({1'b0, ea1_q}) - $signed({1'b0, wa1_q}), DAW);
   wire signed [TKW-1:0] nv4 = vsat($signed(bv4_q) + $signed({1'b0, ea2_q}) - $signed({1'b0, wa2_q}), DAW);
+  // The window's shifts, registered in S_CHECK from the latched n and
+  // tracked count (off the tracking update's critical path).
+  reg [4:0] shv, jv;
   wire signed [TKW-1:0] tx3 = track(ba1_q, ea1_q, nv3, shv[3:0]);
   wire signed [TKW-1:0] tx4 = track(ba2_q, ea2_q, nv4, shv[3:0]);
 
@@ -368,10 +371,10 @@ module solver #(
     end
   endfunction
   wire [4:0] ll = {1'b0, rlog2(n_q)};
-  wire [4:0] shv = ({1'b0, tshift} > ll + 5'd1) ? {1'b0, tshift} - ll : 5'd1;
+  wire [4:0] shv_d = ({1'b0, tshift} > ll + 5'd1) ? {1'b0, tshift} - ll : 5'd1;
   wire [4:0] jfl = ((SMOOTH[4:0] > ll + 5'd1) ? SMOOTH[4:0] - ll : 5'd1) + 5'd2;
   wire [4:0] jdr = (DRIFT[4:0] > ll) ? DRIFT[4:0] - ll : 5'd0;
-  wire [4:0] jv = (jdr > jfl) ? jdr : jfl;
+  wire [4:0] jv_d = (jdr > jfl) ? jdr : jfl;
 
   // The offsets' drift detectors (model: drift::Detector::step): state
   // {k[4:0], run[3:0], sign[1:0]}, sign 01 +, 11 -, 00 none.
@@ -459,7 +462,7 @@ module solver #(
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      st_q <= S_IDLE; ret_q <= S_IDLE; k_q <= 6'd0;
+      st_q <= S_IDLE; ret_q <= S_IDLE; k_q <= 6'd0; shv <= 5'd0; jv <= 5'd0;
       done_o <= 1'b0; update_o <= 1'b0; reject_o <= 1'b0; nocov_o <= 1'b0; next_o <= G_SEED; conv_o <= 1'b0;
       o1_o <= '0; o2_o <= '0; g1_o <= '0; g2_o <= '0; t_o <= '0; t1_o <= '0; a1_o <= '0; a2_o <= '0; r_o <= '0;
       v1_o <= '0; v2_o <= '0; v3_o <= '0; v4_o <= '0; lvl_o <= '0; trk_o <= '0; mlv_o <= '0;
@@ -504,6 +507,8 @@ module solver #(
         end
         S_WAIT: if (dv_done) st_q <= ret_q;
         S_CHECK: begin
+          shv <= shv_d;
+          jv <= jv_d;
           k_q <= 6'd0;
           if (!cov_q) begin
             reject(1'b1);
