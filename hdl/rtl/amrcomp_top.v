@@ -185,6 +185,9 @@ module amrcomp_top (
       end
       always @(posedge clk_i) mp_q <= ma * mb;
       assign mp = mp_q;
+      // A square of vout*ca, 2*CompW + 1 bits, from the product register
+      // (sign-extended: 2*M may be as narrow as 2*CompW).
+      wire [2*M+2*CompW:0] sq_m = {{(2 * CompW + 1){mp_q[2*M-1]}}, mp_q};
       // gain_mul's rounding and saturation of the product in flight.
       wire signed [CompW-1:0] rs;
       round_sat_shr #(.IW(2 * M), .SH(GainShift), .OW(CompW)) u_round (.x_i(mp_q), .y_o(rs));
@@ -211,12 +214,12 @@ module amrcomp_top (
           end
           if (f_q == 3'd2) xca_q <= rs;
           if (f_q == 3'd3) yca_q <= rs;
-          if (f_q == 3'd4) xx_q <= mp_q[2*CompW:0];
+          if (f_q == 3'd4) xx_q <= sq_m[2*CompW:0];
         end
       end
       assign xca = xca_q;
       assign yca = yca_q;
-      assign r2 = xx_q + mp_q[2*CompW:0];
+      assign r2 = xx_q + sq_m[2*CompW:0];
       assign step = (f_q == FoldStep[2:0]);
       assign {c_x, c_y} = {x_q, y_q};
       assign saturated = at_rail(x_q, y_q);
