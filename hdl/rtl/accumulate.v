@@ -1,5 +1,6 @@
-// accumulate: the sector anchor registers (2^SLOTS slots a sector) with
-// their LFSR, the exact triple and pair terms, and the seven window sums
+// accumulate: the sector anchor registers (2^SLOTS slots a sector; their
+// LFSR, valid bits and move register in anchor_ctl, shared with
+// accumulate_fold), the exact triple and pair terms, and the seven window sums
 // (model: fxp::accumulate::accumulate, online::accumulate::SectorRegs).
 //
 // For a point p in sector s that feeds the estimator (use_i): the LFSR steps
@@ -44,35 +45,21 @@ module accumulate #(
   output reg  signed [PNW-1:0] pair_num8_o,
   output reg         [PDW-1:0] pair_den8_o
 );
-  // Anchor registers (index sector*K + slot) and the 16-bit Galois LFSR
-  // x^16+x^14+x^13+x^11+1, seed 0xACE1.
+  // Anchor registers (index sector*K + slot) and their control (anchor_ctl).
   localparam integer K = 1 << SLOTS;
+  localparam integer IW = 2 + SLOTS;  // index bits: {sector, slot}
   reg signed [PW-1:0] ax_q [0:4*K-1];
   reg signed [PW-1:0] ay_q [0:4*K-1];
-  reg         [4*K-1:0] av_q;
-  reg         [15:0]  lfsr_q;
-
-  wire [15:0] lfsr_d = {1'b0, lfsr_q[15:1]} ^ (lfsr_q[0] ? 16'hB400 : 16'h0000);
-  wire [4:0] slot = {2'b00, lfsr_d[10:8]} & ((5'd1 << SLOTS) - 5'd1);
-  wire [1:0] s1 = s_i + 2'd1;
-  wire [1:0] s2 = s_i + 2'd2;
-  localparam integer IW = 2 + SLOTS;  // index bits: {sector, slot}
-  function automatic [IW-1:0] index(input [1:0] sec, input [4:0] sl);
-    reg [6:0] w;
-    begin
-      w = ({5'd0, sec} << SLOTS) | {2'd0, sl};
-      index = w[IW-1:0];
-    end
-  endfunction
-  wire [IW-1:0] i0 = index(s_i, slot), i1 = index(s1, slot), i2 = index(s2, slot);
-  wire [4*K-1:0] av = empty_i ? {(4 * K){1'b0}} : av_q;
-  reg  signed [PW-1:0] mx_q, my_q;
-  wire signed [PW-1:0] mx = move_i ? mx_q + dx_i : mx_q;
-  wire signed [PW-1:0] my = move_i ? my_q + dy_i : my_q;
+  wire [IW-1:0] i0, i1, i2;
+  wire b_vld, c_vld, store;
+  wire signed [PW-1:0] mx, my, mq_x, mq_y;  // mq_*: the registered move, unused here
+  anchor_ctl #(.PW(PW), .DECIM(DECIM), .SLOTS(SLOTS)) u_ctl (
+    .clk_i, .rst_ni, .en_i, .empty_i, .use_i, .move_i, .dx_i, .dy_i, .s_i,
+    .i0_o(i0), .i1_o(i1), .i2_o(i2), .b_vld_o(b_vld), .c_vld_o(c_vld), .store_o(store),
+    .mx_o(mx), .my_o(my), .mq_x_o(mq_x), .mq_y_o(mq_y)
+  );
   wire signed [PW-1:0] bx = ax_q[i1] + mx, by = ay_q[i1] + my;
   wire signed [PW-1:0] cx = ax_q[i2] + mx, cy = ay_q[i2] + my;
-  wire b_vld = av[i1];
-  wire c_vld = av[i2];
 
   // Triple terms, exact (model: triple_terms).
   localparam integer SQW = 2 * PW + 2;
@@ -139,9 +126,6 @@ module accumulate #(
   wire        [PDW-1:0] q7_base = clear_i ? {PDW{1'b0}} : pair_den7_o;
   wire        [PDW-1:0] q8_base = clear_i ? {PDW{1'b0}} : pair_den8_o;
 
-  wire store = !av[i0] || ((lfsr_d & ((16'd1 << DECIM) - 16'd1)) == 16'd0);
-  wire [4*K-1:0] onehot = {{(4 * K - 1){1'b0}}, 1'b1} << i0;
-
   integer k;
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -152,10 +136,6 @@ module accumulate #(
       pair_den7_o <= {PDW{1'b0}};
       pair_num8_o <= {PNW{1'b0}};
       pair_den8_o <= {PDW{1'b0}};
-      av_q <= {(4 * K){1'b0}};
-      lfsr_q <= 16'hACE1;
-      mx_q <= {PW{1'b0}};
-      my_q <= {PW{1'b0}};
       for (k = 0; k < 4 * K; k = k + 1) begin
         ax_q[k] <= {PW{1'b0}};
         ay_q[k] <= {PW{1'b0}};
@@ -168,15 +148,9 @@ module accumulate #(
       pair_den7_o <= do_pair ? q7_base + {{(PDW - SQW){1'b0}}, a7} : q7_base;
       pair_num8_o <= do_pair ? p8_base + {{(PNW - PQW){f8[PQW-1]}}, f8} : p8_base;
       pair_den8_o <= do_pair ? q8_base + {{(PDW - SQW){1'b0}}, a8} : q8_base;
-      av_q <= av | ((use_i && store) ? onehot : {(4 * K){1'b0}});
-      mx_q <= mx;
-      my_q <= my;
-      if (use_i) begin
-        lfsr_q <= lfsr_d;
-        if (store) begin
-          ax_q[i0] <= px_i - mx;
-          ay_q[i0] <= py_i - my;
-        end
+      if (store) begin
+        ax_q[i0] <= px_i - mx;
+        ay_q[i0] <= py_i - my;
       end
     end
   end

@@ -65,28 +65,18 @@ module accumulate_fold #(
   localparam integer L = MulW - 1;      // low part of a split operand
   localparam [4:0] LastPass = 5'd24;
 
-  // Anchors: a memory of {x, y} (no reset: only valid slots are read), the
-  // valid bits, the 16-bit Galois LFSR x^16+x^14+x^13+x^11+1 (seed 0xACE1)
-  // and the move register every stored point is relative to.
+  // Anchors: a memory of {x, y} (no reset: only valid slots are read) and
+  // their control (anchor_ctl: LFSR, indices, valid bits, store, move).
   reg [2*PW-1:0] mem [0:N-1];
   reg [2*PW-1:0] rd_q;
-  reg [N-1:0]    av_q;
-  reg [15:0]     lfsr_q;
-  reg signed [PW-1:0] mx_q, my_q;
-  wire [15:0] lfsr_d = {1'b0, lfsr_q[15:1]} ^ (lfsr_q[0] ? 16'hB400 : 16'h0000);
-  wire [4:0] slot = {2'b00, lfsr_d[10:8]} & ((5'd1 << SLOTS) - 5'd1);
-  function automatic [IW-1:0] index(input [1:0] sec, input [4:0] sl);
-    reg [6:0] w;
-    begin
-      w = ({5'd0, sec} << SLOTS) | {2'd0, sl};
-      index = w[IW-1:0];
-    end
-  endfunction
-  wire [IW-1:0] i0 = index(s_i, slot), i1 = index(s_i + 2'd1, slot), i2 = index(s_i + 2'd2, slot);
-  wire [N-1:0] av = empty_i ? {N{1'b0}} : av_q;
-  wire signed [PW-1:0] mx = move_i ? mx_q + dx_i : mx_q;
-  wire signed [PW-1:0] my = move_i ? my_q + dy_i : my_q;
-  wire store = use_i && (!av[i0] || ((lfsr_d & ((16'd1 << DECIM) - 16'd1)) == 16'd0));
+  wire [IW-1:0] i0, i1, i2;
+  wire b_vld, c_vld, store;
+  wire signed [PW-1:0] mx, my, mx_q, my_q;
+  anchor_ctl #(.PW(PW), .DECIM(DECIM), .SLOTS(SLOTS)) u_ctl (
+    .clk_i, .rst_ni, .en_i, .empty_i, .use_i, .move_i, .dx_i, .dy_i, .s_i,
+    .i0_o(i0), .i1_o(i1), .i2_o(i2), .b_vld_o(b_vld), .c_vld_o(c_vld), .store_o(store),
+    .mx_o(mx), .my_o(my), .mq_x_o(mx_q), .mq_y_o(my_q)
+  );
   wire signed [PW-1:0] sx = px_i - mx, sy = py_i - my;
 
   // The pass counter: 1 in the clock after the step, up to LastPass.
@@ -204,10 +194,6 @@ module accumulate_fold #(
       pair_den7_o <= {PDW{1'b0}};
       pair_num8_o <= {PNW{1'b0}};
       pair_den8_o <= {PDW{1'b0}};
-      av_q <= {N{1'b0}};
-      lfsr_q <= 16'hACE1;
-      mx_q <= {PW{1'b0}};
-      my_q <= {PW{1'b0}};
       t_q <= 5'd0;
       i1_q <= {IW{1'b0}};
       i2_q <= {IW{1'b0}};
@@ -233,16 +219,12 @@ module accumulate_fold #(
           pair_num8_o <= {PNW{1'b0}};
           pair_den8_o <= {PDW{1'b0}};
         end
-        av_q <= av | (store ? ({{(N - 1){1'b0}}, 1'b1} << i0) : {N{1'b0}});
-        mx_q <= mx;
-        my_q <= my;
         i1_q <= i1;
         i2_q <= i2;
-        do_pair_q <= use_i && av[i1];
-        do_tri_q <= use_i && av[i1] && av[i2];
+        do_pair_q <= use_i && b_vld;
+        do_tri_q <= use_i && b_vld && c_vld;
         px_q <= px_i;
         py_q <= py_i;
-        if (use_i) lfsr_q <= lfsr_d;
       end
       if (t_q == 5'd2) begin bx_q <= rdx + mx_q; by_q <= rdy + my_q; end
       if (t_q == 5'd3) begin cx_q <= rdx + mx_q; cy_q <= rdy + my_q; end
