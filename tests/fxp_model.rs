@@ -286,7 +286,7 @@ fn folded_cordic_fits_the_interval() {
 }
 
 /// The solver's clock budget of the default on both schedules (the numbers
-/// docs/fixed-point.md and docs/hdl.md quote): 491 clocks at one sample a
+/// docs/fixed-point.md and docs/hdl.md quote): 499 clocks at one sample a
 /// clock (the estimator path, measured on the RTL by `cosim`'s `tight`);
 /// folded, each of the seed path's 40 products and the estimator path's 11
 /// takes `MulBW + 1` = 36 clocks more on the serial multiplier.
@@ -295,8 +295,8 @@ fn solver_budget_of_the_default() {
     let folded = PipelineConfig::default();
     let parallel = PipelineConfig { clocks_per_sample: 1, ..PipelineConfig::default() };
     assert_eq!(folded.clocks_per_sample, 32);
-    assert_eq!(parallel.solver_cycles(), 491);
-    let (sums, seed) = (491 + 11 * 36u64, 389 + 40 * 36u64);
+    assert_eq!(parallel.solver_cycles(), 499);
+    let (sums, seed) = (499 + 11 * 36u64, 389 + 40 * 36u64);
     assert!(seed > sums, "the seed path is the longer when folded");
     assert_eq!(folded.solver_cycles(), seed);
     assert_eq!(seed, 1829);

@@ -96,7 +96,8 @@ module solver #(
   localparam [4:0] S_IDLE = 5'd0, S_CHECK = 5'd1, S_CU = 5'd2, S_CV = 5'd3, S_S1 = 5'd4, S_S2 = 5'd5,
                    S_EST = 5'd6, S_SEED = 5'd7, S_LVL0 = 5'd8, S_LVL = 5'd9, S_USE = 5'd10, S_R = 5'd11,
                    S_Q1 = 5'd12, S_R1 = 5'd13, S_G1 = 5'd14, S_Q2 = 5'd15, S_R2 = 5'd16, S_G2 = 5'd17,
-                   S_FIN = 5'd18, S_WAIT = 5'd19, S_DLT = 5'd20, S_RP1 = 5'd21, S_RP2 = 5'd22;
+                   S_FIN = 5'd18, S_WAIT = 5'd19, S_DLT = 5'd20, S_RP1 = 5'd21, S_RP2 = 5'd22,
+                   S_TRK = 5'd23;
   localparam integer DVW = RW + 34;         // shifted amplitude deviations in the level scan
   localparam integer CMW = ((2 * OFW + 2) > (RW + 2 * OF + 1)) ? (2 * OFW + 2) : (RW + 2 * OF + 1);  // offset level test
   localparam integer NRW = NSW + RW + 2;    // noise level bound
@@ -299,10 +300,16 @@ module solver #(
   wire [3:0] mshift = (mshift_w > SMOOTH[3:0]) ? SMOOTH[3:0] : mshift_w;
   wire use_whole = (gear_q == G_SEED) || ((gear_q == G_REFINE) && (dlvl_q < REFINE[4:0]) && ({1'b0, dlvl_q} > {1'b0, blvl_q} + 6'd1));
   wire use_reacq = (gear_q == G_TRACK) && (dlvl_q < REACQ[4:0]);
-  localparam integer TKW = RW + DAW + 4;  // tracking arithmetic
-  // b + round_shr(e - b, sh) + round_shr(v, DRIFT), b and e unsigned RW-bit:
-  // the variable shift on the RW + 2 bits that e - b needs.
+  // The tracking arithmetic (model: solver step 4, drift::Detector): one
+  // shared round-shift and adder, one term a clock in S_TRK, on SW bits,
+  // which hold every sum exactly: B.o + two round-shifts of nu (< 2^(OFW+2)),
+  // B.a + a round-shift of e - B.a + round_shr(v, DRIFT) (< 2^(RW+1) +
+  // 2^(DAW-1)), B.v + e - W.a and B.v + a signed quotient (< 2^(DAW-1) +
+  // 2^RW, < 2^(DOW-1) + 2^(QW+1)).
   localparam integer TDW2 = (RW + 2 > OFW + 2) ? RW + 2 : OFW + 2;
+  localparam integer SW0 = (TDW2 > DAW) ? TDW2 : DAW;
+  localparam integer SW1 = (DOW > QW + 2) ? DOW : QW + 2;
+  localparam integer SW = ((SW0 > SW1) ? SW0 : SW1) + 2;
   // Round half up, then drop s bits, s a variable (model: arith::round_shr),
   // on the TDW2 bits of a difference: ((x >>> (s - 1)) + 1) >>> 1, the
   // same integer as (x + 2^(s-1)) >>> s, with one variable shift.
@@ -314,45 +321,41 @@ module solver #(
       rsn = (s == 6'd0) ? x : y[TDW2:1];
     end
   endfunction
-  function automatic signed [TKW-1:0] track(input [RW-1:0] b, input [RW-1:0] e,
-                                            input signed [TKW-1:0] v, input [3:0] sh);
-    reg signed [TDW2-1:0] d, r;
-    reg signed [TKW-1:0] dv, bw, dw;
-    begin
-      d = $signed({2'b00, e}) - $signed({2'b00, b});
-      dv = $signed({TKW{1'b0}});
-      if (DRIFT != 0) dv = (v + ($signed({{(TKW - 1){1'b0}}, 1'b1}) <<< (DRIFT - 1))) >>> DRIFT;
-      bw = $signed({{(TKW - RW){1'b0}}, b});
-      r = rsn(d, {2'b00, sh});
-      dw = $signed({{(TKW - TDW2){r[TDW2-1]}}, r});
-      track = bw + dw + dv;
-    end
-  endfunction
-  function automatic signed [TKW-1:0] vsat(input signed [TKW-1:0] x, input integer bits);
-    reg signed [TKW-1:0] maxv;
+  // Saturate to a signed register of `bits` bits (zero without a drift loop).
+  function automatic signed [SW-1:0] vsat(input signed [SW-1:0] x, input integer bits);
+    reg signed [SW-1:0] maxv;
     reg hi_any, hi_all;
     integer i;
     begin
-      maxv = ($signed({{(TKW - 1){1'b0}}, 1'b1}) <<< (bits - 1)) - 1;
+      maxv = ($signed({{(SW - 1){1'b0}}, 1'b1}) <<< (bits - 1)) - 1;
       hi_any = 1'b0;
       hi_all = 1'b1;
-      for (i = 0; i < TKW - 1; i = i + 1) if (i >= bits - 1) begin
+      for (i = 0; i < SW - 1; i = i + 1) if (i >= bits - 1) begin
         hi_any = hi_any | x[i];
         hi_all = hi_all & x[i];
       end
-      if (DRIFT == 0) vsat = {TKW{1'b0}};
-      else if (!x[TKW-1] && hi_any) vsat = maxv;
-      else if (x[TKW-1] && !hi_all) vsat = ~maxv;
+      if (DRIFT == 0) vsat = {SW{1'b0}};
+      else if (!x[SW-1] && hi_any) vsat = maxv;
+      else if (x[SW-1] && !hi_all) vsat = ~maxv;
       else vsat = x;
     end
   endfunction
-  wire signed [TKW-1:0] nv3 = vsat($signed(bv3_q) + $signed({1'b0, ea1_q}) - $signed({1'b0, wa1_q}), DAW);
-  wire signed [TKW-1:0] nv4 = vsat($signed(bv4_q) + $signed({1'b0, ea2_q}) - $signed({1'b0, wa2_q}), DAW);
+  function automatic signed [SW-1:0] sx_o(input signed [OFW-1:0] x);
+    sx_o = {{(SW - OFW){x[OFW-1]}}, x};
+  endfunction
+  function automatic signed [SW-1:0] sx_r(input [RW-1:0] x);
+    sx_r = $signed({{(SW - RW){1'b0}}, x});
+  endfunction
+  // Saturate an SW-bit sum to the offset and amplitude registers.
+  function automatic signed [OFW-1:0] tsat_o(input signed [SW-1:0] x);
+    tsat_o = sat_o({{(MPW + 1 - SW){x[SW-1]}}, x});
+  endfunction
+  function automatic [RW-1:0] tsat_r(input signed [SW-1:0] x);
+    tsat_r = sat_r({{(MPW + 1 - SW){x[SW-1]}}, x});
+  endfunction
   // The window's shifts, registered in S_CHECK from the latched n and
   // tracked count (off the tracking update's critical path).
   reg [4:0] shv, jv;
-  wire signed [TKW-1:0] tx3 = track(ba1_q, ea1_q, nv3, shv[3:0]);
-  wire signed [TKW-1:0] tx4 = track(ba2_q, ea2_q, nv4, shv[3:0]);
 
   // The per-tick shifts of a window of n ticks (model: drift::Shifts):
   // l = round(log2 n), sh = max(1, tshift - l), j = max(DRIFT - l, max(1, SMOOTH - l) + 2).
@@ -410,33 +413,52 @@ module solver #(
   wire signed [OFW:0] nu2 = $signed(eo2_q) - $signed(bo2_q);
   wire signed [OFW:0] de1 = $signed(eo1_q) - $signed(wo1_q);
   wire signed [OFW:0] de2 = $signed(eo2_q) - $signed(wo2_q);
-  wire [DetW-1:0] dn1 = detect(bdet1_q, e1lvl_q, de1 > 0, nlvl_q);
-  wire [DetW-1:0] dn2 = detect(bdet2_q, e2lvl_q, de2 > 0, nlvl_q);
-  wire eng1 = dn1[10:6] != 5'd0;
-  wire eng2 = dn2[10:6] != 5'd0;
-  wire [9:0] ab1 = AB[dn1[10:6]*10 +: 10];
-  wire [9:0] ab2 = AB[dn2[10:6]*10 +: 10];
+  // One detector, bridge 1 at S_TRK step 0 and bridge 2 at step 1; its
+  // results, det1_o and det2_o, drive the steps after and the ramps.
+  wire trk_b2 = (k_q[2:0] == 3'd1) || (k_q[2:0] == 3'd4) || (k_q[2:0] == 3'd5) || (k_q[2:0] == 3'd7);
+  wire [DetW-1:0] dn = trk_b2 ? detect(bdet2_q, e2lvl_q, de2 > 0, nlvl_q) : detect(bdet1_q, e1lvl_q, de1 > 0, nlvl_q);
+  wire eng1 = det1_o[10:6] != 5'd0;
+  wire eng2 = det2_o[10:6] != 5'd0;
+  wire [9:0] ab1 = AB[det1_o[10:6]*10 +: 10];
+  wire [9:0] ab2 = AB[det2_o[10:6]*10 +: 10];
   wire [4:0] ga1 = (ab1[9:5] < shv) ? ab1[9:5] : shv, gb1 = (ab1[4:0] < jv) ? ab1[4:0] : jv;
   wire [4:0] ga2 = (ab2[9:5] < shv) ? ab2[9:5] : shv, gb2 = (ab2[4:0] < jv) ? ab2[4:0] : jv;
-  // The offsets' tracking update: B.o + round_shr(nu, a) + round_shr(nu, b + 1)
-  // engaged, else B.o + round_shr(nu, sh); nu has OFW + 1 bits (<= TDW2).
-  wire signed [TDW2-1:0] nu1n = {{(TDW2 - OFW - 1){nu1[OFW]}}, nu1}, nu2n = {{(TDW2 - OFW - 1){nu2[OFW]}}, nu2};
-  function automatic signed [TKW-1:0] wide(input signed [TDW2-1:0] x);
-    wide = {{(TKW - TDW2){x[TDW2-1]}}, x};
-  endfunction
-  wire signed [TKW-1:0] bo1w = {{(TKW - OFW){bo1_q[OFW-1]}}, bo1_q}, bo2w = {{(TKW - OFW){bo2_q[OFW-1]}}, bo2_q};
-  wire signed [TKW-1:0] tx1 = bo1w + (eng1 ? wide(rsn(nu1n, {1'b0, ga1})) + wide(rsn(nu1n, {1'b0, gb1} + 6'd1))
-                                           : wide(rsn(nu1n, {1'b0, shv})));
-  wire signed [TKW-1:0] tx2 = bo2w + (eng2 ? wide(rsn(nu2n, {1'b0, ga2})) + wide(rsn(nu2n, {1'b0, gb2} + 6'd1))
-                                           : wide(rsn(nu2n, {1'b0, shv})));
-  // The ramp divisions: |num| * 2^RampF / (n * 2^s), num = nu engaged, e slow.
+  // The tracking update, one term a clock (S_TRK step k):
+  //   0/1: det, v = sat(B.v + e.a - W.a)          (bridge 1/2)
+  //   2/4: acc = B.o + round_shr(nu, engaged ? a : sh)
+  //   3/5: o = sat(acc + (engaged ? round_shr(nu, b + 1) : 0))
+  //   6/7: a = sat(B.a + round_shr(e.a - B.a, sh) + round_shr(v, DRIFT))
+  // nu = e.o - B.o has OFW + 1 bits (<= TDW2).
+  reg  signed [SW-1:0] tacc_q;
+  wire signed [OFW:0]  nu_t = trk_b2 ? nu2 : nu1;
+  wire signed [RW+1:0] da_t = trk_b2 ? $signed({2'b00, ea2_q}) - $signed({2'b00, ba2_q})
+                                     : $signed({2'b00, ea1_q}) - $signed({2'b00, ba1_q});
+  wire                 eng_t = trk_b2 ? eng2 : eng1;
+  wire [4:0]           ga_t = trk_b2 ? ga2 : ga1, gb_t = trk_b2 ? gb2 : gb1;
+  wire signed [TDW2-1:0] tx_t = k_q[2] && k_q[1] ? {{(TDW2 - RW - 2){da_t[RW+1]}}, da_t}
+                                                 : {{(TDW2 - OFW - 1){nu_t[OFW]}}, nu_t};
+  wire [5:0] ts_t = (k_q[2:0] == 3'd3 || k_q[2:0] == 3'd5) ? {1'b0, gb_t} + 6'd1
+                  : ((k_q[2:0] == 3'd2 || k_q[2:0] == 3'd4) && eng_t) ? {1'b0, ga_t} : {1'b0, shv};
+  wire signed [TDW2-1:0] tr_t = rsn(tx_t, ts_t);
+  wire tmask = (k_q[2:0] == 3'd3 || k_q[2:0] == 3'd5) && !eng_t;  // no second term unengaged
+  wire signed [SW-1:0] v_t = trk_b2 ? $signed(v4_o) : $signed(v3_o);
+  wire signed [SW-1:0] dv_t = (DRIFT == 0) ? $signed({SW{1'b0}})
+                            : (v_t + ($signed({{(SW - 1){1'b0}}, 1'b1}) <<< (DRIFT - 1))) >>> DRIFT;
+  wire signed [SW-1:0] tbase = (k_q[2:0] == 3'd3 || k_q[2:0] == 3'd5) ? tacc_q
+                             : (k_q[2:0] == 3'd6) ? sx_r(ba1_q) + dv_t
+                             : (k_q[2:0] == 3'd7) ? sx_r(ba2_q) + dv_t
+                             : trk_b2 ? sx_o(bo2_q) : sx_o(bo1_q);
+  wire signed [SW-1:0] tsum = tbase + (tmask ? {SW{1'b0}} : {{(SW - TDW2){tr_t[TDW2-1]}}, tr_t});
+  wire signed [SW-1:0] nv_t = vsat(trk_b2 ? $signed(bv4_q) + sx_r(ea2_q) - sx_r(wa2_q)
+                                          : $signed(bv3_q) + sx_r(ea1_q) - sx_r(wa1_q), DAW);
+  // The ramp divisions: |num| * 2^RampF / (n * 2^s), num = nu engaged, e slow;
+  // S_RP1 ends bridge 1's and S_RP2 bridge 2's.
   wire signed [OFW:0] rn1 = eng1 ? nu1 : de1, rn2 = eng2 ? nu2 : de2;
   wire [4:0] rs1 = eng1 ? gb1 : jv, rs2 = eng2 ? gb2 : jv;
   wire [OFW:0] ra1 = rn1[OFW] ? -rn1 : rn1, ra2 = rn2[OFW] ? -rn2 : rn2;
-  wire signed [TKW-1:0] rq_s1 = rn1[OFW] ? -$signed({1'b0, rq}) : $signed({1'b0, rq});
-  wire signed [TKW-1:0] rq_s2 = rn2[OFW] ? -$signed({1'b0, rq}) : $signed({1'b0, rq});
-  wire signed [TKW-1:0] rv1 = vsat($signed(bv1_q) + rq_s1, DOW);
-  wire signed [TKW-1:0] rv2 = vsat($signed(bv2_q) + rq_s2, DOW);
+  wire rneg = (st_q == S_RP2) ? rn2[OFW] : rn1[OFW];
+  wire signed [SW-1:0] rq_s = rneg ? -$signed({1'b0, rq}) : $signed({1'b0, rq});
+  wire signed [SW-1:0] rv = vsat(((st_q == S_RP2) ? $signed(bv2_q) : $signed(bv1_q)) + rq_s, DOW);
   wire signed [MPW:0] dmove = rshr($signed({mp[MPW-1], mp}), GS + ED);
   wire [RW+1:0] rsum = {2'b00, a1_o} + {2'b00, a2_o} + 1;
   // The running mean of the levels: m + ((8*dev - m) >>> k).
@@ -466,7 +488,7 @@ module solver #(
       done_o <= 1'b0; update_o <= 1'b0; reject_o <= 1'b0; nocov_o <= 1'b0; next_o <= G_SEED; conv_o <= 1'b0;
       o1_o <= '0; o2_o <= '0; g1_o <= '0; g2_o <= '0; t_o <= '0; t1_o <= '0; a1_o <= '0; a2_o <= '0; r_o <= '0;
       v1_o <= '0; v2_o <= '0; v3_o <= '0; v4_o <= '0; lvl_o <= '0; trk_o <= '0; mlv_o <= '0;
-      det1_o <= '0; det2_o <= '0; dx_o <= '0; dy_o <= '0;
+      det1_o <= '0; det2_o <= '0; dx_o <= '0; dy_o <= '0; tacc_q <= '0;
       bg1_q <= '0; bg2_q <= '0; bdet1_q <= '0; bdet2_q <= '0; n_q <= '0;
       e1run_q <= 1'b0; e2run_q <= 1'b0; e1lvl_q <= '0; e2lvl_q <= '0;
       n1_q <= '0; n2_q <= '0; d_q <= '0; n7_q <= '0; n8_q <= '0; d7_q <= '0; d8_q <= '0;
@@ -737,17 +759,22 @@ module solver #(
             if (use_whole) begin
               o1_o <= eo1_q; o2_o <= eo2_q; a1_o <= ea1_q; a2_o <= ea2_q;
               v3_o <= '0; v4_o <= '0; det1_o <= '0; det2_o <= '0;
-            end else begin
-              o1_o <= sat_o($signed({{(MPW + 1 - TKW){tx1[TKW-1]}}, tx1}));
-              o2_o <= sat_o($signed({{(MPW + 1 - TKW){tx2[TKW-1]}}, tx2}));
-              a1_o <= sat_r($signed({{(MPW + 1 - TKW){tx3[TKW-1]}}, tx3}));
-              a2_o <= sat_r($signed({{(MPW + 1 - TKW){tx4[TKW-1]}}, tx4}));
-              v3_o <= nv3[DAW-1:0]; v4_o <= nv4[DAW-1:0];
-              det1_o <= dn1; det2_o <= dn2;
             end
             k_q <= 6'd0;
-            st_q <= S_DLT;
+            st_q <= use_whole ? S_DLT : S_TRK;
           end
+        end
+        S_TRK: begin
+          k_q <= k_q + 6'd1;
+          case (k_q[2:0])
+            3'd0: begin det1_o <= dn; v3_o <= nv_t[DAW-1:0]; end
+            3'd1: begin det2_o <= dn; v4_o <= nv_t[DAW-1:0]; end
+            3'd2, 3'd4: tacc_q <= tsum;
+            3'd3: o1_o <= tsat_o(tsum);
+            3'd5: o2_o <= tsat_o(tsum);
+            3'd6: a1_o <= tsat_r(tsum);
+            default: begin a2_o <= tsat_r(tsum); k_q <= 6'd0; st_q <= S_DLT; end
+          endcase
         end
         // The anchor move, then (tracking with a drift loop) the ramps.
         S_DLT: begin
@@ -767,13 +794,13 @@ module solver #(
           endcase
         end
         S_RP1: begin
-          v1_o <= rv1[DOW-1:0];
+          v1_o <= rv[DOW-1:0];
           dv_num <= {{(NW - OFW - 1){1'b0}}, ra2} << (RampF + 1);
           dv_den <= {{(DW - 9){1'b0}}, n_q} << rs2;
           divide(DOW[6:0], S_RP2);
         end
         S_RP2: begin
-          v2_o <= rv2[DOW-1:0];
+          v2_o <= rv[DOW-1:0];
           st_q <= S_R;
         end
         S_R: begin

@@ -410,8 +410,9 @@ impl PipelineConfig {
     /// Verilated RTL (docs/fixed-point.md): a rounded division with a q-bit
     /// quotient takes q + 4 clocks with its hand-over, a root of r bits
     /// r + 2; the estimator path has 2 centre, 2 semi-axis divisions, the 2
-    /// ramp divisions (`drift_o` bits; none without a drift loop) and 47
-    /// clocks of products, levels and bookkeeping; the seed path the ratio,
+    /// ramp divisions (`drift_o` bits; none without a drift loop) and 55
+    /// clocks of products, levels, the tracking update (8, one term a clock)
+    /// and bookkeeping; the seed path the ratio,
     /// 2 offset and 1 squared-amplitude division and 79 clocks; both then
     /// 2 A²/R and 2 gain divisions and 2 roots. `cosim/configs/tight.toml`
     /// runs the RTL with a tick one clock longer than this count (one clock
@@ -425,7 +426,7 @@ impl PipelineConfig {
         let mul = if self.folded() { super::hdl::solver_widths(self).mul_b as u64 + 1 } else { 0 };
         let tail = 2 * div(f.q_ratio) + 2 * div(f.q_gain) + 2 * (f.sqrt as u64 + 2);
         let ramps = if self.drift_shift > 0 { 2 * div(f.drift_o) } else { 0 };
-        let sums = 2 * div(f.q_centre) + 2 * div(f.q_axis) + 47 + ramps + 11 * mul;
+        let sums = 2 * div(f.q_centre) + 2 * div(f.q_axis) + 55 + ramps + 11 * mul;
         let seed = div(f.q_rho) + 2 * div(f.offset) + div(f.r) + 79 + 40 * mul;
         sums.max(seed) + tail
     }
