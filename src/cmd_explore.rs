@@ -43,6 +43,16 @@ pub struct ExploreArgs {
     /// cycle within 1.25× the oracle + 0.0005°) by electrical cycle N.
     #[arg(long, value_name = "N", requires = "target_error")]
     pub(crate) max_settle_cycles: Option<usize>,
+    /// With --target-error: the sample rate the result must take, samples
+    /// a second, at the clock of --clock-mhz. Fixes `clocks_per_sample` to
+    /// the most folded schedule that reaches it (⌊clock / rate⌋ up to 64;
+    /// below 30, one sample a clock); with --fmax the result's clock is
+    /// checked against --clock-mhz.
+    #[arg(long, value_name = "HZ", requires_all = ["target_error", "clock_mhz"])]
+    pub(crate) sample_rate: Option<f64>,
+    /// With --sample-rate: the clock the design runs at, MHz.
+    #[arg(long, value_name = "MHZ", requires = "sample_rate")]
+    pub(crate) clock_mhz: Option<f64>,
     /// With --target-error: skip the co-simulation check of the result.
     #[arg(long, requires = "target_error")]
     pub(crate) no_cosim: bool,

@@ -15,6 +15,8 @@ use crate::cmd_explore::{eval_set, load_sweep, values, Evaluation, ExploreArgs};
 use crate::search::{trail_csv, Found, Search};
 use crate::{cost, estimate, tb_run, trace_io, InputError};
 use amrcomp_model::explore::{default_knobs, Knob};
+use amrcomp_model::fxp::config::clocks_per_sample_for;
+use amrcomp_model::fxp::PipelineConfig;
 
 /// Samples per trace of the verification's full evaluation (each trace at
 /// most its own length).
@@ -70,6 +72,23 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
     if let Some(k) = knobs.iter().find(|k| base.contains_key(&k.field)) {
         return Err(InputError(format!("{}: base.{}: also a searched field", origin.display(), k.field)).into());
     }
+    let mut base = base;
+    let rate = match (a.sample_rate, a.clock_mhz) {
+        (Some(rate), Some(clock)) => {
+            if base.contains_key(SCHEDULE) {
+                return Err(InputError(format!(
+                    "{}: base.{SCHEDULE}: the schedule is set by --sample-rate; give one or the other",
+                    origin.display()
+                ))
+                .into());
+            }
+            let ii = clocks_per_sample_for(rate, clock * 1e6).map_err(|e| InputError(format!("--sample-rate: {e}")))?;
+            base.insert(SCHEDULE.to_string(), ii);
+            eprintln!("search: {rate} samples/s at {clock} MHz: {SCHEDULE} = {ii}");
+            Some(Rate { rate, clock, ii })
+        }
+        _ => None,
+    };
     // Missing Verilator stops the search before it runs, not after.
     if let (false, Some(why)) = (a.no_cosim, tb_run::unavailable()) {
         anyhow::bail!("the search verifies its result by co-simulation: {why} (or pass --no-cosim)");
@@ -148,11 +167,67 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
             .with_context(|| format!("co-simulation of the result ({}/config.toml)", a.out.display()))?;
         Ok((n, COSIM_TRACE.to_string()))
     };
-    let md = report(target, a.metric, &found, est_start, est, &synth, &cosim);
+    let mut md = report(target, a.metric, &found, est_start, est, &synth, &cosim);
+    let clock = match (&rate, a.fmax, &synth) {
+        (Some(r), true, Ok(_)) => Some(clock_check(&found.config, &a.cache, r.clock)?),
+        _ => None,
+    };
+    if let Some(r) = &rate {
+        let _ = writeln!(
+            md,
+            "\nSchedule: {} samples/s at {} MHz: {SCHEDULE} = {} ({:.4} M samples/s at that clock).",
+            r.rate,
+            r.clock,
+            r.ii,
+            r.clock / r.ii as f64
+        );
+        let _ = match &clock {
+            Some(Ok(m)) | Some(Err(m)) => writeln!(md, "Clock: {m}."),
+            None => writeln!(md, "Clock: not checked (pass --fmax to place and route the result)."),
+        };
+    }
     trace_io::write_atomically(&a.out.join("search.md"), |w| w.write_all(md.as_bytes()))?;
     eprintln!("search: done; trail and report in {}/", a.out.display());
+    if let Some(Err(m)) = clock {
+        anyhow::bail!("the result does not reach --clock-mhz: {m} (search.md, config.toml in {})", a.out.display());
+    }
     print!("{toml}");
     Ok(())
+}
+
+/// The field `--sample-rate` sets.
+const SCHEDULE: &str = "clocks_per_sample";
+
+/// A required sample rate, the clock it is asked at and the schedule chosen.
+struct Rate {
+    rate: f64,
+    clock: f64,
+    ii: u32,
+}
+
+/// The result's clock against `clock` MHz: nextpnr's routed Fmax where the
+/// design fits the part, else the Yosys `sta` bound (cell delays only, an
+/// upper bound), which can only rule a clock out. `Err` when the clock is
+/// out of reach; the message says by what.
+fn clock_check(cfg: &PipelineConfig, cache: &Path, clock: f64) -> anyhow::Result<Result<String, String>> {
+    if let Some(why) = cost::fmax_unavailable() {
+        return Ok(Ok(format!("not checked: {why}")));
+    }
+    Ok(match cost::fmax(cfg, cache)? {
+        Ok(f) if f >= clock => Ok(format!("routed Fmax {f:.2} MHz (nextpnr-ice40, seed 1) reaches {clock} MHz")),
+        Ok(f) => Err(format!("routed Fmax {f:.2} MHz (nextpnr-ice40, seed 1) is below {clock} MHz")),
+        Err(why) => {
+            let sta = cost::sta_bound(cfg, cache)?;
+            if sta < clock {
+                Err(format!("not routed ({why}); the Yosys sta bound, {sta:.2} MHz, is already below {clock} MHz"))
+            } else {
+                Ok(format!(
+                    "not confirmed: not routed ({why}); the Yosys sta bound, {sta:.2} MHz (cell delays only), does not \
+                     rule {clock} MHz out"
+                ))
+            }
+        }
+    })
 }
 
 fn search_config(point: &BTreeMap<String, u32>) -> anyhow::Result<amrcomp_model::fxp::PipelineConfig> {

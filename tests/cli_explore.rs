@@ -237,3 +237,48 @@ fn the_example_sweep_files_run() {
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.code() == Some(1) && e.contains("even the wide start misses"), "{e}");
 }
+
+/// `--sample-rate` fixes the schedule to the most folded one that reaches the
+/// rate at `--clock-mhz`, says so in search.md, and refuses a rate the clock
+/// cannot take, a schedule also set in the sweep and a rate without a clock.
+#[test]
+fn target_search_takes_a_required_sample_rate() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = sweep(dir.path(), "[vary]\nangle_bits = [12, 20]\n[evaluation]\nsamples = 120000\nstress = false\n");
+    let out = dir.path().join("r");
+    let o = amrcomp(&[
+        "explore",
+        "--target-error",
+        "0.05",
+        "--sweep",
+        &s,
+        "--out",
+        out.to_str().unwrap(),
+        "--sample-rate",
+        "1e6",
+        "--clock-mhz",
+        "40",
+        "--no-synth",
+        "--no-cosim",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let cfg: amrcomp_model::fxp::PipelineConfig = toml::from_str(&String::from_utf8_lossy(&o.stdout)).unwrap();
+    assert_eq!(cfg.clocks_per_sample, 40);
+    let md = std::fs::read_to_string(out.join("search.md")).unwrap();
+    assert!(md.contains("Schedule: 1000000 samples/s at 40 MHz: clocks_per_sample = 40 (1.0000 M samples/s"), "{md}");
+    assert!(md.contains("Clock: not checked (pass --fmax"), "{md}");
+    let out = out.to_str().unwrap();
+    let run = |extra: &[&str], sweep: &str| {
+        let mut args = vec!["explore", "--target-error", "0.05", "--sweep", sweep, "--out", out, "--no-cosim"];
+        args.extend_from_slice(extra);
+        let o = amrcomp(&args);
+        (o.status.code(), String::from_utf8_lossy(&o.stderr).into_owned(), o.stdout.is_empty())
+    };
+    let (code, e, quiet) = run(&["--sample-rate", "5e7", "--clock-mhz", "40"], &s);
+    assert!(code == Some(2) && quiet && e.contains("--sample-rate: 50000000 samples/s need a clock"), "{e}");
+    let s2 = sweep(dir.path(), "[vary]\nangle_bits = [12, 20]\n[base]\nclocks_per_sample = 1\n");
+    let (code, e, _) = run(&["--sample-rate", "1e6", "--clock-mhz", "40"], &s2);
+    assert!(code == Some(2) && e.contains("base.clocks_per_sample: the schedule is set by --sample-rate"), "{e}");
+    let (code, e, _) = run(&["--sample-rate", "1e6"], &s);
+    assert!(code == Some(2) && e.contains("--clock-mhz"), "{e}");
+}

@@ -257,6 +257,37 @@ fn interface_formats_convert_to_fixed() {
     assert_eq!(amrcomp_model::fxp::factors::theta_code_deg(&c, 1 << 19), 90.0);
 }
 
+/// `--sample-rate`'s schedule: the most folded valid `clocks_per_sample`
+/// whose throughput at the clock still reaches the rate; one sample a clock
+/// below the folded minimum; a rate above the clock or not a number refused.
+#[test]
+fn schedule_for_a_sample_rate() {
+    use amrcomp_model::fxp::config::{clocks_per_sample_for, FOLD_MAX_CLOCKS, FOLD_MIN_CLOCKS};
+    let f = clocks_per_sample_for;
+    assert_eq!(f(1e6, 32e6), Ok(32));
+    assert_eq!(f(1e6, 30e6), Ok(FOLD_MIN_CLOCKS));
+    assert_eq!(f(1e6, 29.999e6), Ok(1));
+    assert_eq!(f(1e6, 1e6), Ok(1));
+    assert_eq!(f(1e3, 48e6), Ok(FOLD_MAX_CLOCKS));
+    assert_eq!(f(48e6 / 45.0, 48e6), Ok(45));
+    for (rate, clock) in [(2e6, 1e6), (f64::NAN, 1e6), (1e6, 0.0), (-1.0, 1e6), (1e6, f64::INFINITY)] {
+        assert!(f(rate, clock).is_err(), "{rate} {clock}");
+    }
+    // Every rate from 1 to 64 samples a clock gets a valid schedule that reaches it.
+    for k in 1..=640u32 {
+        let (rate, clock) = (1e6, 1e6 * k as f64 / 10.0);
+        if clock < rate {
+            continue;
+        }
+        let ii = f(rate, clock).unwrap();
+        let c = PipelineConfig { clocks_per_sample: ii, ..PipelineConfig::default() };
+        assert!(c.validate().is_ok() && clock / ii as f64 >= rate, "{k}: {ii}");
+        // The next valid schedule, more folded, is out of range or misses the rate.
+        let next = if ii == 1 { FOLD_MIN_CLOCKS } else { ii + 1 };
+        assert!(next > FOLD_MAX_CLOCKS || clock / (next as f64) < rate, "{k}: {ii} is not the most folded");
+    }
+}
+
 /// The folded CORDIC's schedule: `k = cordic_per_clock` iterations a clock,
 /// loaded at the step edge, finish an edge before the next sample can be
 /// taken, with the fewest iterations a clock that do; schedules between the
@@ -286,7 +317,7 @@ fn folded_cordic_fits_the_interval() {
 }
 
 /// The solver's clock budget of the default on both schedules (the numbers
-/// docs/fixed-point.md and docs/hdl.md quote): 499 clocks at one sample a
+/// docs/fixed-point.md and docs/hdl.md quote): 501 clocks at one sample a
 /// clock (the estimator path, measured on the RTL by `cosim`'s `tight`);
 /// folded, each of the seed path's 40 products and the estimator path's 11
 /// takes `MulBW + 1` = 36 clocks more on the serial multiplier.
@@ -295,8 +326,8 @@ fn solver_budget_of_the_default() {
     let folded = PipelineConfig::default();
     let parallel = PipelineConfig { clocks_per_sample: 1, ..PipelineConfig::default() };
     assert_eq!(folded.clocks_per_sample, 32);
-    assert_eq!(parallel.solver_cycles(), 499);
-    let (sums, seed) = (499 + 11 * 36u64, 389 + 40 * 36u64);
+    assert_eq!(parallel.solver_cycles(), 501);
+    let (sums, seed) = (501 + 11 * 36u64, 389 + 40 * 36u64);
     assert!(seed > sums, "the seed path is the longer when folded");
     assert_eq!(folded.solver_cycles(), seed);
     assert_eq!(seed, 1829);

@@ -413,48 +413,48 @@ module solver #(
   wire signed [OFW:0] nu2 = $signed(eo2_q) - $signed(bo2_q);
   wire signed [OFW:0] de1 = $signed(eo1_q) - $signed(wo1_q);
   wire signed [OFW:0] de2 = $signed(eo2_q) - $signed(wo2_q);
-  // One detector, bridge 1 at S_TRK step 0 and bridge 2 at step 1; its
-  // results, det1_o and det2_o, drive the steps after and the ramps.
-  wire trk_b2 = (k_q[2:0] == 3'd1) || (k_q[2:0] == 3'd4) || (k_q[2:0] == 3'd5) || (k_q[2:0] == 3'd7);
+  // The tracking update (S_TRK, step k = k_q):
+  //   k 0/1: bridge 1/2's detector state det, its gains a = min(alpha, sh)
+  //          and b = min(beta, j), and v = sat(B.v + e.a - W.a);
+  //   then six terms t = k - 2 through three register stages, one term a clock:
+  //   k = t + 2: r = round_shr(x, s) and the term's base,
+  //   k = t + 3: acc = (second offset term ? acc : base) + r (0 unengaged),
+  //   k 5/7/8/9: o1/o2/a1/a2 = sat(acc), acc after terms 1/3/4/5.
+  //   t 0/2 (bridge 1/2): x = nu, s = engaged ? a : sh, base B.o;
+  //   t 1/3:              x = nu, s = b + 1, added to acc (only engaged);
+  //   t 4/5:              x = e.a - B.a, s = sh, base B.a + round_shr(v, DRIFT);
+  //   nu = e.o - B.o has OFW + 1 bits (<= TDW2).
+  wire       trk_b2 = (k_q[3:0] == 4'd1) || (k_q[3:0] == 4'd4) || (k_q[3:0] == 4'd5) || (k_q[3:0] == 4'd7);
+  wire [3:0] trm = k_q[3:0] - 4'd2;  // the term entering the first stage
+  wire       trm_b = (trm == 4'd1) || (trm == 4'd3);  // a second offset term
+  wire       trm_a = (trm == 4'd4) || (trm == 4'd5);  // an amplitude term
   wire [DetW-1:0] dn = trk_b2 ? detect(bdet2_q, e2lvl_q, de2 > 0, nlvl_q) : detect(bdet1_q, e1lvl_q, de1 > 0, nlvl_q);
+  wire [9:0] ab_n = AB[dn[10:6]*10 +: 10];
+  wire [4:0] ga_n = (ab_n[9:5] < shv) ? ab_n[9:5] : shv, gb_n = (ab_n[4:0] < jv) ? ab_n[4:0] : jv;
+  reg  [4:0] ga1_q, gb1_q, ga2_q, gb2_q;
   wire eng1 = det1_o[10:6] != 5'd0;
   wire eng2 = det2_o[10:6] != 5'd0;
-  wire [9:0] ab1 = AB[det1_o[10:6]*10 +: 10];
-  wire [9:0] ab2 = AB[det2_o[10:6]*10 +: 10];
-  wire [4:0] ga1 = (ab1[9:5] < shv) ? ab1[9:5] : shv, gb1 = (ab1[4:0] < jv) ? ab1[4:0] : jv;
-  wire [4:0] ga2 = (ab2[9:5] < shv) ? ab2[9:5] : shv, gb2 = (ab2[4:0] < jv) ? ab2[4:0] : jv;
-  // The tracking update, one term a clock (S_TRK step k):
-  //   0/1: det, v = sat(B.v + e.a - W.a)          (bridge 1/2)
-  //   2/4: acc = B.o + round_shr(nu, engaged ? a : sh)
-  //   3/5: o = sat(acc + (engaged ? round_shr(nu, b + 1) : 0))
-  //   6/7: a = sat(B.a + round_shr(e.a - B.a, sh) + round_shr(v, DRIFT))
-  // nu = e.o - B.o has OFW + 1 bits (<= TDW2).
-  reg  signed [SW-1:0] tacc_q;
+  wire                 eng_t = trk_b2 ? eng2 : eng1;
   wire signed [OFW:0]  nu_t = trk_b2 ? nu2 : nu1;
   wire signed [RW+1:0] da_t = trk_b2 ? $signed({2'b00, ea2_q}) - $signed({2'b00, ba2_q})
                                      : $signed({2'b00, ea1_q}) - $signed({2'b00, ba1_q});
-  wire                 eng_t = trk_b2 ? eng2 : eng1;
-  wire [4:0]           ga_t = trk_b2 ? ga2 : ga1, gb_t = trk_b2 ? gb2 : gb1;
-  wire signed [TDW2-1:0] tx_t = k_q[2] && k_q[1] ? {{(TDW2 - RW - 2){da_t[RW+1]}}, da_t}
-                                                 : {{(TDW2 - OFW - 1){nu_t[OFW]}}, nu_t};
-  wire [5:0] ts_t = (k_q[2:0] == 3'd3 || k_q[2:0] == 3'd5) ? {1'b0, gb_t} + 6'd1
-                  : ((k_q[2:0] == 3'd2 || k_q[2:0] == 3'd4) && eng_t) ? {1'b0, ga_t} : {1'b0, shv};
-  wire signed [TDW2-1:0] tr_t = rsn(tx_t, ts_t);
-  wire tmask = (k_q[2:0] == 3'd3 || k_q[2:0] == 3'd5) && !eng_t;  // no second term unengaged
+  wire signed [TDW2-1:0] tx_t = trm_a ? {{(TDW2 - RW - 2){da_t[RW+1]}}, da_t} : {{(TDW2 - OFW - 1){nu_t[OFW]}}, nu_t};
+  wire [5:0] ts_t = trm_b ? {1'b0, trk_b2 ? gb2_q : gb1_q} + 6'd1
+                  : (!trm_a && eng_t) ? {1'b0, trk_b2 ? ga2_q : ga1_q} : {1'b0, shv};
   wire signed [SW-1:0] v_t = trk_b2 ? $signed(v4_o) : $signed(v3_o);
   wire signed [SW-1:0] dv_t = (DRIFT == 0) ? $signed({SW{1'b0}})
                             : (v_t + ($signed({{(SW - 1){1'b0}}, 1'b1}) <<< (DRIFT - 1))) >>> DRIFT;
-  wire signed [SW-1:0] tbase = (k_q[2:0] == 3'd3 || k_q[2:0] == 3'd5) ? tacc_q
-                             : (k_q[2:0] == 3'd6) ? sx_r(ba1_q) + dv_t
-                             : (k_q[2:0] == 3'd7) ? sx_r(ba2_q) + dv_t
-                             : trk_b2 ? sx_o(bo2_q) : sx_o(bo1_q);
-  wire signed [SW-1:0] tsum = tbase + (tmask ? {SW{1'b0}} : {{(SW - TDW2){tr_t[TDW2-1]}}, tr_t});
+  reg  signed [TDW2-1:0] tr_q;   // stage 1: the round-shifted term
+  reg  signed [SW-1:0]   tb_q;   // stage 1: its base
+  reg                    tacc1_q, tz_q;  // stage 1: add to acc; the term is zero
+  reg  signed [SW-1:0]   tacc_q;  // stage 2
+  wire signed [SW-1:0] tsum = (tacc1_q ? tacc_q : tb_q) + (tz_q ? {SW{1'b0}} : {{(SW - TDW2){tr_q[TDW2-1]}}, tr_q});
   wire signed [SW-1:0] nv_t = vsat(trk_b2 ? $signed(bv4_q) + sx_r(ea2_q) - sx_r(wa2_q)
                                           : $signed(bv3_q) + sx_r(ea1_q) - sx_r(wa1_q), DAW);
   // The ramp divisions: |num| * 2^RampF / (n * 2^s), num = nu engaged, e slow;
   // S_RP1 ends bridge 1's and S_RP2 bridge 2's.
   wire signed [OFW:0] rn1 = eng1 ? nu1 : de1, rn2 = eng2 ? nu2 : de2;
-  wire [4:0] rs1 = eng1 ? gb1 : jv, rs2 = eng2 ? gb2 : jv;
+  wire [4:0] rs1 = eng1 ? gb1_q : jv, rs2 = eng2 ? gb2_q : jv;
   wire [OFW:0] ra1 = rn1[OFW] ? -rn1 : rn1, ra2 = rn2[OFW] ? -rn2 : rn2;
   wire rneg = (st_q == S_RP2) ? rn2[OFW] : rn1[OFW];
   wire signed [SW-1:0] rq_s = rneg ? -$signed({1'b0, rq}) : $signed({1'b0, rq});
@@ -489,6 +489,7 @@ module solver #(
       o1_o <= '0; o2_o <= '0; g1_o <= '0; g2_o <= '0; t_o <= '0; t1_o <= '0; a1_o <= '0; a2_o <= '0; r_o <= '0;
       v1_o <= '0; v2_o <= '0; v3_o <= '0; v4_o <= '0; lvl_o <= '0; trk_o <= '0; mlv_o <= '0;
       det1_o <= '0; det2_o <= '0; dx_o <= '0; dy_o <= '0; tacc_q <= '0;
+      tr_q <= '0; tb_q <= '0; tacc1_q <= 1'b0; tz_q <= 1'b0; ga1_q <= '0; gb1_q <= '0; ga2_q <= '0; gb2_q <= '0;
       bg1_q <= '0; bg2_q <= '0; bdet1_q <= '0; bdet2_q <= '0; n_q <= '0;
       e1run_q <= 1'b0; e2run_q <= 1'b0; e1lvl_q <= '0; e2lvl_q <= '0;
       n1_q <= '0; n2_q <= '0; d_q <= '0; n7_q <= '0; n8_q <= '0; d7_q <= '0; d8_q <= '0;
@@ -766,14 +767,19 @@ module solver #(
         end
         S_TRK: begin
           k_q <= k_q + 6'd1;
-          case (k_q[2:0])
-            3'd0: begin det1_o <= dn; v3_o <= nv_t[DAW-1:0]; end
-            3'd1: begin det2_o <= dn; v4_o <= nv_t[DAW-1:0]; end
-            3'd2, 3'd4: tacc_q <= tsum;
-            3'd3: o1_o <= tsat_o(tsum);
-            3'd5: o2_o <= tsat_o(tsum);
-            3'd6: a1_o <= tsat_r(tsum);
-            default: begin a2_o <= tsat_r(tsum); k_q <= 6'd0; st_q <= S_DLT; end
+          if (k_q[3:0] == 4'd0) begin det1_o <= dn; v3_o <= nv_t[DAW-1:0]; ga1_q <= ga_n; gb1_q <= gb_n; end
+          if (k_q[3:0] == 4'd1) begin det2_o <= dn; v4_o <= nv_t[DAW-1:0]; ga2_q <= ga_n; gb2_q <= gb_n; end
+          tr_q <= rsn(tx_t, ts_t);
+          tb_q <= trm_a ? sx_r(trk_b2 ? ba2_q : ba1_q) + dv_t : sx_o(trk_b2 ? bo2_q : bo1_q);
+          tacc1_q <= trm_b;
+          tz_q <= trm_b && !eng_t;
+          tacc_q <= tsum;
+          case (k_q[3:0])
+            4'd5: o1_o <= tsat_o(tacc_q);
+            4'd7: o2_o <= tsat_o(tacc_q);
+            4'd8: a1_o <= tsat_r(tacc_q);
+            4'd9: begin a2_o <= tsat_r(tacc_q); k_q <= 6'd0; st_q <= S_DLT; end
+            default: ;
           endcase
         end
         // The anchor move, then (tracking with a drift loop) the ramps.

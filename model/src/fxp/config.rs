@@ -213,6 +213,36 @@ pub const FOLD_SUM_EDGES: u32 = FOLD_STEP_EDGES + 24;
 /// or at least this.
 pub const FOLD_MIN_CLOCKS: u32 = FOLD_SUM_EDGES + 1;
 
+/// The longest schedule, clocks a sample (the sample counter's range).
+pub const FOLD_MAX_CLOCKS: u32 = 64;
+
+/// The most folded schedule (the cheapest: one shared multiplier, an
+/// iterative CORDIC) that still takes `sample_rate_hz` samples a second at a
+/// clock of `clock_hz`: the largest valid `clocks_per_sample` with
+/// `clock_hz / clocks_per_sample ≥ sample_rate_hz`, that is
+/// ⌊clock / rate⌋ capped at [`FOLD_MAX_CLOCKS`]; 1 (the parallel datapath)
+/// where that is below [`FOLD_MIN_CLOCKS`].
+///
+/// # Errors
+/// A rate or clock that is not a positive finite number, or a rate above
+/// the clock (no schedule takes more than one sample a clock); the message
+/// says which.
+pub fn clocks_per_sample_for(sample_rate_hz: f64, clock_hz: f64) -> Result<u32, String> {
+    if !(sample_rate_hz.is_finite() && sample_rate_hz > 0.0) {
+        return Err(format!("sample rate {sample_rate_hz} Hz is not a positive number"));
+    }
+    if !(clock_hz.is_finite() && clock_hz > 0.0) {
+        return Err(format!("clock {clock_hz} Hz is not a positive number"));
+    }
+    let ii = (clock_hz / sample_rate_hz).floor();
+    if ii < 1.0 {
+        return Err(format!(
+            "{sample_rate_hz} samples/s need a clock of at least {sample_rate_hz} Hz (one sample a clock), not {clock_hz}"
+        ));
+    }
+    Ok(if ii >= FOLD_MIN_CLOCKS as f64 { (ii as u32).min(FOLD_MAX_CLOCKS) } else { 1 })
+}
+
 fn range(name: &str, v: u32, lo: u32, hi: u32) -> Result<(), ModelError> {
     if (lo..=hi).contains(&v) {
         Ok(())
@@ -291,7 +321,7 @@ impl PipelineConfig {
         range("angle_bits", self.angle_bits, 8, 28)?;
         range("window_len", self.window_len, 64, 1 << 20)?;
         range("max_window_ticks", self.max_window_ticks, 1, 256)?;
-        range("clocks_per_sample", self.clocks_per_sample, 1, 64)?;
+        range("clocks_per_sample", self.clocks_per_sample, 1, FOLD_MAX_CLOCKS)?;
         if (2..FOLD_MIN_CLOCKS).contains(&self.clocks_per_sample) {
             return Err(ModelError::field(
                 "clocks_per_sample",
@@ -410,10 +440,11 @@ impl PipelineConfig {
     /// Verilated RTL (docs/fixed-point.md): a rounded division with a q-bit
     /// quotient takes q + 4 clocks with its hand-over, a root of r bits
     /// r + 2; the estimator path has 2 centre, 2 semi-axis divisions, the 2
-    /// ramp divisions (`drift_o` bits; none without a drift loop) and 55
-    /// clocks of products, levels, the tracking update (8, one term a clock)
-    /// and bookkeeping; the seed path the ratio,
-    /// 2 offset and 1 squared-amplitude division and 79 clocks; both then
+    /// ramp divisions (`drift_o` bits; none without a drift loop) and 57
+    /// clocks of products, levels, the tracking update (10: two detector
+    /// clocks, six terms through three register stages) and bookkeeping; the
+    /// seed path the ratio, 2 offset and 1 squared-amplitude division and 79
+    /// clocks; both then
     /// 2 A²/R and 2 gain divisions and 2 roots. `cosim/configs/tight.toml`
     /// runs the RTL with a tick one clock longer than this count (one clock
     /// more in the RTL fails it). Folded, the solver's multiplier is serial
@@ -426,7 +457,7 @@ impl PipelineConfig {
         let mul = if self.folded() { super::hdl::solver_widths(self).mul_b as u64 + 1 } else { 0 };
         let tail = 2 * div(f.q_ratio) + 2 * div(f.q_gain) + 2 * (f.sqrt as u64 + 2);
         let ramps = if self.drift_shift > 0 { 2 * div(f.drift_o) } else { 0 };
-        let sums = 2 * div(f.q_centre) + 2 * div(f.q_axis) + 55 + ramps + 11 * mul;
+        let sums = 2 * div(f.q_centre) + 2 * div(f.q_axis) + 57 + ramps + 11 * mul;
         let seed = div(f.q_rho) + 2 * div(f.offset) + div(f.r) + 79 + 40 * mul;
         sums.max(seed) + tail
     }
