@@ -257,6 +257,27 @@ fn interface_formats_convert_to_fixed() {
     assert_eq!(amrcomp_model::fxp::factors::theta_code_deg(&c, 1 << 19), 90.0);
 }
 
+/// The pipelined CORDIC at one sample a clock: ⌈n / S⌉ iterations a stage
+/// and a latency of S clocks; more stages than iterations, or stages on a
+/// folded schedule, refused naming the field.
+#[test]
+fn pipelined_cordic_stages() {
+    let d = PipelineConfig::default();
+    for s in 1..=d.cordic_iterations {
+        let c = PipelineConfig { clocks_per_sample: 1, cordic_stages: s, ..d.clone() };
+        c.validate().unwrap();
+        assert_eq!((c.cordic_per_clock(), c.latency_clocks()), (d.cordic_iterations.div_ceil(s), s));
+    }
+    for c in [
+        PipelineConfig { clocks_per_sample: 1, cordic_stages: d.cordic_iterations + 1, ..d.clone() },
+        PipelineConfig { clocks_per_sample: 1, cordic_stages: 0, ..d.clone() },
+        PipelineConfig { cordic_stages: 2, ..d.clone() },
+    ] {
+        let e = c.validate().expect_err("invalid stages");
+        assert!(e.to_string().contains("cordic_stages"), "{e}");
+    }
+}
+
 /// `--sample-rate`'s schedule: the most folded valid `clocks_per_sample`
 /// whose throughput at the clock still reaches the rate; one sample a clock
 /// below the folded minimum; a rate above the clock or not a number refused.
@@ -317,7 +338,7 @@ fn folded_cordic_fits_the_interval() {
 }
 
 /// The solver's clock budget of the default on both schedules (the numbers
-/// docs/fixed-point.md and docs/hdl.md quote): 501 clocks at one sample a
+/// docs/fixed-point.md and docs/hdl.md quote): 511 clocks at one sample a
 /// clock (the estimator path, measured on the RTL by `cosim`'s `tight`);
 /// folded, each of the seed path's 40 products and the estimator path's 11
 /// takes `MulBW + 1` = 36 clocks more on the serial multiplier.
@@ -326,10 +347,10 @@ fn solver_budget_of_the_default() {
     let folded = PipelineConfig::default();
     let parallel = PipelineConfig { clocks_per_sample: 1, ..PipelineConfig::default() };
     assert_eq!(folded.clocks_per_sample, 32);
-    assert_eq!(parallel.solver_cycles(), 501);
-    let (sums, seed) = (501 + 11 * 36u64, 389 + 40 * 36u64);
+    assert_eq!(parallel.solver_cycles(), 511);
+    let (sums, seed) = (511 + 11 * 36u64, 397 + 40 * 36u64);
     assert!(seed > sums, "the seed path is the longer when folded");
     assert_eq!(folded.solver_cycles(), seed);
-    assert_eq!(seed, 1829);
+    assert_eq!(seed, 1837);
     assert!(folded.validate().is_ok() && parallel.validate().is_ok());
 }

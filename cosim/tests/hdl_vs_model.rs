@@ -204,23 +204,28 @@ fn reacquisition_after_a_step_matches() {
 }
 
 #[test]
-fn all_five_configs_are_built() {
+fn all_six_configs_are_built() {
     let mut c = configs();
     c.sort();
-    assert_eq!(c, ["default", "narrow", "parallel", "tight", "wide"]);
+    assert_eq!(c, ["default", "narrow", "parallel", "pipelined", "tight", "wide"]);
 }
 
 /// The schedule of every configuration, with the input always valid and
 /// the output always ready: a sample is taken every `clocks_per_sample`
 /// clocks from the first, and each one's output fires
-/// `latency_clocks` clocks after the clock that took it.
+/// `latency_clocks` clocks after the clock that took it: within the
+/// interval when folded, `cordic_stages` clocks at one sample a clock.
 #[test]
 fn schedule_follows_the_config() {
     for name in configs() {
         let mut hdl = Hdl::new(name).expect("built");
         let cfg = hdl.config().clone();
         let (ii, lat) = (cfg.clocks_per_sample as usize, cfg.latency_clocks() as usize);
-        assert!(lat <= ii.max(1), "{name}: latency {lat} exceeds the interval {ii}");
+        if ii == 1 {
+            assert_eq!(lat, cfg.cordic_stages as usize, "{name}: latency at one sample a clock");
+        } else {
+            assert!(lat < ii, "{name}: latency {lat} reaches the interval {ii}");
+        }
         let (mut taken, mut fired) = (Vec::new(), Vec::new());
         for c in 0..12 * ii + 40 {
             let cy = hdl.cycle(true, 1000 + c as i64, -700, true);
@@ -234,7 +239,9 @@ fn schedule_follows_the_config() {
         let want: Vec<usize> = (0..taken.len()).map(|k| k * ii).collect();
         assert_eq!(taken, want, "{name}: clocks at which samples were taken");
         let n = fired.len();
-        assert!(n + 1 >= taken.len() && n <= taken.len(), "{name}: {n} outputs for {} samples", taken.len());
+        // At most the samples of the last `lat` clocks are still in flight.
+        let in_flight = if ii == 1 { lat } else { 1 };
+        assert!(n + in_flight >= taken.len() && n <= taken.len(), "{name}: {n} outputs for {} samples", taken.len());
         for (k, &f) in fired.iter().enumerate() {
             assert_eq!(f, taken[k] + lat, "{name}: output {k} fired at clock {f}, sample taken at {}", taken[k]);
         }

@@ -63,7 +63,8 @@ module amrcomp_top (
   localparam integer PhaseW = $clog2(ClocksPerSample + 1);
   localparam [PhaseW-1:0] LastPhase = ClocksPerSample[PhaseW-1:0] - 1'b1;
   reg [PhaseW-1:0] phase_q;
-  assign in_ready_o = (phase_q == {PhaseW{1'b0}}) && (!out_valid_o || out_ready_i);
+  wire adv = !out_valid_o || out_ready_i;  // the output register is free or being read
+  assign in_ready_o = (phase_q == {PhaseW{1'b0}}) && adv;
   localparam [StatusW-1:0] StatusSaturated = {{(StatusW - 1){1'b0}}, 1'b1} << 5;
   localparam [StatusW-1:0] StatusWeak = {{(StatusW - 1){1'b0}}, 1'b1} << 6;
   wire fire = in_valid_i && in_ready_o;
@@ -335,16 +336,44 @@ module amrcomp_top (
   wire [AngleW-1:0] theta;
   wire theta_done;
   cordic #(.InW(CompW), .XyW(CordicW), .ZW(CordicZW), .AngleW(AngleW), .Guard(CordicGuard), .Iter(CordicIter),
-           .Folded(Folded), .PerClock(CordicPerClock), .Atan(AtanTable)) u_cordic (
-    .clk_i, .rst_ni, .start_i(step), .x_i(xca), .y_i(yca), .done_o(theta_done), .theta_o(theta)
+           .Folded(Folded), .PerClock(CordicPerClock), .Stages(CordicStages), .Atan(AtanTable)) u_cordic (
+    .clk_i, .rst_ni, .start_i(step), .en_i(adv), .x_i(xca), .y_i(yca), .done_o(theta_done), .theta_o(theta)
   );
+
+  // The output word besides theta: status, vout1ca, vout2ca at the step
+  // edge; with a pipelined CORDIC (CordicStages > 1, one sample a clock)
+  // delayed beside it through CordicStages - 1 registers that advance with
+  // its stages.
+  localparam integer PayW = StatusW + 2 * CompW;
+  wire [PayW-1:0] pay = {c_status | (saturated ? StatusSaturated : {StatusW{1'b0}})
+                         | (is_weak ? StatusWeak : {StatusW{1'b0}}), xca, yca};
+  wire [PayW-1:0] pay_out;
+  generate
+    if (CordicStages > 1) begin : g_pay_pipe
+      reg [PayW-1:0] pay_q [0:CordicStages-2];
+      integer s;
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          for (s = 0; s < CordicStages - 1; s = s + 1) pay_q[s] <= {PayW{1'b0}};
+        end else if (adv) begin
+          pay_q[0] <= pay;
+          for (s = 1; s < CordicStages - 1; s = s + 1) pay_q[s] <= pay_q[s-1];
+        end
+      end
+      assign pay_out = pay_q[CordicStages-2];
+    end else begin : g_pay
+      assign pay_out = pay;
+    end
+  endgenerate
+  // Pipelined, a finished sample waits in its stage while the output is held.
+  wire out_load = (CordicStages > 1) ? theta_done && adv : step;
 
   wire [PhaseW-1:0] phase_d = fire ? ((Folded != 0) ? {{(PhaseW - 1){1'b0}}, 1'b1} : {PhaseW{1'b0}})
                             : (phase_q == {PhaseW{1'b0}} || phase_q == LastPhase) ? {PhaseW{1'b0}}
                             : phase_q + 1'b1;
   // The output register: status and vout*ca at the step edge, theta and
   // out_valid_o when the CORDIC is done (the same edge when not folded). An output waiting at a taking edge is consumed then.
-  wire out_valid_d = theta_done || (out_valid_o && !out_ready_i);
+  wire out_valid_d = ((CordicStages > 1) ? out_load : theta_done) || (out_valid_o && !out_ready_i);
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       phase_q <= {PhaseW{1'b0}};
@@ -356,13 +385,8 @@ module amrcomp_top (
     end else begin
       phase_q <= phase_d;
       out_valid_o <= out_valid_d;
-      if (step) begin
-        out_status_o <= c_status | (saturated ? StatusSaturated : {StatusW{1'b0}})
-                      | (is_weak ? StatusWeak : {StatusW{1'b0}});
-        out_xca_o <= xca;
-        out_yca_o <= yca;
-      end
-      if (theta_done) out_theta_o <= theta;
+      if (out_load) {out_status_o, out_xca_o, out_yca_o} <= pay_out;
+      if ((CordicStages > 1) ? out_load : theta_done) out_theta_o <= theta;
     end
   end
 endmodule

@@ -5,15 +5,21 @@
 // AngleW bits. The atan table is a parameter, from the generated header.
 //
 // Schedule (PipelineConfig::clocks_per_sample, cordic_per_clock):
-// * Folded = 0: all Iter iterations combinational; done_o = start_i and
-//   theta_o belongs to this clock's (x_i, y_i).
+// * Folded = 0, Stages = 1: all Iter iterations combinational; done_o =
+//   start_i and theta_o belongs to this clock's (x_i, y_i).
+// * Folded = 0, Stages = S > 1 (pipelined, one sample a clock): PerClock
+//   iterations a stage, S - 1 registers between the stages, each with its
+//   valid bit, all advancing together on en_i (the top's output register
+//   free or being read) and holding otherwise; (x_i, y_i) enters with
+//   start_i, and done_o/theta_o belong to the sample that entered S - 1
+//   advancing edges before.
 // * Folded = 1: start_i loads steps 1-2 into the x/y/z registers; each
 //   later clock runs PerClock iterations (those past Iter are skipped)
 //   until all are done. done_o is high in the clock of the last ones, and
 //   theta_o (step 4 of that clock's result) is valid then only. start_i is
 //   ignored while busy (the top never asserts it then).
-// Both run the same iteration loop (cordic_chain below), so the arithmetic
-// is one description whatever the schedule.
+// All run the same iteration loop (the function iterate below), so the
+// arithmetic is one description whatever the schedule.
 `default_nettype none
 module cordic #(
   parameter integer InW = 23,      // input, signed
@@ -24,6 +30,7 @@ module cordic #(
   parameter integer Iter = 20,
   parameter integer Folded = 0,
   parameter integer PerClock = Iter,
+  parameter integer Stages = 1,
   // atan(2^-i) for i = 0..Iter-1, ZW bits each, entry i at bits [i*ZW +: ZW]
   // (generated: amrcomp_cfg.vh's cordic_atan, packed by the top).
   parameter [Iter*ZW-1:0] Atan = {(Iter * ZW){1'b0}}
@@ -31,6 +38,7 @@ module cordic #(
   input  wire              clk_i,
   input  wire              rst_ni,
   input  wire              start_i,
+  input  wire              en_i,     // pipelined: the stages advance
   input  wire [InW-1:0]    x_i,
   input  wire [InW-1:0]    y_i,
   output wire              done_o,
@@ -46,67 +54,96 @@ module cordic #(
   wire signed [XyW-1:0] y0 = (neg ? -y_ext : y_ext) <<< Guard;
   wire signed [ZW-1:0] z0 = neg ? ({{(ZW - 1){1'b0}}, 1'b1} <<< (AngleW + Guard - 1)) : {ZW{1'b0}};
 
-  // Step 3: PerClock iterations from index idx (a constant 0 when not folded).
-  reg signed [XyW-1:0] x_q, y_q;
-  reg signed [ZW-1:0] z_q;
-  reg [IdxW-1:0] idx_q;
-  reg busy_q;
-  wire signed [XyW-1:0] x_src = (Folded != 0) ? x_q : x0;
-  wire signed [XyW-1:0] y_src = (Folded != 0) ? y_q : y0;
-  wire signed [ZW-1:0] z_src = (Folded != 0) ? z_q : z0;
-  wire [IdxW-1:0] idx = (Folded != 0) ? idx_q : {IdxW{1'b0}};
-  reg signed [XyW-1:0] x_d, y_d;
-  reg signed [ZW-1:0] z_d;
-  reg signed [XyW-1:0] dx, dy;
-  reg [IdxW-1:0] k;
-  reg m;
-  integer j;
-  always @* begin : cordic_chain
-    x_d = x_src;
-    y_d = y_src;
-    z_d = z_src;
-    for (j = 0; j < PerClock; j = j + 1) begin
-      k = idx + j[IdxW-1:0];
-      m = y_d[XyW-1];
-      dx = y_d >>> k;
-      dy = x_d >>> k;
-      if (k < Iter[IdxW-1:0]) begin
-        x_d = m ? x_d - dx : x_d + dx;
-        y_d = m ? y_d + dy : y_d - dy;
-        z_d = m ? z_d - $signed(Atan[k*ZW +: ZW]) : z_d + $signed(Atan[k*ZW +: ZW]);
+  // Step 3: PerClock iterations from index idx (those past Iter skipped),
+  // on {x, y, z}.
+  localparam integer SW = 2 * XyW + ZW;
+  localparam integer LastIdxI = (Stages - 1) * PerClock;  // pipelined: the last stage's first
+  localparam [IdxW-1:0] LastIdx = LastIdxI[IdxW-1:0];
+  function automatic [SW-1:0] iterate(input [SW-1:0] xyz, input [IdxW-1:0] idx);
+    reg signed [XyW-1:0] x, y, dx, dy;
+    reg signed [ZW-1:0] z;
+    reg [IdxW-1:0] k;
+    reg m;
+    integer j;
+    begin
+      {x, y, z} = xyz;
+      for (j = 0; j < PerClock; j = j + 1) begin
+        k = idx + j[IdxW-1:0];
+        m = y[XyW-1];
+        dx = y >>> k;
+        dy = x >>> k;
+        if (k < Iter[IdxW-1:0]) begin
+          x = m ? x - dx : x + dx;
+          y = m ? y + dy : y - dy;
+          z = m ? z - $signed(Atan[k*ZW +: ZW]) : z + $signed(Atan[k*ZW +: ZW]);
+        end
       end
+      iterate = {x, y, z};
     end
-  end
+  endfunction
+  wire [SW-1:0] xyz0 = {x0, y0, z0};
+  wire [SW-1:0] xyz_d;
+  wire stage_done;
+  generate
+    if (Folded != 0) begin : g_fold
+      // The iteration registers, loaded by start_i and stepped while busy.
+      reg [SW-1:0] xyz_q;
+      reg [IdxW-1:0] idx_q;
+      reg busy_q;
+      wire unused_en = en_i;
+      assign xyz_d = iterate(xyz_q, idx_q);
+      assign stage_done = busy_q && (idx_q + PerClock[IdxW-1:0] >= Iter[IdxW-1:0]);
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          busy_q <= 1'b0;
+          idx_q <= {IdxW{1'b0}};
+          xyz_q <= {SW{1'b0}};
+        end else if (busy_q) begin
+          busy_q <= !stage_done;
+          idx_q <= idx_q + PerClock[IdxW-1:0];
+          xyz_q <= xyz_d;
+        end else if (start_i) begin
+          busy_q <= 1'b1;
+          idx_q <= {IdxW{1'b0}};
+          xyz_q <= xyz0;
+        end
+      end
+    end else if (Stages == 1) begin : g_comb
+      wire unused_clk = clk_i, unused_rst = rst_ni, unused_en = en_i;
+      assign xyz_d = iterate(xyz0, {IdxW{1'b0}});
+      assign stage_done = start_i;
+    end else begin : g_pipe
+      // Stage s (0..Stages-1) runs iterations s*PerClock..; pipe_q[s] holds
+      // stage s's result for stage s + 1, vld_q[s] its valid bit.
+      reg [SW-1:0] pipe_q [0:Stages-2];
+      reg          vld_q  [0:Stages-2];
+      integer s;
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          for (s = 0; s < Stages - 1; s = s + 1) begin
+            pipe_q[s] <= {SW{1'b0}};
+            vld_q[s] <= 1'b0;
+          end
+        end else if (en_i) begin
+          pipe_q[0] <= iterate(xyz0, {IdxW{1'b0}});
+          vld_q[0] <= start_i;
+          for (s = 1; s < Stages - 1; s = s + 1) begin
+            pipe_q[s] <= iterate(pipe_q[s-1], s[IdxW-1:0] * PerClock[IdxW-1:0]);
+            vld_q[s] <= vld_q[s-1];
+          end
+        end
+      end
+      assign xyz_d = iterate(pipe_q[Stages-2], LastIdx);
+      assign stage_done = vld_q[Stages-2];
+    end
+  endgenerate
+  wire signed [ZW-1:0] z_d = xyz_d[ZW-1:0];
 
   // Step 4.
   localparam signed [ZW:0] Half = (Guard == 0) ? {(ZW + 1){1'b0}} : ({{ZW{1'b0}}, 1'b1} <<< (Guard - 1));
   wire signed [ZW:0] zr = ({z_d[ZW-1], z_d} + Half) >>> Guard;
   assign theta_o = zr[AngleW-1:0];
 
-  // Folded: the x/y/z registers, loaded by start_i and stepped while busy.
-  // Not folded, they are never loaded (constant, removed by synthesis).
-  wire last = idx_q + PerClock[IdxW-1:0] >= Iter[IdxW-1:0];
-  assign done_o = (Folded != 0) ? busy_q && last : start_i;
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      busy_q <= 1'b0;
-      idx_q <= {IdxW{1'b0}};
-      x_q <= {XyW{1'b0}};
-      y_q <= {XyW{1'b0}};
-      z_q <= {ZW{1'b0}};
-    end else if (Folded != 0 && busy_q) begin
-      busy_q <= !last;
-      idx_q <= idx_q + PerClock[IdxW-1:0];
-      x_q <= x_d;
-      y_q <= y_d;
-      z_q <= z_d;
-    end else if (Folded != 0 && start_i) begin
-      busy_q <= 1'b1;
-      idx_q <= {IdxW{1'b0}};
-      x_q <= x0;
-      y_q <= y0;
-      z_q <= z0;
-    end
-  end
+  assign done_o = stage_done;
 endmodule
 `default_nettype wire

@@ -97,7 +97,7 @@ module solver #(
                    S_EST = 5'd6, S_SEED = 5'd7, S_LVL0 = 5'd8, S_LVL = 5'd9, S_USE = 5'd10, S_R = 5'd11,
                    S_Q1 = 5'd12, S_R1 = 5'd13, S_G1 = 5'd14, S_Q2 = 5'd15, S_R2 = 5'd16, S_G2 = 5'd17,
                    S_FIN = 5'd18, S_WAIT = 5'd19, S_DLT = 5'd20, S_RP1 = 5'd21, S_RP2 = 5'd22,
-                   S_TRK = 5'd23;
+                   S_TRK = 5'd23, S_RND = 5'd24;
   localparam integer DVW = RW + 34;         // shifted amplitude deviations in the level scan
   localparam integer CMW = ((2 * OFW + 2) > (RW + 2 * OF + 1)) ? (2 * OFW + 2) : (RW + 2 * OF + 1);  // offset level test
   localparam integer NRW = NSW + RW + 2;    // noise level bound
@@ -186,10 +186,14 @@ module solver #(
   // div_round_u: the divider ran on 2*num with qbits+1 steps; halve with +1;
   // a failure or a quotient above qbits bits gives all ones and a flag.
   reg [6:0] rq_bits;  // qbits of the rounded result
+  // Registered in S_RND, the clock after the divider's done, so that the
+  // rounding and the failure test are off the paths of the states that
+  // use the quotient.
   wire [QW:0] rq_half = ({1'b0, dv_q} + {{QW{1'b0}}, 1'b1}) >> 1;
   wire [QW:0] rq_ones = ~({(QW + 1){1'b1}} << rq_bits);
-  wire rq_fail = dv_ovf || dv_zero || (rq_half > rq_ones);
-  wire [QW:0] rq = rq_fail ? rq_ones : rq_half;
+  wire rq_fail_d = dv_ovf || dv_zero || (rq_half > rq_ones);
+  reg  [QW:0] rq;
+  reg         rq_fail;
 
   // Round half up then drop s bits (model: arith::round_shr), s >= 0 a constant.
   function automatic signed [MPW:0] rshr(input signed [MPW:0] x, input integer s);
@@ -506,7 +510,7 @@ module solver #(
       cu2_q <= '0; cv2_q <= '0; pp_q <= '0; ya_q <= '0; yb_q <= '0;
       d2a_q <= '0; d2b_q <= '0; lim_q <= '0; da1_q <= '0; da2_q <= '0; nr_q <= '0;
       drun_q <= 1'b0; nrun_q <= 1'b0; dlvl_q <= '0; nlvl_q <= '0; use_q <= '0;
-      dv_start <= 1'b0; dv_num <= '0; dv_den <= '0; dv_qbits <= 7'd1; rq_bits <= 7'd1;
+      dv_start <= 1'b0; dv_num <= '0; dv_den <= '0; dv_qbits <= 7'd1; rq_bits <= 7'd1; rq <= '0; rq_fail <= 1'b0;
       sq_start <= 1'b0; sq_x <= '0;
     end else begin
       done_o <= 1'b0;
@@ -528,7 +532,12 @@ module solver #(
           gear_q <= gear_i; cov_q <= covered_i; fail_q <= 1'b0;
           st_q <= S_CHECK;
         end
-        S_WAIT: if (dv_done) st_q <= ret_q;
+        S_WAIT: if (dv_done) st_q <= S_RND;
+        S_RND: begin
+          rq <= rq_fail_d ? rq_ones : rq_half;
+          rq_fail <= rq_fail_d;
+          st_q <= ret_q;
+        end
         S_CHECK: begin
           shv <= shv_d;
           jv <= jv_d;

@@ -82,6 +82,14 @@ pub struct PipelineConfig {
     /// iterations a clock. Timing only: every output is the same whatever
     /// the schedule (docs/hdl.md).
     pub clocks_per_sample: u32,
+    /// One sample a clock (`clocks_per_sample` = 1) only: the CORDIC's
+    /// register stages, the output register counted; 1..=`cordic_iterations`.
+    /// 1 (default): the CORDIC is combinational between the taking edge and
+    /// the output register; S > 1: pipelined, ⌈n / S⌉ iterations a stage and
+    /// S − 1 registers between them, for a higher clock at the same one
+    /// sample a clock and a latency of S clocks. Timing only, like the
+    /// schedule; folded schedules need 1 (their CORDIC is iterative).
+    pub cordic_stages: u32,
 }
 
 impl Default for PipelineConfig {
@@ -113,6 +121,7 @@ impl Default for PipelineConfig {
             min_step_lsb: 66,
             initial_amplitude_lsb: 22282,
             clocks_per_sample: 32,
+            cordic_stages: 1,
         }
     }
 }
@@ -332,6 +341,17 @@ impl PipelineConfig {
                 ),
             ));
         }
+        range("cordic_stages", self.cordic_stages, 1, self.cordic_iterations)?;
+        if self.folded() && self.cordic_stages != 1 {
+            return Err(ModelError::field(
+                "cordic_stages",
+                &format!(
+                    "is {}: the folded schedule (clocks_per_sample {}) has an iterative CORDIC; register stages \
+                     need clocks_per_sample = 1",
+                    self.cordic_stages, self.clocks_per_sample
+                ),
+            ));
+        }
         self.calibrator_config().validate()?;
         let half = 1u32 << (self.adc_bits - 1);
         range("min_amplitude_lsb", self.min_amplitude_lsb, 0, half)?;
@@ -411,26 +431,27 @@ impl PipelineConfig {
         self.clocks_per_sample > 1
     }
 
-    /// CORDIC iterations the RTL does per clock: all of them (combinational)
-    /// when `clocks_per_sample` is 1, else `⌈n / (clocks_per_sample − 1 −
-    /// FOLD_STEP_EDGES)⌉`, so that the folded CORDIC, loaded at the step
-    /// edge, is done an edge before the next sample can be taken.
+    /// CORDIC iterations the RTL does per clock: ⌈n / cordic_stages⌉ (all
+    /// of them, combinational, with one stage) when `clocks_per_sample` is 1,
+    /// else `⌈n / (clocks_per_sample − 1 − FOLD_STEP_EDGES)⌉`, so that the
+    /// folded CORDIC, loaded at the step edge, is done an edge before the
+    /// next sample can be taken.
     pub fn cordic_per_clock(&self) -> u32 {
         match self.clocks_per_sample {
-            0 | 1 => self.cordic_iterations,
+            0 | 1 => self.cordic_iterations.div_ceil(self.cordic_stages.max(1)),
             ii => self.cordic_iterations.div_ceil(ii.saturating_sub(1 + FOLD_STEP_EDGES).max(1)),
         }
     }
 
     /// Rising edges from the one that takes a sample to the one that loads
-    /// its output register, both counted: 1 when `clocks_per_sample` is 1,
-    /// else the taking edge, [`FOLD_STEP_EDGES`] to the step edge (which
+    /// its output register, both counted: `cordic_stages` (1 unpipelined)
+    /// when `clocks_per_sample` is 1, else the taking edge, [`FOLD_STEP_EDGES`] to the step edge (which
     /// loads the CORDIC) and `⌈n / cordic_per_clock⌉` edges of iterations,
     /// the last of which loads the output register (less than
     /// `clocks_per_sample`).
     pub fn latency_clocks(&self) -> u32 {
         match self.clocks_per_sample {
-            0 | 1 => 1,
+            0 | 1 => self.cordic_stages.max(1),
             _ => 1 + FOLD_STEP_EDGES + self.cordic_iterations.div_ceil(self.cordic_per_clock()),
         }
     }
@@ -438,7 +459,7 @@ impl PipelineConfig {
     /// Clocks the RTL solver (`hdl/rtl/solver.v`) takes from its start to
     /// its done pulse, the longer of its two paths, as measured on the
     /// Verilated RTL (docs/fixed-point.md): a rounded division with a q-bit
-    /// quotient takes q + 4 clocks with its hand-over, a root of r bits
+    /// quotient takes q + 5 clocks with its hand-over and the registered rounding, a root of r bits
     /// r + 2; the estimator path has 2 centre, 2 semi-axis divisions, the 2
     /// ramp divisions (`drift_o` bits; none without a drift loop) and 57
     /// clocks of products, levels, the tracking update (10: two detector
@@ -453,7 +474,7 @@ impl PipelineConfig {
     /// clocks more.
     pub fn solver_cycles(&self) -> u64 {
         let f = self.formats();
-        let div = |q: u32| q as u64 + 4;
+        let div = |q: u32| q as u64 + 5;
         let mul = if self.folded() { super::hdl::solver_widths(self).mul_b as u64 + 1 } else { 0 };
         let tail = 2 * div(f.q_ratio) + 2 * div(f.q_gain) + 2 * (f.sqrt as u64 + 2);
         let ramps = if self.drift_shift > 0 { 2 * div(f.drift_o) } else { 0 };

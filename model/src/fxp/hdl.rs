@@ -104,8 +104,9 @@ pub fn header(cfg: &PipelineConfig) -> String {
     p(&mut s, "AxisFrac", cfg.axis_frac_bits as i64, "AF");
     p(&mut s, "CordicIter", cfg.cordic_iterations as i64, "CORDIC iterations");
     p(&mut s, "CordicGuard", cfg.cordic_guard_bits as i64, "CORDIC guard bits");
-    p(&mut s, "ClocksPerSample", cfg.clocks_per_sample as i64, "initiation interval (1: combinational CORDIC)");
-    p(&mut s, "CordicPerClock", cfg.cordic_per_clock() as i64, "CORDIC iterations a clock");
+    p(&mut s, "ClocksPerSample", cfg.clocks_per_sample as i64, "initiation interval (1: one sample a clock)");
+    p(&mut s, "CordicPerClock", cfg.cordic_per_clock() as i64, "CORDIC iterations a clock (a stage)");
+    p(&mut s, "CordicStages", cfg.cordic_stages as i64, "one sample a clock: CORDIC register stages");
     p(&mut s, "FoldStep", super::config::FOLD_STEP_EDGES as i64, "folded: edges from taking a sample to its step");
     p(&mut s, "FoldSums", super::config::FOLD_SUM_EDGES as i64, "folded: edges from taking a sample to its sums");
     let fold_mul = [f.xc, f.gain + 1, f.comp, f.point + 2].into_iter().max().unwrap_or(1);
