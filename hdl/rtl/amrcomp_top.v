@@ -6,9 +6,11 @@
 // causes happens at that edge (II = 1) or before the next sample can be
 // taken (folded); back-pressure loses and duplicates nothing. The schedule
 // is ClocksPerSample (II):
-// * II = 1: one sample a clock, combinational CORDIC; the output register
-//   loads at the edge that takes the sample. in_ready_o is low only while
-//   an output waits for out_ready_i.
+// * II = 1: one sample a clock; in_ready_o is low only while an output
+//   waits for out_ready_i. CordicStages = 1: combinational CORDIC, the
+//   output register loads at the edge that takes the sample. CordicStages
+//   = S > 1: the CORDIC in S stages, status and vout*ca delayed beside it,
+//   all advancing when the output register is free or read (latency S).
 // * II >= FoldSums + 1 (folded): the edge that takes a sample latches it
 //   with the factors and the control of that edge (the sequencer and the
 //   factor registers step at it); the compensation x_c*g1, y_c*g2 and

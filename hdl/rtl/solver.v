@@ -168,13 +168,15 @@ module solver #(
 
   // The shared divider and square root.
   reg           dv_start;
-  reg  [NW-1:0] dv_num;
+  reg           dv_hov;  // the numerator's part above the quotient reaches 2^DW
+  reg  [DW-1:0] dv_hi;   // the numerator's part above the quotient bits
+  reg  [QW-1:0] dv_lo;   // the quotient bits' part, left-aligned
   reg  [DW-1:0] dv_den;
   reg  [6:0]    dv_qbits;
   wire          dv_done, dv_ovf, dv_zero;
   wire [QW-1:0] dv_q;
-  divider #(.NW(NW), .DW(DW), .QW(QW)) u_div (
-    .clk_i, .rst_ni, .start_i(dv_start), .num_i(dv_num), .den_i(dv_den), .qbits_i(dv_qbits),
+  divider #(.DW(DW), .QW(QW)) u_div (
+    .clk_i, .rst_ni, .start_i(dv_start), .ovf_i(dv_hov), .hi_i(dv_hi), .lo_i(dv_lo), .den_i(dv_den), .qbits_i(dv_qbits),
     .done_o(dv_done), .q_o(dv_q), .overflow_o(dv_ovf), .by_zero_o(dv_zero)
   );
   reg              sq_start;
@@ -470,10 +472,26 @@ module solver #(
   wire signed [9:0] mnew = $signed({2'b00, bmlv_q}) + (mdiff >>> mshift);
   wire [4:0] need = (nlvl_q < CONVTOL[4:0]) ? nlvl_q : CONVTOL[4:0];
 
-  // Starts the divider on dv_num / dv_den (set beside the call) for a
-  // rounded quotient of qbits bits; the FSM waits and resumes at ret.
-  task automatic divide(input [6:0] qbits, input [4:0] ret);
+  // The divider's operands for a quotient of qb bits (model: div_u's
+  // remainder num >> qb and the bits below it): num >> qb and whether it
+  // reaches 2^DW (an overflow whatever den), and the low qb bits of num
+  // left-aligned in QW bits (shifted in MSB first). qb is a constant at
+  // every call, so the shifts are wiring.
+  function automatic [DW+QW:0] dsplit(input [NW-1:0] num, input [6:0] qb);
+    reg [NW-1:0] hi;
+    reg [QW-1:0] lo;
     begin
+      hi = num >> qb;
+      lo = num << (QW - qb);
+      dsplit = {|(hi >> DW), hi[DW-1:0], lo};
+    end
+  endfunction
+
+  // Starts the divider on num / dv_den (dv_den set beside the call) for a
+  // rounded quotient of qbits bits; the FSM waits and resumes at ret.
+  task automatic divide(input [NW-1:0] num, input [6:0] qbits, input [4:0] ret);
+    begin
+      {dv_hov, dv_hi, dv_lo} <= dsplit(num, qbits + 7'd1);
       dv_qbits <= qbits + 7'd1; rq_bits <= qbits; dv_start <= 1'b1;
       ret_q <= ret; st_q <= S_WAIT;
     end
@@ -510,7 +528,7 @@ module solver #(
       cu2_q <= '0; cv2_q <= '0; pp_q <= '0; ya_q <= '0; yb_q <= '0;
       d2a_q <= '0; d2b_q <= '0; lim_q <= '0; da1_q <= '0; da2_q <= '0; nr_q <= '0;
       drun_q <= 1'b0; nrun_q <= 1'b0; dlvl_q <= '0; nlvl_q <= '0; use_q <= '0;
-      dv_start <= 1'b0; dv_num <= '0; dv_den <= '0; dv_qbits <= 7'd1; rq_bits <= 7'd1; rq <= '0; rq_fail <= 1'b0;
+      dv_start <= 1'b0; dv_hov <= 1'b0; dv_hi <= '0; dv_lo <= '0; dv_den <= '0; dv_qbits <= 7'd1; rq_bits <= 7'd1; rq <= '0; rq_fail <= 1'b0;
       sq_start <= 1'b0; sq_x <= '0;
     end else begin
       done_o <= 1'b0;
@@ -561,27 +579,27 @@ module solver #(
           end else if (d_q == '0 || d7_q == '0 || d8_q == '0 || n7_q <= 0 || n8_q <= 0) begin
             reject(1'b0);
           end else begin
-            dv_num <= {{(NW - TNW){1'b0}}, an1} << (DF + 1); dv_den <= {{(DW - TDW){1'b0}}, d_q};
-            divide(QCW[6:0], S_CU);
+            dv_den <= {{(DW - TDW){1'b0}}, d_q};
+            divide({{(NW - TNW){1'b0}}, an1} << (DF + 1), QCW[6:0], S_CU);
           end
         end
         S_CU: begin
           cu_q <= n1_q[TNW-1] ? -$signed({1'b0, rq[QCW-1:0]}) : $signed({1'b0, rq[QCW-1:0]});
           fail_q <= fail_q | rq_fail;
-          dv_num <= {{(NW - TNW){1'b0}}, an2} << (DF + 1); dv_den <= {{(DW - TDW){1'b0}}, d_q};
-          divide(QCW[6:0], S_CV);
+           dv_den <= {{(DW - TDW){1'b0}}, d_q};
+          divide({{(NW - TNW){1'b0}}, an2} << (DF + 1), QCW[6:0], S_CV);
         end
         S_CV: begin
           cv_q <= n2_q[TNW-1] ? -$signed({1'b0, rq[QCW-1:0]}) : $signed({1'b0, rq[QCW-1:0]});
           fail_q <= fail_q | rq_fail;
-          dv_num <= {{(NW - PNW){1'b0}}, n7_q} << (AF + 1); dv_den <= {{(DW - PDW){1'b0}}, d7_q};
-          divide(QAW[6:0], S_S1);
+           dv_den <= {{(DW - PDW){1'b0}}, d7_q};
+          divide({{(NW - PNW){1'b0}}, n7_q} << (AF + 1), QAW[6:0], S_S1);
         end
         S_S1: begin
           s1_q <= rq[QAW-1:0];
           fail_q <= fail_q | rq_fail | (rq == '0);
-          dv_num <= {{(NW - PNW){1'b0}}, n8_q} << (AF + 1); dv_den <= {{(DW - PDW){1'b0}}, d8_q};
-          divide(QAW[6:0], S_S2);
+           dv_den <= {{(DW - PDW){1'b0}}, d8_q};
+          divide({{(NW - PNW){1'b0}}, n8_q} << (AF + 1), QAW[6:0], S_S2);
         end
         S_S2: begin
           s2_q <= rq[QAW-1:0];
@@ -638,9 +656,9 @@ module solver #(
               if (m11_q - m21_q <= 0 || m22_q - m12_q <= 0) begin
                 reject(1'b0);
               end else begin
-                dv_num <= {{(NW - MW){1'b0}}, m11_q - m21_q} << (RH + 1);
+                
                 dv_den <= {{(DW - MW){1'b0}}, m22_q - m12_q};
-                divide(QRHOW[6:0], S_SEED);
+                divide({{(NW - MW){1'b0}}, m11_q - m21_q} << (RH + 1), QRHOW[6:0], S_SEED);
               end
             end
             6'd22: begin
@@ -655,9 +673,9 @@ module solver #(
             6'd25: u_q <= mpm;
             6'd26: nn_q <= (tmp_q <<< RH) + mpn;
             6'd27: begin
-              dv_num <= {{(NW - NNW){1'b0}}, ann} << (OF + 1);
+              
               dv_den <= {{(DW - MW){1'b0}}, dl_q} << (RH + 1);
-              divide(OFW[6:0], S_SEED);
+              divide({{(NW - NNW){1'b0}}, ann} << (OF + 1), OFW[6:0], S_SEED);
             end
             6'd28: begin
               eo1_q <= sat_o(nn_q[NNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
@@ -669,9 +687,9 @@ module solver #(
             6'd31: nn_q <= tmp_q + mpn;
             6'd32: tmp2_q <= mpm;
             6'd33: begin
-              dv_num <= {{(NW - NNW){1'b0}}, ann} << (OF + 1);
+              
               dv_den <= {{(DW - MW){1'b0}}, tmp2_q} << 1;
-              divide(OFW[6:0], S_SEED);
+              divide({{(NW - NNW){1'b0}}, ann} << (OF + 1), OFW[6:0], S_SEED);
             end
             6'd34: begin
               if (fail_q || rq_fail) begin
@@ -699,9 +717,9 @@ module solver #(
               if (ea1_q == '0) begin
                 reject(1'b0);
               end else begin
-                dv_num <= {{(NW - RW){1'b0}}, ea1_q} << (RH + 1);
+                
                 dv_den <= {{(DW - QRHOW){1'b0}}, rho_q};
-                divide(RW[6:0], S_SEED);
+                divide({{(NW - RW){1'b0}}, ea1_q} << (RH + 1), RW[6:0], S_SEED);
               end
             end
             6'd41: begin
@@ -799,9 +817,9 @@ module solver #(
             default: begin
               dy_o <= dmove[PW-1:0];
               if (use_q == 2'd1 && DRIFT != 0) begin
-                dv_num <= {{(NW - OFW - 1){1'b0}}, ra1} << (RampF + 1);
+                
                 dv_den <= {{(DW - 9){1'b0}}, n_q} << rs1;
-                divide(DOW[6:0], S_RP1);
+                divide({{(NW - OFW - 1){1'b0}}, ra1} << (RampF + 1), DOW[6:0], S_RP1);
               end else begin
                 st_q <= S_R;
               end
@@ -810,9 +828,9 @@ module solver #(
         end
         S_RP1: begin
           v1_o <= rv[DOW-1:0];
-          dv_num <= {{(NW - OFW - 1){1'b0}}, ra2} << (RampF + 1);
+          
           dv_den <= {{(DW - 9){1'b0}}, n_q} << rs2;
-          divide(DOW[6:0], S_RP2);
+          divide({{(NW - OFW - 1){1'b0}}, ra2} << (RampF + 1), DOW[6:0], S_RP2);
         end
         S_RP2: begin
           v2_o <= rv[DOW-1:0];
@@ -823,9 +841,9 @@ module solver #(
           if (rsum[RW+1:1] == '0 || a1_o == '0 || a2_o == '0) begin
             reject(1'b0);
           end else begin
-            dv_num <= {{(NW - RW - 2 * TF - 1){1'b0}}, a1_o, {(2 * TF + 1){1'b0}}};
+            
             dv_den <= {{(DW - RW){1'b0}}, rsum[RW:1]};
-            divide(QRW[6:0], S_Q1);
+            divide({{(NW - RW - 2 * TF - 1){1'b0}}, a1_o, {(2 * TF + 1){1'b0}}}, QRW[6:0], S_Q1);
           end
         end
         S_Q1: begin
@@ -834,16 +852,16 @@ module solver #(
         end
         S_R1: if (sq_done) begin
           t_o <= {{(TW - SQW){1'b0}}, sq_root};
-          dv_num <= {{(NW - TF - GF - 2){1'b0}}, 1'b1, {(TF + GF + 1){1'b0}}};
+          
           dv_den <= {{(DW - SQW){1'b0}}, sq_root};
-          divide(QGW[6:0], S_G1);
+          divide({{(NW - TF - GF - 2){1'b0}}, 1'b1, {(TF + GF + 1){1'b0}}}, QGW[6:0], S_G1);
         end
         S_G1: begin
           g1_o <= rq[GW-1:0];
           fail_q <= fail_q | rq_fail | (t_o == '0);
-          dv_num <= {{(NW - RW - 2 * TF - 1){1'b0}}, a2_o, {(2 * TF + 1){1'b0}}};
+          
           dv_den <= {{(DW - RW){1'b0}}, r_o};
-          divide(QRW[6:0], S_Q2);
+          divide({{(NW - RW - 2 * TF - 1){1'b0}}, a2_o, {(2 * TF + 1){1'b0}}}, QRW[6:0], S_Q2);
         end
         S_Q2: begin
           fail_q <= fail_q | rq_fail;
@@ -851,9 +869,9 @@ module solver #(
         end
         S_R2: if (sq_done) begin
           t1_o <= {{(TW - SQW){1'b0}}, sq_root};
-          dv_num <= {{(NW - TF - GF - 2){1'b0}}, 1'b1, {(TF + GF + 1){1'b0}}};
+          
           dv_den <= {{(DW - SQW){1'b0}}, sq_root};
-          divide(QGW[6:0], S_G2);
+          divide({{(NW - TF - GF - 2){1'b0}}, 1'b1, {(TF + GF + 1){1'b0}}}, QGW[6:0], S_G2);
         end
         S_G2: begin
           g2_o <= rq[GW-1:0];
