@@ -105,7 +105,8 @@ module solver #(
   reg [4:0] st_q, ret_q;
   reg [5:0] k_q;      // seed step, level n
   // Latched inputs.
-  reg signed [TNW-1:0] n1_q, n2_q;
+  reg        [TNW-1:0] an1_q, an2_q;  // |N1|, |N2| of the triple sums
+  reg                  n1neg_q, n2neg_q, sbad_q;  // their signs; sums unusable
   reg        [TDW-1:0] d_q;
   reg signed [PNW-1:0] n7_q, n8_q;
   reg        [PDW-1:0] d7_q, d8_q;
@@ -226,8 +227,6 @@ module solver #(
     end
   endfunction
 
-  wire [TNW-1:0] an1 = n1_q[TNW-1] ? -n1_q : n1_q;
-  wire [TNW-1:0] an2 = n2_q[TNW-1] ? -n2_q : n2_q;
   wire [NNW-1:0] ann = nn_q[NNW-1] ? -nn_q : nn_q;
 
   // Operands of the shared multiplier, by state and step.
@@ -514,7 +513,7 @@ module solver #(
       tr_q <= '0; tb_q <= '0; tacc1_q <= 1'b0; tz_q <= 1'b0; ga1_q <= '0; gb1_q <= '0; ga2_q <= '0; gb2_q <= '0;
       bg1_q <= '0; bg2_q <= '0; bdet1_q <= '0; bdet2_q <= '0; n_q <= '0;
       e1run_q <= 1'b0; e2run_q <= 1'b0; e1lvl_q <= '0; e2lvl_q <= '0;
-      n1_q <= '0; n2_q <= '0; d_q <= '0; n7_q <= '0; n8_q <= '0; d7_q <= '0; d8_q <= '0;
+      an1_q <= '0; an2_q <= '0; n1neg_q <= 1'b0; n2neg_q <= 1'b0; sbad_q <= 1'b0; d_q <= '0; n7_q <= '0; n8_q <= '0; d7_q <= '0; d8_q <= '0;
       ex1_q <= '0; ey1_q <= '0; ex2_q <= '0; ey2_q <= '0; ex3_q <= '0; ey3_q <= '0; ex4_q <= '0; ey4_q <= '0;
       evld_q <= '0; nsum_q <= '0; ncnt_q <= '0;
       wo1_q <= '0; wo2_q <= '0; bo1_q <= '0; bo2_q <= '0; wt_q <= '0; wt1_q <= '0;
@@ -536,7 +535,11 @@ module solver #(
       sq_start <= 1'b0;
       if (!stall) case (st_q)
         S_IDLE: if (start_i) begin
-          n1_q <= tri_num1_i; n2_q <= tri_num2_i; d_q <= tri_den_i;
+          an1_q <= tri_num1_i[TNW-1] ? -tri_num1_i : tri_num1_i; n1neg_q <= tri_num1_i[TNW-1];
+          an2_q <= tri_num2_i[TNW-1] ? -tri_num2_i : tri_num2_i; n2neg_q <= tri_num2_i[TNW-1];
+          // The estimator's sums are unusable (tested here, off S_CHECK's path).
+          sbad_q <= tri_den_i == '0 || pair_den7_i == '0 || pair_den8_i == '0 || pair_num7_i <= 0 || pair_num8_i <= 0;
+          d_q <= tri_den_i;
           n7_q <= pair_num7_i; n8_q <= pair_num8_i; d7_q <= pair_den7_i; d8_q <= pair_den8_i;
           ex1_q <= ex1_i; ey1_q <= ey1_i; ex2_q <= ex2_i; ey2_q <= ey2_i;
           ex3_q <= ex3_i; ey3_q <= ey3_i; ex4_q <= ex4_i; ey4_q <= ey4_i; evld_q <= evld_i;
@@ -576,21 +579,21 @@ module solver #(
               bs_q <= $signed(ex2_q) + $signed(ex4_q) - $signed(ex1_q) - $signed(ex3_q);
               st_q <= S_SEED;
             end
-          end else if (d_q == '0 || d7_q == '0 || d8_q == '0 || n7_q <= 0 || n8_q <= 0) begin
+          end else if (sbad_q) begin
             reject(1'b0);
           end else begin
             dv_den <= {{(DW - TDW){1'b0}}, d_q};
-            divide({{(NW - TNW){1'b0}}, an1} << (DF + 1), QCW[6:0], S_CU);
+            divide({{(NW - TNW){1'b0}}, an1_q} << (DF + 1), QCW[6:0], S_CU);
           end
         end
         S_CU: begin
-          cu_q <= n1_q[TNW-1] ? -$signed({1'b0, rq[QCW-1:0]}) : $signed({1'b0, rq[QCW-1:0]});
+          cu_q <= n1neg_q ? -$signed({1'b0, rq[QCW-1:0]}) : $signed({1'b0, rq[QCW-1:0]});
           fail_q <= fail_q | rq_fail;
            dv_den <= {{(DW - TDW){1'b0}}, d_q};
-          divide({{(NW - TNW){1'b0}}, an2} << (DF + 1), QCW[6:0], S_CV);
+          divide({{(NW - TNW){1'b0}}, an2_q} << (DF + 1), QCW[6:0], S_CV);
         end
         S_CV: begin
-          cv_q <= n2_q[TNW-1] ? -$signed({1'b0, rq[QCW-1:0]}) : $signed({1'b0, rq[QCW-1:0]});
+          cv_q <= n2neg_q ? -$signed({1'b0, rq[QCW-1:0]}) : $signed({1'b0, rq[QCW-1:0]});
           fail_q <= fail_q | rq_fail;
            dv_den <= {{(DW - PDW){1'b0}}, d7_q};
           divide({{(NW - PNW){1'b0}}, n7_q} << (AF + 1), QAW[6:0], S_S1);
