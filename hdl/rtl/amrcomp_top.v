@@ -99,23 +99,22 @@ module amrcomp_top (
   wire signed [OffsetW-1:0] n_o1, n_o2, a_o1, a_o2, q_o1, q_o2;
   wire [GainW-1:0] n_g1, n_g2, a_g1, a_g2, q_g1, q_g2;
   wire [TW-1:0] n_t, n_t1, q_t, q_t1;
-  wire [RW-1:0] n_a1, n_a2, n_r, a_a1, a_a2, q_a1, q_a2, q_r;
-  wire signed [DriftOW-1:0] n_v1, n_v2, a_v1, a_v2;
-  wire signed [DriftAW-1:0] n_v3, n_v4, a_v3, a_v4;
-  wire [4:0] n_lvl, a_lvl;
-  wire [7:0] n_trk, a_trk, n_mlv, a_mlv;
-  wire [DetectW-1:0] n_det1, n_det2, a_det1, a_det2;
+  wire [RW-1:0] n_a1, n_a2, n_r, q_a1, q_a2, q_r;
+  wire signed [DriftOW-1:0] n_v1, n_v2, q_v1, q_v2;
+  wire signed [DriftAW-1:0] n_v3, n_v4, q_v3, q_v4;
+  wire [4:0] n_lvl, q_lvl;
+  wire [7:0] n_trk, n_mlv, q_trk, q_mlv;
+  wire [DetectW-1:0] n_det1, n_det2, q_det1, q_det2;
   factor_regs #(.OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .DOW(DriftOW), .DAW(DriftAW), .RampF(RampFrac),
                 .DetW(DetectW), .INIT_G(InitG), .INIT_T(InitT), .INIT_R(InitR)) u_fac (
     .clk_i, .rst_ni, .swap_i(swap), .tick_i(tick && !hold), .new_det1_i(n_det1), .new_det2_i(n_det2),
-    .act_det1_o(a_det1), .act_det2_o(a_det2),
     .new_o1_i(n_o1), .new_o2_i(n_o2), .new_g1_i(n_g1), .new_g2_i(n_g2), .new_t_i(n_t), .new_t1_i(n_t1),
     .new_a1_i(n_a1), .new_a2_i(n_a2), .new_r_i(n_r), .new_v1_i(n_v1), .new_v2_i(n_v2), .new_v3_i(n_v3),
     .new_v4_i(n_v4), .new_lvl_i(n_lvl), .new_trk_i(n_trk), .new_mlv_i(n_mlv),
-    .act_o1_o(a_o1), .act_o2_o(a_o2), .act_g1_o(a_g1), .act_g2_o(a_g2), .act_a1_o(a_a1), .act_a2_o(a_a2),
-    .act_v1_o(a_v1), .act_v2_o(a_v2), .act_v3_o(a_v3), .act_v4_o(a_v4), .act_lvl_o(a_lvl), .act_trk_o(a_trk),
-    .act_mlv_o(a_mlv),
-    .o1_q(q_o1), .o2_q(q_o2), .g1_q(q_g1), .g2_q(q_g2), .t_q(q_t), .t1_q(q_t1), .a1_q(q_a1), .a2_q(q_a2), .r_q(q_r)
+    .act_o1_o(a_o1), .act_o2_o(a_o2), .act_g1_o(a_g1), .act_g2_o(a_g2),
+    .o1_q(q_o1), .o2_q(q_o2), .g1_q(q_g1), .g2_q(q_g2), .t_q(q_t), .t1_q(q_t1), .a1_q(q_a1), .a2_q(q_a2), .r_q(q_r),
+    .v1_q(q_v1), .v2_q(q_v2), .v3_q(q_v3), .v4_q(q_v4), .lvl_q(q_lvl), .trk_q(q_trk), .mlv_q(q_mlv),
+    .det1_q(q_det1), .det2_q(q_det2)
   );
   assign offset1_o = q_o1;
   assign offset2_o = q_o2;
@@ -316,9 +315,9 @@ module amrcomp_top (
     .ex1_i(ex1), .ey1_i(ey1), .ex2_i(ex2), .ey2_i(ey2), .ex3_i(ex3), .ey3_i(ey3), .ex4_i(ex4), .ey4_i(ey4),
     .evld_i(evld), .nsum_i(nsum), .ncnt_i(ncnt),
     .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1), .w_a1_i(q_a1), .w_a2_i(q_a2), .w_r_i(q_r),
-    .b_o1_i(a_o1), .b_o2_i(a_o2), .b_a1_i(a_a1), .b_a2_i(a_a2), .b_v1_i(a_v1), .b_v2_i(a_v2), .b_v3_i(a_v3),
-    .b_v4_i(a_v4), .b_lvl_i(a_lvl), .b_trk_i(a_trk), .b_mlv_i(a_mlv), .b_g1_i(a_g1), .b_g2_i(a_g2),
-    .b_det1_i(a_det1), .b_det2_i(a_det2), .n_i(win_ticks),
+    .b_o1_i(q_o1), .b_o2_i(q_o2), .b_a1_i(q_a1), .b_a2_i(q_a2), .b_v1_i(q_v1), .b_v2_i(q_v2), .b_v3_i(q_v3),
+    .b_v4_i(q_v4), .b_lvl_i(q_lvl), .b_trk_i(q_trk), .b_mlv_i(q_mlv), .b_g1_i(q_g1), .b_g2_i(q_g2),
+    .b_det1_i(q_det1), .b_det2_i(q_det2), .n_i(win_ticks),
     .done_o(sol_done), .update_o(sol_update), .reject_o(sol_reject), .nocov_o(sol_nocov), .next_o(sol_next),
     .conv_o(sol_conv),
     .o1_o(n_o1), .o2_o(n_o2), .g1_o(n_g1), .g2_o(n_g2), .t_o(n_t), .t1_o(n_t1), .a1_o(n_a1), .a2_o(n_a2),

@@ -6,8 +6,9 @@
 // without HOLD (tick_i, after the swap if any) the offsets move by their
 // ramps v1, v2
 // (model: fxp::FxCalibrator::step): {o, frac} + v saturated to OFW + RampF
-// bits, frac the offsets' RampF fraction bits (0 after a swap). act_* is
-// the set that sample uses; *_q are the registers before it.
+// bits, frac the offsets' RampF fraction bits (0 after a swap). act_* are
+// the offsets and gains that sample uses; *_q are the registers before it
+// (the solver reads them as the state in force once it has started).
 `default_nettype none
 module factor_regs #(
   parameter integer OFW = 24, parameter integer GW = 22, parameter integer TW = 22, parameter integer RW = 34,
@@ -30,22 +31,16 @@ module factor_regs #(
   input  wire        [DetW-1:0] new_det1_i, input wire [DetW-1:0] new_det2_i,
   output wire signed [OFW-1:0] act_o1_o, output wire signed [OFW-1:0] act_o2_o,
   output wire        [GW-1:0]  act_g1_o, output wire        [GW-1:0]  act_g2_o,
-  output wire        [RW-1:0]  act_a1_o, output wire        [RW-1:0]  act_a2_o,
-  output wire signed [DOW-1:0] act_v1_o, output wire signed [DOW-1:0] act_v2_o,
-  output wire signed [DAW-1:0] act_v3_o, output wire signed [DAW-1:0] act_v4_o,
-  output wire        [4:0]     act_lvl_o, output wire [7:0] act_trk_o, output wire [7:0] act_mlv_o,
-  output wire        [DetW-1:0] act_det1_o, output wire [DetW-1:0] act_det2_o,
   // The registers themselves (the state before this sample's swap).
   output reg  signed [OFW-1:0] o1_q, output reg signed [OFW-1:0] o2_q,
   output reg         [GW-1:0]  g1_q, output reg        [GW-1:0]  g2_q,
   output reg         [TW-1:0]  t_q,  output reg        [TW-1:0]  t1_q,
-  output reg         [RW-1:0]  a1_q, output reg        [RW-1:0]  a2_q, output reg [RW-1:0] r_q
+  output reg         [RW-1:0]  a1_q, output reg        [RW-1:0]  a2_q, output reg [RW-1:0] r_q,
+  output reg  signed [DOW-1:0] v1_q, output reg signed [DOW-1:0] v2_q,
+  output reg  signed [DAW-1:0] v3_q, output reg signed [DAW-1:0] v4_q,
+  output reg         [4:0]     lvl_q, output reg [7:0] trk_q, output reg [7:0] mlv_q,
+  output reg         [DetW-1:0] det1_q, output reg [DetW-1:0] det2_q
 );
-  reg signed [DOW-1:0] v1_q, v2_q;
-  reg signed [DAW-1:0] v3_q, v4_q;
-  reg        [4:0]     lvl_q;
-  reg        [7:0]     trk_q, mlv_q;
-  reg        [DetW-1:0] det1_q, det2_q;
   reg        [RampF-1:0] f1_q, f2_q;
 
   // The ramp: {o, frac} + v, saturated to OFW + RampF bits.
@@ -62,23 +57,14 @@ module factor_regs #(
   endfunction
   wire signed [OFW-1:0] base_o1 = swap_i ? new_o1_i : o1_q;
   wire signed [OFW-1:0] base_o2 = swap_i ? new_o2_i : o2_q;
-  wire [EW-1:0] ext1 = ramp(base_o1, swap_i ? {RampF{1'b0}} : f1_q, act_v1_o);
-  wire [EW-1:0] ext2 = ramp(base_o2, swap_i ? {RampF{1'b0}} : f2_q, act_v2_o);
+  wire signed [DOW-1:0] act_v1 = swap_i ? new_v1_i : v1_q;  // the ramps this tick applies
+  wire signed [DOW-1:0] act_v2 = swap_i ? new_v2_i : v2_q;
+  wire [EW-1:0] ext1 = ramp(base_o1, swap_i ? {RampF{1'b0}} : f1_q, act_v1);
+  wire [EW-1:0] ext2 = ramp(base_o2, swap_i ? {RampF{1'b0}} : f2_q, act_v2);
   assign act_o1_o = tick_i ? ext1[EW-1:RampF] : base_o1;
   assign act_o2_o = tick_i ? ext2[EW-1:RampF] : base_o2;
-  assign act_det1_o = swap_i ? new_det1_i : det1_q;
-  assign act_det2_o = swap_i ? new_det2_i : det2_q;
   assign act_g1_o = swap_i ? new_g1_i : g1_q;
   assign act_g2_o = swap_i ? new_g2_i : g2_q;
-  assign act_a1_o = swap_i ? new_a1_i : a1_q;
-  assign act_a2_o = swap_i ? new_a2_i : a2_q;
-  assign act_v1_o = swap_i ? new_v1_i : v1_q;
-  assign act_v2_o = swap_i ? new_v2_i : v2_q;
-  assign act_v3_o = swap_i ? new_v3_i : v3_q;
-  assign act_v4_o = swap_i ? new_v4_i : v4_q;
-  assign act_lvl_o = swap_i ? new_lvl_i : lvl_q;
-  assign act_trk_o = swap_i ? new_trk_i : trk_q;
-  assign act_mlv_o = swap_i ? new_mlv_i : mlv_q;
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       o1_q <= {OFW{1'b0}}; o2_q <= {OFW{1'b0}};

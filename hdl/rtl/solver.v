@@ -67,7 +67,10 @@ module solver #(
   input  wire signed [OFW-1:0] w_o1_i, input wire signed [OFW-1:0] w_o2_i,
   input  wire        [TW-1:0]  w_t_i,  input wire        [TW-1:0]  w_t1_i,
   input  wire        [RW-1:0]  w_a1_i, input wire        [RW-1:0]  w_a2_i, input wire [RW-1:0] w_r_i,
-  // B: the state in force while solving.
+  // B: the state in force while solving, read from the factor registers
+  // themselves: they change only at a tick (a swap, the offsets' ramps),
+  // and none falls inside a solve (validated: the solver takes fewer clocks
+  // than a tick), so B is constant from the clock after start_i to done_o.
   input  wire signed [OFW-1:0] b_o1_i, input wire signed [OFW-1:0] b_o2_i,
   input  wire        [RW-1:0]  b_a1_i, input wire        [RW-1:0]  b_a2_i,
   input  wire signed [DOW-1:0] b_v1_i, input wire signed [DOW-1:0] b_v2_i,
@@ -114,15 +117,9 @@ module solver #(
   reg        [3:0]     evld_q;
   reg        [NSW-1:0] nsum_q;
   reg        [NCW-1:0] ncnt_q;
-  reg signed [OFW-1:0] wo1_q, wo2_q, bo1_q, bo2_q;
+  reg signed [OFW-1:0] wo1_q, wo2_q;
   reg        [TW-1:0]  wt_q, wt1_q;
-  reg        [RW-1:0]  wa1_q, wa2_q, wr_q, ba1_q, ba2_q;
-  reg signed [DOW-1:0] bv1_q, bv2_q;
-  reg signed [DAW-1:0] bv3_q, bv4_q;
-  reg        [4:0]     blvl_q;
-  reg        [7:0]     btrk_q, bmlv_q;
-  reg        [GW-1:0]  bg1_q, bg2_q;
-  reg        [DetW-1:0] bdet1_q, bdet2_q;
+  reg        [RW-1:0]  wa1_q, wa2_q, wr_q;
   reg        [8:0]     n_q;
   reg        [1:0]     gear_q;
   reg                  cov_q, fail_q;
@@ -283,8 +280,8 @@ module solver #(
         default: ;
       endcase
       S_DLT: case (k_q)
-        6'd0: begin mul_use = 1'b1; ma = $signed(bo1_q) - $signed(o1_o); mb = $signed({1'b0, bg1_q}); end
-        6'd1: begin mul_use = 1'b1; ma = $signed(bo2_q) - $signed(o2_o); mb = $signed({1'b0, bg2_q}); end
+        6'd0: begin mul_use = 1'b1; ma = $signed(b_o1_i) - $signed(o1_o); mb = $signed({1'b0, b_g1_i}); end
+        6'd1: begin mul_use = 1'b1; ma = $signed(b_o2_i) - $signed(o2_o); mb = $signed({1'b0, b_g2_i}); end
         default: ;
       endcase
       S_LVL0: case (k_q)
@@ -299,11 +296,11 @@ module solver #(
 
   // The use of the window and the tracking update (model: gears::use_of,
   // solver step 4), from the levels and the estimate.
-  wire [3:0] tshift_w = bitlen8({1'b0, btrk_q} + 9'd1);
+  wire [3:0] tshift_w = bitlen8({1'b0, b_trk_i} + 9'd1);
   wire [3:0] tshift = (tshift_w > SMOOTH[3:0]) ? SMOOTH[3:0] : tshift_w;
-  wire [3:0] mshift_w = bitlen8({1'b0, btrk_q});
+  wire [3:0] mshift_w = bitlen8({1'b0, b_trk_i});
   wire [3:0] mshift = (mshift_w > SMOOTH[3:0]) ? SMOOTH[3:0] : mshift_w;
-  wire use_whole = (gear_q == G_SEED) || ((gear_q == G_REFINE) && (dlvl_q < REFINE[4:0]) && ({1'b0, dlvl_q} > {1'b0, blvl_q} + 6'd1));
+  wire use_whole = (gear_q == G_SEED) || ((gear_q == G_REFINE) && (dlvl_q < REFINE[4:0]) && ({1'b0, dlvl_q} > {1'b0, b_lvl_i} + 6'd1));
   wire use_reacq = (gear_q == G_TRACK) && (dlvl_q < REACQ[4:0]);
   // The tracking arithmetic (model: solver step 4, drift::Detector): one
   // shared round-shift and adder, one term a clock in S_TRK, on SW bits,
@@ -414,8 +411,8 @@ module solver #(
       detect = {k[4:0], run, sgn};
     end
   endfunction
-  wire signed [OFW:0] nu1 = $signed(eo1_q) - $signed(bo1_q);
-  wire signed [OFW:0] nu2 = $signed(eo2_q) - $signed(bo2_q);
+  wire signed [OFW:0] nu1 = $signed(eo1_q) - $signed(b_o1_i);
+  wire signed [OFW:0] nu2 = $signed(eo2_q) - $signed(b_o2_i);
   wire signed [OFW:0] de1 = $signed(eo1_q) - $signed(wo1_q);
   wire signed [OFW:0] de2 = $signed(eo2_q) - $signed(wo2_q);
   // The tracking update (S_TRK, step k = k_q):
@@ -433,7 +430,7 @@ module solver #(
   wire [3:0] trm = k_q[3:0] - 4'd2;  // the term entering the first stage
   wire       trm_b = (trm == 4'd1) || (trm == 4'd3);  // a second offset term
   wire       trm_a = (trm == 4'd4) || (trm == 4'd5);  // an amplitude term
-  wire [DetW-1:0] dn = trk_b2 ? detect(bdet2_q, e2lvl_q, de2 > 0, nlvl_q) : detect(bdet1_q, e1lvl_q, de1 > 0, nlvl_q);
+  wire [DetW-1:0] dn = trk_b2 ? detect(b_det2_i, e2lvl_q, de2 > 0, nlvl_q) : detect(b_det1_i, e1lvl_q, de1 > 0, nlvl_q);
   wire [9:0] ab_n = AB[dn[10:6]*10 +: 10];
   wire [4:0] ga_n = (ab_n[9:5] < shv) ? ab_n[9:5] : shv, gb_n = (ab_n[4:0] < jv) ? ab_n[4:0] : jv;
   reg  [4:0] ga1_q, gb1_q, ga2_q, gb2_q;
@@ -441,8 +438,8 @@ module solver #(
   wire eng2 = det2_o[10:6] != 5'd0;
   wire                 eng_t = trk_b2 ? eng2 : eng1;
   wire signed [OFW:0]  nu_t = trk_b2 ? nu2 : nu1;
-  wire signed [RW+1:0] da_t = trk_b2 ? $signed({2'b00, ea2_q}) - $signed({2'b00, ba2_q})
-                                     : $signed({2'b00, ea1_q}) - $signed({2'b00, ba1_q});
+  wire signed [RW+1:0] da_t = trk_b2 ? $signed({2'b00, ea2_q}) - $signed({2'b00, b_a2_i})
+                                     : $signed({2'b00, ea1_q}) - $signed({2'b00, b_a1_i});
   wire signed [TDW2-1:0] tx_t = trm_a ? {{(TDW2 - RW - 2){da_t[RW+1]}}, da_t} : {{(TDW2 - OFW - 1){nu_t[OFW]}}, nu_t};
   wire [5:0] ts_t = trm_b ? {1'b0, trk_b2 ? gb2_q : gb1_q} + 6'd1
                   : (!trm_a && eng_t) ? {1'b0, trk_b2 ? ga2_q : ga1_q} : {1'b0, shv};
@@ -454,8 +451,8 @@ module solver #(
   reg                    tacc1_q, tz_q;  // stage 1: add to acc; the term is zero
   reg  signed [SW-1:0]   tacc_q;  // stage 2
   wire signed [SW-1:0] tsum = (tacc1_q ? tacc_q : tb_q) + (tz_q ? {SW{1'b0}} : {{(SW - TDW2){tr_q[TDW2-1]}}, tr_q});
-  wire signed [SW-1:0] nv_t = vsat(trk_b2 ? $signed(bv4_q) + sx_r(ea2_q) - sx_r(wa2_q)
-                                          : $signed(bv3_q) + sx_r(ea1_q) - sx_r(wa1_q), DAW);
+  wire signed [SW-1:0] nv_t = vsat(trk_b2 ? $signed(b_v4_i) + sx_r(ea2_q) - sx_r(wa2_q)
+                                          : $signed(b_v3_i) + sx_r(ea1_q) - sx_r(wa1_q), DAW);
   // The ramp divisions: |num| * 2^RampF / (n * 2^s), num = nu engaged, e slow;
   // S_RP1 ends bridge 1's and S_RP2 bridge 2's.
   wire signed [OFW:0] rn1 = eng1 ? nu1 : de1, rn2 = eng2 ? nu2 : de2;
@@ -463,12 +460,12 @@ module solver #(
   wire [OFW:0] ra1 = rn1[OFW] ? -rn1 : rn1, ra2 = rn2[OFW] ? -rn2 : rn2;
   wire rneg = (st_q == S_RP2) ? rn2[OFW] : rn1[OFW];
   wire signed [SW-1:0] rq_s = rneg ? -$signed({1'b0, rq}) : $signed({1'b0, rq});
-  wire signed [SW-1:0] rv = vsat(((st_q == S_RP2) ? $signed(bv2_q) : $signed(bv1_q)) + rq_s, DOW);
+  wire signed [SW-1:0] rv = vsat(((st_q == S_RP2) ? $signed(b_v2_i) : $signed(b_v1_i)) + rq_s, DOW);
   wire signed [MPW:0] dmove = rshr($signed({mp[MPW-1], mp}), GS + ED);
   wire [RW+1:0] rsum = {2'b00, a1_o} + {2'b00, a2_o} + 1;
   // The running mean of the levels: m + ((8*dev - m) >>> k).
-  wire signed [9:0] mdiff = $signed({2'b00, dlvl_q, 3'b000}) - $signed({2'b00, bmlv_q});
-  wire signed [9:0] mnew = $signed({2'b00, bmlv_q}) + (mdiff >>> mshift);
+  wire signed [9:0] mdiff = $signed({2'b00, dlvl_q, 3'b000}) - $signed({2'b00, b_mlv_i});
+  wire signed [9:0] mnew = $signed({2'b00, b_mlv_i}) + (mdiff >>> mshift);
   wire [4:0] need = (nlvl_q < CONVTOL[4:0]) ? nlvl_q : CONVTOL[4:0];
 
   // The divider's operands for a quotient of qb bits (model: div_u's
@@ -511,14 +508,13 @@ module solver #(
       v1_o <= '0; v2_o <= '0; v3_o <= '0; v4_o <= '0; lvl_o <= '0; trk_o <= '0; mlv_o <= '0;
       det1_o <= '0; det2_o <= '0; dx_o <= '0; dy_o <= '0; tacc_q <= '0;
       tr_q <= '0; tb_q <= '0; tacc1_q <= 1'b0; tz_q <= 1'b0; ga1_q <= '0; gb1_q <= '0; ga2_q <= '0; gb2_q <= '0;
-      bg1_q <= '0; bg2_q <= '0; bdet1_q <= '0; bdet2_q <= '0; n_q <= '0;
+      n_q <= '0;
       e1run_q <= 1'b0; e2run_q <= 1'b0; e1lvl_q <= '0; e2lvl_q <= '0;
       an1_q <= '0; an2_q <= '0; n1neg_q <= 1'b0; n2neg_q <= 1'b0; sbad_q <= 1'b0; d_q <= '0; n7_q <= '0; n8_q <= '0; d7_q <= '0; d8_q <= '0;
       ex1_q <= '0; ey1_q <= '0; ex2_q <= '0; ey2_q <= '0; ex3_q <= '0; ey3_q <= '0; ex4_q <= '0; ey4_q <= '0;
       evld_q <= '0; nsum_q <= '0; ncnt_q <= '0;
-      wo1_q <= '0; wo2_q <= '0; bo1_q <= '0; bo2_q <= '0; wt_q <= '0; wt1_q <= '0;
-      wa1_q <= '0; wa2_q <= '0; wr_q <= '0; ba1_q <= '0; ba2_q <= '0;
-      bv1_q <= '0; bv2_q <= '0; bv3_q <= '0; bv4_q <= '0; blvl_q <= '0; btrk_q <= '0; bmlv_q <= '0;
+      wo1_q <= '0; wo2_q <= '0; wt_q <= '0; wt1_q <= '0;
+      wa1_q <= '0; wa2_q <= '0; wr_q <= '0;
       gear_q <= G_SEED; cov_q <= 1'b0; fail_q <= 1'b0;
       cu_q <= '0; cv_q <= '0; s1_q <= '0; s2_q <= '0; eo1_q <= '0; eo2_q <= '0; ea1_q <= '0; ea2_q <= '0;
       sx_q <= '0; sy_q <= '0; p_q <= '0; q_q <= '0; ad_q <= '0; as_q <= '0; bd_q <= '0; bs_q <= '0;
@@ -546,10 +542,7 @@ module solver #(
           nsum_q <= nsum_i; ncnt_q <= ncnt_i;
           wo1_q <= w_o1_i; wo2_q <= w_o2_i; wt_q <= w_t_i; wt1_q <= w_t1_i;
           wa1_q <= w_a1_i; wa2_q <= w_a2_i; wr_q <= w_r_i;
-          bo1_q <= b_o1_i; bo2_q <= b_o2_i; ba1_q <= b_a1_i; ba2_q <= b_a2_i;
-          bv1_q <= b_v1_i; bv2_q <= b_v2_i; bv3_q <= b_v3_i; bv4_q <= b_v4_i;
-          blvl_q <= b_lvl_i; btrk_q <= b_trk_i; bmlv_q <= b_mlv_i;
-          bg1_q <= b_g1_i; bg2_q <= b_g2_i; bdet1_q <= b_det1_i; bdet2_q <= b_det2_i; n_q <= n_i;
+          n_q <= n_i;
           gear_q <= gear_i; cov_q <= covered_i; fail_q <= 1'b0;
           st_q <= S_CHECK;
         end
@@ -800,7 +793,7 @@ module solver #(
           if (k_q[3:0] == 4'd0) begin det1_o <= dn; v3_o <= nv_t[DAW-1:0]; ga1_q <= ga_n; gb1_q <= gb_n; end
           if (k_q[3:0] == 4'd1) begin det2_o <= dn; v4_o <= nv_t[DAW-1:0]; ga2_q <= ga_n; gb2_q <= gb_n; end
           tr_q <= rsn(tx_t, ts_t);
-          tb_q <= trm_a ? sx_r(trk_b2 ? ba2_q : ba1_q) + dv_t : sx_o(trk_b2 ? bo2_q : bo1_q);
+          tb_q <= trm_a ? sx_r(trk_b2 ? b_a2_i : b_a1_i) + dv_t : sx_o(trk_b2 ? b_o2_i : b_o1_i);
           tacc1_q <= trm_b;
           tz_q <= trm_b && !eng_t;
           tacc_q <= tsum;
@@ -883,7 +876,7 @@ module solver #(
         end
         S_FIN: begin
           lvl_o <= dlvl_q;
-          trk_o <= (use_q == 2'd1) ? ((btrk_q == 8'd255) ? 8'd255 : btrk_q + 8'd1) : 8'd0;
+          trk_o <= (use_q == 2'd1) ? ((b_trk_i == 8'd255) ? 8'd255 : b_trk_i + 8'd1) : 8'd0;
           mlv_o <= (use_q == 2'd1) ? mnew[7:0] : 8'd0;
           conv_o <= (use_q == 2'd1) && ({1'b0, mnew[7:0]} >= {need, 3'b000});
           update_o <= !fail_q; reject_o <= fail_q; nocov_o <= 1'b0; done_o <= 1'b1; st_q <= S_IDLE;
