@@ -366,15 +366,18 @@ module amrcomp_top (
       assign pay_out = pay;
     end
   endgenerate
-  // Pipelined, a finished sample waits in its stage while the output is held.
-  wire out_load = (CordicStages > 1) ? theta_done && adv : step;
+  // theta_load: theta (and out_valid_o) into the output register; pay_load:
+  // the rest of the word. Pipelined, a finished sample waits in its stage
+  // while the output is held, and both load together.
+  wire theta_load = (CordicStages > 1) ? theta_done && adv : theta_done;
+  wire pay_load = (CordicStages > 1) ? theta_load : step;
 
   wire [PhaseW-1:0] phase_d = fire ? ((Folded != 0) ? {{(PhaseW - 1){1'b0}}, 1'b1} : {PhaseW{1'b0}})
                             : (phase_q == {PhaseW{1'b0}} || phase_q == LastPhase) ? {PhaseW{1'b0}}
                             : phase_q + 1'b1;
   // The output register: status and vout*ca at the step edge, theta and
   // out_valid_o when the CORDIC is done (the same edge when not folded). An output waiting at a taking edge is consumed then.
-  wire out_valid_d = ((CordicStages > 1) ? out_load : theta_done) || (out_valid_o && !out_ready_i);
+  wire out_valid_d = theta_load || (out_valid_o && !out_ready_i);
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       phase_q <= {PhaseW{1'b0}};
@@ -386,8 +389,8 @@ module amrcomp_top (
     end else begin
       phase_q <= phase_d;
       out_valid_o <= out_valid_d;
-      if (out_load) {out_status_o, out_xca_o, out_yca_o} <= pay_out;
-      if ((CordicStages > 1) ? out_load : theta_done) out_theta_o <= theta;
+      if (pay_load) {out_status_o, out_xca_o, out_yca_o} <= pay_out;
+      if (theta_load) out_theta_o <= theta;
     end
   end
 endmodule
