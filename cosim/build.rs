@@ -105,7 +105,7 @@ fn main() {
             .collect();
         cpps.sort();
         let mut b = cc::Build::new();
-        b.cpp(true).std("c++17").warnings(false).opt_level(2).include(&vinc).include(vinc.join("vltstd")).include(&obj);
+        b.cpp(true).std("c++17").warnings(false).opt_level(3).include(&vinc).include(vinc.join("vltstd")).include(&obj);
         b.define("VM_TRACE", "1").define("VM_TRACE_VCD", "1").flag_if_supported("-faligned-new");
         b.define("AMRCOMP_CFG", name.as_str()).define("AMRCOMP_TOP", prefix.as_str());
         b.files(&cpps).file(root.join("csrc/shim.cpp"));

@@ -67,17 +67,17 @@ module amrcomp_top (
   reg [PhaseW-1:0] phase_q;
   wire adv = !out_valid_o || out_ready_i;  // the output register is free or being read
   assign in_ready_o = (phase_q == {PhaseW{1'b0}}) && adv;
-  localparam [StatusW-1:0] StatusSaturated = {{(StatusW - 1){1'b0}}, 1'b1} << 5;
-  localparam [StatusW-1:0] StatusWeak = {{(StatusW - 1){1'b0}}, 1'b1} << 6;
+  localparam [StatusW-1:0] StatusSaturated = {{(StatusW - 1){1'b0}}, 1'b1} << StatusBitSaturated;
+  localparam [StatusW-1:0] StatusWeak = {{(StatusW - 1){1'b0}}, 1'b1} << StatusBitWeak;
   wire fire = in_valid_i && in_ready_o;
 
   // Input clamp is the identity here: the ports carry exactly AdcBits.
   wire signed [AdcBits-1:0] x = in_x_i;
   wire signed [AdcBits-1:0] y = in_y_i;
-  localparam signed [AdcBits-1:0] CODE_MAX = {1'b0, {(AdcBits - 1){1'b1}}};
-  localparam signed [AdcBits-1:0] CODE_MIN = {1'b1, {(AdcBits - 1){1'b0}}};
+  localparam signed [AdcBits-1:0] CodeMax = {1'b0, {(AdcBits - 1){1'b1}}};
+  localparam signed [AdcBits-1:0] CodeMin = {1'b1, {(AdcBits - 1){1'b0}}};
   function automatic at_rail(input signed [AdcBits-1:0] a, input signed [AdcBits-1:0] b);
-    at_rail = (a == CODE_MAX) || (a == CODE_MIN) || (b == CODE_MAX) || (b == CODE_MIN);
+    at_rail = (a == CodeMax) || (a == CodeMin) || (b == CodeMax) || (b == CodeMin);
   endfunction
 
   // Control.
@@ -87,7 +87,10 @@ module amrcomp_top (
   wire [StatusW-1:0] seq_status;
   wire sol_done, sol_update, sol_reject, sol_nocov, sol_conv;
   wire [1:0] sol_next;
-  sequencer #(.CW(CountW), .WINDOW(WindowLen), .MAXTICKS(MaxWindowTicks), .SW(StatusW), .COARSE(Coarse[0])) u_seq (
+  sequencer #(.CountW(CountW), .WindowLen(WindowLen), .MaxWindowTicks(MaxWindowTicks), .StatusW(StatusW), .Coarse(Coarse[0]),
+              .BitConverged(StatusBitConverged), .BitUpdated(StatusBitUpdated), .BitHold(StatusBitHold),
+              .BitNoCoverage(StatusBitNoCoverage), .BitSingular(StatusBitSingular), .BitInitial(StatusBitInitial),
+              .BitAcquiring(StatusBitAcquiring), .BitCoarse(StatusBitCoarse)) u_seq (
     .clk_i, .rst_ni, .en_i(fire), .covered_i(covered), .sol_done_i(sol_done), .sol_update_i(sol_update),
     .sol_reject_i(sol_reject), .sol_nocov_i(sol_nocov), .sol_next_i(sol_next), .sol_conv_i(sol_conv),
     .solve_o(handover), .swap_o(swap), .restart_o(restart), .clear_o(clear), .tick_o(tick), .hold_o(hold),
@@ -105,16 +108,16 @@ module amrcomp_top (
   wire [4:0] n_lvl, q_lvl;
   wire [7:0] n_trk, n_mlv, q_trk, q_mlv;
   wire [DetectW-1:0] n_det1, n_det2, q_det1, q_det2;
-  factor_regs #(.OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .DOW(DriftOW), .DAW(DriftAW), .RampF(RampFrac),
-                .DetW(DetectW), .INIT_G(InitG), .INIT_T(InitT), .INIT_R(InitR)) u_fac (
+  factor_regs #(.OffsetW(OffsetW), .GainW(GainW), .TW(TW), .RW(RW), .DriftOW(DriftOW), .DriftAW(DriftAW), .RampFrac(RampFrac),
+                .DetectW(DetectW), .InitG(InitG), .InitT(InitT), .InitR(InitR)) u_fac (
     .clk_i, .rst_ni, .swap_i(swap), .tick_i(tick && !hold), .new_det1_i(n_det1), .new_det2_i(n_det2),
     .new_o1_i(n_o1), .new_o2_i(n_o2), .new_g1_i(n_g1), .new_g2_i(n_g2), .new_t_i(n_t), .new_t1_i(n_t1),
     .new_a1_i(n_a1), .new_a2_i(n_a2), .new_r_i(n_r), .new_v1_i(n_v1), .new_v2_i(n_v2), .new_v3_i(n_v3),
     .new_v4_i(n_v4), .new_lvl_i(n_lvl), .new_trk_i(n_trk), .new_mlv_i(n_mlv),
     .act_o1_o(a_o1), .act_o2_o(a_o2), .act_g1_o(a_g1), .act_g2_o(a_g2),
-    .o1_q(q_o1), .o2_q(q_o2), .g1_q(q_g1), .g2_q(q_g2), .t_q(q_t), .t1_q(q_t1), .a1_q(q_a1), .a2_q(q_a2), .r_q(q_r),
-    .v1_q(q_v1), .v2_q(q_v2), .v3_q(q_v3), .v4_q(q_v4), .lvl_q(q_lvl), .trk_q(q_trk), .mlv_q(q_mlv),
-    .det1_q(q_det1), .det2_q(q_det2)
+    .o1_o(q_o1), .o2_o(q_o2), .g1_o(q_g1), .g2_o(q_g2), .t_o(q_t), .t1_o(q_t1), .a1_o(q_a1), .a2_o(q_a2), .r_o(q_r),
+    .v1_o(q_v1), .v2_o(q_v2), .v3_o(q_v3), .v4_o(q_v4), .lvl_o(q_lvl), .trk_o(q_trk), .mlv_o(q_mlv),
+    .det1_o(q_det1), .det2_o(q_det2)
   );
   assign offset1_o = q_o1;
   assign offset2_o = q_o2;
@@ -141,10 +144,10 @@ module amrcomp_top (
     if (Folded == 0) begin : g_par
       // Parallel: offset_sub, gain_mul and r^2 at the taking edge.
       wire signed [XcW-1:0] xc, yc;
-      offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osx (.x_i(x), .o_i(a_o1), .xc_o(xc));
-      offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osy (.x_i(y), .o_i(a_o2), .xc_o(yc));
-      gain_mul #(.XCW(XcW), .GW(GainW), .SH(GainShift), .CW(CompW)) u_gmx (.xc_i(xc), .g_i(a_g1), .xca_o(xca));
-      gain_mul #(.XCW(XcW), .GW(GainW), .SH(GainShift), .CW(CompW)) u_gmy (.xc_i(yc), .g_i(a_g2), .xca_o(yca));
+      offset_sub #(.InW(AdcBits), .OffsetW(OffsetW), .OffsetFrac(OffsetFrac), .OutW(XcW)) u_osx (.x_i(x), .o_i(a_o1), .xc_o(xc));
+      offset_sub #(.InW(AdcBits), .OffsetW(OffsetW), .OffsetFrac(OffsetFrac), .OutW(XcW)) u_osy (.x_i(y), .o_i(a_o2), .xc_o(yc));
+      gain_mul #(.InW(XcW), .GainW(GainW), .Shift(GainShift), .OutW(CompW)) u_gmx (.xc_i(xc), .g_i(a_g1), .xca_o(xca));
+      gain_mul #(.InW(XcW), .GainW(GainW), .Shift(GainShift), .OutW(CompW)) u_gmy (.xc_i(yc), .g_i(a_g2), .xca_o(yca));
       wire signed [2*CompW:0] xx = $signed({{(CompW + 1){xca[CompW-1]}}, xca}) * $signed({{(CompW + 1){xca[CompW-1]}}, xca});
       wire signed [2*CompW:0] yy = $signed({{(CompW + 1){yca[CompW-1]}}, yca}) * $signed({{(CompW + 1){yca[CompW-1]}}, yca});
       assign r2 = xx + yy;
@@ -168,8 +171,8 @@ module amrcomp_top (
       reg [StatusW-1:0] st_q;
       reg signed [PointW-1:0] dx_q, dy_q;
       wire signed [XcW-1:0] xc, yc;
-      offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osx (.x_i(x_q), .o_i(o1_q), .xc_o(xc));
-      offset_sub #(.XW(AdcBits), .OW(OffsetW), .OF(OffsetFrac), .YW(XcW)) u_osy (.x_i(y_q), .o_i(o2_q), .xc_o(yc));
+      offset_sub #(.InW(AdcBits), .OffsetW(OffsetW), .OffsetFrac(OffsetFrac), .OutW(XcW)) u_osx (.x_i(x_q), .o_i(o1_q), .xc_o(xc));
+      offset_sub #(.InW(AdcBits), .OffsetW(OffsetW), .OffsetFrac(OffsetFrac), .OutW(XcW)) u_osy (.x_i(y_q), .o_i(o2_q), .xc_o(yc));
       reg signed [M-1:0] ma, mb;
       reg signed [2*M-1:0] mp_q;
       // The operands extended to M bits (sign, or zero for the gains).
@@ -192,7 +195,7 @@ module amrcomp_top (
       wire [2*M+2*CompW:0] sq_m = {{(2 * CompW + 1){mp_q[2*M-1]}}, mp_q};
       // gain_mul's rounding and saturation of the product in flight.
       wire signed [CompW-1:0] rs;
-      round_sat_shr #(.IW(2 * M), .SH(GainShift), .OW(CompW)) u_round (.x_i(mp_q), .y_o(rs));
+      round_sat_shr #(.InW(2 * M), .Shift(GainShift), .OutW(CompW)) u_round (.x_i(mp_q), .y_o(rs));
       always @(posedge clk_i or negedge rst_ni) begin
         if (!rst_ni) begin
           f_q <= 3'd0;
@@ -234,33 +237,33 @@ module amrcomp_top (
   wire usable = !saturated && !is_weak;
 
   wire [1:0] sec;
-  sector_sel #(.W(CompW)) u_sec (.x_i(xca), .y_i(yca), .s_o(sec));
-  coverage #(.CW(CountW)) u_cov (
+  sector_sel #(.InW(CompW)) u_sec (.x_i(xca), .y_i(yca), .s_o(sec));
+  coverage #(.CountW(CountW)) u_cov (
     .clk_i, .rst_ni, .en_i(step), .restart_i(c_clear), .visit_i(usable), .s_i(sec), .full_cycle_o(covered)
   );
 
   // The noise meter (every usable sample) and the step gate (what feeds the estimator).
   wire [NoiseSumW-1:0] nsum;
   wire [NoiseCountW-1:0] ncnt;
-  noise_meter #(.W(CompW), .R2W(NoiseR2W), .SW(NoiseSumW), .NW(NoiseCountW), .STEP(NoiseStep)) u_noise (
+  noise_meter #(.InW(CompW), .Rad2W(NoiseR2W), .SumW(NoiseSumW), .CountW(NoiseCountW), .Step(NoiseStep)) u_noise (
     .clk_i, .rst_ni, .en_i(step), .clear_i(c_clear), .gap_i(c_swap), .usable_i(usable), .x_i(xca), .y_i(yca),
     .r2_i(r2), .sum_o(nsum), .count_o(ncnt)
   );
   wire feed;
-  step_gate #(.W(CompW), .MINSTEP(MinStep)) u_gate (
+  step_gate #(.InW(CompW), .MinStep(MinStep)) u_gate (
     .clk_i, .rst_ni, .en_i(step), .forget_i(c_restart), .usable_i(usable), .x_i(xca), .y_i(yca), .pass_o(feed)
   );
   wire signed [AdcBits-1:0] ex1, ey1, ex2, ey2, ex3, ey3, ex4, ey4;
   wire [3:0] evld;
-  extremes #(.AW(AdcBits)) u_ext (
+  extremes #(.CodeW(AdcBits)) u_ext (
     .clk_i, .rst_ni, .en_i(step), .clear_i(c_clear), .visit_i(feed), .x_i(c_x), .y_i(c_y),
     .x1_o(ex1), .y1_o(ey1), .x2_o(ex2), .y2_o(ey2), .x3_o(ex3), .y3_o(ey3), .x4_o(ex4), .y4_o(ey4), .vld_o(evld)
   );
 
   // Estimator points: round_sat_shr(vout*ca, EstDrop).
   wire signed [PointW-1:0] px, py;
-  round_sat_shr #(.IW(CompW), .SH(EstDrop), .OW(PointW)) u_px (.x_i(xca), .y_o(px));
-  round_sat_shr #(.IW(CompW), .SH(EstDrop), .OW(PointW)) u_py (.x_i(yca), .y_o(py));
+  round_sat_shr #(.InW(CompW), .Shift(EstDrop), .OutW(PointW)) u_px (.x_i(xca), .y_o(px));
+  round_sat_shr #(.InW(CompW), .Shift(EstDrop), .OutW(PointW)) u_py (.x_i(yca), .y_o(py));
 
   wire signed [AccTriNumW-1:0] s_n1, s_n2;
   wire [AccTriDenW-1:0] s_d;
@@ -268,8 +271,8 @@ module amrcomp_top (
   wire [AccPairDenW-1:0] s_d7, s_d8;
   generate
     if (Folded == 0) begin : g_acc
-      accumulate #(.PW(PointW), .DECIM(AnchorDecim), .SLOTS(AnchorSlots), .TNW(AccTriNumW), .TDW(AccTriDenW),
-                   .PNW(AccPairNumW), .PDW(AccPairDenW)) u_acc (
+      accumulate #(.PointW(PointW), .AnchorDecim(AnchorDecim), .AnchorSlots(AnchorSlots), .AccTriNumW(AccTriNumW), .AccTriDenW(AccTriDenW),
+                   .AccPairNumW(AccPairNumW), .AccPairDenW(AccPairDenW)) u_acc (
         .clk_i, .rst_ni, .en_i(step), .clear_i(c_clear), .empty_i(c_restart), .use_i(feed),
         .move_i(c_swap && !c_restart), .dx_i(c_dx), .dy_i(c_dy), .s_i(sec), .px_i(px),
         .py_i(py), .tri_num1_o(s_n1), .tri_num2_o(s_n2), .tri_den_o(s_d), .pair_num7_o(s_n7), .pair_den7_o(s_d7),
@@ -277,8 +280,8 @@ module amrcomp_top (
       );
       assign {acc_ma, acc_mb} = {(2 * FoldMulW){1'b0}};
     end else begin : g_acc_fold
-      accumulate_fold #(.PW(PointW), .DECIM(AnchorDecim), .SLOTS(AnchorSlots), .TNW(AccTriNumW),
-                        .TDW(AccTriDenW), .PNW(AccPairNumW), .PDW(AccPairDenW), .MulW(FoldMulW)) u_acc (
+      accumulate_fold #(.PointW(PointW), .AnchorDecim(AnchorDecim), .AnchorSlots(AnchorSlots), .AccTriNumW(AccTriNumW),
+                        .AccTriDenW(AccTriDenW), .AccPairNumW(AccPairNumW), .AccPairDenW(AccPairDenW), .MulW(FoldMulW)) u_acc (
         .clk_i, .rst_ni, .en_i(step), .clear_i(c_clear), .empty_i(c_restart), .use_i(feed),
         .move_i(c_swap && !c_restart), .dx_i(c_dx), .dy_i(c_dy), .s_i(sec), .px_i(px),
         .py_i(py), .mul_a_o(acc_ma), .mul_b_o(acc_mb), .p_i(mp),
@@ -299,15 +302,15 @@ module amrcomp_top (
   localparam [(DetectMaxK+2)*10-1:0] AbTable = ab_table(0);
 
   solver #(
-    .OFW(OffsetW), .GW(GainW), .TW(TW), .RW(RW), .TNW(AccTriNumW), .TDW(AccTriDenW), .PNW(AccPairNumW),
-    .PDW(AccPairDenW), .QCW(QCentreW), .QAW(QAxisW), .QRW(QRatioW), .QGW(QGainW), .SQW(SqrtW),
-    .NW(DivNumW), .DW(DivDenW), .QW(DivQW), .MAW(MulAW), .MBW(MulBW), .MPW(MulPW), .XW(SeedXW),
-    .MW(SeedMW), .NNW(SeedNW), .EW(SeedEW), .AW(AdcBits), .CF(CompFrac), .OF(OffsetFrac), .GF(GainFrac),
-    .TF(TFrac), .RF(RFrac), .DF(DivFrac), .AF(AxisFrac), .SHO(ShiftOffset), .SHA(ShiftA2), .SMOOTH(SmoothShift),
-    .DRIFT(DriftShift), .REFINE(RefineTol), .REACQ(ReacqTol), .CONVTOL(ConvTol), .RH(SeedRhoFrac), .QRHOW(QRhoW),
-    .DOW(DriftOW), .DAW(DriftAW), .NSW(NoiseSumW), .NCW(NoiseCountW), .PW(PointW), .GS(GainShift),
-    .ED(EstDrop), .RampF(RampFrac), .DetW(DetectW), .MARGIN(DetectMargin), .FLOOR(DetectFloor),
-    .RUN(DetectRun), .K0(DetectK0), .MAXK(DetectMaxK), .AB(AbTable), .Serial(Folded)
+    .OffsetW(OffsetW), .GainW(GainW), .TW(TW), .RW(RW), .AccTriNumW(AccTriNumW), .AccTriDenW(AccTriDenW), .AccPairNumW(AccPairNumW),
+    .AccPairDenW(AccPairDenW), .QCentreW(QCentreW), .QAxisW(QAxisW), .QRatioW(QRatioW), .QGainW(QGainW), .SqrtW(SqrtW),
+    .DivNumW(DivNumW), .DivDenW(DivDenW), .DivQW(DivQW), .MulAW(MulAW), .MulBW(MulBW), .MulPW(MulPW), .SeedXW(SeedXW),
+    .SeedMW(SeedMW), .SeedNW(SeedNW), .SeedEW(SeedEW), .AdcBits(AdcBits), .CompFrac(CompFrac), .OffsetFrac(OffsetFrac), .GainFrac(GainFrac),
+    .TFrac(TFrac), .RFrac(RFrac), .DivFrac(DivFrac), .AxisFrac(AxisFrac), .ShiftOffset(ShiftOffset), .ShiftA2(ShiftA2), .SmoothShift(SmoothShift),
+    .DriftShift(DriftShift), .RefineTol(RefineTol), .ReacqTol(ReacqTol), .ConvTol(ConvTol), .SeedRhoFrac(SeedRhoFrac), .QRhoW(QRhoW),
+    .DriftOW(DriftOW), .DriftAW(DriftAW), .NoiseSumW(NoiseSumW), .NoiseCountW(NoiseCountW), .PointW(PointW), .GainShift(GainShift),
+    .EstDrop(EstDrop), .RampFrac(RampFrac), .DetectW(DetectW), .DetectMargin(DetectMargin), .DetectFloor(DetectFloor),
+    .DetectRun(DetectRun), .DetectK0(DetectK0), .DetectMaxK(DetectMaxK), .AbTable(AbTable), .Folded(Folded)
   ) u_solver (
     .clk_i, .rst_ni, .start_i(handover), .covered_i(covered), .gear_i(gear),
     .tri_num1_i(s_n1), .tri_num2_i(s_n2), .tri_den_i(s_d), .pair_num7_i(s_n7), .pair_den7_i(s_d7),

@@ -4,17 +4,17 @@
 // every sample that feeds the estimator, whose bits 8.. pick the slot j;
 // the indices {sector, j} of the sample's sector and the next two; the
 // valid bits (emptied by empty_i before the sample); the store rule (p
-// replaces reg[s][j] if it is empty or the new LFSR's low DECIM bits are
+// replaces reg[s][j] if it is empty or the new LFSR's low AnchorDecim bits are
 // zero); and the move register (mx, my) every stored point is relative to
 // (move_i moves every anchor by (dx_i, dy_i) before the sample, modulo
-// 2^PW). Everything steps at en_i; mx_o/my_o are the sample's (after the
+// 2^PointW). Everything steps at en_i; mx_o/my_o are the sample's (after the
 // move), mq_x_o/mq_y_o the registered ones.
 `default_nettype none
 module anchor_ctl #(
-  parameter integer PW = 19,
-  parameter integer DECIM = 3,
-  parameter integer SLOTS = 2,       // log2 of the slots a sector
-  parameter integer IW = 2 + SLOTS   // index bits: {sector, slot}
+  parameter integer PointW = 19,
+  parameter integer AnchorDecim = 3,
+  parameter integer AnchorSlots = 2,       // log2 of the slots a sector
+  parameter integer IdxW = 2 + AnchorSlots   // index bits: {sector, slot}
 ) (
   input  wire                 clk_i,
   input  wire                 rst_ni,
@@ -22,52 +22,52 @@ module anchor_ctl #(
   input  wire                 empty_i,
   input  wire                 use_i,
   input  wire                 move_i,
-  input  wire signed [PW-1:0] dx_i,
-  input  wire signed [PW-1:0] dy_i,
+  input  wire signed [PointW-1:0] dx_i,
+  input  wire signed [PointW-1:0] dy_i,
   input  wire        [1:0]    s_i,
-  output wire        [IW-1:0] i0_o,
-  output wire        [IW-1:0] i1_o,
-  output wire        [IW-1:0] i2_o,
+  output wire        [IdxW-1:0] i0_o,
+  output wire        [IdxW-1:0] i1_o,
+  output wire        [IdxW-1:0] i2_o,
   output wire                 b_vld_o,   // reg[s+1][j] valid (before this sample's store)
   output wire                 c_vld_o,   // reg[s+2][j] valid
   output wire                 store_o,   // use_i and p is stored at reg[s][j]
-  output wire signed [PW-1:0] mx_o,
-  output wire signed [PW-1:0] my_o,
-  output wire signed [PW-1:0] mq_x_o,
-  output wire signed [PW-1:0] mq_y_o
+  output wire signed [PointW-1:0] mx_o,
+  output wire signed [PointW-1:0] my_o,
+  output wire signed [PointW-1:0] mq_x_o,
+  output wire signed [PointW-1:0] mq_y_o
 );
-  localparam integer N = 4 << SLOTS;
-  reg [N-1:0] av_q;
+  localparam integer Anchors = 4 << AnchorSlots;
+  reg [Anchors-1:0] av_q;
   reg [15:0]  lfsr_q;
-  reg signed [PW-1:0] mx_q, my_q;
+  reg signed [PointW-1:0] mx_q, my_q;
   wire [15:0] lfsr_d = {1'b0, lfsr_q[15:1]} ^ (lfsr_q[0] ? 16'hB400 : 16'h0000);
-  wire [4:0] slot = {2'b00, lfsr_d[10:8]} & ((5'd1 << SLOTS) - 5'd1);
-  function automatic [IW-1:0] index(input [1:0] sec, input [4:0] sl);
+  wire [4:0] slot = {2'b00, lfsr_d[10:8]} & ((5'd1 << AnchorSlots) - 5'd1);
+  function automatic [IdxW-1:0] index(input [1:0] sec, input [4:0] sl);
     reg [6:0] w;
     begin
-      w = ({5'd0, sec} << SLOTS) | {2'd0, sl};
-      index = w[IW-1:0];
+      w = ({5'd0, sec} << AnchorSlots) | {2'd0, sl};
+      index = w[IdxW-1:0];
     end
   endfunction
   assign i0_o = index(s_i, slot);
   assign i1_o = index(s_i + 2'd1, slot);
   assign i2_o = index(s_i + 2'd2, slot);
-  wire [N-1:0] av = empty_i ? {N{1'b0}} : av_q;
+  wire [Anchors-1:0] av = empty_i ? {Anchors{1'b0}} : av_q;
   assign b_vld_o = av[i1_o];
   assign c_vld_o = av[i2_o];
-  assign store_o = use_i && (!av[i0_o] || ((lfsr_d & ((16'd1 << DECIM) - 16'd1)) == 16'd0));
+  assign store_o = use_i && (!av[i0_o] || ((lfsr_d & ((16'd1 << AnchorDecim) - 16'd1)) == 16'd0));
   assign mx_o = move_i ? mx_q + dx_i : mx_q;
   assign my_o = move_i ? my_q + dy_i : my_q;
   assign mq_x_o = mx_q;
   assign mq_y_o = my_q;
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      av_q <= {N{1'b0}};
+      av_q <= {Anchors{1'b0}};
       lfsr_q <= 16'hACE1;
-      mx_q <= {PW{1'b0}};
-      my_q <= {PW{1'b0}};
+      mx_q <= {PointW{1'b0}};
+      my_q <= {PointW{1'b0}};
     end else if (en_i) begin
-      av_q <= av | (store_o ? ({{(N - 1){1'b0}}, 1'b1} << i0_o) : {N{1'b0}});
+      av_q <= av | (store_o ? ({{(Anchors - 1){1'b0}}, 1'b1} << i0_o) : {Anchors{1'b0}});
       mx_q <= mx_o;
       my_q <= my_o;
       if (use_i) lfsr_q <= lfsr_d;

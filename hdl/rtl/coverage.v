@@ -5,7 +5,7 @@
 // restart_i clears the span (the last sector is kept) before visit_i applies.
 `default_nettype none
 module coverage #(
-  parameter integer CW = 17
+  parameter integer CountW = 17
 ) (
   input  wire       clk_i,
   input  wire       rst_ni,
@@ -17,19 +17,19 @@ module coverage #(
 );
   reg               last_vld_q;
   reg        [1:0]  last_q;
-  reg signed [CW-1:0] pos_q, min_q, max_q;
+  reg signed [CountW-1:0] pos_q, min_q, max_q;
   reg               broken_q;
 
-  wire signed [CW-1:0] span = max_q - min_q;
+  wire signed [CountW-1:0] span = max_q - min_q;
   assign full_cycle_o = !broken_q && (span >= 5);
 
-  reg signed [CW-1:0] pos_r, min_r, max_r, pos_d, min_d, max_d;
+  reg signed [CountW-1:0] pos_r, min_r, max_r, pos_d, min_d, max_d;
   reg broken_r, broken_d, last_vld_d;
   reg [1:0] last_d, step;
   always @(*) begin
-    pos_r = restart_i ? {CW{1'b0}} : pos_q;
-    min_r = restart_i ? {CW{1'b0}} : min_q;
-    max_r = restart_i ? {CW{1'b0}} : max_q;
+    pos_r = restart_i ? {CountW{1'b0}} : pos_q;
+    min_r = restart_i ? {CountW{1'b0}} : min_q;
+    max_r = restart_i ? {CountW{1'b0}} : max_q;
     broken_r = restart_i ? 1'b0 : broken_q;
     pos_d = pos_r;
     min_d = min_r;
@@ -55,9 +55,9 @@ module coverage #(
     if (!rst_ni) begin
       last_vld_q <= 1'b0;
       last_q <= 2'd0;
-      pos_q <= {CW{1'b0}};
-      min_q <= {CW{1'b0}};
-      max_q <= {CW{1'b0}};
+      pos_q <= {CountW{1'b0}};
+      min_q <= {CountW{1'b0}};
+      max_q <= {CountW{1'b0}};
       broken_q <= 1'b0;
     end else if (en_i) begin
       last_vld_q <= last_vld_d;

@@ -4,20 +4,20 @@
 // this sample (a window closed or restarted); visit_i takes it in.
 `default_nettype none
 module extremes #(
-  parameter integer AW = 16
+  parameter integer CodeW = 16
 ) (
   input  wire                 clk_i,
   input  wire                 rst_ni,
   input  wire                 en_i,
   input  wire                 clear_i,
   input  wire                 visit_i,
-  input  wire signed [AW-1:0] x_i,
-  input  wire signed [AW-1:0] y_i,
+  input  wire signed [CodeW-1:0] x_i,
+  input  wire signed [CodeW-1:0] y_i,
   // x_max, y_max, x_min, y_min: the points in order around the curve.
-  output reg  signed [AW-1:0] x1_o, output reg signed [AW-1:0] y1_o,
-  output reg  signed [AW-1:0] x2_o, output reg signed [AW-1:0] y2_o,
-  output reg  signed [AW-1:0] x3_o, output reg signed [AW-1:0] y3_o,
-  output reg  signed [AW-1:0] x4_o, output reg signed [AW-1:0] y4_o,
+  output reg  signed [CodeW-1:0] x1_o, output reg signed [CodeW-1:0] y1_o,
+  output reg  signed [CodeW-1:0] x2_o, output reg signed [CodeW-1:0] y2_o,
+  output reg  signed [CodeW-1:0] x3_o, output reg signed [CodeW-1:0] y3_o,
+  output reg  signed [CodeW-1:0] x4_o, output reg signed [CodeW-1:0] y4_o,
   output reg  [3:0]           vld_o
 );
   wire [3:0] v = clear_i ? 4'b0000 : vld_o;
@@ -28,8 +28,8 @@ module extremes #(
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      x1_o <= {AW{1'b0}}; y1_o <= {AW{1'b0}}; x2_o <= {AW{1'b0}}; y2_o <= {AW{1'b0}};
-      x3_o <= {AW{1'b0}}; y3_o <= {AW{1'b0}}; x4_o <= {AW{1'b0}}; y4_o <= {AW{1'b0}};
+      x1_o <= {CodeW{1'b0}}; y1_o <= {CodeW{1'b0}}; x2_o <= {CodeW{1'b0}}; y2_o <= {CodeW{1'b0}};
+      x3_o <= {CodeW{1'b0}}; y3_o <= {CodeW{1'b0}}; x4_o <= {CodeW{1'b0}}; y4_o <= {CodeW{1'b0}};
       vld_o <= 4'b0000;
     end else if (en_i) begin
       if (up1) begin x1_o <= x_i; y1_o <= y_i; end

@@ -1,15 +1,15 @@
 // noise_meter: the window's sum of |r2[n] - 2 r2[n-1] + r2[n-2]| over
-// consecutive usable samples that moved at most STEP (|dx| + |dy|) from the
+// consecutive usable samples that moved at most Step (|dx| + |dy|) from the
 // one before, and its count (model: fxp::noise::FxNoiseMeter). gap_i (a
 // factor swap) breaks the run before this sample, as an unusable sample does
 // after it; clear_i restarts the sums before this sample.
 `default_nettype none
 module noise_meter #(
-  parameter integer W = 23,      // compensated signal width
-  parameter integer R2W = 47,    // r2 width, unsigned
-  parameter integer SW = 64,     // sum width
-  parameter integer NW = 15,     // count width
-  parameter [W:0]   STEP = 0
+  parameter integer InW = 23,      // compensated signal width
+  parameter integer Rad2W = 47,    // r2 width, unsigned
+  parameter integer SumW = 64,     // sum width
+  parameter integer CountW = 15,     // count width
+  parameter [InW:0]   Step = 0
 ) (
   input  wire                clk_i,
   input  wire                rst_ni,
@@ -17,39 +17,39 @@ module noise_meter #(
   input  wire                clear_i,
   input  wire                gap_i,
   input  wire                usable_i,
-  input  wire signed [W-1:0] x_i,
-  input  wire signed [W-1:0] y_i,
-  input  wire        [R2W-1:0] r2_i,
-  output reg         [SW-1:0] sum_o,
-  output reg         [NW-1:0] count_o
+  input  wire signed [InW-1:0] x_i,
+  input  wire signed [InW-1:0] y_i,
+  input  wire        [Rad2W-1:0] r2_i,
+  output reg         [SumW-1:0] sum_o,
+  output reg         [CountW-1:0] count_o
 );
-  reg [R2W-1:0] r1_q, r0_q;
-  reg signed [W-1:0] px_q, py_q;
+  reg [Rad2W-1:0] r1_q, r0_q;
+  reg signed [InW-1:0] px_q, py_q;
   reg [1:0] h_q;  // history valid: [0] newest
   wire [1:0] h = gap_i ? 2'b00 : h_q;
-  wire signed [W:0] dx = $signed({x_i[W-1], x_i}) - $signed({px_q[W-1], px_q});
-  wire signed [W:0] dy = $signed({y_i[W-1], y_i}) - $signed({py_q[W-1], py_q});
-  wire [W:0] adx = dx[W] ? -dx : dx;
-  wire [W:0] ady = dy[W] ? -dy : dy;
-  wire [W+1:0] l1 = {1'b0, adx} + {1'b0, ady};
-  wire signed [R2W+2:0] d2 = $signed({3'b000, r2_i}) - $signed({2'b00, r1_q, 1'b0}) + $signed({3'b000, r0_q});
-  wire [R2W+2:0] ad2 = d2[R2W+2] ? -d2 : d2;
-  wire term = usable_i && h[0] && h[1] && l1 <= {1'b0, STEP};
-  wire [SW-1:0] sum_b = clear_i ? {SW{1'b0}} : sum_o;
-  wire [NW-1:0] cnt_b = clear_i ? {NW{1'b0}} : count_o;
+  wire signed [InW:0] dx = $signed({x_i[InW-1], x_i}) - $signed({px_q[InW-1], px_q});
+  wire signed [InW:0] dy = $signed({y_i[InW-1], y_i}) - $signed({py_q[InW-1], py_q});
+  wire [InW:0] adx = dx[InW] ? -dx : dx;
+  wire [InW:0] ady = dy[InW] ? -dy : dy;
+  wire [InW+1:0] l1 = {1'b0, adx} + {1'b0, ady};
+  wire signed [Rad2W+2:0] d2 = $signed({3'b000, r2_i}) - $signed({2'b00, r1_q, 1'b0}) + $signed({3'b000, r0_q});
+  wire [Rad2W+2:0] ad2 = d2[Rad2W+2] ? -d2 : d2;
+  wire term = usable_i && h[0] && h[1] && l1 <= {1'b0, Step};
+  wire [SumW-1:0] sum_b = clear_i ? {SumW{1'b0}} : sum_o;
+  wire [CountW-1:0] cnt_b = clear_i ? {CountW{1'b0}} : count_o;
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      r1_q <= {R2W{1'b0}};
-      r0_q <= {R2W{1'b0}};
-      px_q <= {W{1'b0}};
-      py_q <= {W{1'b0}};
+      r1_q <= {Rad2W{1'b0}};
+      r0_q <= {Rad2W{1'b0}};
+      px_q <= {InW{1'b0}};
+      py_q <= {InW{1'b0}};
       h_q <= 2'b00;
-      sum_o <= {SW{1'b0}};
-      count_o <= {NW{1'b0}};
+      sum_o <= {SumW{1'b0}};
+      count_o <= {CountW{1'b0}};
     end else if (en_i) begin
-      sum_o <= term ? sum_b + {{(SW - R2W - 3){1'b0}}, ad2} : sum_b;
-      count_o <= term ? cnt_b + {{(NW - 1){1'b0}}, 1'b1} : cnt_b;
+      sum_o <= term ? sum_b + {{(SumW - Rad2W - 3){1'b0}}, ad2} : sum_b;
+      count_o <= term ? cnt_b + {{(CountW - 1){1'b0}}, 1'b1} : cnt_b;
       if (usable_i) begin
         r1_q <= r2_i;
         r0_q <= r1_q;

@@ -1,25 +1,25 @@
-// round_sat_shr: round half up (add 2^(SH-1), arithmetic shift right by SH),
-// then saturate to OW bits (model: fxp::arith::round_sat_shr). Round first,
+// round_sat_shr: round half up (add 2^(Shift-1), arithmetic shift right by Shift),
+// then saturate to OutW bits (model: fxp::arith::round_sat_shr). Round first,
 // then saturate.
 `default_nettype none
 module round_sat_shr #(
-  parameter integer IW = 48,
-  parameter integer SH = 22,
-  parameter integer OW = 23
+  parameter integer InW = 48,
+  parameter integer Shift = 22,
+  parameter integer OutW = 23
 ) (
-  input  wire signed [IW-1:0] x_i,
-  output reg  signed [OW-1:0] y_o
+  input  wire signed [InW-1:0] x_i,
+  output reg  signed [OutW-1:0] y_o
 );
-  localparam integer RW = IW + 1;
-  localparam signed [RW-1:0] HALF = (SH == 0) ? {RW{1'b0}} : ({{(RW - 1){1'b0}}, 1'b1} <<< (SH - 1));
-  localparam signed [RW-1:0] MAXV = {{(RW - OW + 1){1'b0}}, {(OW - 1){1'b1}}};
-  localparam signed [RW-1:0] MINV = ~MAXV;
-  wire signed [RW-1:0] x_ext = {x_i[IW-1], x_i};
-  wire signed [RW-1:0] r = (x_ext + HALF) >>> SH;
+  localparam integer SumW = InW + 1;
+  localparam signed [SumW-1:0] Half = (Shift == 0) ? {SumW{1'b0}} : ({{(SumW - 1){1'b0}}, 1'b1} <<< (Shift - 1));
+  localparam signed [SumW-1:0] MaxV = {{(SumW - OutW + 1){1'b0}}, {(OutW - 1){1'b1}}};
+  localparam signed [SumW-1:0] MinV = ~MaxV;
+  wire signed [SumW-1:0] x_ext = {x_i[InW-1], x_i};
+  wire signed [SumW-1:0] r = (x_ext + Half) >>> Shift;
   always @(*) begin
-    if (r > MAXV) y_o = MAXV[OW-1:0];
-    else if (r < MINV) y_o = MINV[OW-1:0];
-    else y_o = r[OW-1:0];
+    if (r > MaxV) y_o = MaxV[OutW-1:0];
+    else if (r < MinV) y_o = MinV[OutW-1:0];
+    else y_o = r[OutW-1:0];
   end
 endmodule
 `default_nettype wire

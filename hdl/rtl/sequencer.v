@@ -12,11 +12,15 @@
 // status_o is this sample's status before its own SATURATED/WEAK flags.
 `default_nettype none
 module sequencer #(
-  parameter integer CW = 17,           // counter width
-  parameter integer WINDOW = 512,
-  parameter integer MAXTICKS = 32,
-  parameter integer SW = 10,           // status width
-  parameter [0:0]   COARSE = 1'b0      // the configuration never sets CONVERGED
+  parameter integer CountW = 17,         // counter width
+  parameter integer WindowLen = 512,
+  parameter integer MaxWindowTicks = 32,
+  parameter integer StatusW = 10,        // status width
+  parameter [0:0]   Coarse = 1'b0,       // the configuration never sets CONVERGED
+  // Status bit positions (the generated header's StatusBit*, from online::status).
+  parameter integer BitConverged = 0, parameter integer BitUpdated = 1, parameter integer BitHold = 2,
+  parameter integer BitNoCoverage = 3, parameter integer BitSingular = 4, parameter integer BitInitial = 7,
+  parameter integer BitAcquiring = 8, parameter integer BitCoarse = 9
 ) (
   input  wire          clk_i,
   input  wire          rst_ni,
@@ -36,24 +40,22 @@ module sequencer #(
   output wire          hold_o,        // HOLD after this sample's outcome (the ramps stop)
   output wire [8:0]    win_ticks_o,   // ticks of the window closing now
   output wire [1:0]    gear_o,        // the gear the handed-over window is solved in
-  output wire [SW-1:0] status_o
+  output wire [StatusW-1:0] status_o
 );
   localparam [1:0] G_SEED = 2'd0, G_TRACK = 2'd2;  // and 1: refine
-  localparam integer B_CONV = 0, B_UPD = 1, B_HOLD = 2, B_NOCOV = 3, B_SING = 4, B_INIT = 7, B_ACQ = 8,
-                     B_COARSE = 9;
 
-  reg [CW-1:0] pos_q;
+  reg [CountW-1:0] pos_q;
   reg [8:0]    ticks_q;
-  reg [SW-1:0] state_q;
+  reg [StatusW-1:0] state_q;
   reg [1:0]    gear_q;
   reg          pend_q, pend_upd_q, pend_rej_q, pend_nocov_q, pend_conv_q;
   reg [1:0]    pend_next_q;
 
-  wire boundary = en_i && (pos_q == WINDOW[CW-1:0]);
+  wire boundary = en_i && (pos_q == WindowLen[CountW-1:0]);
   wire [8:0] ticks_n = ticks_q + 9'd1;
   assign tick_o = boundary;
   assign win_ticks_o = ticks_n;
-  wire close = boundary && (covered_i || ticks_n >= MAXTICKS[8:0]);  // the window closes before this sample
+  wire close = boundary && (covered_i || ticks_n >= MaxWindowTicks[8:0]);  // the window closes before this sample
   wire applied = boundary && pend_q;
   wire accept = applied && !pend_rej_q;
   assign swap_o = accept && pend_upd_q;
@@ -63,37 +65,37 @@ module sequencer #(
   wire [1:0] gear_d = accept ? pend_next_q : gear_q;
   assign gear_o = gear_d;
 
-  reg [SW-1:0] state_d;
+  reg [StatusW-1:0] state_d;
   always @(*) begin
     state_d = state_q;
-    state_d[B_UPD] = 1'b0;
+    state_d[BitUpdated] = 1'b0;
     if (accept) begin
-      state_d[B_HOLD] = 1'b0;
-      state_d[B_NOCOV] = 1'b0;
-      state_d[B_SING] = 1'b0;
-      state_d[B_CONV] = pend_conv_q && !COARSE;
+      state_d[BitHold] = 1'b0;
+      state_d[BitNoCoverage] = 1'b0;
+      state_d[BitSingular] = 1'b0;
+      state_d[BitConverged] = pend_conv_q && !Coarse;
       if (pend_upd_q) begin
-        state_d[B_INIT] = 1'b0;
-        state_d[B_UPD] = 1'b1;
+        state_d[BitInitial] = 1'b0;
+        state_d[BitUpdated] = 1'b1;
       end
-      state_d[B_ACQ] = (pend_next_q != G_TRACK);
+      state_d[BitAcquiring] = (pend_next_q != G_TRACK);
     end else if (applied) begin
-      state_d[B_HOLD] = 1'b1;
-      state_d[B_NOCOV] = pend_nocov_q;
-      state_d[B_SING] = !pend_nocov_q;
+      state_d[BitHold] = 1'b1;
+      state_d[BitNoCoverage] = pend_nocov_q;
+      state_d[BitSingular] = !pend_nocov_q;
     end
   end
   assign status_o = en_i ? state_d : state_q;
-  assign hold_o = state_d[B_HOLD];
+  assign hold_o = state_d[BitHold];
 
-  localparam [SW-1:0] RESET_STATE = ({{(SW - 1){1'b0}}, 1'b1} << B_INIT) | ({{(SW - 1){1'b0}}, 1'b1} << B_ACQ)
-                                  | ({{(SW - 1){1'b0}}, COARSE} << B_COARSE);
+  localparam [StatusW-1:0] ResetState = ({{(StatusW - 1){1'b0}}, 1'b1} << BitInitial) | ({{(StatusW - 1){1'b0}}, 1'b1} << BitAcquiring)
+                                  | ({{(StatusW - 1){1'b0}}, Coarse} << BitCoarse);
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      pos_q <= {CW{1'b0}};
+      pos_q <= {CountW{1'b0}};
       ticks_q <= 9'd0;
-      state_q <= RESET_STATE;
+      state_q <= ResetState;
       gear_q <= G_SEED;
       pend_q <= 1'b0;
       pend_upd_q <= 1'b0;
@@ -103,7 +105,7 @@ module sequencer #(
       pend_next_q <= G_SEED;
     end else begin
       if (en_i) begin
-        pos_q <= boundary ? {{(CW - 1){1'b0}}, 1'b1} : pos_q + 1'b1;
+        pos_q <= boundary ? {{(CountW - 1){1'b0}}, 1'b1} : pos_q + 1'b1;
         ticks_q <= clear_o ? 9'd0 : (boundary ? ticks_n : ticks_q);
         state_q <= state_d;
         gear_q <= gear_d;

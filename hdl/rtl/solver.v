@@ -8,76 +8,76 @@
 //   noise levels (one n a clock); the use of the window (whole, tracking with
 //   the per-tick shifts, the offsets' drift detectors and ramps, the
 //   amplitudes' drift loop, or re-acquisition); the anchor move
-//   round_shr((B.o - o)*B.g, GS + ED) mod 2^PW; the offsets' ramps (two
+//   round_shr((B.o - o)*B.g, GainShift + EstDrop) mod 2^PointW; the offsets' ramps (two
 //   divisions by n*2^s); mean(R);
 //   per bridge A^2/R, sqrt, 1/t; the running mean of the levels and
 //   CONVERGED. done_o pulses with update_o (new state), reject_o (nocov_o or
 //   singular) or neither (re-acquisition: next gear Seed, no update).
-// Products are exact: every operand fits the multiplier (MAW x MBW, signed;
+// Products are exact: every operand fits the multiplier (MulAW x MulBW, signed;
 // the widths come from fxp::hdl::mul_widths), every result its register.
 `default_nettype none
 module solver #(
-  parameter integer OFW = 24, parameter integer GW = 22, parameter integer TW = 22, parameter integer RW = 34,
-  parameter integer TNW = 73, parameter integer TDW = 56, parameter integer PNW = 89, parameter integer PDW = 53,
-  parameter integer QCW = 35, parameter integer QAW = 40, parameter integer QRW = 41, parameter integer QGW = 22,
-  parameter integer SQW = 21,
-  parameter integer NW = 94, parameter integer DW = 71, parameter integer QW = 42,
-  parameter integer MAW = 64, parameter integer MBW = 35, parameter integer MPW = 99,
-  parameter integer XW = 19, parameter integer MW = 73, parameter integer NNW = 81,
-  parameter integer EW = 28,
-  parameter integer AW = 16, parameter integer CF = 6,
-  parameter integer OF = 8, parameter integer GF = 20, parameter integer TF = 20, parameter integer RF = 2,
-  parameter integer DF = 16, parameter integer AF = 4,
-  parameter integer SHO = 30, parameter integer SHA = 46,
-  parameter integer SMOOTH = 3, parameter integer DRIFT = 6, parameter integer REFINE = 11,
-  parameter integer REACQ = 8, parameter integer CONVTOL = 15,
-  parameter integer RH = 20, parameter integer QRHOW = 24,
-  parameter integer DOW = 41, parameter integer DAW = 52,
-  parameter integer NSW = 64, parameter integer NCW = 15,
-  parameter integer PW = 19, parameter integer GS = 22, parameter integer ED = 4,
-  parameter integer RampF = 16, parameter integer DetW = 11,
-  parameter integer MARGIN = 2, parameter integer FLOOR = 12, parameter integer RUN = 3,
-  parameter integer K0 = 3, parameter integer MAXK = 31,
-  parameter integer Serial = 0,  // 1: the serial multiplier (the folded schedule)
+  parameter integer OffsetW = 24, parameter integer GainW = 22, parameter integer TW = 22, parameter integer RW = 34,
+  parameter integer AccTriNumW = 73, parameter integer AccTriDenW = 56, parameter integer AccPairNumW = 89, parameter integer AccPairDenW = 53,
+  parameter integer QCentreW = 35, parameter integer QAxisW = 40, parameter integer QRatioW = 41, parameter integer QGainW = 22,
+  parameter integer SqrtW = 21,
+  parameter integer DivNumW = 94, parameter integer DivDenW = 71, parameter integer DivQW = 42,
+  parameter integer MulAW = 64, parameter integer MulBW = 35, parameter integer MulPW = 99,
+  parameter integer SeedXW = 19, parameter integer SeedMW = 73, parameter integer SeedNW = 81,
+  parameter integer SeedEW = 28,
+  parameter integer AdcBits = 16, parameter integer CompFrac = 6,
+  parameter integer OffsetFrac = 8, parameter integer GainFrac = 20, parameter integer TFrac = 20, parameter integer RFrac = 2,
+  parameter integer DivFrac = 16, parameter integer AxisFrac = 4,
+  parameter integer ShiftOffset = 30, parameter integer ShiftA2 = 46,
+  parameter integer SmoothShift = 3, parameter integer DriftShift = 6, parameter integer RefineTol = 11,
+  parameter integer ReacqTol = 8, parameter integer ConvTol = 15,
+  parameter integer SeedRhoFrac = 20, parameter integer QRhoW = 24,
+  parameter integer DriftOW = 41, parameter integer DriftAW = 52,
+  parameter integer NoiseSumW = 64, parameter integer NoiseCountW = 15,
+  parameter integer PointW = 19, parameter integer GainShift = 22, parameter integer EstDrop = 4,
+  parameter integer RampFrac = 16, parameter integer DetectW = 11,
+  parameter integer DetectMargin = 2, parameter integer DetectFloor = 12, parameter integer DetectRun = 3,
+  parameter integer DetectK0 = 3, parameter integer DetectMaxK = 31,
+  parameter integer Folded = 0,  // 1: the serial multiplier (the folded schedule)
   // The alpha-beta shifts {a, b} after k windows, k = 0..MAXK+1, 10 bits each
   // at [k*10 +: 10] (generated: amrcomp_cfg.vh's ab_shifts, packed by the top).
-  parameter [(MAXK+2)*10-1:0] AB = {((MAXK + 2) * 10){1'b0}}
+  parameter [(DetectMaxK+2)*10-1:0] AbTable = {((DetectMaxK + 2) * 10){1'b0}}
 ) (
   input  wire                  clk_i,
   input  wire                  rst_ni,
   input  wire                  start_i,
   input  wire                  covered_i,
   input  wire [1:0]            gear_i,
-  input  wire signed [TNW-1:0] tri_num1_i,
-  input  wire signed [TNW-1:0] tri_num2_i,
-  input  wire        [TDW-1:0] tri_den_i,
-  input  wire signed [PNW-1:0] pair_num7_i,
-  input  wire        [PDW-1:0] pair_den7_i,
-  input  wire signed [PNW-1:0] pair_num8_i,
-  input  wire        [PDW-1:0] pair_den8_i,
+  input  wire signed [AccTriNumW-1:0] tri_num1_i,
+  input  wire signed [AccTriNumW-1:0] tri_num2_i,
+  input  wire        [AccTriDenW-1:0] tri_den_i,
+  input  wire signed [AccPairNumW-1:0] pair_num7_i,
+  input  wire        [AccPairDenW-1:0] pair_den7_i,
+  input  wire signed [AccPairNumW-1:0] pair_num8_i,
+  input  wire        [AccPairDenW-1:0] pair_den8_i,
   // The window's extreme samples (x_max, y_max, x_min, y_min) and noise sums.
-  input  wire signed [AW-1:0]  ex1_i, input wire signed [AW-1:0] ey1_i,
-  input  wire signed [AW-1:0]  ex2_i, input wire signed [AW-1:0] ey2_i,
-  input  wire signed [AW-1:0]  ex3_i, input wire signed [AW-1:0] ey3_i,
-  input  wire signed [AW-1:0]  ex4_i, input wire signed [AW-1:0] ey4_i,
+  input  wire signed [AdcBits-1:0]  ex1_i, input wire signed [AdcBits-1:0] ey1_i,
+  input  wire signed [AdcBits-1:0]  ex2_i, input wire signed [AdcBits-1:0] ey2_i,
+  input  wire signed [AdcBits-1:0]  ex3_i, input wire signed [AdcBits-1:0] ey3_i,
+  input  wire signed [AdcBits-1:0]  ex4_i, input wire signed [AdcBits-1:0] ey4_i,
   input  wire        [3:0]     evld_i,
-  input  wire        [NSW-1:0] nsum_i,
-  input  wire        [NCW-1:0] ncnt_i,
+  input  wire        [NoiseSumW-1:0] nsum_i,
+  input  wire        [NoiseCountW-1:0] ncnt_i,
   // W: the factors the window used.
-  input  wire signed [OFW-1:0] w_o1_i, input wire signed [OFW-1:0] w_o2_i,
+  input  wire signed [OffsetW-1:0] w_o1_i, input wire signed [OffsetW-1:0] w_o2_i,
   input  wire        [TW-1:0]  w_t_i,  input wire        [TW-1:0]  w_t1_i,
   input  wire        [RW-1:0]  w_a1_i, input wire        [RW-1:0]  w_a2_i, input wire [RW-1:0] w_r_i,
   // B: the state in force while solving, read from the factor registers
   // themselves: they change only at a tick (a swap, the offsets' ramps),
   // and none falls inside a solve (validated: the solver takes fewer clocks
   // than a tick), so B is constant from the clock after start_i to done_o.
-  input  wire signed [OFW-1:0] b_o1_i, input wire signed [OFW-1:0] b_o2_i,
+  input  wire signed [OffsetW-1:0] b_o1_i, input wire signed [OffsetW-1:0] b_o2_i,
   input  wire        [RW-1:0]  b_a1_i, input wire        [RW-1:0]  b_a2_i,
-  input  wire signed [DOW-1:0] b_v1_i, input wire signed [DOW-1:0] b_v2_i,
-  input  wire signed [DAW-1:0] b_v3_i, input wire signed [DAW-1:0] b_v4_i,
+  input  wire signed [DriftOW-1:0] b_v1_i, input wire signed [DriftOW-1:0] b_v2_i,
+  input  wire signed [DriftAW-1:0] b_v3_i, input wire signed [DriftAW-1:0] b_v4_i,
   input  wire        [4:0]     b_lvl_i, input wire [7:0] b_trk_i, input wire [7:0] b_mlv_i,
-  input  wire        [GW-1:0]  b_g1_i, input wire        [GW-1:0]  b_g2_i,
-  input  wire        [DetW-1:0] b_det1_i, input wire     [DetW-1:0] b_det2_i,
+  input  wire        [GainW-1:0]  b_g1_i, input wire        [GainW-1:0]  b_g2_i,
+  input  wire        [DetectW-1:0] b_det1_i, input wire     [DetectW-1:0] b_det2_i,
   input  wire        [8:0]     n_i,     // ticks of the window
   output reg                   done_o,
   output reg                   update_o,
@@ -85,15 +85,15 @@ module solver #(
   output reg                   nocov_o,
   output reg         [1:0]     next_o,
   output reg                   conv_o,
-  output reg  signed [OFW-1:0] o1_o, output reg signed [OFW-1:0] o2_o,
-  output reg         [GW-1:0]  g1_o, output reg        [GW-1:0]  g2_o,
+  output reg  signed [OffsetW-1:0] o1_o, output reg signed [OffsetW-1:0] o2_o,
+  output reg         [GainW-1:0]  g1_o, output reg        [GainW-1:0]  g2_o,
   output reg         [TW-1:0]  t_o,  output reg        [TW-1:0]  t1_o,
   output reg         [RW-1:0]  a1_o, output reg        [RW-1:0]  a2_o, output reg [RW-1:0] r_o,
-  output reg  signed [DOW-1:0] v1_o, output reg signed [DOW-1:0] v2_o,
-  output reg  signed [DAW-1:0] v3_o, output reg signed [DAW-1:0] v4_o,
+  output reg  signed [DriftOW-1:0] v1_o, output reg signed [DriftOW-1:0] v2_o,
+  output reg  signed [DriftAW-1:0] v3_o, output reg signed [DriftAW-1:0] v4_o,
   output reg         [4:0]     lvl_o, output reg [7:0] trk_o, output reg [7:0] mlv_o,
-  output reg         [DetW-1:0] det1_o, output reg     [DetW-1:0] det2_o,
-  output reg  signed [PW-1:0]  dx_o, output reg signed [PW-1:0] dy_o
+  output reg         [DetectW-1:0] det1_o, output reg     [DetectW-1:0] det2_o,
+  output reg  signed [PointW-1:0]  dx_o, output reg signed [PointW-1:0] dy_o
 );
   localparam [1:0] G_SEED = 2'd0, G_REFINE = 2'd1, G_TRACK = 2'd2;
   localparam [4:0] S_IDLE = 5'd0, S_CHECK = 5'd1, S_CU = 5'd2, S_CV = 5'd3, S_S1 = 5'd4, S_S2 = 5'd5,
@@ -101,87 +101,87 @@ module solver #(
                    S_Q1 = 5'd12, S_R1 = 5'd13, S_G1 = 5'd14, S_Q2 = 5'd15, S_R2 = 5'd16, S_G2 = 5'd17,
                    S_FIN = 5'd18, S_WAIT = 5'd19, S_DLT = 5'd20, S_RP1 = 5'd21, S_RP2 = 5'd22,
                    S_TRK = 5'd23, S_RND = 5'd24;
-  localparam integer DVW = RW + 34;         // shifted amplitude deviations in the level scan
-  localparam integer CMW = ((2 * OFW + 2) > (RW + 2 * OF + 1)) ? (2 * OFW + 2) : (RW + 2 * OF + 1);  // offset level test
-  localparam integer NRW = NSW + RW + 2;    // noise level bound
+  localparam integer LvlDevW = RW + 34;         // shifted amplitude deviations in the level scan
+  localparam integer LvlOffW = ((2 * OffsetW + 2) > (RW + 2 * OffsetFrac + 1)) ? (2 * OffsetW + 2) : (RW + 2 * OffsetFrac + 1);  // offset level test
+  localparam integer LvlNoiseW = NoiseSumW + RW + 2;    // noise level bound
 
   reg [4:0] st_q, ret_q;
   reg [5:0] k_q;      // seed step, level n
   // Latched inputs.
-  reg        [TNW-1:0] an1_q, an2_q;  // |N1|, |N2| of the triple sums
+  reg        [AccTriNumW-1:0] an1_q, an2_q;  // |N1|, |N2| of the triple sums
   reg                  n1neg_q, n2neg_q, sbad_q;  // their signs; sums unusable
-  reg        [TDW-1:0] d_q;
-  reg signed [PNW-1:0] n7_q, n8_q;
-  reg        [PDW-1:0] d7_q, d8_q;
-  reg signed [AW-1:0]  ex1_q, ey1_q, ex2_q, ey2_q, ex3_q, ey3_q, ex4_q, ey4_q;
+  reg        [AccTriDenW-1:0] d_q;
+  reg signed [AccPairNumW-1:0] n7_q, n8_q;
+  reg        [AccPairDenW-1:0] d7_q, d8_q;
+  reg signed [AdcBits-1:0]  ex1_q, ey1_q, ex2_q, ey2_q, ex3_q, ey3_q, ex4_q, ey4_q;
   reg        [3:0]     evld_q;
-  reg        [NSW-1:0] nsum_q;
-  reg        [NCW-1:0] ncnt_q;
-  reg signed [OFW-1:0] wo1_q, wo2_q;
+  reg        [NoiseSumW-1:0] nsum_q;
+  reg        [NoiseCountW-1:0] ncnt_q;
+  reg signed [OffsetW-1:0] wo1_q, wo2_q;
   reg        [TW-1:0]  wt_q, wt1_q;
   reg        [RW-1:0]  wa1_q, wa2_q, wr_q;
   reg        [8:0]     n_q;
   reg        [1:0]     gear_q;
   reg                  cov_q, fail_q;
   // The estimate and intermediate results.
-  reg signed [QCW:0]   cu_q, cv_q;
-  reg        [QAW-1:0] s1_q, s2_q;
-  reg signed [OFW-1:0] eo1_q, eo2_q;
+  reg signed [QCentreW:0]   cu_q, cv_q;
+  reg        [QAxisW-1:0] s1_q, s2_q;
+  reg signed [OffsetW-1:0] eo1_q, eo2_q;
   reg        [RW-1:0]  ea1_q, ea2_q;
-  reg signed [XW-1:0]  sx_q, sy_q, p_q, q_q, ad_q, as_q, bd_q, bs_q;
-  reg signed [MW-1:0]  kpq_q, kab_q, dl_q, tmp_q, tmp2_q, u_q, v_q, w_q, z_q, m11_q, m12_q, m21_q, m22_q;
-  reg signed [NNW-1:0] nn_q;
-  reg        [QRHOW-1:0] rho_q;
-  reg signed [EW-1:0]  cu2_q, cv2_q, pp_q, ya_q, yb_q;
+  reg signed [SeedXW-1:0]  sx_q, sy_q, p_q, q_q, ad_q, as_q, bd_q, bs_q;
+  reg signed [SeedMW-1:0]  kpq_q, kab_q, dl_q, tmp_q, tmp2_q, u_q, v_q, w_q, z_q, m11_q, m12_q, m21_q, m22_q;
+  reg signed [SeedNW-1:0] nn_q;
+  reg        [QRhoW-1:0] rho_q;
+  reg signed [SeedEW-1:0]  cu2_q, cv2_q, pp_q, ya_q, yb_q;
   // Levels.
-  reg        [CMW-1:0] d2a_q, d2b_q, lim_q;
-  reg        [DVW-1:0] da1_q, da2_q;
-  reg        [NRW-1:0] nr_q;
+  reg        [LvlOffW-1:0] d2a_q, d2b_q, lim_q;
+  reg        [LvlDevW-1:0] da1_q, da2_q;
+  reg        [LvlNoiseW-1:0] nr_q;
   reg                  drun_q, nrun_q, e1run_q, e2run_q;
   reg        [4:0]     dlvl_q, nlvl_q, e1lvl_q, e2lvl_q;
   reg        [1:0]     use_q;  // 0 whole, 1 track
 
-  // The shared multiplier: one product a clock (Serial = 0), or serial,
+  // The shared multiplier: one product a clock (Folded = 0), or serial,
   // one bit of mb a clock (mul_serial), the FSM stalled until its product
-  // is ready (MBW + 1 clocks more a product).
+  // is ready (MulBW + 1 clocks more a product).
   reg                   mul_use;  // this state and step form a product
-  reg  signed [MAW-1:0] ma;
-  reg  signed [MBW-1:0] mb;
-  wire signed [MPW-1:0] mp;
+  reg  signed [MulAW-1:0] ma;
+  reg  signed [MulBW-1:0] mb;
+  wire signed [MulPW-1:0] mp;
   wire                  stall;
   generate
-    if (Serial == 0) begin : g_mul
+    if (Folded == 0) begin : g_mul
       assign mp = ma * mb;
       assign stall = 1'b0;
     end else begin : g_mul_serial
       wire rdy;
-      mul_serial #(.AW(MAW), .BW(MBW), .PW(MPW)) u_mul (
+      mul_serial #(.OpAW(MulAW), .OpBW(MulBW), .ProdW(MulPW)) u_mul (
         .clk_i, .rst_ni, .req_i(mul_use), .a_i(ma), .b_i(mb), .p_o(mp), .rdy_o(rdy)
       );
       assign stall = mul_use && !rdy;
     end
   endgenerate
-  wire signed [MW-1:0]  mpm = mp[MW-1:0];   // products held in the MW-bit registers
-  wire signed [NNW-1:0] mpn = mp[NNW-1:0];
+  wire signed [SeedMW-1:0]  mpm = mp[SeedMW-1:0];   // products held in the SeedMW-bit registers
+  wire signed [SeedNW-1:0] mpn = mp[SeedNW-1:0];
 
   // The shared divider and square root.
   reg           dv_start;
-  reg           dv_hov;  // the numerator's part above the quotient reaches 2^DW
-  reg  [DW-1:0] dv_hi;   // the numerator's part above the quotient bits
-  reg  [QW-1:0] dv_lo;   // the quotient bits' part, left-aligned
-  reg  [DW-1:0] dv_den;
+  reg           dv_hov;  // the numerator's part above the quotient reaches 2^DivDenW
+  reg  [DivDenW-1:0] dv_hi;   // the numerator's part above the quotient bits
+  reg  [DivQW-1:0] dv_lo;   // the quotient bits' part, left-aligned
+  reg  [DivDenW-1:0] dv_den;
   reg  [6:0]    dv_qbits;
   wire          dv_done, dv_ovf, dv_zero;
-  wire [QW-1:0] dv_q;
-  divider #(.DW(DW), .QW(QW)) u_div (
+  wire [DivQW-1:0] dv_q;
+  divider #(.DenW(DivDenW), .QuotW(DivQW)) u_div (
     .clk_i, .rst_ni, .start_i(dv_start), .ovf_i(dv_hov), .hi_i(dv_hi), .lo_i(dv_lo), .den_i(dv_den), .qbits_i(dv_qbits),
     .done_o(dv_done), .q_o(dv_q), .overflow_o(dv_ovf), .by_zero_o(dv_zero)
   );
   reg              sq_start;
-  reg  [2*SQW-1:0] sq_x;
+  reg  [2*SqrtW-1:0] sq_x;
   wire             sq_done;
-  wire [SQW-1:0]   sq_root;
-  isqrt #(.RW(SQW)) u_sqrt (.clk_i, .rst_ni, .start_i(sq_start), .x_i(sq_x), .done_o(sq_done), .root_o(sq_root));
+  wire [SqrtW-1:0]   sq_root;
+  isqrt #(.RootW(SqrtW)) u_sqrt (.clk_i, .rst_ni, .start_i(sq_start), .x_i(sq_x), .done_o(sq_done), .root_o(sq_root));
 
   // div_round_u: the divider ran on 2*num with qbits+1 steps; halve with +1;
   // a failure or a quotient above qbits bits gives all ones and a flag.
@@ -189,31 +189,31 @@ module solver #(
   // Registered in S_RND, the clock after the divider's done, so that the
   // rounding and the failure test are off the paths of the states that
   // use the quotient.
-  wire [QW:0] rq_half = ({1'b0, dv_q} + {{QW{1'b0}}, 1'b1}) >> 1;
-  wire [QW:0] rq_ones = ~({(QW + 1){1'b1}} << rq_bits);
+  wire [DivQW:0] rq_half = ({1'b0, dv_q} + {{DivQW{1'b0}}, 1'b1}) >> 1;
+  wire [DivQW:0] rq_ones = ~({(DivQW + 1){1'b1}} << rq_bits);
   wire rq_fail_d = dv_ovf || dv_zero || (rq_half > rq_ones);
-  reg  [QW:0] rq;
+  reg  [DivQW:0] rq;
   reg         rq_fail;
 
   // Round half up then drop s bits (model: arith::round_shr), s >= 0 a constant.
-  function automatic signed [MPW:0] rshr(input signed [MPW:0] x, input integer s);
-    rshr = (s == 0) ? x : ((x + ($signed({{MPW{1'b0}}, 1'b1}) <<< (s - 1))) >>> s);
+  function automatic signed [MulPW:0] rshr(input signed [MulPW:0] x, input integer s);
+    rshr = (s == 0) ? x : ((x + ($signed({{MulPW{1'b0}}, 1'b1}) <<< (s - 1))) >>> s);
   endfunction
-  // Saturate to a signed OFW-bit offset: out of range iff the bits above
+  // Saturate to a signed OffsetW-bit offset: out of range iff the bits above
   // the offset's sign are not all copies of the sign.
-  function automatic signed [OFW-1:0] sat_o(input signed [MPW:0] x);
-    reg signed [OFW-1:0] maxv;
+  function automatic signed [OffsetW-1:0] sat_o(input signed [MulPW:0] x);
+    reg signed [OffsetW-1:0] maxv;
     begin
-      maxv = {1'b0, {(OFW - 1){1'b1}}};
-      if (!x[MPW] && (|x[MPW-1:OFW-1])) sat_o = maxv;
-      else if (x[MPW] && !(&x[MPW-1:OFW-1])) sat_o = ~maxv;
-      else sat_o = x[OFW-1:0];
+      maxv = {1'b0, {(OffsetW - 1){1'b1}}};
+      if (!x[MulPW] && (|x[MulPW-1:OffsetW-1])) sat_o = maxv;
+      else if (x[MulPW] && !(&x[MulPW-1:OffsetW-1])) sat_o = ~maxv;
+      else sat_o = x[OffsetW-1:0];
     end
   endfunction
   // Saturate to an unsigned RW-bit register (negative to 0).
-  function automatic [RW-1:0] sat_r(input signed [MPW:0] x);
-    if (x[MPW]) sat_r = {RW{1'b0}};
-    else if (|x[MPW-1:RW]) sat_r = {RW{1'b1}};
+  function automatic [RW-1:0] sat_r(input signed [MulPW:0] x);
+    if (x[MulPW]) sat_r = {RW{1'b0}};
+    else if (|x[MulPW-1:RW]) sat_r = {RW{1'b1}};
     else sat_r = x[RW-1:0];
   endfunction
   function automatic [3:0] bitlen8(input [8:0] x);
@@ -224,13 +224,13 @@ module solver #(
     end
   endfunction
 
-  wire [NNW-1:0] ann = nn_q[NNW-1] ? -nn_q : nn_q;
+  wire [SeedNW-1:0] ann = nn_q[SeedNW-1] ? -nn_q : nn_q;
 
   // Operands of the shared multiplier, by state and step.
   always @(*) begin
     mul_use = 1'b0;
-    ma = {MAW{1'b0}};
-    mb = {MBW{1'b0}};
+    ma = {MulAW{1'b0}};
+    mb = {MulBW{1'b0}};
     case (st_q)
       S_EST: case (k_q)
         6'd0: begin mul_use = 1'b1; ma = cu_q; mb = $signed({1'b0, wt_q}); end
@@ -266,11 +266,11 @@ module solver #(
         6'd23: begin mul_use = 1'b1; ma = q_q; mb = as_q; end
         6'd24: begin mul_use = 1'b1; ma = tmp2_q; mb = $signed({1'b0, rho_q}); end
         6'd25: begin mul_use = 1'b1; ma = bd_q; mb = bs_q; end
-        6'd26: begin mul_use = 1'b1; ma = tmp2_q - (u_q <<< RH); mb = ad_q; end
+        6'd26: begin mul_use = 1'b1; ma = tmp2_q - (u_q <<< SeedRhoFrac); mb = ad_q; end
         6'd28: begin mul_use = 1'b1; ma = sy_q; mb = $signed({1'b0, rho_q}); end
         6'd29: begin mul_use = 1'b1; ma = tmp_q; mb = dl_q; end
         6'd30: begin mul_use = 1'b1; ma = z_q; mb = $signed({1'b0, rho_q}); end
-        6'd31: begin mul_use = 1'b1; ma = (v_q <<< RH) - tmp2_q; mb = bd_q; end
+        6'd31: begin mul_use = 1'b1; ma = (v_q <<< SeedRhoFrac) - tmp2_q; mb = bd_q; end
         6'd32: begin mul_use = 1'b1; ma = dl_q; mb = $signed({1'b0, rho_q}); end
         6'd35: begin mul_use = 1'b1; ma = pp_q; mb = pp_q; end
         6'd36: begin mul_use = 1'b1; ma = cu2_q; mb = cu2_q; end
@@ -297,70 +297,70 @@ module solver #(
   // The use of the window and the tracking update (model: gears::use_of,
   // solver step 4), from the levels and the estimate.
   wire [3:0] tshift_w = bitlen8({1'b0, b_trk_i} + 9'd1);
-  wire [3:0] tshift = (tshift_w > SMOOTH[3:0]) ? SMOOTH[3:0] : tshift_w;
+  wire [3:0] tshift = (tshift_w > SmoothShift[3:0]) ? SmoothShift[3:0] : tshift_w;
   wire [3:0] mshift_w = bitlen8({1'b0, b_trk_i});
-  wire [3:0] mshift = (mshift_w > SMOOTH[3:0]) ? SMOOTH[3:0] : mshift_w;
-  wire use_whole = (gear_q == G_SEED) || ((gear_q == G_REFINE) && (dlvl_q < REFINE[4:0]) && ({1'b0, dlvl_q} > {1'b0, b_lvl_i} + 6'd1));
-  wire use_reacq = (gear_q == G_TRACK) && (dlvl_q < REACQ[4:0]);
+  wire [3:0] mshift = (mshift_w > SmoothShift[3:0]) ? SmoothShift[3:0] : mshift_w;
+  wire use_whole = (gear_q == G_SEED) || ((gear_q == G_REFINE) && (dlvl_q < RefineTol[4:0]) && ({1'b0, dlvl_q} > {1'b0, b_lvl_i} + 6'd1));
+  wire use_reacq = (gear_q == G_TRACK) && (dlvl_q < ReacqTol[4:0]);
   // The tracking arithmetic (model: solver step 4, drift::Detector): one
-  // shared round-shift and adder, one term a clock in S_TRK, on SW bits,
-  // which hold every sum exactly: B.o + two round-shifts of nu (< 2^(OFW+2)),
-  // B.a + a round-shift of e - B.a + round_shr(v, DRIFT) (< 2^(RW+1) +
-  // 2^(DAW-1)), B.v + e - W.a and B.v + a signed quotient (< 2^(DAW-1) +
-  // 2^RW, < 2^(DOW-1) + 2^(QW+1)).
-  localparam integer TDW2 = (RW + 2 > OFW + 2) ? RW + 2 : OFW + 2;
-  localparam integer SW0 = (TDW2 > DAW) ? TDW2 : DAW;
-  localparam integer SW1 = (DOW > QW + 2) ? DOW : QW + 2;
-  localparam integer SW = ((SW0 > SW1) ? SW0 : SW1) + 2;
+  // shared round-shift and adder, one term a clock in S_TRK, on TrkW bits,
+  // which hold every sum exactly: B.o + two round-shifts of nu (< 2^(OffsetW+2)),
+  // B.a + a round-shift of e - B.a + round_shr(v, DriftShift) (< 2^(RW+1) +
+  // 2^(DriftAW-1)), B.v + e - W.a and B.v + a signed quotient (< 2^(DriftAW-1) +
+  // 2^RW, < 2^(DriftOW-1) + 2^(DivQW+1)).
+  localparam integer TrkDiffW = (RW + 2 > OffsetW + 2) ? RW + 2 : OffsetW + 2;
+  localparam integer TrkW0 = (TrkDiffW > DriftAW) ? TrkDiffW : DriftAW;
+  localparam integer TrkW1 = (DriftOW > DivQW + 2) ? DriftOW : DivQW + 2;
+  localparam integer TrkW = ((TrkW0 > TrkW1) ? TrkW0 : TrkW1) + 2;
   // Round half up, then drop s bits, s a variable (model: arith::round_shr),
-  // on the TDW2 bits of a difference: ((x >>> (s - 1)) + 1) >>> 1, the
+  // on the TrkDiffW bits of a difference: ((x >>> (s - 1)) + 1) >>> 1, the
   // same integer as (x + 2^(s-1)) >>> s, with one variable shift.
-  function automatic signed [TDW2-1:0] rsn(input signed [TDW2-1:0] x, input [5:0] s);
-    reg signed [TDW2:0] y;
+  function automatic signed [TrkDiffW-1:0] rsn(input signed [TrkDiffW-1:0] x, input [5:0] s);
+    reg signed [TrkDiffW:0] y;
     begin
-      y = $signed({x[TDW2-1], x}) >>> (s - 6'd1);
-      y = y + $signed({{TDW2{1'b0}}, 1'b1});
-      rsn = (s == 6'd0) ? x : y[TDW2:1];
+      y = $signed({x[TrkDiffW-1], x}) >>> (s - 6'd1);
+      y = y + $signed({{TrkDiffW{1'b0}}, 1'b1});
+      rsn = (s == 6'd0) ? x : y[TrkDiffW:1];
     end
   endfunction
   // Saturate to a signed register of `bits` bits (zero without a drift loop).
-  function automatic signed [SW-1:0] vsat(input signed [SW-1:0] x, input integer bits);
-    reg signed [SW-1:0] maxv;
+  function automatic signed [TrkW-1:0] vsat(input signed [TrkW-1:0] x, input integer bits);
+    reg signed [TrkW-1:0] maxv;
     reg hi_any, hi_all;
     integer i;
     begin
-      maxv = ($signed({{(SW - 1){1'b0}}, 1'b1}) <<< (bits - 1)) - 1;
+      maxv = ($signed({{(TrkW - 1){1'b0}}, 1'b1}) <<< (bits - 1)) - 1;
       hi_any = 1'b0;
       hi_all = 1'b1;
-      for (i = 0; i < SW - 1; i = i + 1) if (i >= bits - 1) begin
+      for (i = 0; i < TrkW - 1; i = i + 1) if (i >= bits - 1) begin
         hi_any = hi_any | x[i];
         hi_all = hi_all & x[i];
       end
-      if (DRIFT == 0) vsat = {SW{1'b0}};
-      else if (!x[SW-1] && hi_any) vsat = maxv;
-      else if (x[SW-1] && !hi_all) vsat = ~maxv;
+      if (DriftShift == 0) vsat = {TrkW{1'b0}};
+      else if (!x[TrkW-1] && hi_any) vsat = maxv;
+      else if (x[TrkW-1] && !hi_all) vsat = ~maxv;
       else vsat = x;
     end
   endfunction
-  function automatic signed [SW-1:0] sx_o(input signed [OFW-1:0] x);
-    sx_o = {{(SW - OFW){x[OFW-1]}}, x};
+  function automatic signed [TrkW-1:0] sx_o(input signed [OffsetW-1:0] x);
+    sx_o = {{(TrkW - OffsetW){x[OffsetW-1]}}, x};
   endfunction
-  function automatic signed [SW-1:0] sx_r(input [RW-1:0] x);
-    sx_r = $signed({{(SW - RW){1'b0}}, x});
+  function automatic signed [TrkW-1:0] sx_r(input [RW-1:0] x);
+    sx_r = $signed({{(TrkW - RW){1'b0}}, x});
   endfunction
-  // Saturate an SW-bit sum to the offset and amplitude registers.
-  function automatic signed [OFW-1:0] tsat_o(input signed [SW-1:0] x);
-    tsat_o = sat_o({{(MPW + 1 - SW){x[SW-1]}}, x});
+  // Saturate a TrkW-bit sum to the offset and amplitude registers.
+  function automatic signed [OffsetW-1:0] tsat_o(input signed [TrkW-1:0] x);
+    tsat_o = sat_o({{(MulPW + 1 - TrkW){x[TrkW-1]}}, x});
   endfunction
-  function automatic [RW-1:0] tsat_r(input signed [SW-1:0] x);
-    tsat_r = sat_r({{(MPW + 1 - SW){x[SW-1]}}, x});
+  function automatic [RW-1:0] tsat_r(input signed [TrkW-1:0] x);
+    tsat_r = sat_r({{(MulPW + 1 - TrkW){x[TrkW-1]}}, x});
   endfunction
   // The window's shifts, registered in S_CHECK from the latched n and
   // tracked count (off the tracking update's critical path).
   reg [4:0] shv, jv;
 
   // The per-tick shifts of a window of n ticks (model: drift::Shifts):
-  // l = round(log2 n), sh = max(1, tshift - l), j = max(DRIFT - l, max(1, SMOOTH - l) + 2).
+  // l = round(log2 n), sh = max(1, tshift - l), j = max(DriftShift - l, max(1, SmoothShift - l) + 2).
   function automatic [3:0] rlog2(input [8:0] n);
     integer i;
     reg [3:0] m;
@@ -377,20 +377,20 @@ module solver #(
   endfunction
   wire [4:0] ll = {1'b0, rlog2(n_q)};
   wire [4:0] shv_d = ({1'b0, tshift} > ll + 5'd1) ? {1'b0, tshift} - ll : 5'd1;
-  wire [4:0] jfl = ((SMOOTH[4:0] > ll + 5'd1) ? SMOOTH[4:0] - ll : 5'd1) + 5'd2;
-  wire [4:0] jdr = (DRIFT[4:0] > ll) ? DRIFT[4:0] - ll : 5'd0;
+  wire [4:0] jfl = ((SmoothShift[4:0] > ll + 5'd1) ? SmoothShift[4:0] - ll : 5'd1) + 5'd2;
+  wire [4:0] jdr = (DriftShift[4:0] > ll) ? DriftShift[4:0] - ll : 5'd0;
   wire [4:0] jv_d = (jdr > jfl) ? jdr : jfl;
 
   // The offsets' drift detectors (model: drift::Detector::step): state
   // {k[4:0], run[3:0], sign[1:0]}, sign 01 +, 11 -, 00 none.
-  function automatic [DetW-1:0] detect(input [DetW-1:0] d, input [4:0] lev, input pos, input [4:0] noise);
+  function automatic [DetectW-1:0] detect(input [DetectW-1:0] d, input [4:0] lev, input pos, input [4:0] noise);
     reg above;
     reg [1:0] sg, sgn;
     reg [3:0] run;
     reg [5:0] k;
     reg [9:0] ab;
     begin
-      above = ({1'b0, lev} + MARGIN[5:0] <= {1'b0, noise}) && (lev <= FLOOR[4:0]);
+      above = ({1'b0, lev} + DetectMargin[5:0] <= {1'b0, noise}) && (lev <= DetectFloor[4:0]);
       sg = pos ? 2'b01 : 2'b11;
       if (above && sg == d[1:0]) begin
         sgn = sg; run = (d[5:2] == 4'd15) ? 4'd15 : d[5:2] + 4'd1;
@@ -402,19 +402,19 @@ module solver #(
       k = 6'd0;
       if (d[10:6] != 5'd0) begin
         k = {1'b0, d[10:6]} + 6'd1;
-        ab = AB[k*10 +: 10];
-        if (k > MAXK[5:0] || DRIFT == 0 || (ab[4:0] >= jv && ab[9:5] >= shv)) k = 6'd0;
+        ab = AbTable[k*10 +: 10];
+        if (k > DetectMaxK[5:0] || DriftShift == 0 || (ab[4:0] >= jv && ab[9:5] >= shv)) k = 6'd0;
       end
-      if (k == 6'd0 && d[10:6] == 5'd0 && {2'b00, run} >= RUN[5:0] && DRIFT != 0) begin
-        k = K0[5:0]; run = 4'd0;
+      if (k == 6'd0 && d[10:6] == 5'd0 && {2'b00, run} >= DetectRun[5:0] && DriftShift != 0) begin
+        k = DetectK0[5:0]; run = 4'd0;
       end
       detect = {k[4:0], run, sgn};
     end
   endfunction
-  wire signed [OFW:0] nu1 = $signed(eo1_q) - $signed(b_o1_i);
-  wire signed [OFW:0] nu2 = $signed(eo2_q) - $signed(b_o2_i);
-  wire signed [OFW:0] de1 = $signed(eo1_q) - $signed(wo1_q);
-  wire signed [OFW:0] de2 = $signed(eo2_q) - $signed(wo2_q);
+  wire signed [OffsetW:0] nu1 = $signed(eo1_q) - $signed(b_o1_i);
+  wire signed [OffsetW:0] nu2 = $signed(eo2_q) - $signed(b_o2_i);
+  wire signed [OffsetW:0] de1 = $signed(eo1_q) - $signed(wo1_q);
+  wire signed [OffsetW:0] de2 = $signed(eo2_q) - $signed(wo2_q);
   // The tracking update (S_TRK, step k = k_q):
   //   k 0/1: bridge 1/2's detector state det, its gains a = min(alpha, sh)
   //          and b = min(beta, j), and v = sat(B.v + e.a - W.a);
@@ -424,68 +424,68 @@ module solver #(
   //   k 5/7/8/9: o1/o2/a1/a2 = sat(acc), acc after terms 1/3/4/5.
   //   t 0/2 (bridge 1/2): x = nu, s = engaged ? a : sh, base B.o;
   //   t 1/3:              x = nu, s = b + 1, added to acc (only engaged);
-  //   t 4/5:              x = e.a - B.a, s = sh, base B.a + round_shr(v, DRIFT);
-  //   nu = e.o - B.o has OFW + 1 bits (<= TDW2).
+  //   t 4/5:              x = e.a - B.a, s = sh, base B.a + round_shr(v, DriftShift);
+  //   nu = e.o - B.o has OffsetW + 1 bits (<= TrkDiffW).
   wire       trk_b2 = (k_q[3:0] == 4'd1) || (k_q[3:0] == 4'd4) || (k_q[3:0] == 4'd5) || (k_q[3:0] == 4'd7);
   wire [3:0] trm = k_q[3:0] - 4'd2;  // the term entering the first stage
   wire       trm_b = (trm == 4'd1) || (trm == 4'd3);  // a second offset term
   wire       trm_a = (trm == 4'd4) || (trm == 4'd5);  // an amplitude term
-  wire [DetW-1:0] dn = trk_b2 ? detect(b_det2_i, e2lvl_q, de2 > 0, nlvl_q) : detect(b_det1_i, e1lvl_q, de1 > 0, nlvl_q);
-  wire [9:0] ab_n = AB[dn[10:6]*10 +: 10];
+  wire [DetectW-1:0] dn = trk_b2 ? detect(b_det2_i, e2lvl_q, de2 > 0, nlvl_q) : detect(b_det1_i, e1lvl_q, de1 > 0, nlvl_q);
+  wire [9:0] ab_n = AbTable[dn[10:6]*10 +: 10];
   wire [4:0] ga_n = (ab_n[9:5] < shv) ? ab_n[9:5] : shv, gb_n = (ab_n[4:0] < jv) ? ab_n[4:0] : jv;
   reg  [4:0] ga1_q, gb1_q, ga2_q, gb2_q;
   wire eng1 = det1_o[10:6] != 5'd0;
   wire eng2 = det2_o[10:6] != 5'd0;
   wire                 eng_t = trk_b2 ? eng2 : eng1;
-  wire signed [OFW:0]  nu_t = trk_b2 ? nu2 : nu1;
+  wire signed [OffsetW:0]  nu_t = trk_b2 ? nu2 : nu1;
   wire signed [RW+1:0] da_t = trk_b2 ? $signed({2'b00, ea2_q}) - $signed({2'b00, b_a2_i})
                                      : $signed({2'b00, ea1_q}) - $signed({2'b00, b_a1_i});
-  wire signed [TDW2-1:0] tx_t = trm_a ? {{(TDW2 - RW - 2){da_t[RW+1]}}, da_t} : {{(TDW2 - OFW - 1){nu_t[OFW]}}, nu_t};
+  wire signed [TrkDiffW-1:0] tx_t = trm_a ? {{(TrkDiffW - RW - 2){da_t[RW+1]}}, da_t} : {{(TrkDiffW - OffsetW - 1){nu_t[OffsetW]}}, nu_t};
   wire [5:0] ts_t = trm_b ? {1'b0, trk_b2 ? gb2_q : gb1_q} + 6'd1
                   : (!trm_a && eng_t) ? {1'b0, trk_b2 ? ga2_q : ga1_q} : {1'b0, shv};
-  wire signed [SW-1:0] v_t = trk_b2 ? $signed(v4_o) : $signed(v3_o);
-  wire signed [SW-1:0] dv_t = (DRIFT == 0) ? $signed({SW{1'b0}})
-                            : (v_t + ($signed({{(SW - 1){1'b0}}, 1'b1}) <<< (DRIFT - 1))) >>> DRIFT;
-  reg  signed [TDW2-1:0] tr_q;   // stage 1: the round-shifted term
-  reg  signed [SW-1:0]   tb_q;   // stage 1: its base
+  wire signed [TrkW-1:0] v_t = trk_b2 ? $signed(v4_o) : $signed(v3_o);
+  wire signed [TrkW-1:0] dv_t = (DriftShift == 0) ? $signed({TrkW{1'b0}})
+                            : (v_t + ($signed({{(TrkW - 1){1'b0}}, 1'b1}) <<< (DriftShift - 1))) >>> DriftShift;
+  reg  signed [TrkDiffW-1:0] tr_q;   // stage 1: the round-shifted term
+  reg  signed [TrkW-1:0]   tb_q;   // stage 1: its base
   reg                    tacc1_q, tz_q;  // stage 1: add to acc; the term is zero
-  reg  signed [SW-1:0]   tacc_q;  // stage 2
-  wire signed [SW-1:0] tsum = (tacc1_q ? tacc_q : tb_q) + (tz_q ? {SW{1'b0}} : {{(SW - TDW2){tr_q[TDW2-1]}}, tr_q});
-  wire signed [SW-1:0] nv_t = vsat(trk_b2 ? $signed(b_v4_i) + sx_r(ea2_q) - sx_r(wa2_q)
-                                          : $signed(b_v3_i) + sx_r(ea1_q) - sx_r(wa1_q), DAW);
-  // The ramp divisions: |num| * 2^RampF / (n * 2^s), num = nu engaged, e slow;
+  reg  signed [TrkW-1:0]   tacc_q;  // stage 2
+  wire signed [TrkW-1:0] tsum = (tacc1_q ? tacc_q : tb_q) + (tz_q ? {TrkW{1'b0}} : {{(TrkW - TrkDiffW){tr_q[TrkDiffW-1]}}, tr_q});
+  wire signed [TrkW-1:0] nv_t = vsat(trk_b2 ? $signed(b_v4_i) + sx_r(ea2_q) - sx_r(wa2_q)
+                                          : $signed(b_v3_i) + sx_r(ea1_q) - sx_r(wa1_q), DriftAW);
+  // The ramp divisions: |num| * 2^RampFrac / (n * 2^s), num = nu engaged, e slow;
   // S_RP1 ends bridge 1's and S_RP2 bridge 2's.
-  wire signed [OFW:0] rn1 = eng1 ? nu1 : de1, rn2 = eng2 ? nu2 : de2;
+  wire signed [OffsetW:0] rn1 = eng1 ? nu1 : de1, rn2 = eng2 ? nu2 : de2;
   wire [4:0] rs1 = eng1 ? gb1_q : jv, rs2 = eng2 ? gb2_q : jv;
-  wire [OFW:0] ra1 = rn1[OFW] ? -rn1 : rn1, ra2 = rn2[OFW] ? -rn2 : rn2;
-  wire rneg = (st_q == S_RP2) ? rn2[OFW] : rn1[OFW];
-  wire signed [SW-1:0] rq_s = rneg ? -$signed({1'b0, rq}) : $signed({1'b0, rq});
-  wire signed [SW-1:0] rv = vsat(((st_q == S_RP2) ? $signed(b_v2_i) : $signed(b_v1_i)) + rq_s, DOW);
-  wire signed [MPW:0] dmove = rshr($signed({mp[MPW-1], mp}), GS + ED);
+  wire [OffsetW:0] ra1 = rn1[OffsetW] ? -rn1 : rn1, ra2 = rn2[OffsetW] ? -rn2 : rn2;
+  wire rneg = (st_q == S_RP2) ? rn2[OffsetW] : rn1[OffsetW];
+  wire signed [TrkW-1:0] rq_s = rneg ? -$signed({1'b0, rq}) : $signed({1'b0, rq});
+  wire signed [TrkW-1:0] rv = vsat(((st_q == S_RP2) ? $signed(b_v2_i) : $signed(b_v1_i)) + rq_s, DriftOW);
+  wire signed [MulPW:0] dmove = rshr($signed({mp[MulPW-1], mp}), GainShift + EstDrop);
   wire [RW+1:0] rsum = {2'b00, a1_o} + {2'b00, a2_o} + 1;
   // The running mean of the levels: m + ((8*dev - m) >>> k).
   wire signed [9:0] mdiff = $signed({2'b00, dlvl_q, 3'b000}) - $signed({2'b00, b_mlv_i});
   wire signed [9:0] mnew = $signed({2'b00, b_mlv_i}) + (mdiff >>> mshift);
-  wire [4:0] need = (nlvl_q < CONVTOL[4:0]) ? nlvl_q : CONVTOL[4:0];
+  wire [4:0] need = (nlvl_q < ConvTol[4:0]) ? nlvl_q : ConvTol[4:0];
 
   // The divider's operands for a quotient of qb bits (model: div_u's
   // remainder num >> qb and the bits below it): num >> qb and whether it
-  // reaches 2^DW (an overflow whatever den), and the low qb bits of num
-  // left-aligned in QW bits (shifted in MSB first). qb is a constant at
+  // reaches 2^DivDenW (an overflow whatever den), and the low qb bits of num
+  // left-aligned in DivQW bits (shifted in MSB first). qb is a constant at
   // every call, so the shifts are wiring.
-  function automatic [DW+QW:0] dsplit(input [NW-1:0] num, input [6:0] qb);
-    reg [NW-1:0] hi;
-    reg [QW-1:0] lo;
+  function automatic [DivDenW+DivQW:0] dsplit(input [DivNumW-1:0] num, input [6:0] qb);
+    reg [DivNumW-1:0] hi;
+    reg [DivQW-1:0] lo;
     begin
       hi = num >> qb;
-      lo = num << (QW - qb);
-      dsplit = {|(hi >> DW), hi[DW-1:0], lo};
+      lo = num << (DivQW - qb);
+      dsplit = {|(hi >> DivDenW), hi[DivDenW-1:0], lo};
     end
   endfunction
 
   // Starts the divider on num / dv_den (dv_den set beside the call) for a
   // rounded quotient of qbits bits; the FSM waits and resumes at ret.
-  task automatic divide(input [NW-1:0] num, input [6:0] qbits, input [4:0] ret);
+  task automatic divide(input [DivNumW-1:0] num, input [6:0] qbits, input [4:0] ret);
     begin
       {dv_hov, dv_hi, dv_lo} <= dsplit(num, qbits + 7'd1);
       dv_qbits <= qbits + 7'd1; rq_bits <= qbits; dv_start <= 1'b1;
@@ -531,8 +531,8 @@ module solver #(
       sq_start <= 1'b0;
       if (!stall) case (st_q)
         S_IDLE: if (start_i) begin
-          an1_q <= tri_num1_i[TNW-1] ? -tri_num1_i : tri_num1_i; n1neg_q <= tri_num1_i[TNW-1];
-          an2_q <= tri_num2_i[TNW-1] ? -tri_num2_i : tri_num2_i; n2neg_q <= tri_num2_i[TNW-1];
+          an1_q <= tri_num1_i[AccTriNumW-1] ? -tri_num1_i : tri_num1_i; n1neg_q <= tri_num1_i[AccTriNumW-1];
+          an2_q <= tri_num2_i[AccTriNumW-1] ? -tri_num2_i : tri_num2_i; n2neg_q <= tri_num2_i[AccTriNumW-1];
           // The estimator's sums are unusable (tested here, off S_CHECK's path).
           sbad_q <= tri_den_i == '0 || pair_den7_i == '0 || pair_den8_i == '0 || pair_num7_i <= 0 || pair_num8_i <= 0;
           d_q <= tri_den_i;
@@ -575,46 +575,46 @@ module solver #(
           end else if (sbad_q) begin
             reject(1'b0);
           end else begin
-            dv_den <= {{(DW - TDW){1'b0}}, d_q};
-            divide({{(NW - TNW){1'b0}}, an1_q} << (DF + 1), QCW[6:0], S_CU);
+            dv_den <= {{(DivDenW - AccTriDenW){1'b0}}, d_q};
+            divide({{(DivNumW - AccTriNumW){1'b0}}, an1_q} << (DivFrac + 1), QCentreW[6:0], S_CU);
           end
         end
         S_CU: begin
-          cu_q <= n1neg_q ? -$signed({1'b0, rq[QCW-1:0]}) : $signed({1'b0, rq[QCW-1:0]});
+          cu_q <= n1neg_q ? -$signed({1'b0, rq[QCentreW-1:0]}) : $signed({1'b0, rq[QCentreW-1:0]});
           fail_q <= fail_q | rq_fail;
-           dv_den <= {{(DW - TDW){1'b0}}, d_q};
-          divide({{(NW - TNW){1'b0}}, an2_q} << (DF + 1), QCW[6:0], S_CV);
+           dv_den <= {{(DivDenW - AccTriDenW){1'b0}}, d_q};
+          divide({{(DivNumW - AccTriNumW){1'b0}}, an2_q} << (DivFrac + 1), QCentreW[6:0], S_CV);
         end
         S_CV: begin
-          cv_q <= n2neg_q ? -$signed({1'b0, rq[QCW-1:0]}) : $signed({1'b0, rq[QCW-1:0]});
+          cv_q <= n2neg_q ? -$signed({1'b0, rq[QCentreW-1:0]}) : $signed({1'b0, rq[QCentreW-1:0]});
           fail_q <= fail_q | rq_fail;
-           dv_den <= {{(DW - PDW){1'b0}}, d7_q};
-          divide({{(NW - PNW){1'b0}}, n7_q} << (AF + 1), QAW[6:0], S_S1);
+           dv_den <= {{(DivDenW - AccPairDenW){1'b0}}, d7_q};
+          divide({{(DivNumW - AccPairNumW){1'b0}}, n7_q} << (AxisFrac + 1), QAxisW[6:0], S_S1);
         end
         S_S1: begin
-          s1_q <= rq[QAW-1:0];
+          s1_q <= rq[QAxisW-1:0];
           fail_q <= fail_q | rq_fail | (rq == '0);
-           dv_den <= {{(DW - PDW){1'b0}}, d8_q};
-          divide({{(NW - PNW){1'b0}}, n8_q} << (AF + 1), QAW[6:0], S_S2);
+           dv_den <= {{(DivDenW - AccPairDenW){1'b0}}, d8_q};
+          divide({{(DivNumW - AccPairNumW){1'b0}}, n8_q} << (AxisFrac + 1), QAxisW[6:0], S_S2);
         end
         S_S2: begin
-          s2_q <= rq[QAW-1:0];
+          s2_q <= rq[QAxisW-1:0];
           if (fail_q | rq_fail | (rq == '0)) begin
             reject(1'b0);
           end else begin
             k_q <= 6'd0; st_q <= S_EST;
           end
         end
-        // Absolute estimates through W: o = sat(W.o + round_shift(c*W.t, SHO)), a^2 = sat_u(round_shift(s*W.t^2, SHA)).
+        // Absolute estimates through W: o = sat(W.o + round_shift(c*W.t, ShiftOffset)), a^2 = sat_u(round_shift(s*W.t^2, ShiftA2)).
         S_EST: begin
           k_q <= k_q + 6'd1;
           case (k_q)
-            6'd0: eo1_q <= sat_o(rshr($signed({mp[MPW-1], mp}), SHO) + $signed(wo1_q));
-            6'd1: eo2_q <= sat_o(rshr($signed({mp[MPW-1], mp}), SHO) + $signed(wo2_q));
+            6'd0: eo1_q <= sat_o(rshr($signed({mp[MulPW-1], mp}), ShiftOffset) + $signed(wo1_q));
+            6'd1: eo2_q <= sat_o(rshr($signed({mp[MulPW-1], mp}), ShiftOffset) + $signed(wo2_q));
             6'd2: tmp_q <= mpm;
-            6'd3: ea1_q <= sat_r(rshr($signed({mp[MPW-1], mp}), SHA));
+            6'd3: ea1_q <= sat_r(rshr($signed({mp[MulPW-1], mp}), ShiftA2));
             6'd4: tmp_q <= mpm;
-            6'd5: begin ea2_q <= sat_r(rshr($signed({mp[MPW-1], mp}), SHA)); k_q <= 6'd0; st_q <= S_LVL0; end
+            6'd5: begin ea2_q <= sat_r(rshr($signed({mp[MulPW-1], mp}), ShiftA2)); k_q <= 6'd0; st_q <= S_LVL0; end
             default: ;
           endcase
         end
@@ -653,12 +653,12 @@ module solver #(
                 reject(1'b0);
               end else begin
                 
-                dv_den <= {{(DW - MW){1'b0}}, m22_q - m12_q};
-                divide({{(NW - MW){1'b0}}, m11_q - m21_q} << (RH + 1), QRHOW[6:0], S_SEED);
+                dv_den <= {{(DivDenW - SeedMW){1'b0}}, m22_q - m12_q};
+                divide({{(DivNumW - SeedMW){1'b0}}, m11_q - m21_q} << (SeedRhoFrac + 1), QRhoW[6:0], S_SEED);
               end
             end
             6'd22: begin
-              rho_q <= rq[QRHOW-1:0];
+              rho_q <= rq[QRhoW-1:0];
               if (rq_fail || rq == '0) begin
                 reject(1'b0);
               end
@@ -667,14 +667,14 @@ module solver #(
             6'd23: tmp2_q <= mpm;
             6'd24: tmp2_q <= mpm;
             6'd25: u_q <= mpm;
-            6'd26: nn_q <= (tmp_q <<< RH) + mpn;
+            6'd26: nn_q <= (tmp_q <<< SeedRhoFrac) + mpn;
             6'd27: begin
               
-              dv_den <= {{(DW - MW){1'b0}}, dl_q} << (RH + 1);
-              divide({{(NW - NNW){1'b0}}, ann} << (OF + 1), OFW[6:0], S_SEED);
+              dv_den <= {{(DivDenW - SeedMW){1'b0}}, dl_q} << (SeedRhoFrac + 1);
+              divide({{(DivNumW - SeedNW){1'b0}}, ann} << (OffsetFrac + 1), OffsetW[6:0], S_SEED);
             end
             6'd28: begin
-              eo1_q <= sat_o(nn_q[NNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
+              eo1_q <= sat_o(nn_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
               fail_q <= rq_fail;
               tmp_q <= mpm;
             end
@@ -684,38 +684,38 @@ module solver #(
             6'd32: tmp2_q <= mpm;
             6'd33: begin
               
-              dv_den <= {{(DW - MW){1'b0}}, tmp2_q} << 1;
-              divide({{(NW - NNW){1'b0}}, ann} << (OF + 1), OFW[6:0], S_SEED);
+              dv_den <= {{(DivDenW - SeedMW){1'b0}}, tmp2_q} << 1;
+              divide({{(DivNumW - SeedNW){1'b0}}, ann} << (OffsetFrac + 1), OffsetW[6:0], S_SEED);
             end
             6'd34: begin
               if (fail_q || rq_fail) begin
                 reject(1'b0);
               end
-              eo2_q <= sat_o(nn_q[NNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
-              cu2_q <= ($signed(eo1_q) <<< 1) - ($signed(sx_q) <<< OF);
-              cv2_q <= ($signed(sat_o(nn_q[NNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}))) <<< 1)
-                     - ($signed(sy_q) <<< OF);
-              pp_q <= $signed(p_q) <<< OF;
+              eo2_q <= sat_o(nn_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
+              cu2_q <= ($signed(eo1_q) <<< 1) - ($signed(sx_q) <<< OffsetFrac);
+              cv2_q <= ($signed(sat_o(nn_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}))) <<< 1)
+                     - ($signed(sy_q) <<< OffsetFrac);
+              pp_q <= $signed(p_q) <<< OffsetFrac;
             end
             6'd35: begin
-              ya_q <= ((($signed(ey1_q) <<< 1) - $signed(sy_q)) <<< OF) - cv2_q;
-              yb_q <= ((($signed(ey3_q) <<< 1) - $signed(sy_q)) <<< OF) - cv2_q;
+              ya_q <= ((($signed(ey1_q) <<< 1) - $signed(sy_q)) <<< OffsetFrac) - cv2_q;
+              yb_q <= ((($signed(ey3_q) <<< 1) - $signed(sy_q)) <<< OffsetFrac) - cv2_q;
               tmp_q <= mpm;
             end
             6'd36: tmp_q <= tmp_q + mpm;
             6'd37: tmp2_q <= mpm;
             6'd38: tmp2_q <= tmp2_q + mpm;
             6'd39: begin
-              ea1_q <= sat_r(rshr(($signed({{(MPW + 1 - MW){tmp_q[MW-1]}}, tmp_q}) <<< (RH + 1))
-                                  + $signed({mp[MPW-1], mp}), 2 * OF + RH + 3 - RF));
+              ea1_q <= sat_r(rshr(($signed({{(MulPW + 1 - SeedMW){tmp_q[SeedMW-1]}}, tmp_q}) <<< (SeedRhoFrac + 1))
+                                  + $signed({mp[MulPW-1], mp}), 2 * OffsetFrac + SeedRhoFrac + 3 - RFrac));
             end
             6'd40: begin
               if (ea1_q == '0) begin
                 reject(1'b0);
               end else begin
                 
-                dv_den <= {{(DW - QRHOW){1'b0}}, rho_q};
-                divide({{(NW - RW){1'b0}}, ea1_q} << (RH + 1), RW[6:0], S_SEED);
+                dv_den <= {{(DivDenW - QRhoW){1'b0}}, rho_q};
+                divide({{(DivNumW - RW){1'b0}}, ea1_q} << (SeedRhoFrac + 1), RW[6:0], S_SEED);
               end
             end
             6'd41: begin
@@ -733,13 +733,13 @@ module solver #(
         S_LVL0: begin
           k_q <= k_q + 6'd1;
           case (k_q)
-            6'd0: d2a_q <= mp[CMW-1:0];
-            6'd1: d2b_q <= mp[CMW-1:0];
+            6'd0: d2a_q <= mp[LvlOffW-1:0];
+            6'd1: d2b_q <= mp[LvlOffW-1:0];
             6'd2: begin
-              nr_q <= ({{(NRW - NCW - RW){1'b0}}, mp[NCW+RW-1:0]} << (2 + 2 * CF)) >> (1 + RF);
-              lim_q <= ({{(CMW - RW){1'b0}}, wr_q} << (2 * OF)) >> (RF + 2);
-              da1_q <= {{(DVW - RW){1'b0}}, (ea1_q >= wa1_q) ? ea1_q - wa1_q : wa1_q - ea1_q} << 1;
-              da2_q <= {{(DVW - RW){1'b0}}, (ea2_q >= wa2_q) ? ea2_q - wa2_q : wa2_q - ea2_q} << 1;
+              nr_q <= ({{(LvlNoiseW - NoiseCountW - RW){1'b0}}, mp[NoiseCountW+RW-1:0]} << (2 + 2 * CompFrac)) >> (1 + RFrac);
+              lim_q <= ({{(LvlOffW - RW){1'b0}}, wr_q} << (2 * OffsetFrac)) >> (RFrac + 2);
+              da1_q <= {{(LvlDevW - RW){1'b0}}, (ea1_q >= wa1_q) ? ea1_q - wa1_q : wa1_q - ea1_q} << 1;
+              da2_q <= {{(LvlDevW - RW){1'b0}}, (ea2_q >= wa2_q) ? ea2_q - wa2_q : wa2_q - ea2_q} << 1;
               drun_q <= 1'b1;
               e1run_q <= 1'b1;
               e2run_q <= 1'b1;
@@ -756,14 +756,14 @@ module solver #(
         end
         S_LVL: begin
           if (drun_q && d2a_q <= lim_q && d2b_q <= lim_q
-              && da1_q <= {{(DVW - RW - 1){1'b0}}, wr_q, 1'b0} && da2_q <= {{(DVW - RW - 1){1'b0}}, wr_q, 1'b0})
+              && da1_q <= {{(LvlDevW - RW - 1){1'b0}}, wr_q, 1'b0} && da2_q <= {{(LvlDevW - RW - 1){1'b0}}, wr_q, 1'b0})
             dlvl_q <= k_q[4:0];
           else drun_q <= 1'b0;
           if (e1run_q && d2a_q <= lim_q) e1lvl_q <= k_q[4:0];
           else e1run_q <= 1'b0;
           if (e2run_q && d2b_q <= lim_q) e2lvl_q <= k_q[4:0];
           else e2run_q <= 1'b0;
-          if (nrun_q && {{(NRW - NSW){1'b0}}, nsum_q} <= nr_q) nlvl_q <= k_q[4:0];
+          if (nrun_q && {{(LvlNoiseW - NoiseSumW){1'b0}}, nsum_q} <= nr_q) nlvl_q <= k_q[4:0];
           else nrun_q <= 1'b0;
           lim_q <= lim_q >> 2;
           da1_q <= da1_q << 1;
@@ -790,8 +790,8 @@ module solver #(
         end
         S_TRK: begin
           k_q <= k_q + 6'd1;
-          if (k_q[3:0] == 4'd0) begin det1_o <= dn; v3_o <= nv_t[DAW-1:0]; ga1_q <= ga_n; gb1_q <= gb_n; end
-          if (k_q[3:0] == 4'd1) begin det2_o <= dn; v4_o <= nv_t[DAW-1:0]; ga2_q <= ga_n; gb2_q <= gb_n; end
+          if (k_q[3:0] == 4'd0) begin det1_o <= dn; v3_o <= nv_t[DriftAW-1:0]; ga1_q <= ga_n; gb1_q <= gb_n; end
+          if (k_q[3:0] == 4'd1) begin det2_o <= dn; v4_o <= nv_t[DriftAW-1:0]; ga2_q <= ga_n; gb2_q <= gb_n; end
           tr_q <= rsn(tx_t, ts_t);
           tb_q <= trm_a ? sx_r(trk_b2 ? b_a2_i : b_a1_i) + dv_t : sx_o(trk_b2 ? b_o2_i : b_o1_i);
           tacc1_q <= trm_b;
@@ -809,13 +809,13 @@ module solver #(
         S_DLT: begin
           k_q <= k_q + 6'd1;
           case (k_q)
-            6'd0: dx_o <= dmove[PW-1:0];
+            6'd0: dx_o <= dmove[PointW-1:0];
             default: begin
-              dy_o <= dmove[PW-1:0];
-              if (use_q == 2'd1 && DRIFT != 0) begin
+              dy_o <= dmove[PointW-1:0];
+              if (use_q == 2'd1 && DriftShift != 0) begin
                 
-                dv_den <= {{(DW - 9){1'b0}}, n_q} << rs1;
-                divide({{(NW - OFW - 1){1'b0}}, ra1} << (RampF + 1), DOW[6:0], S_RP1);
+                dv_den <= {{(DivDenW - 9){1'b0}}, n_q} << rs1;
+                divide({{(DivNumW - OffsetW - 1){1'b0}}, ra1} << (RampFrac + 1), DriftOW[6:0], S_RP1);
               end else begin
                 st_q <= S_R;
               end
@@ -823,13 +823,13 @@ module solver #(
           endcase
         end
         S_RP1: begin
-          v1_o <= rv[DOW-1:0];
+          v1_o <= rv[DriftOW-1:0];
           
-          dv_den <= {{(DW - 9){1'b0}}, n_q} << rs2;
-          divide({{(NW - OFW - 1){1'b0}}, ra2} << (RampF + 1), DOW[6:0], S_RP2);
+          dv_den <= {{(DivDenW - 9){1'b0}}, n_q} << rs2;
+          divide({{(DivNumW - OffsetW - 1){1'b0}}, ra2} << (RampFrac + 1), DriftOW[6:0], S_RP2);
         end
         S_RP2: begin
-          v2_o <= rv[DOW-1:0];
+          v2_o <= rv[DriftOW-1:0];
           st_q <= S_R;
         end
         S_R: begin
@@ -838,39 +838,39 @@ module solver #(
             reject(1'b0);
           end else begin
             
-            dv_den <= {{(DW - RW){1'b0}}, rsum[RW:1]};
-            divide({{(NW - RW - 2 * TF - 1){1'b0}}, a1_o, {(2 * TF + 1){1'b0}}}, QRW[6:0], S_Q1);
+            dv_den <= {{(DivDenW - RW){1'b0}}, rsum[RW:1]};
+            divide({{(DivNumW - RW - 2 * TFrac - 1){1'b0}}, a1_o, {(2 * TFrac + 1){1'b0}}}, QRatioW[6:0], S_Q1);
           end
         end
         S_Q1: begin
           fail_q <= rq_fail;
-          sq_x <= rq[2*SQW-1:0]; sq_start <= 1'b1; st_q <= S_R1;
+          sq_x <= rq[2*SqrtW-1:0]; sq_start <= 1'b1; st_q <= S_R1;
         end
         S_R1: if (sq_done) begin
-          t_o <= {{(TW - SQW){1'b0}}, sq_root};
+          t_o <= {{(TW - SqrtW){1'b0}}, sq_root};
           
-          dv_den <= {{(DW - SQW){1'b0}}, sq_root};
-          divide({{(NW - TF - GF - 2){1'b0}}, 1'b1, {(TF + GF + 1){1'b0}}}, QGW[6:0], S_G1);
+          dv_den <= {{(DivDenW - SqrtW){1'b0}}, sq_root};
+          divide({{(DivNumW - TFrac - GainFrac - 2){1'b0}}, 1'b1, {(TFrac + GainFrac + 1){1'b0}}}, QGainW[6:0], S_G1);
         end
         S_G1: begin
-          g1_o <= rq[GW-1:0];
+          g1_o <= rq[GainW-1:0];
           fail_q <= fail_q | rq_fail | (t_o == '0);
           
-          dv_den <= {{(DW - RW){1'b0}}, r_o};
-          divide({{(NW - RW - 2 * TF - 1){1'b0}}, a2_o, {(2 * TF + 1){1'b0}}}, QRW[6:0], S_Q2);
+          dv_den <= {{(DivDenW - RW){1'b0}}, r_o};
+          divide({{(DivNumW - RW - 2 * TFrac - 1){1'b0}}, a2_o, {(2 * TFrac + 1){1'b0}}}, QRatioW[6:0], S_Q2);
         end
         S_Q2: begin
           fail_q <= fail_q | rq_fail;
-          sq_x <= rq[2*SQW-1:0]; sq_start <= 1'b1; st_q <= S_R2;
+          sq_x <= rq[2*SqrtW-1:0]; sq_start <= 1'b1; st_q <= S_R2;
         end
         S_R2: if (sq_done) begin
-          t1_o <= {{(TW - SQW){1'b0}}, sq_root};
+          t1_o <= {{(TW - SqrtW){1'b0}}, sq_root};
           
-          dv_den <= {{(DW - SQW){1'b0}}, sq_root};
-          divide({{(NW - TF - GF - 2){1'b0}}, 1'b1, {(TF + GF + 1){1'b0}}}, QGW[6:0], S_G2);
+          dv_den <= {{(DivDenW - SqrtW){1'b0}}, sq_root};
+          divide({{(DivNumW - TFrac - GainFrac - 2){1'b0}}, 1'b1, {(TFrac + GainFrac + 1){1'b0}}}, QGainW[6:0], S_G2);
         end
         S_G2: begin
-          g2_o <= rq[GW-1:0];
+          g2_o <= rq[GainW-1:0];
           fail_q <= fail_q | rq_fail | (t1_o == '0);
           st_q <= S_FIN;
         end

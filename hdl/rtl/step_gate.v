@@ -1,34 +1,34 @@
 // step_gate: a usable sample feeds the estimator only once it lies at least
-// MINSTEP (|dx| + |dy|, compensated units) from the last one that did
+// MinStep (|dx| + |dy|, compensated units) from the last one that did
 // (model: the step gate of fxp::FxCalibrator::step). forget_i (an
 // acquisition swap) forgets that point before this sample.
 `default_nettype none
 module step_gate #(
-  parameter integer W = 23,                 // compensated signal width
-  parameter [W:0]   MINSTEP = 0
+  parameter integer InW = 23,                 // compensated signal width
+  parameter [InW:0]   MinStep = 0
 ) (
   input  wire                clk_i,
   input  wire                rst_ni,
   input  wire                en_i,      // a sample is consumed
   input  wire                forget_i,
   input  wire                usable_i,
-  input  wire signed [W-1:0] x_i,
-  input  wire signed [W-1:0] y_i,
+  input  wire signed [InW-1:0] x_i,
+  input  wire signed [InW-1:0] y_i,
   output wire                pass_o     // usable and far enough
 );
-  reg signed [W-1:0] lx_q, ly_q;
+  reg signed [InW-1:0] lx_q, ly_q;
   reg                vld_q;
-  wire signed [W:0] dx = $signed({x_i[W-1], x_i}) - $signed({lx_q[W-1], lx_q});
-  wire signed [W:0] dy = $signed({y_i[W-1], y_i}) - $signed({ly_q[W-1], ly_q});
-  wire [W:0] adx = dx[W] ? -dx : dx;
-  wire [W:0] ady = dy[W] ? -dy : dy;
-  wire [W+1:0] l1 = {1'b0, adx} + {1'b0, ady};
-  assign pass_o = usable_i && (forget_i || !vld_q || l1 >= {1'b0, MINSTEP});
+  wire signed [InW:0] dx = $signed({x_i[InW-1], x_i}) - $signed({lx_q[InW-1], lx_q});
+  wire signed [InW:0] dy = $signed({y_i[InW-1], y_i}) - $signed({ly_q[InW-1], ly_q});
+  wire [InW:0] adx = dx[InW] ? -dx : dx;
+  wire [InW:0] ady = dy[InW] ? -dy : dy;
+  wire [InW+1:0] l1 = {1'b0, adx} + {1'b0, ady};
+  assign pass_o = usable_i && (forget_i || !vld_q || l1 >= {1'b0, MinStep});
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      lx_q <= {W{1'b0}};
-      ly_q <= {W{1'b0}};
+      lx_q <= {InW{1'b0}};
+      ly_q <= {InW{1'b0}};
       vld_q <= 1'b0;
     end else if (en_i) begin
       if (pass_o) begin

@@ -167,6 +167,23 @@ pub fn header(cfg: &PipelineConfig) -> String {
     p(&mut s, "NoiseSumW", f.noise_sum as i64, "noise meter sum");
     p(&mut s, "NoiseCountW", f.noise_count as i64, "noise meter count");
     p(&mut s, "StatusW", f.status as i64, "status word");
+    {
+        use crate::online::status as st;
+        for (name, bit, what) in [
+            ("StatusBitConverged", st::CONVERGED, "CONVERGED"),
+            ("StatusBitUpdated", st::UPDATED, "UPDATED"),
+            ("StatusBitHold", st::HOLD, "HOLD"),
+            ("StatusBitNoCoverage", st::NO_COVERAGE, "NO_COVERAGE"),
+            ("StatusBitSingular", st::SINGULAR, "SINGULAR"),
+            ("StatusBitSaturated", st::SATURATED, "SATURATED"),
+            ("StatusBitWeak", st::WEAK, "WEAK"),
+            ("StatusBitInitial", st::INITIAL, "INITIAL"),
+            ("StatusBitAcquiring", st::ACQUIRING, "ACQUIRING"),
+            ("StatusBitCoarse", st::COARSE, "COARSE"),
+        ] {
+            p(&mut s, name, bit.trailing_zeros() as i64, &format!("status bit of {what} (online::status)"));
+        }
+    }
     p(&mut s, "Coarse", cfg.coarse() as i64, "1: the angle output is too coarse for CONVERGED");
     let m = (cfg.min_amplitude_lsb as u128) << cfg.comp_frac_bits;
     let _ =
