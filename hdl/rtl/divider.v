@@ -9,76 +9,89 @@
 // q_o and the flags are valid.
 `default_nettype none
 module divider #(
-  parameter integer DenW = 56,  // denominator
-  parameter integer QuotW = 42   // largest quotient
+  parameter integer DenW = 56,   // denominator
+  parameter integer QuotW = 42,  // largest quotient
+  parameter integer BitsW = $clog2(QuotW + 1)  // qbits_i
 ) (
-  input  wire          clk_i,
-  input  wire          rst_ni,
-  input  wire          start_i,
-  input  wire          ovf_i,
-  input  wire [DenW-1:0] hi_i,
+  input  wire             clk_i,
+  input  wire             rst_ni,
+  input  wire             start_i,
+  input  wire             ovf_i,
+  input  wire [DenW-1:0]  hi_i,
   input  wire [QuotW-1:0] lo_i,
-  input  wire [DenW-1:0] den_i,
-  input  wire [6:0]    qbits_i,  // 1..QW
-  output reg           done_o,
-  output reg  [QuotW-1:0] q_o,
-  output reg           overflow_o,
-  output reg           by_zero_o
+  input  wire [DenW-1:0]  den_i,
+  input  wire [BitsW-1:0] qbits_i,  // 1..QuotW
+  output wire             done_o,
+  output wire [QuotW-1:0] q_o,
+  output wire             overflow_o,
+  output wire             by_zero_o
 );
-  reg          busy_q;
-  reg [QuotW-1:0] lo_q;
-  reg [DenW:0]   rem_q;
-  reg [DenW-1:0] den_q;
-  reg [6:0]    cnt_q;
+  reg             busy_q, busy_d;
+  reg             done_q, done_d;
+  reg             ovf_q, ovf_d;
+  reg             zero_q, zero_d;
+  reg [QuotW-1:0] q_q, q_d;
+  reg [QuotW-1:0] lo_q, lo_d;
+  reg [DenW:0]    rem_q, rem_d;
+  reg [DenW-1:0]  den_q, den_d;
+  reg [BitsW-1:0] cnt_q, cnt_d;
 
   wire [QuotW-1:0] ones = ~({QuotW{1'b1}} << qbits_i);
-  wire [DenW:0]   rem_sh = {rem_q[DenW-1:0], lo_q[QuotW-1]};
-  wire          ge = rem_sh >= {1'b0, den_q};
-  wire [DenW:0]   rem_n = ge ? rem_sh - {1'b0, den_q} : rem_sh;
+  wire [DenW:0]    rem_sh = {rem_q[DenW-1:0], lo_q[QuotW-1]};
+  wire             ge = rem_sh >= {1'b0, den_q};
+  wire [DenW:0]    rem_n = ge ? rem_sh - {1'b0, den_q} : rem_sh;
 
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      busy_q <= 1'b0;
-      done_o <= 1'b0;
-      q_o <= {QuotW{1'b0}};
-      overflow_o <= 1'b0;
-      by_zero_o <= 1'b0;
-      lo_q <= {QuotW{1'b0}};
-      rem_q <= {(DenW + 1){1'b0}};
-      den_q <= {DenW{1'b0}};
-      cnt_q <= 7'd0;
-    end else begin
-      done_o <= 1'b0;
-      if (start_i) begin
-        overflow_o <= 1'b0;
-        by_zero_o <= 1'b0;
-        q_o <= {QuotW{1'b0}};
-        if (den_i == {DenW{1'b0}}) begin
-          by_zero_o <= 1'b1;
-          q_o <= ones;
-          done_o <= 1'b1;
-        end else if (ovf_i || hi_i >= den_i) begin
-          overflow_o <= 1'b1;
-          q_o <= ones;
-          done_o <= 1'b1;
-        end else begin
-          busy_q <= 1'b1;
-          lo_q <= lo_i;
-          den_q <= den_i;
-          rem_q <= {1'b0, hi_i};
-          cnt_q <= qbits_i;
-        end
-      end else if (busy_q) begin
-        rem_q <= rem_n;
-        lo_q <= lo_q << 1;
-        q_o <= {q_o[QuotW-2:0], ge};
-        cnt_q <= cnt_q - 7'd1;
-        if (cnt_q == 7'd1) begin
-          busy_q <= 1'b0;
-          done_o <= 1'b1;
-        end
+  always @(*) begin
+    {busy_d, ovf_d, zero_d, q_d, lo_d, rem_d, den_d, cnt_d} = {busy_q, ovf_q, zero_q, q_q, lo_q, rem_q, den_q, cnt_q};
+    done_d = 1'b0;
+    if (start_i) begin
+      ovf_d = 1'b0;
+      zero_d = 1'b0;
+      q_d = {QuotW{1'b0}};
+      if (den_i == {DenW{1'b0}}) begin
+        zero_d = 1'b1;
+        q_d = ones;
+        done_d = 1'b1;
+      end else if (ovf_i || hi_i >= den_i) begin
+        ovf_d = 1'b1;
+        q_d = ones;
+        done_d = 1'b1;
+      end else begin
+        busy_d = 1'b1;
+        lo_d = lo_i;
+        den_d = den_i;
+        rem_d = {1'b0, hi_i};
+        cnt_d = qbits_i;
+      end
+    end else if (busy_q) begin
+      rem_d = rem_n;
+      lo_d = lo_q << 1;
+      q_d = {q_q[QuotW-2:0], ge};
+      cnt_d = cnt_q - 1'b1;
+      if (cnt_q == {{(BitsW - 1){1'b0}}, 1'b1}) begin
+        busy_d = 1'b0;
+        done_d = 1'b1;
       end
     end
   end
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      {busy_q, done_q, ovf_q, zero_q} <= 4'b0000;
+      q_q <= {QuotW{1'b0}};
+      lo_q <= {QuotW{1'b0}};
+      rem_q <= {(DenW + 1){1'b0}};
+      den_q <= {DenW{1'b0}};
+      cnt_q <= {BitsW{1'b0}};
+    end else begin
+      {busy_q, done_q, ovf_q, zero_q} <= {busy_d, done_d, ovf_d, zero_d};
+      q_q <= q_d;
+      lo_q <= lo_d;
+      rem_q <= rem_d;
+      den_q <= den_d;
+      cnt_q <= cnt_d;
+    end
+  end
+  assign {done_o, q_o, overflow_o, by_zero_o} = {done_q, q_q, ovf_q, zero_q};
 endmodule
 `default_nettype wire

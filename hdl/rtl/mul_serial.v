@@ -20,7 +20,7 @@ module mul_serial #(
   input  wire signed [OpAW-1:0] a_i,
   input  wire signed [OpBW-1:0] b_i,
   output wire signed [ProdW-1:0] p_o,
-  output reg                  rdy_o
+  output wire                 rdy_o
 );
   localparam integer CountW = $clog2(OpBW + 1);
   reg signed [OpAW:0] hi_q;
@@ -31,23 +31,38 @@ module mul_serial #(
   wire signed [OpAW:0] sum = !lo_q[0] ? hi_q : (last ? hi_q - a_w : hi_q + a_w);
   wire [ProdW+OpAW+OpBW:0] prod = {{ProdW{hi_q[OpAW]}}, hi_q, lo_q};
   assign p_o = prod[ProdW-1:0];  // the product fits OpAW + OpBW bits
+  reg signed [OpAW:0]  hi_d;
+  reg        [OpBW-1:0] lo_d;
+  reg        [CountW-1:0] n_d;
+  reg                   rdy_q, rdy_d;
+  always @(*) begin
+    {hi_d, lo_d, n_d} = {hi_q, lo_q, n_q};
+    rdy_d = 1'b0;
+    if (rdy_q) begin
+      rdy_d = 1'b0;
+    end else if (n_q != {CountW{1'b0}}) begin
+      {hi_d, lo_d} = {sum[OpAW], sum, lo_q[OpBW-1:1]};
+      n_d = n_q - 1'b1;
+      rdy_d = last;
+    end else if (req_i) begin
+      hi_d = {(OpAW + 1){1'b0}};
+      lo_d = b_i;
+      n_d = OpBW[CountW-1:0];
+    end
+  end
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       hi_q <= {(OpAW + 1){1'b0}};
       lo_q <= {OpBW{1'b0}};
       n_q <= {CountW{1'b0}};
-      rdy_o <= 1'b0;
-    end else if (rdy_o) begin
-      rdy_o <= 1'b0;
-    end else if (n_q != {CountW{1'b0}}) begin
-      {hi_q, lo_q} <= {sum[OpAW], sum, lo_q[OpBW-1:1]};
-      n_q <= n_q - 1'b1;
-      rdy_o <= last;
-    end else if (req_i) begin
-      hi_q <= {(OpAW + 1){1'b0}};
-      lo_q <= b_i;
-      n_q <= OpBW[CountW-1:0];
+      rdy_q <= 1'b0;
+    end else begin
+      hi_q <= hi_d;
+      lo_q <= lo_d;
+      n_q <= n_d;
+      rdy_q <= rdy_d;
     end
   end
+  assign rdy_o = rdy_q;
 endmodule
 `default_nettype wire

@@ -20,9 +20,11 @@ module noise_meter #(
   input  wire signed [InW-1:0] x_i,
   input  wire signed [InW-1:0] y_i,
   input  wire        [Rad2W-1:0] r2_i,
-  output reg         [SumW-1:0] sum_o,
-  output reg         [CountW-1:0] count_o
+  output wire        [SumW-1:0]   sum_o,
+  output wire        [CountW-1:0] count_o
 );
+  reg [SumW-1:0]   sum_q;
+  reg [CountW-1:0] count_q;
   reg [Rad2W-1:0] r1_q, r0_q;
   reg signed [InW-1:0] px_q, py_q;
   reg [1:0] h_q;  // history valid: [0] newest
@@ -35,8 +37,16 @@ module noise_meter #(
   wire signed [Rad2W+2:0] d2 = $signed({3'b000, r2_i}) - $signed({2'b00, r1_q, 1'b0}) + $signed({3'b000, r0_q});
   wire [Rad2W+2:0] ad2 = d2[Rad2W+2] ? -d2 : d2;
   wire term = usable_i && h[0] && h[1] && l1 <= {1'b0, Step};
-  wire [SumW-1:0] sum_b = clear_i ? {SumW{1'b0}} : sum_o;
-  wire [CountW-1:0] cnt_b = clear_i ? {CountW{1'b0}} : count_o;
+  wire [SumW-1:0]   sum_b = clear_i ? {SumW{1'b0}} : sum_q;
+  wire [CountW-1:0] cnt_b = clear_i ? {CountW{1'b0}} : count_q;
+  wire [SumW-1:0]   sum_d = term ? sum_b + {{(SumW - Rad2W - 3){1'b0}}, ad2} : sum_b;
+  wire [CountW-1:0] count_d = term ? cnt_b + {{(CountW - 1){1'b0}}, 1'b1} : cnt_b;
+  // The history: a usable sample shifts in, an unusable one empties it.
+  wire [Rad2W-1:0]     r1_d = usable_i ? r2_i : r1_q;
+  wire [Rad2W-1:0]     r0_d = usable_i ? r1_q : r0_q;
+  wire signed [InW-1:0] px_d = usable_i ? x_i : px_q;
+  wire signed [InW-1:0] py_d = usable_i ? y_i : py_q;
+  wire [1:0]           h_d = usable_i ? {h[0], 1'b1} : 2'b00;
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -45,21 +55,15 @@ module noise_meter #(
       px_q <= {InW{1'b0}};
       py_q <= {InW{1'b0}};
       h_q <= 2'b00;
-      sum_o <= {SumW{1'b0}};
-      count_o <= {CountW{1'b0}};
+      sum_q <= {SumW{1'b0}};
+      count_q <= {CountW{1'b0}};
     end else if (en_i) begin
-      sum_o <= term ? sum_b + {{(SumW - Rad2W - 3){1'b0}}, ad2} : sum_b;
-      count_o <= term ? cnt_b + {{(CountW - 1){1'b0}}, 1'b1} : cnt_b;
-      if (usable_i) begin
-        r1_q <= r2_i;
-        r0_q <= r1_q;
-        px_q <= x_i;
-        py_q <= y_i;
-        h_q <= {h[0], 1'b1};
-      end else begin
-        h_q <= 2'b00;
-      end
+      {r1_q, r0_q, px_q, py_q, h_q} <= {r1_d, r0_d, px_d, py_d, h_d};
+      sum_q <= sum_d;
+      count_q <= count_d;
     end
   end
+  assign sum_o = sum_q;
+  assign count_o = count_q;
 endmodule
 `default_nettype wire

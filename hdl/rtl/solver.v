@@ -170,10 +170,11 @@ module solver #(
   reg  [DivDenW-1:0] dv_hi;   // the numerator's part above the quotient bits
   reg  [DivQW-1:0] dv_lo;   // the quotient bits' part, left-aligned
   reg  [DivDenW-1:0] dv_den;
-  reg  [6:0]    dv_qbits;
+  localparam integer DivBitsW = $clog2(DivQW + 1);
+  reg  [DivBitsW-1:0] dv_qbits;  // the divider's steps (qbits + 1 <= DivQW)
   wire          dv_done, dv_ovf, dv_zero;
   wire [DivQW-1:0] dv_q;
-  divider #(.DenW(DivDenW), .QuotW(DivQW)) u_div (
+  divider #(.DenW(DivDenW), .QuotW(DivQW), .BitsW(DivBitsW)) u_div (
     .clk_i, .rst_ni, .start_i(dv_start), .ovf_i(dv_hov), .hi_i(dv_hi), .lo_i(dv_lo), .den_i(dv_den), .qbits_i(dv_qbits),
     .done_o(dv_done), .q_o(dv_q), .overflow_o(dv_ovf), .by_zero_o(dv_zero)
   );
@@ -523,7 +524,7 @@ module solver #(
       cu2_q <= '0; cv2_q <= '0; pp_q <= '0; ya_q <= '0; yb_q <= '0;
       d2a_q <= '0; d2b_q <= '0; lim_q <= '0; da1_q <= '0; da2_q <= '0; nr_q <= '0;
       drun_q <= 1'b0; nrun_q <= 1'b0; dlvl_q <= '0; nlvl_q <= '0; use_q <= '0;
-      dv_start <= 1'b0; dv_hov <= 1'b0; dv_hi <= '0; dv_lo <= '0; dv_den <= '0; dv_qbits <= 7'd1; rq_bits <= 7'd1; rq <= '0; rq_fail <= 1'b0;
+      dv_start <= 1'b0; dv_hov <= 1'b0; dv_hi <= '0; dv_lo <= '0; dv_den <= '0; dv_qbits <= {{(DivBitsW - 1){1'b0}}, 1'b1}; rq_bits <= 7'd1; rq <= '0; rq_fail <= 1'b0;
       sq_start <= 1'b0; sq_x <= '0;
     end else begin
       done_o <= 1'b0;

@@ -25,19 +25,19 @@ module step_gate #(
   wire [InW+1:0] l1 = {1'b0, adx} + {1'b0, ady};
   assign pass_o = usable_i && (forget_i || !vld_q || l1 >= {1'b0, MinStep});
 
+  // The last point that fed the estimator: replaced by one that passes,
+  // forgotten at forget_i.
+  wire signed [InW-1:0] lx_d = pass_o ? x_i : lx_q;
+  wire signed [InW-1:0] ly_d = pass_o ? y_i : ly_q;
+  wire                  vld_d = pass_o || (vld_q && !forget_i);
+
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       lx_q <= {InW{1'b0}};
       ly_q <= {InW{1'b0}};
       vld_q <= 1'b0;
     end else if (en_i) begin
-      if (pass_o) begin
-        lx_q <= x_i;
-        ly_q <= y_i;
-        vld_q <= 1'b1;
-      end else if (forget_i) begin
-        vld_q <= 1'b0;
-      end
+      {lx_q, ly_q, vld_q} <= {lx_d, ly_d, vld_d};
     end
   end
 endmodule
