@@ -112,3 +112,96 @@ fn golden_vectors_are_consistent_and_verify() {
     assert_eq!(o.status.code(), Some(1));
     assert!(err(&o).contains(&format!("sample {sample}:")), "{}", err(&o));
 }
+
+/// A vector set damaged in any way a file can be fails `--verify`, with the
+/// file (and line) named: a deleted, emptied or edited factors.hex, a
+/// manifest whose sample count or checksum disagrees, an empty set.
+#[test]
+fn golden_verify_refuses_damaged_sets() {
+    let dir = tempfile::tempdir().unwrap();
+    let t = dir.path().join("t.csv");
+    let o = amrcomp(&[
+        "simulate",
+        "--paper-case",
+        "5",
+        "--speed-hz",
+        "2000",
+        "--duration-s",
+        "0.03",
+        "--out",
+        t.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", err(&o));
+    let good = dir.path().join("good");
+    assert!(amrcomp(&["golden", "--input", t.to_str().unwrap(), "--out", good.to_str().unwrap()]).status.success());
+    let case = |name: &str, damage: &dyn Fn(&Path)| -> Output {
+        let d = dir.path().join(name);
+        std::fs::create_dir_all(&d).unwrap();
+        for f in ["stimulus.hex", "expected.hex", "factors.hex", "manifest.json"] {
+            std::fs::copy(good.join(f), d.join(f)).unwrap();
+        }
+        damage(&d);
+        amrcomp(&["golden", "--verify", d.to_str().unwrap()])
+    };
+    let edit = |p: &Path, f: &dyn Fn(String) -> String| {
+        let s = std::fs::read_to_string(p).unwrap();
+        std::fs::write(p, f(s)).unwrap();
+    };
+    let o = case("intact", &|_| {});
+    assert!(o.status.success(), "{}", err(&o));
+
+    let o = case("deleted", &|d| std::fs::remove_file(d.join("factors.hex")).unwrap());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(err(&o).contains("factors.hex: cannot read"), "{}", err(&o));
+
+    let o = case("emptied", &|d| std::fs::write(d.join("factors.hex"), "").unwrap());
+    assert_eq!(o.status.code(), Some(1));
+    assert!(err(&o).contains("factors.hex: SHA-256") && err(&o).contains("factors.hex: 0 lines"), "{}", err(&o));
+
+    // One digit of the third factor set (an update's g1 field) changed.
+    let o = case("edited", &|d| {
+        edit(&d.join("factors.hex"), &|s| {
+            let mut lines: Vec<String> = s.lines().map(String::from).collect();
+            let l = &mut lines[2];
+            let c = if l.as_bytes()[20] == b'0' { "1" } else { "0" };
+            l.replace_range(20..21, c);
+            lines.join("\n") + "\n"
+        })
+    });
+    assert_eq!(o.status.code(), Some(1));
+    assert!(err(&o).contains("factors.hex line 3:"), "{}", err(&o));
+
+    // The manifest claims fewer samples than the files hold.
+    let o = case("samples", &|d| {
+        edit(&d.join("manifest.json"), &|s| s.replacen("\"samples\": 30000", "\"samples\": 100", 1))
+    });
+    assert_eq!(o.status.code(), Some(1));
+    assert!(err(&o).contains("30000 lines for 100 samples"), "{}", err(&o));
+
+    // expected.hex edited and its checksum in the manifest updated to match:
+    // the model comparison still finds the sample.
+    let o = case("resealed", &|d| {
+        let p = d.join("expected.hex");
+        let old = format!("{:x}", Sha256::digest(std::fs::read(&p).unwrap()));
+        edit(&p, &|s| {
+            let mut b = s.into_bytes();
+            let at = 20 * 1000 + 5; // line 1000 (0-based), digit 5
+            b[at] = if b[at] == b'0' { b'1' } else { b'0' };
+            String::from_utf8(b).unwrap()
+        });
+        let new = format!("{:x}", Sha256::digest(std::fs::read(&p).unwrap()));
+        edit(&d.join("manifest.json"), &|s| s.replace(&old, &new));
+    });
+    assert_eq!(o.status.code(), Some(1));
+    assert!(err(&o).contains("sample 1000:") && !err(&o).contains("SHA-256"), "{}", err(&o));
+
+    // An empty set verifies nothing.
+    let o = case("empty", &|d| {
+        for f in ["stimulus.hex", "expected.hex"] {
+            std::fs::write(d.join(f), "").unwrap();
+        }
+        edit(&d.join("manifest.json"), &|s| s.replacen("\"samples\": 30000", "\"samples\": 0", 1));
+    });
+    assert_eq!(o.status.code(), Some(2));
+    assert!(err(&o).contains("empty vector set"), "{}", err(&o));
+}

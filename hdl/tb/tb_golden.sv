@@ -1,6 +1,10 @@
 // tb_golden: self-checking testbench on the vectors of `amrcomp golden`.
-// +dir=VECTOR_DIR (stimulus.hex, expected.hex), +n=SAMPLES, optional
-// +gaps=1 for random input gaps and output back-pressure. Prints PASS <n>
+// +dir=VECTOR_DIR (stimulus.hex, expected.hex, factors.hex), +n=SAMPLES,
+// +nf=FACTOR_LINES, optional +gaps=1 for random input gaps and output
+// back-pressure. Every output word is compared with expected.hex; the
+// factor outputs are compared with factors.hex line k when the output of
+// that line's sample is taken (line 0, the reset value, at sample 0), and an
+// output carrying UPDATED must have its factors.hex line. Prints PASS <n>
 // or the first mismatches and a count; exits non-zero ($fatal) on any.
 // Widths come from the configuration's generated header amrcomp_cfg.vh.
 `default_nettype none
@@ -9,12 +13,16 @@ module tb_golden;
   localparam integer InW = 2 * AdcBits;
   localparam integer OutW = StatusW + AngleW + 2 * CompW;
   localparam integer MaxN = 4194304;
+  localparam integer FacW = 32 + 2 * OffsetW + 2 * GainW + 2 * TW + RW;  // docs/golden-vectors.md
+  localparam integer FacHexW = ((FacW + 3) / 4) * 4;  // a line's digits
+  localparam integer MaxF = 65536;
 
   reg clk = 1'b0;
   reg rst_n = 1'b0;
   reg [InW-1:0] stim [0:MaxN-1];
   reg [OutW-1:0] gold [0:MaxN-1];
-  integer n, i_in, i_out, errors, gaps, cycles;
+  reg [FacHexW-1:0] fac [0:MaxF-1];
+  integer n, nf, k, i_in, i_out, errors, gaps, cycles;
   reg [1023:0] dir;
 
   reg in_valid;
@@ -41,13 +49,20 @@ module tb_golden;
   initial begin
     if (!$value$plusargs("dir=%s", dir)) dir = ".";
     if (!$value$plusargs("n=%d", n)) n = 0;
+    if (!$value$plusargs("nf=%d", nf)) nf = 0;
     if (!$value$plusargs("gaps=%d", gaps)) gaps = 0;
+    if (nf <= 0 || nf > MaxF) begin
+      $display("FAIL: +nf=%0d out of range 1..%0d (factors.hex lines)", nf, MaxF);
+      $fatal(1);
+    end
     if (n <= 0 || n > MaxN) begin
       $display("FAIL: +n=%0d out of range 1..%0d", n, MaxN);
       $fatal(1);
     end
     $readmemh({dir, "/stimulus.hex"}, stim, 0, n - 1);
     $readmemh({dir, "/expected.hex"}, gold, 0, n - 1);
+    $readmemh({dir, "/factors.hex"}, fac, 0, nf - 1);
+    k = 0;
     i_in = 0;
     i_out = 0;
     errors = 0;
@@ -72,6 +87,18 @@ module tb_golden;
                      xa, ya, gold[i_out]);
           errors = errors + 1;
         end
+        if (k < nf && fac[k][FacW-1 -: 32] == i_out) begin
+          if ({o1, o2, g1, g2, t, t1, r} !== fac[k][FacW-33:0]) begin
+            if (errors < 10)
+              $display("MISMATCH factors.hex line %0d (sample %0d): got %h, expected %h", k + 1, i_out,
+                       {o1, o2, g1, g2, t, t1, r}, fac[k][FacW-33:0]);
+            errors = errors + 1;
+          end
+          k = k + 1;
+        end else if (st[StatusBitUpdated]) begin
+          if (errors < 10) $display("MISMATCH sample %0d: UPDATED without its factors.hex line", i_out);
+          errors = errors + 1;
+        end
         i_out = i_out + 1;
       end
       if (in_valid && in_ready) i_in = i_in + 1;
@@ -81,6 +108,10 @@ module tb_golden;
   always @(negedge clk) begin
     if (rst_n) begin
       if (i_out >= n) begin
+        if (k != nf) begin
+          $display("FAIL: factors.hex lines %0d.. (of %0d) never reached", k + 1, nf);
+          errors = errors + 1;
+        end
         if (errors == 0) begin
           $display("PASS %0d", n);
           $finish;
