@@ -195,7 +195,7 @@ mod corrupted {
     use proptest::prelude::*;
 
     proptest! {
-        #![proptest_config(ProptestConfig { cases: 24, failure_persistence: None, ..ProptestConfig::default() })]
+        #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
 
         /// One field of a valid trace replaced by junk: exit 2, and the
         /// message names the file, the line and the column.

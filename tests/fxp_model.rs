@@ -11,7 +11,7 @@ use amrcomp_model::{eval, status, SensorSpec};
 use proptest::prelude::*;
 
 fn cfg(cases: u32) -> ProptestConfig {
-    ProptestConfig { cases, failure_persistence: None, ..ProptestConfig::default() }
+    ProptestConfig { cases, ..ProptestConfig::default() }
 }
 
 /// Any valid configuration: every field drawn from its range, then

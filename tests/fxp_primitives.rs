@@ -22,7 +22,7 @@ macro_rules! round_vs_fixed {
 }
 
 fn cfg() -> ProptestConfig {
-    ProptestConfig { cases: 512, failure_persistence: None, ..ProptestConfig::default() }
+    ProptestConfig { cases: 512, ..ProptestConfig::default() }
 }
 
 proptest! {

@@ -19,7 +19,7 @@ fn rel_errors(f: (f64, f64, f64, f64), o1: f64, o2: f64, a1: f64, a2: f64) -> f6
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
 
     /// The paper's batch method on one uniformly sampled cycle recovers the
     /// offsets (relative to A1) and the amplitudes A1 = t·sqrt(mean R),

@@ -164,7 +164,7 @@ fn compare(name: &str, c: &Case) -> Result<(usize, u64), String> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 32, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
 
     #[test]
     fn rtl_matches_model_on_every_config(c in case()) {
