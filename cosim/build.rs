@@ -9,6 +9,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+#[path = "build/blocks.rs"]
+mod blocks;
+
 fn fail(msg: &str) -> ! {
     eprintln!("amrcomp-cosim: {msg}");
     std::process::exit(1);
@@ -35,6 +38,7 @@ fn main() {
     println!("cargo:rerun-if-changed={}", rtl.display());
     println!("cargo:rerun-if-changed={}", root.join("csrc").display());
     println!("cargo:rerun-if-changed={}", root.join("configs").display());
+    println!("cargo:rerun-if-changed={}", root.join("build").display());
     println!("cargo:rerun-if-env-changed=VERILATOR");
     let mut sources: Vec<PathBuf> = std::fs::read_dir(&rtl)
         .unwrap_or_else(|e| fail(&format!("{}: {e}", rtl.display())))
@@ -125,6 +129,8 @@ fn main() {
         names.push(name);
     }
     build.opt_level(2).compile("amrcomp_verilated");
+    let default_header = amrcomp_model::fxp::hdl::header(&amrcomp_model::fxp::PipelineConfig::default());
+    bindings.push_str(&blocks::build(&rtl, &root.join("csrc"), &out, &verilator, &vinc, &default_header));
     println!("cargo:rustc-link-lib=stdc++");
     println!("cargo:rustc-link-lib=pthread");
     let table: Vec<String> = names.iter().map(|n| format!("VT_{}", n.to_uppercase())).collect();

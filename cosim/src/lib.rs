@@ -47,6 +47,9 @@ struct Vtable {
     run_direct: unsafe extern "C" fn(*mut c_void, *const i64, u64) -> u64,
 }
 
+pub mod block;
+use block::BlockVt;
+
 include!(concat!(env!("OUT_DIR"), "/bindings.rs"));
 
 /// The configurations this crate was built for.

@@ -1,0 +1,172 @@
+//! Block-level builds: single RTL modules Verilated on their own, each with
+//! a generated extern "C" shim that sets and reads its ports by index, for
+//! the block tests of `tests/blocks.rs` (each module against its model
+//! twin). A variant's parameters are small constants (exhaustive tests) or
+//! the default configuration's widths, read from its generated header, so
+//! no width is typed twice.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::Path;
+use std::process::Command;
+
+use super::fail;
+
+/// A module built with one set of parameters.
+struct Variant {
+    name: &'static str,
+    module: &'static str,
+    params: Vec<(&'static str, i64)>,
+}
+
+/// The integer localparams of a generated header.
+fn header_params(text: &str) -> BTreeMap<String, i64> {
+    text.lines()
+        .filter_map(|l| {
+            let rest = l.trim().strip_prefix("localparam integer ")?;
+            let (name, v) = rest.split_once(" = ")?;
+            Some((name.to_string(), v.split(';').next()?.trim().parse().ok()?))
+        })
+        .collect()
+}
+
+fn variants(h: &BTreeMap<String, i64>) -> Vec<Variant> {
+    let p = |n: &str| *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n}")));
+    let v = |name, module, params: Vec<(&'static str, i64)>| Variant { name, module, params };
+    vec![
+        v("divider_small", "divider", vec![("DenW", 5), ("QuotW", 6)]),
+        v("divider_cfg", "divider", vec![("DenW", p("DivDenW")), ("QuotW", p("DivQW"))]),
+        v("isqrt_small", "isqrt", vec![("RootW", 5)]),
+        v("isqrt_cfg", "isqrt", vec![("RootW", p("SqrtW"))]),
+        v("rss_small", "round_sat_shr", vec![("InW", 8), ("Shift", 3), ("OutW", 5)]),
+        v("rss_point", "round_sat_shr", vec![("InW", p("CompW")), ("Shift", p("EstDrop")), ("OutW", p("PointW"))]),
+        v(
+            "rss_gain",
+            "round_sat_shr",
+            vec![("InW", 2 * p("FoldMulW")), ("Shift", p("GainShift")), ("OutW", p("CompW"))],
+        ),
+        v("gain_mul_small", "gain_mul", vec![("InW", 5), ("GainW", 4), ("Shift", 3), ("OutW", 4)]),
+        v(
+            "gain_mul_cfg",
+            "gain_mul",
+            vec![("InW", p("XcW")), ("GainW", p("GainW")), ("Shift", p("GainShift")), ("OutW", p("CompW"))],
+        ),
+        v(
+            "offset_sub_cfg",
+            "offset_sub",
+            vec![("InW", p("AdcBits")), ("OffsetW", p("OffsetW")), ("OffsetFrac", p("OffsetFrac")), ("OutW", p("XcW"))],
+        ),
+        v("sector_sel_small", "sector_sel", vec![("InW", 5)]),
+        v("sector_sel_cfg", "sector_sel", vec![("InW", p("CompW"))]),
+        v("coverage_cfg", "coverage", vec![("CountW", p("CountW"))]),
+    ]
+}
+
+/// The port names of `module` in `src`, in declaration order (ANSI port
+/// list; comments dropped; the last identifier of each comma item).
+fn ports(src: &str, module: &str) -> Vec<String> {
+    let text: String = src.lines().map(|l| l.split("//").next().unwrap_or("")).collect::<Vec<_>>().join("\n");
+    let start = text.find(&format!("module {module}")).unwrap_or_else(|| fail(&format!("no module {module}")));
+    let body = &text[start..];
+    // The port list: after the parameter list's ") (" up to the first ");".
+    let open = body.find(") (").unwrap_or_else(|| fail(&format!("{module}: no port list"))) + 3;
+    let close = open + body[open..].find(");").unwrap_or_else(|| fail(&format!("{module}: port list not closed")));
+    body[open..close]
+        .split(',')
+        .filter_map(|item| {
+            item.split(|c: char| !(c.is_alphanumeric() || c == '_')).rfind(|w| !w.is_empty()).map(String::from)
+        })
+        .collect()
+}
+
+/// Verilates and compiles every variant; returns the Rust bindings.
+pub fn build(rtl: &Path, csrc: &Path, out: &Path, verilator: &str, vinc: &Path, header: &str) -> String {
+    let h = header_params(header);
+    let mut bindings =
+        String::from("/// The block variants this crate was built with.\npub static BLOCKS: &[BlockVt] = &[\n");
+    let mut externs = String::new();
+    for v in variants(&h) {
+        let file = rtl.join(format!("{}.v", v.module));
+        let src = std::fs::read_to_string(&file).unwrap_or_else(|e| fail(&format!("{}: {e}", file.display())));
+        let names = ports(&src, v.module);
+        let dir = out.join("blocks").join(v.name);
+        if dir.exists() {
+            std::fs::remove_dir_all(&dir).unwrap_or_else(|e| fail(&format!("{}: {e}", dir.display())));
+        }
+        std::fs::create_dir_all(&dir).unwrap_or_else(|e| fail(&format!("{}: {e}", dir.display())));
+        let prefix = format!("Vblk_{}", v.name);
+        // A module's own submodules (gain_mul uses round_sat_shr): every file is given.
+        let mut cmd = Command::new(verilator);
+        cmd.args(["--cc", "-O3", "-Wno-fatal", "--top-module", v.module, "--prefix", &prefix, "--Mdir"]).arg(&dir);
+        for (k, val) in &v.params {
+            cmd.arg(format!("-G{k}={val}"));
+        }
+        for f in std::fs::read_dir(rtl).unwrap_or_else(|e| fail(&format!("{e}"))).filter_map(|e| e.ok()) {
+            let p = f.path();
+            if p.extension().is_some_and(|x| x == "v") && p.file_stem().is_some_and(|s| s != "amrcomp_top") {
+                cmd.arg(p);
+            }
+        }
+        let st = cmd.status().unwrap_or_else(|e| fail(&format!("running verilator: {e}")));
+        if !st.success() {
+            fail(&format!("verilator failed on block {}", v.name));
+        }
+        let mut shim = format!(
+            "#include <cstdint>\n#include \"verilated.h\"\n#include \"{prefix}.h\"\n#include \"block_ports.h\"\n\
+             struct S {{ VerilatedContext ctx; {prefix}* top; }};\nextern \"C\" {{\n\
+             void* blk_{n}_new() {{ S* s = new S; s->top = new {prefix}(&s->ctx, \"top\"); s->top->eval(); return s; }}\n\
+             void blk_{n}_free(void* p) {{ S* s = (S*)p; s->top->final(); delete s->top; delete s; }}\n\
+             void blk_{n}_eval(void* p) {{ ((S*)p)->top->eval(); }}\n",
+            n = v.name
+        );
+        let _ = writeln!(
+            shim,
+            "int blk_{}_set(void* p, int i, const uint32_t* w) {{\n  auto* t = ((S*)p)->top;\n  switch (i) {{",
+            v.name
+        );
+        for (i, name) in names.iter().enumerate() {
+            let _ = writeln!(shim, "    case {i}: put(t->{name}, w); return 0;");
+        }
+        let _ = writeln!(shim, "  }}\n  return -1;\n}}");
+        let _ = writeln!(
+            shim,
+            "int blk_{}_get(void* p, int i, uint32_t* w) {{\n  auto* t = ((S*)p)->top;\n  switch (i) {{",
+            v.name
+        );
+        for (i, name) in names.iter().enumerate() {
+            let _ = writeln!(shim, "    case {i}: take(t->{name}, w); return 0;");
+        }
+        let _ = writeln!(shim, "  }}\n  return -1;\n}}\n}}");
+        let shim_path = dir.join("shim.cpp");
+        std::fs::write(&shim_path, shim).unwrap_or_else(|e| fail(&format!("{}: {e}", shim_path.display())));
+        let mut cpps: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap_or_else(|e| fail(&format!("{e}")))
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "cpp"))
+            .collect();
+        cpps.sort();
+        let mut b = cc::Build::new();
+        b.cpp(true).std("c++17").warnings(false).opt_level(1).include(vinc).include(vinc.join("vltstd")).include(&dir);
+        b.include(csrc).flag_if_supported("-faligned-new").files(&cpps);
+        b.compile(&format!("amrcomp_blk_{}", v.name));
+        let _ = writeln!(
+            externs,
+            "extern \"C\" {{\n    fn blk_{n}_new() -> *mut c_void;\n    fn blk_{n}_free(s: *mut c_void);\n    \
+             fn blk_{n}_eval(s: *mut c_void);\n    fn blk_{n}_set(s: *mut c_void, i: c_int, w: *const u32) -> c_int;\n    \
+             fn blk_{n}_get(s: *mut c_void, i: c_int, w: *mut u32) -> c_int;\n}}",
+            n = v.name
+        );
+        let params: Vec<String> = v.params.iter().map(|(k, val)| format!("({k:?}, {val})")).collect();
+        let _ = writeln!(
+            bindings,
+            "    BlockVt {{ name: {n:?}, module: {m:?}, params: &[{p}], ports: &{ports:?}, new: blk_{n}_new, \
+             free: blk_{n}_free, eval: blk_{n}_eval, set: blk_{n}_set, get: blk_{n}_get }},",
+            n = v.name,
+            m = v.module,
+            p = params.join(", "),
+            ports = names
+        );
+    }
+    bindings.push_str("];\n");
+    externs + &bindings
+}

@@ -1,0 +1,277 @@
+//! Block-level tests: each RTL module Verilated on its own
+//! (`amrcomp_cosim::block`) against its model twin, exhaustively at small
+//! widths and at random (proptest, plus directed corners) at the default
+//! configuration's widths. A mismatch names the block, the inputs and
+//! both results.
+
+use amrcomp_cosim::block::Block;
+use amrcomp_model::fxp::arith::round_sat_shr;
+use amrcomp_model::fxp::compensate::{gain_mul, offset_sub};
+use amrcomp_model::fxp::divider::{div_u, DivOut};
+use amrcomp_model::fxp::sqrt::isqrt;
+use amrcomp_model::fxp::PipelineConfig;
+use amrcomp_model::online::sector::{sector, Coverage};
+use proptest::prelude::*;
+
+fn clog2(n: i64) -> u32 {
+    64 - ((n - 1) as u64).leading_zeros()
+}
+
+/// One division on the RTL divider: the numerator split at `qbits` as the
+/// solver's `dsplit` does; returns the result and the clocks from the
+/// start edge to the one after which done_o is high.
+fn divide(b: &mut Block, num: u128, den: u128, qbits: u32) -> (DivOut, u32) {
+    let (dw, qw) = (b.param("DenW") as u32, b.param("QuotW") as u32);
+    let hi = num >> qbits;
+    let lo = (num & ((1u128 << qbits) - 1)) << (qw - qbits);
+    b.set("start_i", 1, 1);
+    b.set("ovf_i", i128::from(hi >> dw != 0), 1);
+    b.set("hi_i", hi as i128, dw);
+    b.set("lo_i", lo as i128, qw);
+    b.set("den_i", den as i128, dw);
+    b.set("qbits_i", i128::from(qbits), clog2(i64::from(qw) + 1));
+    b.clock();
+    b.set("start_i", 0, 1);
+    let mut clocks = 1;
+    while b.get("done_o") == 0 {
+        assert!(clocks <= qw + 2, "{}: no done_o after {clocks} clocks", "divider");
+        b.clock();
+        clocks += 1;
+    }
+    let out = DivOut { q: b.get("q_o"), overflow: b.get("overflow_o") == 1, by_zero: b.get("by_zero_o") == 1 };
+    (out, clocks)
+}
+
+fn check_divide(b: &mut Block, num: u128, den: u128, qbits: u32) {
+    let want = div_u(num, den, qbits);
+    let (got, clocks) = divide(b, num, den, qbits);
+    assert_eq!(got, want, "divider: {num} / {den} in {qbits} bits");
+    // A failure is known at the start edge; a division takes qbits steps more.
+    let latency = if want.failed() { 1 } else { qbits + 1 };
+    assert_eq!(clocks, latency, "divider: latency of {num} / {den} in {qbits} bits");
+}
+
+#[test]
+fn divider_small_exhaustive() {
+    let mut b = Block::new("divider_small");
+    b.reset();
+    let (dw, qw) = (b.param("DenW") as u32, b.param("QuotW") as u32);
+    for qbits in 1..=qw {
+        for den in 0..1u128 << dw {
+            // Every numerator whose high part fits, and the first ones past it.
+            for num in 0..1u128 << (dw + qbits + 1) {
+                check_divide(&mut b, num, den, qbits);
+            }
+        }
+    }
+}
+
+#[test]
+fn divider_configured_corners() {
+    let mut b = Block::new("divider_cfg");
+    b.reset();
+    let (dw, qw) = (b.param("DenW") as u32, b.param("QuotW") as u32);
+    let dmax = (1u128 << dw) - 1;
+    for qbits in [1, 2, qw / 2, qw - 1, qw] {
+        let top = 1u128 << qbits;
+        for den in [1, 2, 3, 12_345, dmax - 1, dmax] {
+            for num in [0, 1, den - 1, den, 7 * den, den * (top - 1), den * top - 1, den * top, den * top + 1] {
+                check_divide(&mut b, num, den, qbits);
+            }
+            // The high part reaching 2^DenW: an overflow whatever den.
+            check_divide(&mut b, (1u128 << (dw + qbits)) + 5, den, qbits);
+        }
+        check_divide(&mut b, 0, 0, qbits);
+        check_divide(&mut b, 12_345, 0, qbits);
+    }
+}
+
+#[test]
+fn isqrt_small_exhaustive() {
+    let mut b = Block::new("isqrt_small");
+    b.reset();
+    let rw = b.param("RootW") as u32;
+    for x in 0..1u128 << (2 * rw) {
+        check_isqrt(&mut b, x, rw);
+    }
+}
+
+fn check_isqrt(b: &mut Block, x: u128, rw: u32) {
+    b.set("start_i", 1, 1);
+    b.set("x_i", x as i128, 2 * rw);
+    b.clock();
+    b.set("start_i", 0, 1);
+    let mut clocks = 1;
+    while b.get("done_o") == 0 {
+        assert!(clocks <= rw + 2, "isqrt: no done_o after {clocks} clocks");
+        b.clock();
+        clocks += 1;
+    }
+    assert_eq!(b.get("root_o"), isqrt(x, rw), "isqrt({x}) in {rw} bits");
+    assert_eq!(clocks, rw + 1, "isqrt: latency");
+}
+
+fn check_rss(b: &mut Block, x: i128) {
+    let (iw, s, ow) = (b.param("InW") as u32, b.param("Shift") as u32, b.param("OutW") as u32);
+    b.set("x_i", x, iw);
+    b.eval();
+    assert_eq!(b.get_signed("y_o", ow), round_sat_shr(x, s, ow), "{}: x = {x}", "round_sat_shr");
+}
+
+#[test]
+fn round_sat_shr_small_exhaustive() {
+    let mut b = Block::new("rss_small");
+    let iw = b.param("InW") as u32;
+    for x in -(1i128 << (iw - 1))..1i128 << (iw - 1) {
+        check_rss(&mut b, x);
+    }
+}
+
+#[test]
+fn gain_mul_small_exhaustive() {
+    let mut b = Block::new("gain_mul_small");
+    let (iw, gw, s, ow) =
+        (b.param("InW") as u32, b.param("GainW") as u32, b.param("Shift") as u32, b.param("OutW") as u32);
+    for xc in -(1i128 << (iw - 1))..1i128 << (iw - 1) {
+        for g in 0..1i128 << gw {
+            b.set("xc_i", xc, iw);
+            b.set("g_i", g, gw);
+            b.eval();
+            // The model's gain_mul: the full product, rounded, then saturated.
+            assert_eq!(b.get_signed("xca_o", ow), round_sat_shr(xc * g, s, ow), "gain_mul: {xc} * {g}");
+        }
+    }
+}
+
+#[test]
+fn sector_sel_small_exhaustive() {
+    let mut b = Block::new("sector_sel_small");
+    let w = b.param("InW") as u32;
+    let r = -(1i64 << (w - 1))..1i64 << (w - 1);
+    for x in r.clone() {
+        for y in r.clone() {
+            b.set("x_i", i128::from(x), w);
+            b.set("y_i", i128::from(y), w);
+            b.eval();
+            assert_eq!(b.get("s_o"), u128::from(sector(x, y)), "sector_sel({x}, {y})");
+        }
+    }
+}
+
+/// A signed value of `bits` bits, any.
+fn signed(bits: u32) -> impl Strategy<Value = i128> {
+    -(1i128 << (bits - 1))..(1i128 << (bits - 1))
+}
+
+fn cfg() -> PipelineConfig {
+    PipelineConfig::default()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn divider_configured_random(qsel in 0.0f64..1.0, den in any::<u128>(), q in any::<u128>(), r in any::<u128>(), raw in any::<u128>(), in_range: bool) {
+        let mut b = Block::new("divider_cfg");
+        b.reset();
+        let (dw, qw) = (b.param("DenW") as u32, b.param("QuotW") as u32);
+        let qbits = 1 + (qsel * f64::from(qw - 1)).round() as u32;
+        let den = den >> (128 - dw);
+        // Half the cases a quotient that fits (num = q*den + r), half any numerator.
+        let num = if in_range && den > 0 {
+            (q >> (128 - qbits)) * den + (r % den)
+        } else {
+            raw >> (128 - (dw + qbits + 1))
+        };
+        check_divide(&mut b, num, den, qbits);
+        // Back to back: the next start on the clock after done.
+        check_divide(&mut b, num / 3, den | 1, qbits);
+    }
+
+    #[test]
+    fn isqrt_configured_random(x in any::<u128>()) {
+        let mut b = Block::new("isqrt_cfg");
+        b.reset();
+        let rw = b.param("RootW") as u32;
+        check_isqrt(&mut b, x >> (128 - 2 * rw), rw);
+        let r = isqrt(x >> (128 - 2 * rw), rw);
+        // A perfect square and the value just below it.
+        check_isqrt(&mut b, r * r, rw);
+        if r > 0 {
+            check_isqrt(&mut b, r * r - 1, rw);
+        }
+    }
+
+    #[test]
+    fn round_sat_shr_configured_random(x in any::<i128>(), which: bool) {
+        let mut b = Block::new(if which { "rss_point" } else { "rss_gain" });
+        let iw = b.param("InW") as u32;
+        check_rss(&mut b, x >> (128 - iw));
+    }
+
+    #[test]
+    fn gain_mul_configured_random(xc in any::<i128>(), g in any::<u128>()) {
+        let c = cfg();
+        let f = c.formats();
+        let mut b = Block::new("gain_mul_cfg");
+        let (iw, gw, s) = (b.param("InW") as u32, b.param("GainW") as u32, b.param("Shift") as u32);
+        let (xc, g) = (xc >> (128 - iw), g >> (128 - gw));
+        b.set("xc_i", xc, iw);
+        b.set("g_i", g as i128, gw);
+        b.eval();
+        prop_assert_eq!(b.get_signed("xca_o", f.comp) as i64, gain_mul(xc as i64, g as u64, s, &f));
+    }
+
+    #[test]
+    fn offset_sub_configured_random(x in signed(16), o in any::<i128>()) {
+        let c = cfg();
+        let mut b = Block::new("offset_sub_cfg");
+        let (iw, ow, of, yw) = (b.param("InW") as u32, b.param("OffsetW") as u32, b.param("OffsetFrac") as u32, b.param("OutW") as u32);
+        prop_assume!(iw == c.adc_bits);
+        let o = o >> (128 - ow);
+        b.set("x_i", x, iw);
+        b.set("o_i", o, ow);
+        b.eval();
+        prop_assert_eq!(b.get_signed("xc_o", yw) as i64, offset_sub(x as i64, o as i64, of));
+    }
+
+    #[test]
+    fn sector_sel_configured_random(x in any::<i128>(), y in any::<i128>()) {
+        let mut b = Block::new("sector_sel_cfg");
+        let w = b.param("InW") as u32;
+        let (x, y) = (x >> (128 - w), y >> (128 - w));
+        b.set("x_i", x, w);
+        b.set("y_i", y, w);
+        b.eval();
+        prop_assert_eq!(b.get("s_o"), u128::from(sector(x as i64, y as i64)));
+    }
+
+    /// Coverage over a window's worth of samples: mostly neighbouring
+    /// sectors forward and back, some stays, some two-sector jumps, window
+    /// restarts, unusable samples and clocks without a sample.
+    #[test]
+    fn coverage_follows_the_model(steps in prop::collection::vec((0u8..20, 0u8..40, 0u8..10, 0u8..10), 1..2000)) {
+        let mut b = Block::new("coverage_cfg");
+        b.reset();
+        let mut m = Coverage::default();
+        let mut s = 0u8;
+        for (i, &(mv, rs, vis, en)) in steps.iter().enumerate() {
+            s = (s + match mv { 0..=9 => 1, 10..=13 => 3, 14..=17 => 0, _ => 2 }) % 4;
+            let (en, restart, visit) = (en != 0, rs == 0, vis != 0);
+            b.set("en_i", i128::from(en), 1);
+            b.set("restart_i", i128::from(restart), 1);
+            b.set("visit_i", i128::from(visit), 1);
+            b.set("s_i", i128::from(s), 2);
+            b.clock();
+            if en {
+                if restart {
+                    m.restart();
+                }
+                if visit {
+                    m.visit(s);
+                }
+            }
+            prop_assert_eq!(b.get("full_cycle_o") == 1, m.full_cycle(), "step {}", i);
+        }
+    }
+}
