@@ -1,8 +1,9 @@
 //! Co-simulation of the amrcomp RTL (`hdl/rtl/`) under Verilator, driven
 //! from Rust, for the bit-for-bit comparison with the fixed-point model.
 //!
-//! `build.rs` Verilates the RTL once per configuration in `configs/`
-//! (default, narrow, wide) and links a small C++ shim; [`Hdl`] wraps one
+//! `build.rs` Verilates the RTL once per configuration in `configs/` and
+//! links a small C++ shim, and single modules for the block tests
+//! ([`block`]); [`Hdl`] wraps one
 //! instance, which owns its own `VerilatedContext`, so instances can run in
 //! parallel threads. Set `AMRCOMP_VCD=DIR` to dump a VCD of every instance
 //! into `DIR/<config>-<n>.vcd`.

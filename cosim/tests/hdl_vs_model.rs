@@ -103,7 +103,8 @@ fn case() -> impl Strategy<Value = Case> {
 
 /// Drives the HDL with back-pressure (pattern from `gaps` and the seed) and
 /// a reset after sample `reset_at`; the model restarts at the same sample.
-fn compare(name: &str, c: &Case) -> Result<(usize, u64), String> {
+/// Returns the outputs compared, the model's acquisitions and factor updates.
+fn compare(name: &str, c: &Case) -> Result<(usize, u64, u64), String> {
     let mut hdl = Hdl::new(name).ok_or("unknown config")?;
     let cfg = hdl.config().clone();
     let input = codes(&cfg, c);
@@ -160,7 +161,7 @@ fn compare(name: &str, c: &Case) -> Result<(usize, u64), String> {
     {
         return Err(format!("{name}: final factors differ: rtl {hf:?} model {mf:?}"));
     }
-    Ok((got, model.acquisitions()))
+    Ok((got, model.acquisitions(), model.updates()))
 }
 
 proptest! {
@@ -197,17 +198,26 @@ fn reacquisition_after_a_step_matches() {
         hold: 0.1,
     };
     for name in configs() {
-        let (n, acq) = compare(name, &c).unwrap_or_else(|e| panic!("{e}"));
+        let (n, acq, _) = compare(name, &c).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(n, c.len);
-        assert_eq!(acq, 2, "{name}: the step should start one re-acquisition");
+        // The range-end configurations are there for bit-exactness only:
+        // their tolerances (e.g. ends_high's reacquire_tol_log2 = 16) are
+        // not tuned for behaviour, so their acquisition count is the
+        // model's, whatever it is.
+        if !name.starts_with("ends_") {
+            assert_eq!(acq, 2, "{name}: the step should start one re-acquisition");
+        }
     }
 }
 
 #[test]
-fn all_six_configs_are_built() {
+fn all_configs_are_built() {
     let mut c = configs();
     c.sort();
-    assert_eq!(c, ["default", "narrow", "parallel", "pipelined", "tight", "wide"]);
+    assert_eq!(
+        c,
+        ["default", "ends_high", "ends_low", "ends_pipe", "narrow", "parallel", "pipelined", "tight", "wide"]
+    );
 }
 
 /// The schedule of every configuration, with the input always valid and
@@ -273,7 +283,7 @@ fn solver_fits_the_shortest_tick() {
         reset_at: None,
         hold: 0.1,
     };
-    let (n, acq) = compare("tight", &c).unwrap_or_else(|e| panic!("{e}"));
+    let (n, acq, _) = compare("tight", &c).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!((n, acq), (c.len, 2));
 }
 
@@ -299,7 +309,37 @@ fn stand_still_stops_the_ramps() {
         hold: 0.45,
     };
     for name in configs() {
-        let (n, _) = compare(name, &c).unwrap_or_else(|e| panic!("{e}"));
+        let (n, _, _) = compare(name, &c).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(n, c.len);
+    }
+}
+
+/// The low range end (64-sample windows of one tick, 8-bit codes, no
+/// fractions, four CORDIC iterations, one anchor slot) only sees a full
+/// cycle in a window above fs/64: at 50 samples a cycle it acquires and
+/// updates, and the RTL follows bit for bit (not vacuous: the model must
+/// have acquired).
+#[test]
+fn low_range_end_at_high_speed_matches() {
+    for (speed, gaps) in [(20_000.0, 0), (30_000.0, 3)] {
+        let c = Case {
+            o1: 1.5e-3,
+            o2: -2.5e-3,
+            a1: 0.066,
+            ratio: 0.9,
+            noise: 0.0,
+            seed: 11,
+            speed,
+            start: 10.0,
+            drift: 0.0,
+            step: false,
+            len: 30_000,
+            gaps,
+            reset_at: Some(17_000),
+            hold: 0.1,
+        };
+        let (n, _, updates) = compare("ends_low", &c).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(n, c.len);
+        assert!(updates >= 10, "ends_low at {speed} Hz: {updates} factor updates, the solver was hardly compared");
     }
 }

@@ -113,15 +113,26 @@ module accumulate_fold #(
   function automatic signed [MulW-1:0] ext(input signed [DiffW-1:0] x);
     ext = {{(MulW - DiffW){x[DiffW-1]}}, x};
   endfunction
+  // x = hi * 2^LowW + lo, lo unsigned: both taken from x sign-extended to
+  // SplitW bits, so that the selects stay in range whether x is wider than
+  // LowW (the default) or narrower (a wide multiplier at narrow points).
+  localparam integer SplitW = ((SqW > LowW) ? SqW : LowW) + MulW;
+  function automatic [SplitW-1:0] sext(input signed [SqW-1:0] x);
+    sext = {{(SplitW - SqW){x[SqW-1]}}, x};
+  endfunction
   function automatic signed [MulW-1:0] hi(input signed [SqW-1:0] x);
-    reg [SqW+MulW-1:0] h;
+    reg [SplitW-1:0] h;
     begin
-      h = {{MulW{x[SqW-1]}}, x};
+      h = sext(x);
       hi = h[LowW+MulW-1:LowW];
     end
   endfunction
   function automatic signed [MulW-1:0] lo(input signed [SqW-1:0] x);
-    lo = {1'b0, x[LowW-1:0]};
+    reg [SplitW-1:0] h;
+    begin
+      h = sext(x);
+      lo = {1'b0, h[LowW-1:0]};
+    end
   endfunction
   wire signed [SqW-1:0] pd_w = {{(SqW - PairProdW){pd[PairProdW-1]}}, pd}, ps_w = {{(SqW - PairProdW){ps[PairProdW-1]}}, ps};
   always @(*) begin
