@@ -11,11 +11,15 @@
 #include HDR(AMRCOMP_TOP)
 #define CAT2(a, b) a##b
 #define CAT(a, b) CAT2(a, b)
+#define ROOTHDR(x) STR(CAT(x, ___024root).h)
+#include ROOTHDR(AMRCOMP_TOP)
 #define FN(name) CAT(CAT(amrcomp_, AMRCOMP_CFG), CAT(_, name))
 
 struct AmrOut {
   uint8_t in_ready;
   uint8_t out_fire;
+  uint8_t sol_start;  // the solver's start_i and done_o in this clock (before the edge)
+  uint8_t sol_done;
   uint16_t status;
   uint64_t theta;
   uint64_t xca;
@@ -92,6 +96,8 @@ void FN(cycle)(Inst* s, int in_valid, int64_t x, int64_t y, int out_ready, AmrOu
   o->theta = s->top->out_theta_o;
   o->xca = s->top->out_xca_o;
   o->yca = s->top->out_yca_o;
+  o->sol_start = s->top->rootp->amrcomp_top__DOT__handover;
+  o->sol_done = s->top->rootp->amrcomp_top__DOT__sol_done;
   tick_half(s, 1);
 }
 

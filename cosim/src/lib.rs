@@ -18,6 +18,8 @@ use amrcomp_model::fxp::{Formats, FxFactors, FxOutput, PipelineConfig};
 struct RawOut {
     in_ready: u8,
     out_fire: u8,
+    sol_start: u8,
+    sol_done: u8,
     status: u16,
     theta: u64,
     xca: u64,
@@ -73,6 +75,10 @@ pub struct Cycle {
     pub consumed: bool,
     /// An output was taken (out_valid and out_ready at the edge).
     pub output: Option<FxOutput>,
+    /// The solver's start_i was high in this clock (it starts at the edge).
+    pub solver_start: bool,
+    /// The solver's done_o was high in this clock.
+    pub solver_done: bool,
 }
 
 static SERIAL: AtomicUsize = AtomicUsize::new(0);
@@ -153,6 +159,8 @@ impl Hdl {
                 yc: 0,
                 status: o.status,
             }),
+            solver_start: o.sol_start != 0,
+            solver_done: o.sol_done != 0,
         }
     }
 

@@ -343,3 +343,57 @@ fn low_range_end_at_high_speed_matches() {
         assert!(updates >= 10, "ends_low at {speed} Hz: {updates} factor updates, the solver was hardly compared");
     }
 }
+
+/// The solver's clock count, measured on the RTL: from the clock its start
+/// is high to the clock its done is high, every solve takes at most
+/// `PipelineConfig::solver_cycles()` clocks, and over a run with an
+/// acquisition, a step and tracking with the drift loop the longest one
+/// takes exactly that many (the formula is the RTL's, not a bound on it).
+#[test]
+fn solver_clock_count_is_the_formula() {
+    let c = Case {
+        o1: 1.5e-3,
+        o2: -2.5e-3,
+        a1: 0.066,
+        ratio: 0.9,
+        noise: 10e-6,
+        seed: 5,
+        speed: 1700.0,
+        start: 33.0,
+        drift: 2e-4,
+        step: true,
+        len: 60_000,
+        gaps: 0,
+        reset_at: None,
+        hold: 0.1,
+    };
+    for name in ["default", "parallel", "narrow", "wide", "ends_high"] {
+        let mut hdl = Hdl::new(name).expect("built");
+        let cfg = hdl.config().clone();
+        let input = codes(&cfg, &c);
+        let want = cfg.solver_cycles();
+        let (mut sent, mut clock, mut started) = (0usize, 0u64, None);
+        let mut took = Vec::new();
+        while sent < input.len() {
+            let (x, y) = input[sent];
+            let cy = hdl.cycle(true, x, y, true);
+            if cy.solver_done {
+                took.push(clock - started.take().expect("done without a start"));
+            }
+            if cy.solver_start {
+                assert!(started.is_none(), "{name}: a start while the solver is busy");
+                started = Some(clock);
+            }
+            sent += usize::from(cy.consumed);
+            clock += 1;
+        }
+        assert!(took.len() >= 8, "{name}: {} solves", took.len());
+        let longest = *took.iter().max().unwrap();
+        assert_eq!(
+            longest,
+            want,
+            "{name}: the longest of {} solves took {longest} clocks, solver_cycles() says {want}",
+            took.len()
+        );
+    }
+}

@@ -81,11 +81,15 @@ module amrcomp_top (
   endfunction
 
   // Control.
-  wire covered, handover, swap, restart, clear, tick, hold;
+  wire covered, swap, restart, clear, tick, hold;
+  // The solver's start and done, readable by the co-simulation (which
+  // measures the solver's clock count against solver_cycles()).
+  wire handover /*verilator public_flat_rd*/;
   wire [8:0] win_ticks;
   wire [1:0] gear;
   wire [StatusW-1:0] seq_status;
-  wire sol_done, sol_update, sol_reject, sol_nocov, sol_conv;
+  wire sol_done /*verilator public_flat_rd*/;
+  wire sol_update, sol_reject, sol_nocov, sol_conv;
   wire [1:0] sol_next;
   sequencer #(.CountW(CountW), .WindowLen(WindowLen), .MaxWindowTicks(MaxWindowTicks), .StatusW(StatusW), .Coarse(Coarse[0]),
               .BitConverged(StatusBitConverged), .BitUpdated(StatusBitUpdated), .BitHold(StatusBitHold),
