@@ -17,6 +17,9 @@ struct Variant {
     name: &'static str,
     module: &'static str,
     params: Vec<(&'static str, i64)>,
+    /// Parameters that are not integers (the CORDIC's atan table), as
+    /// Verilog literals.
+    literals: Vec<(&'static str, String)>,
 }
 
 /// The integer localparams of a generated header.
@@ -32,7 +35,7 @@ fn header_params(text: &str) -> BTreeMap<String, i64> {
 
 fn variants(h: &BTreeMap<String, i64>) -> Vec<Variant> {
     let p = |n: &str| *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n}")));
-    let v = |name, module, params: Vec<(&'static str, i64)>| Variant { name, module, params };
+    let v = |name, module, params: Vec<(&'static str, i64)>| Variant { name, module, params, literals: vec![] };
     vec![
         v("divider_small", "divider", vec![("DenW", 5), ("QuotW", 6)]),
         v("divider_cfg", "divider", vec![("DenW", p("DivDenW")), ("QuotW", p("DivQW"))]),
@@ -59,7 +62,40 @@ fn variants(h: &BTreeMap<String, i64>) -> Vec<Variant> {
         v("sector_sel_small", "sector_sel", vec![("InW", 5)]),
         v("sector_sel_cfg", "sector_sel", vec![("InW", p("CompW"))]),
         v("coverage_cfg", "coverage", vec![("CountW", p("CountW"))]),
+        cordic(h, "cordic_comb", 0, 1, p("CordicIter")),
+        cordic(h, "cordic_fold", 1, 1, p("CordicPerClock")),
+        cordic(h, "cordic_fold3", 1, 1, 3),
+        cordic(h, "cordic_pipe", 0, 5, (p("CordicIter") + 4) / 5),
     ]
+}
+
+/// The default configuration's CORDIC in one schedule: its atan table from
+/// the model (`fxp::cordic::CordicTable`), packed as the top packs it.
+fn cordic(h: &BTreeMap<String, i64>, name: &'static str, folded: i64, stages: i64, per_clock: i64) -> Variant {
+    let p = |n: &str| *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n}")));
+    let (iter, angle, guard, zw) = (p("CordicIter"), p("AngleW"), p("CordicGuard"), p("CordicZW"));
+    let t = amrcomp_model::fxp::cordic::CordicTable::new(iter as u32, angle as u32, guard as u32);
+    // Entry i at bits [i*ZW +: ZW]: binary digits, most significant first.
+    let mut bits = String::new();
+    for a in t.atan.iter().rev() {
+        let _ = write!(bits, "{:0w$b}", *a as u64 & ((1u64 << zw) - 1), w = zw as usize);
+    }
+    Variant {
+        name,
+        module: "cordic",
+        params: vec![
+            ("InW", p("CompW")),
+            ("XyW", p("CordicW")),
+            ("ZW", zw),
+            ("AngleW", angle),
+            ("Guard", guard),
+            ("Iter", iter),
+            ("Folded", folded),
+            ("PerClock", per_clock),
+            ("Stages", stages),
+        ],
+        literals: vec![("Atan", format!("{}'b{bits}", iter * zw))],
+    }
 }
 
 /// The port names of `module` in `src`, in declaration order (ANSI port
@@ -99,6 +135,9 @@ pub fn build(rtl: &Path, csrc: &Path, out: &Path, verilator: &str, vinc: &Path, 
         let mut cmd = Command::new(verilator);
         cmd.args(["--cc", "-O3", "-Wno-fatal", "--top-module", v.module, "--prefix", &prefix, "--Mdir"]).arg(&dir);
         for (k, val) in &v.params {
+            cmd.arg(format!("-G{k}={val}"));
+        }
+        for (k, val) in &v.literals {
             cmd.arg(format!("-G{k}={val}"));
         }
         for f in std::fs::read_dir(rtl).unwrap_or_else(|e| fail(&format!("{e}"))).filter_map(|e| e.ok()) {

@@ -275,3 +275,123 @@ proptest! {
         }
     }
 }
+
+/// The CORDIC's inputs: corners (origin, the axes, full scale, the
+/// half-turn branch at x < 0) and random pairs of CompW bits.
+fn cordic_inputs(w: u32, n: usize, seed: u64) -> Vec<(i64, i64)> {
+    let m = (1i64 << (w - 1)) - 1;
+    let mut v = vec![(0, 0), (1, 0), (-1, 0), (0, 1), (0, -1), (m, 0), (-m - 1, 0), (0, m), (0, -m - 1)];
+    v.extend([(m, m), (-m - 1, -m - 1), (m, -m - 1), (-m - 1, m), (-1, -1), (-1, 1), (3, -2)]);
+    let mut s = seed | 1;
+    for _ in 0..n {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        let x = ((s as i64) << 1 >> (64 - w)) >> 1;
+        let y = ((s.rotate_left(29) as i64) >> (64 - w)) >> 1 << 1;
+        v.push((x, y));
+    }
+    v
+}
+
+fn cordic_table(b: &Block) -> amrcomp_model::fxp::cordic::CordicTable {
+    amrcomp_model::fxp::cordic::CordicTable::new(
+        b.param("Iter") as u32,
+        b.param("AngleW") as u32,
+        b.param("Guard") as u32,
+    )
+}
+
+/// All iterations combinational: theta in the clock of its inputs.
+#[test]
+fn cordic_combinational_matches_the_model() {
+    let mut b = Block::new("cordic_comb");
+    let (w, t) = (b.param("InW") as u32, cordic_table(&b));
+    b.reset();
+    b.set("en_i", 1, 1);
+    b.set("start_i", 1, 1);
+    for (x, y) in cordic_inputs(w, 20_000, 1) {
+        b.set("x_i", i128::from(x), w);
+        b.set("y_i", i128::from(y), w);
+        b.eval();
+        assert_eq!(b.get("done_o"), 1);
+        assert_eq!(b.get("theta_o"), u128::from(t.vector(x, y)), "cordic_comb({x}, {y})");
+    }
+}
+
+/// Folded: one start, then PerClock iterations a clock; done_o (and theta)
+/// in the clock of the last ones, ceil(Iter / PerClock) clocks on.
+#[test]
+fn cordic_folded_matches_the_model() {
+    for name in ["cordic_fold", "cordic_fold3"] {
+        let mut b = Block::new(name);
+        let (w, t) = (b.param("InW") as u32, cordic_table(&b));
+        let clocks = (b.param("Iter") + b.param("PerClock") - 1) / b.param("PerClock");
+        b.reset();
+        b.set("en_i", 1, 1);
+        for (x, y) in cordic_inputs(w, 3_000, 2) {
+            b.set("x_i", i128::from(x), w);
+            b.set("y_i", i128::from(y), w);
+            b.set("start_i", 1, 1);
+            b.clock();
+            b.set("start_i", 0, 1);
+            // The inputs change after the start edge: the folded CORDIC holds its own.
+            b.set("x_i", 0, w);
+            b.set("y_i", 0, w);
+            let mut n = 1;
+            loop {
+                b.eval();
+                if b.get("done_o") == 1 {
+                    break;
+                }
+                assert!(n <= clocks, "{name}: no done_o after {n} clocks");
+                b.clock();
+                n += 1;
+            }
+            assert_eq!(n, clocks, "{name}: clocks to done");
+            assert_eq!(b.get("theta_o"), u128::from(t.vector(x, y)), "{name}({x}, {y})");
+            b.clock();
+        }
+    }
+}
+
+/// Pipelined: a sample enters every clock the stages advance; its theta
+/// leaves Stages - 1 advancing edges later, in order, whatever clocks the
+/// stages hold (en_i low) in between.
+#[test]
+fn cordic_pipelined_matches_the_model() {
+    let mut b = Block::new("cordic_pipe");
+    let (w, t) = (b.param("InW") as u32, cordic_table(&b));
+    let stages = b.param("Stages") as usize;
+    b.reset();
+    let inputs = cordic_inputs(w, 20_000, 3);
+    let (mut sent, mut got) = (0usize, 0usize);
+    let mut rng = 12_345u64;
+    let mut clocks = 0;
+    while got < inputs.len() {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        let adv = rng % 4 != 0;
+        let (x, y) = inputs.get(sent).copied().unwrap_or((0, 0));
+        b.set("en_i", i128::from(adv), 1);
+        b.set("start_i", i128::from(adv && sent < inputs.len()), 1);
+        b.set("x_i", i128::from(x), w);
+        b.set("y_i", i128::from(y), w);
+        b.eval();
+        if adv && b.get("done_o") == 1 {
+            let (ex, ey) = inputs[got];
+            assert_eq!(b.get("theta_o"), u128::from(t.vector(ex, ey)), "cordic_pipe sample {got} ({ex}, {ey})");
+            if sent < inputs.len() {
+                assert_eq!(sent - got, stages - 1, "cordic_pipe: samples in flight at clock {clocks}, sample {got}");
+            }
+            got += 1;
+        }
+        if adv && sent < inputs.len() {
+            sent += 1;
+        }
+        b.clock();
+        clocks += 1;
+        assert!(clocks < 4 * inputs.len() + 100, "cordic_pipe: stalled at {got}");
+    }
+}
