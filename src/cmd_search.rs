@@ -161,9 +161,9 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
         let codes: Vec<(i64, i64)> =
             sim.trace.vout1.iter().zip(&sim.trace.vout2).map(|(&x, &y)| (adc.code(x), adc.code(y))).collect();
         let vectors = a.out.join("vectors");
-        crate::cmd_golden::write_vectors(&codes, &found.config, &vectors)?;
+        let updates = crate::cmd_golden::write_vectors(&codes, &found.config, &vectors)?;
         eprintln!("search: co-simulating {} samples of {COSIM_TRACE} under Verilator", codes.len());
-        let n = tb_run::check(&found.config, &vectors, codes.len(), &a.cache)
+        let n = tb_run::check(&found.config, &vectors, codes.len(), updates + 1, &a.cache)
             .with_context(|| format!("co-simulation of the result ({}/config.toml)", a.out.display()))?;
         Ok((n, COSIM_TRACE.to_string()))
     };

@@ -23,11 +23,19 @@ pub fn unavailable() -> Option<String> {
 
 /// Builds the testbench for `cfg` under `cache` (once per configuration,
 /// RTL and testbench: `CACHE/KEY/tb/`) and runs it on `vectors` (with
-/// random input gaps). Returns the number of samples that matched.
+/// random input gaps): `samples` outputs and the `factor_lines` lines of
+/// factors.hex (the reset value and each update). Returns the number of
+/// samples that matched.
 ///
 /// # Errors
 /// Verilator failing to build, or the testbench reporting a mismatch.
-pub fn check(cfg: &PipelineConfig, vectors: &Path, samples: usize, cache: &Path) -> anyhow::Result<usize> {
+pub fn check(
+    cfg: &PipelineConfig,
+    vectors: &Path,
+    samples: usize,
+    factor_lines: usize,
+    cache: &Path,
+) -> anyhow::Result<usize> {
     let work = cache.join(crate::cost::key(cfg)?).join("tb");
     let tb = hdl_dir().join("tb/tb_golden.sv");
     let tb_text = std::fs::read(&tb).with_context(|| format!("{}: cannot read", tb.display()))?;
@@ -40,6 +48,7 @@ pub fn check(cfg: &PipelineConfig, vectors: &Path, samples: usize, cache: &Path)
     let run = Command::new(&bin)
         .arg(format!("+dir={}", vectors.display()))
         .arg(format!("+n={samples}"))
+        .arg(format!("+nf={factor_lines}"))
         .arg("+gaps=1")
         .output()
         .context("running the testbench")?;
