@@ -15,6 +15,11 @@ fn err(o: &Output) -> String {
 }
 
 fn trace(dir: &Path) -> String {
+    trace_of(dir, "0.12")
+}
+
+/// Paper case 5 at 2 kHz for `seconds`, into DIR/t.csv.
+fn trace_of(dir: &Path, seconds: &str) -> String {
     let t = dir.join("t.csv");
     let o = amrcomp(&[
         "simulate",
@@ -23,7 +28,7 @@ fn trace(dir: &Path) -> String {
         "--speed-hz",
         "2000",
         "--duration-s",
-        "0.12",
+        seconds,
         "--out",
         t.to_str().unwrap(),
     ]);
@@ -119,21 +124,9 @@ fn golden_vectors_are_consistent_and_verify() {
 #[test]
 fn golden_verify_refuses_damaged_sets() {
     let dir = tempfile::tempdir().unwrap();
-    let t = dir.path().join("t.csv");
-    let o = amrcomp(&[
-        "simulate",
-        "--paper-case",
-        "5",
-        "--speed-hz",
-        "2000",
-        "--duration-s",
-        "0.03",
-        "--out",
-        t.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", err(&o));
+    let t = trace_of(dir.path(), "0.03");
     let good = dir.path().join("good");
-    assert!(amrcomp(&["golden", "--input", t.to_str().unwrap(), "--out", good.to_str().unwrap()]).status.success());
+    assert!(amrcomp(&["golden", "--input", &t, "--out", good.to_str().unwrap()]).status.success());
     let case = |name: &str, damage: &dyn Fn(&Path)| -> Output {
         let d = dir.path().join(name);
         std::fs::create_dir_all(&d).unwrap();
