@@ -12,6 +12,18 @@ use std::process::Command;
 #[path = "build/blocks.rs"]
 mod blocks;
 
+/// The files of `dir` whose extension is `ext`, sorted (a build that does
+/// not depend on the order the file system lists them in).
+fn files_with_ext(dir: &Path, ext: &str) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| fail(&format!("{}: {e}", dir.display())))
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == ext))
+        .collect();
+    v.sort();
+    v
+}
+
 fn fail(msg: &str) -> ! {
     eprintln!("amrcomp-cosim: {msg}");
     std::process::exit(1);
@@ -40,18 +52,8 @@ fn main() {
     println!("cargo:rerun-if-changed={}", root.join("configs").display());
     println!("cargo:rerun-if-changed={}", root.join("build").display());
     println!("cargo:rerun-if-env-changed=VERILATOR");
-    let mut sources: Vec<PathBuf> = std::fs::read_dir(&rtl)
-        .unwrap_or_else(|e| fail(&format!("{}: {e}", rtl.display())))
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "v"))
-        .collect();
-    sources.sort();
-    let mut configs: Vec<PathBuf> = std::fs::read_dir(root.join("configs"))
-        .unwrap_or_else(|e| fail(&format!("configs: {e}")))
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    configs.sort();
+    let sources = files_with_ext(&rtl, "v");
+    let configs = files_with_ext(&root.join("configs"), "toml");
 
     let mut build = cc::Build::new();
     build.cpp(true).std("c++17").warnings(false).include(&vinc).include(vinc.join("vltstd"));
@@ -102,12 +104,7 @@ fn main() {
         if !st.success() {
             fail(&format!("verilator failed on configuration {name}"));
         }
-        let mut cpps: Vec<PathBuf> = std::fs::read_dir(&obj)
-            .unwrap_or_else(|e| fail(&format!("{}: {e}", obj.display())))
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "cpp"))
-            .collect();
-        cpps.sort();
+        let cpps = files_with_ext(&obj, "cpp");
         let mut b = cc::Build::new();
         b.cpp(true).std("c++17").warnings(false).opt_level(3).include(&vinc).include(vinc.join("vltstd")).include(&obj);
         b.define("VM_TRACE", "1").define("VM_TRACE_VCD", "1").flag_if_supported("-faligned-new");

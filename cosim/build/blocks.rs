@@ -10,7 +10,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::process::Command;
 
-use super::fail;
+use super::{fail, files_with_ext};
 
 /// A module built with one set of parameters.
 struct Variant {
@@ -140,12 +140,7 @@ pub fn build(rtl: &Path, csrc: &Path, out: &Path, verilator: &str, vinc: &Path, 
         for (k, val) in &v.literals {
             cmd.arg(format!("-G{k}={val}"));
         }
-        for f in std::fs::read_dir(rtl).unwrap_or_else(|e| fail(&format!("{e}"))).filter_map(|e| e.ok()) {
-            let p = f.path();
-            if p.extension().is_some_and(|x| x == "v") && p.file_stem().is_some_and(|s| s != "amrcomp_top") {
-                cmd.arg(p);
-            }
-        }
+        cmd.args(files_with_ext(rtl, "v").into_iter().filter(|p| p.file_stem().is_some_and(|s| s != "amrcomp_top")));
         let st = cmd.status().unwrap_or_else(|e| fail(&format!("running verilator: {e}")));
         if !st.success() {
             fail(&format!("verilator failed on block {}", v.name));
@@ -178,12 +173,7 @@ pub fn build(rtl: &Path, csrc: &Path, out: &Path, verilator: &str, vinc: &Path, 
         let _ = writeln!(shim, "  }}\n  return -1;\n}}\n}}");
         let shim_path = dir.join("shim.cpp");
         std::fs::write(&shim_path, shim).unwrap_or_else(|e| fail(&format!("{}: {e}", shim_path.display())));
-        let mut cpps: Vec<_> = std::fs::read_dir(&dir)
-            .unwrap_or_else(|e| fail(&format!("{e}")))
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "cpp"))
-            .collect();
-        cpps.sort();
+        let cpps = files_with_ext(&dir, "cpp");
         let mut b = cc::Build::new();
         b.cpp(true).std("c++17").warnings(false).opt_level(1).include(vinc).include(vinc.join("vltstd")).include(&dir);
         b.include(csrc).flag_if_supported("-faligned-new").files(&cpps);
