@@ -11,6 +11,8 @@ use std::process::Command;
 
 #[path = "build/blocks.rs"]
 mod blocks;
+#[path = "build/cache.rs"]
+mod cache;
 
 /// The files of `dir` whose extension is `ext`, sorted (a build that does
 /// not depend on the order the file system lists them in).
@@ -34,10 +36,16 @@ fn main() {
     let out = PathBuf::from(std::env::var("OUT_DIR").unwrap_or_else(|_| fail("no OUT_DIR")));
     let rtl = root.join("../hdl/rtl");
     let verilator = std::env::var("VERILATOR").unwrap_or_else(|_| "verilator".into());
-    let ok = Command::new(&verilator).arg("--version").output().map(|o| o.status.success()).unwrap_or(false);
-    if !ok {
-        fail("verilator not found: install the Debian package `verilator` (apt-get install verilator)");
-    }
+    let version = Command::new(&verilator)
+        .arg("--version")
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).into_owned())
+        .unwrap_or_else(|| {
+            fail("verilator not found: install the Debian package `verilator` (apt-get install verilator)")
+        });
+    let cache = cache::Cache::new(&out, &version);
     let vroot = Command::new(&verilator)
         .arg("--getenv")
         .arg("VERILATOR_ROOT")
@@ -54,6 +62,13 @@ fn main() {
     println!("cargo:rerun-if-env-changed=VERILATOR");
     let sources = files_with_ext(&rtl, "v");
     let configs = files_with_ext(&root.join("configs"), "toml");
+    // What every library is built from besides its own inputs: this script
+    // (its flags) and the C++ shims.
+    let mut common =
+        cache::read_all(&[root.join("build.rs"), root.join("build/blocks.rs"), root.join("build/cache.rs")]);
+    common.extend(cache::read_all(&files_with_ext(&root.join("csrc"), "cpp")));
+    common.extend(cache::read_all(&files_with_ext(&root.join("csrc"), "h")));
+    let rtl_text = cache::read_all(&sources);
 
     let mut build = cc::Build::new();
     build.cpp(true).std("c++17").warnings(false).include(&vinc).include(vinc.join("vltstd"));
@@ -73,44 +88,12 @@ fn main() {
             fail(&format!("{}: {e}", c.display()));
         }
         let dir = out.join(&name);
-        let obj = dir.join("obj");
-        // Start from an empty folder: Verilator names its C++ files by a
-        // hash of their contents, so files of an earlier build would be
-        // compiled beside the new ones.
-        if obj.exists() {
-            std::fs::remove_dir_all(&obj).unwrap_or_else(|e| fail(&format!("{}: {e}", obj.display())));
-        }
-        std::fs::create_dir_all(&obj).unwrap_or_else(|e| fail(&format!("{}: {e}", obj.display())));
-        std::fs::write(dir.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(&cfg))
-            .unwrap_or_else(|e| fail(&format!("header: {e}")));
+        let header = amrcomp_model::fxp::hdl::header(&cfg);
         let prefix = format!("V{name}");
-        let st = Command::new(&verilator)
-            .args([
-                "--cc",
-                "-O3",
-                "--trace",
-                "-Wno-fatal",
-                "--top-module",
-                "amrcomp_top",
-                "--prefix",
-                &prefix,
-                "--Mdir",
-            ])
-            .arg(&obj)
-            .arg(format!("-I{}", dir.display()))
-            .args(&sources)
-            .status()
-            .unwrap_or_else(|e| fail(&format!("running verilator: {e}")));
-        if !st.success() {
-            fail(&format!("verilator failed on configuration {name}"));
-        }
-        let cpps = files_with_ext(&obj, "cpp");
-        let mut b = cc::Build::new();
-        b.cpp(true).std("c++17").warnings(false).opt_level(3).include(&vinc).include(vinc.join("vltstd")).include(&obj);
-        b.define("VM_TRACE", "1").define("VM_TRACE_VCD", "1").flag_if_supported("-faligned-new");
-        b.define("AMRCOMP_CFG", name.as_str()).define("AMRCOMP_TOP", prefix.as_str());
-        b.files(&cpps).file(root.join("csrc/shim.cpp"));
-        b.compile(&format!("amrcomp_cosim_{name}"));
+        let lib = format!("amrcomp_cosim_{name}");
+        cache.link(&lib, &[&common, &rtl_text, header.as_bytes()], &out, || {
+            verilate_config(&verilator, &vinc, &root, &dir, &header, &prefix, &name, &sources, &lib)
+        });
         let _ = writeln!(
             bindings,
             "extern \"C\" {{\n    fn amrcomp_{name}_new() -> *mut c_void;\n    fn amrcomp_{name}_free(s: *mut c_void);\n    \
@@ -125,12 +108,55 @@ fn main() {
         );
         names.push(name);
     }
-    build.opt_level(2).compile("amrcomp_verilated");
+    cache.link("amrcomp_verilated", &[&common], &out, || build.opt_level(2).compile("amrcomp_verilated"));
     let default_header = amrcomp_model::fxp::hdl::header(&amrcomp_model::fxp::PipelineConfig::default());
-    bindings.push_str(&blocks::build(&rtl, &root.join("csrc"), &out, &verilator, &vinc, &default_header));
+    let ctx = blocks::Ctx { rtl: &rtl, csrc: &root.join("csrc"), out: &out, verilator: &verilator, vinc: &vinc };
+    bindings.push_str(&blocks::build(&ctx, &cache, &[&common, &rtl_text], &default_header));
     println!("cargo:rustc-link-lib=stdc++");
     println!("cargo:rustc-link-lib=pthread");
     let table: Vec<String> = names.iter().map(|n| format!("VT_{}", n.to_uppercase())).collect();
     let _ = writeln!(bindings, "const VTABLES: &[Vtable] = &[{}];", table.join(", "));
     std::fs::write(out.join("bindings.rs"), bindings).unwrap_or_else(|e| fail(&format!("bindings: {e}")));
+}
+
+/// Verilates configuration `name` (its header `header`) into `dir/obj` and
+/// compiles it with the shim into the static library `lib`.
+#[allow(clippy::too_many_arguments)]
+fn verilate_config(
+    verilator: &str,
+    vinc: &Path,
+    root: &Path,
+    dir: &Path,
+    header: &str,
+    prefix: &str,
+    name: &str,
+    sources: &[PathBuf],
+    lib: &str,
+) {
+    let obj = dir.join("obj");
+    // Start from an empty folder: Verilator names its C++ files by a
+    // hash of their contents, so files of an earlier build would be
+    // compiled beside the new ones.
+    if obj.exists() {
+        std::fs::remove_dir_all(&obj).unwrap_or_else(|e| fail(&format!("{}: {e}", obj.display())));
+    }
+    std::fs::create_dir_all(&obj).unwrap_or_else(|e| fail(&format!("{}: {e}", obj.display())));
+    std::fs::write(dir.join("amrcomp_cfg.vh"), header).unwrap_or_else(|e| fail(&format!("header: {e}")));
+    let st = Command::new(verilator)
+        .args(["--cc", "-O3", "--trace", "-Wno-fatal", "--top-module", "amrcomp_top", "--prefix", prefix, "--Mdir"])
+        .arg(&obj)
+        .arg(format!("-I{}", dir.display()))
+        .args(sources)
+        .status()
+        .unwrap_or_else(|e| fail(&format!("running verilator: {e}")));
+    if !st.success() {
+        fail(&format!("verilator failed on configuration {name}"));
+    }
+    let cpps = files_with_ext(&obj, "cpp");
+    let mut b = cc::Build::new();
+    b.cpp(true).std("c++17").warnings(false).opt_level(3).include(vinc).include(vinc.join("vltstd")).include(&obj);
+    b.define("VM_TRACE", "1").define("VM_TRACE_VCD", "1").flag_if_supported("-faligned-new");
+    b.define("AMRCOMP_CFG", name).define("AMRCOMP_TOP", prefix);
+    b.files(&cpps).file(root.join("csrc/shim.cpp"));
+    b.compile(lib);
 }

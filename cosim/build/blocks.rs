@@ -116,7 +116,19 @@ fn ports(src: &str, module: &str) -> Vec<String> {
 }
 
 /// Verilates and compiles every variant; returns the Rust bindings.
-pub fn build(rtl: &Path, csrc: &Path, out: &Path, verilator: &str, vinc: &Path, header: &str) -> String {
+/// Where the blocks are built from and into.
+pub struct Ctx<'a> {
+    pub rtl: &'a Path,
+    pub csrc: &'a Path,
+    pub out: &'a Path,
+    pub verilator: &'a str,
+    pub vinc: &'a Path,
+}
+
+/// Verilates and compiles every block variant (through `cache`, keyed by
+/// `inputs` and the variant's parameters and shim), returning the bindings.
+pub fn build(ctx: &Ctx, cache: &super::cache::Cache, inputs: &[&[u8]], header: &str) -> String {
+    let Ctx { rtl, csrc, out, verilator, vinc } = *ctx;
     let h = header_params(header);
     let mut bindings =
         String::from("/// The block variants this crate was built with.\npub static BLOCKS: &[BlockVt] = &[\n");
@@ -125,26 +137,7 @@ pub fn build(rtl: &Path, csrc: &Path, out: &Path, verilator: &str, vinc: &Path, 
         let file = rtl.join(format!("{}.v", v.module));
         let src = std::fs::read_to_string(&file).unwrap_or_else(|e| fail(&format!("{}: {e}", file.display())));
         let names = ports(&src, v.module);
-        let dir = out.join("blocks").join(v.name);
-        if dir.exists() {
-            std::fs::remove_dir_all(&dir).unwrap_or_else(|e| fail(&format!("{}: {e}", dir.display())));
-        }
-        std::fs::create_dir_all(&dir).unwrap_or_else(|e| fail(&format!("{}: {e}", dir.display())));
         let prefix = format!("Vblk_{}", v.name);
-        // A module's own submodules (gain_mul uses round_sat_shr): every file is given.
-        let mut cmd = Command::new(verilator);
-        cmd.args(["--cc", "-O3", "-Wno-fatal", "--top-module", v.module, "--prefix", &prefix, "--Mdir"]).arg(&dir);
-        for (k, val) in &v.params {
-            cmd.arg(format!("-G{k}={val}"));
-        }
-        for (k, val) in &v.literals {
-            cmd.arg(format!("-G{k}={val}"));
-        }
-        cmd.args(files_with_ext(rtl, "v").into_iter().filter(|p| p.file_stem().is_some_and(|s| s != "amrcomp_top")));
-        let st = cmd.status().unwrap_or_else(|e| fail(&format!("running verilator: {e}")));
-        if !st.success() {
-            fail(&format!("verilator failed on block {}", v.name));
-        }
         let mut shim = format!(
             "#include <cstdint>\n#include \"verilated.h\"\n#include \"{prefix}.h\"\n#include \"block_ports.h\"\n\
              struct S {{ VerilatedContext ctx; {prefix}* top; }};\nextern \"C\" {{\n\
@@ -171,13 +164,46 @@ pub fn build(rtl: &Path, csrc: &Path, out: &Path, verilator: &str, vinc: &Path, 
             let _ = writeln!(shim, "    case {i}: take(t->{name}, w); return 0;");
         }
         let _ = writeln!(shim, "  }}\n  return -1;\n}}\n}}");
-        let shim_path = dir.join("shim.cpp");
-        std::fs::write(&shim_path, shim).unwrap_or_else(|e| fail(&format!("{}: {e}", shim_path.display())));
-        let cpps = files_with_ext(&dir, "cpp");
-        let mut b = cc::Build::new();
-        b.cpp(true).std("c++17").warnings(false).opt_level(1).include(vinc).include(vinc.join("vltstd")).include(&dir);
-        b.include(csrc).flag_if_supported("-faligned-new").files(&cpps);
-        b.compile(&format!("amrcomp_blk_{}", v.name));
+        let lib = format!("amrcomp_blk_{}", v.name);
+        let key = format!("{:?} {:?} {:?}", v.module, v.params, v.literals);
+        let mut all: Vec<&[u8]> = inputs.to_vec();
+        all.extend([key.as_bytes(), shim.as_bytes()]);
+        cache.link(&lib, &all, out, || {
+            let dir = out.join("blocks").join(v.name);
+            if dir.exists() {
+                std::fs::remove_dir_all(&dir).unwrap_or_else(|e| fail(&format!("{}: {e}", dir.display())));
+            }
+            std::fs::create_dir_all(&dir).unwrap_or_else(|e| fail(&format!("{}: {e}", dir.display())));
+            // A module's own submodules (gain_mul uses round_sat_shr): every file is given.
+            let mut cmd = Command::new(verilator);
+            cmd.args(["--cc", "-O3", "-Wno-fatal", "--top-module", v.module, "--prefix", &prefix, "--Mdir"]).arg(&dir);
+            for (k, val) in &v.params {
+                cmd.arg(format!("-G{k}={val}"));
+            }
+            for (k, val) in &v.literals {
+                cmd.arg(format!("-G{k}={val}"));
+            }
+            cmd.args(
+                files_with_ext(rtl, "v").into_iter().filter(|p| p.file_stem().is_some_and(|s| s != "amrcomp_top")),
+            );
+            let st = cmd.status().unwrap_or_else(|e| fail(&format!("running verilator: {e}")));
+            if !st.success() {
+                fail(&format!("verilator failed on block {}", v.name));
+            }
+            let shim_path = dir.join("shim.cpp");
+            std::fs::write(&shim_path, &shim).unwrap_or_else(|e| fail(&format!("{}: {e}", shim_path.display())));
+            let cpps = files_with_ext(&dir, "cpp");
+            let mut b = cc::Build::new();
+            b.cpp(true)
+                .std("c++17")
+                .warnings(false)
+                .opt_level(1)
+                .include(vinc)
+                .include(vinc.join("vltstd"))
+                .include(&dir);
+            b.include(csrc).flag_if_supported("-faligned-new").files(&cpps);
+            b.compile(&lib);
+        });
         let _ = writeln!(
             externs,
             "extern \"C\" {{\n    fn blk_{n}_new() -> *mut c_void;\n    fn blk_{n}_free(s: *mut c_void);\n    \

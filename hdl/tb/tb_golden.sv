@@ -1,7 +1,9 @@
 // tb_golden: self-checking testbench on the vectors of `amrcomp golden`.
 // +dir=VECTOR_DIR (stimulus.hex, expected.hex, factors.hex), +n=SAMPLES,
 // +nf=FACTOR_LINES, optional +gaps=1 for random input gaps and output
-// back-pressure. Every output word is compared with expected.hex; the
+// back-pressure, optional +maxerr=N to stop at the N-th mismatch (the
+// mutation campaign's early exit; 0, the default, compares every sample).
+// Every output word is compared with expected.hex; the
 // factor outputs are compared with factors.hex line k when the output of
 // that line's sample is taken (line 0, the reset value, at sample 0), and an
 // output carrying UPDATED must have its factors.hex line. Prints PASS <n>
@@ -22,7 +24,7 @@ module tb_golden;
   reg [InW-1:0] stim [0:MaxN-1];
   reg [OutW-1:0] gold [0:MaxN-1];
   reg [FacHexW-1:0] fac [0:MaxF-1];
-  integer n, nf, k, i_in, i_out, errors, gaps, cycles;
+  integer n, nf, k, i_in, i_out, errors, gaps, cycles, maxerr;
   reg [1023:0] dir;
 
   reg in_valid;
@@ -51,6 +53,7 @@ module tb_golden;
     if (!$value$plusargs("n=%d", n)) n = 0;
     if (!$value$plusargs("nf=%d", nf)) nf = 0;
     if (!$value$plusargs("gaps=%d", gaps)) gaps = 0;
+    if (!$value$plusargs("maxerr=%d", maxerr)) maxerr = 0;
     if (nf <= 0 || nf > MaxF) begin
       $display("FAIL: +nf=%0d out of range 1..%0d (factors.hex lines)", nf, MaxF);
       $fatal(1);
@@ -119,6 +122,10 @@ module tb_golden;
           $display("FAIL %0d mismatches in %0d samples", errors, n);
           $fatal(1);
         end
+      end
+      if (maxerr > 0 && errors >= maxerr) begin
+        $display("FAIL: stopped at mismatch %0d (+maxerr)", errors);
+        $fatal(1);
       end
       if (cycles > 4 * ClocksPerSample * n + 100000) begin
         $display("FAIL: timeout after %0d cycles, %0d outputs", cycles, i_out);
