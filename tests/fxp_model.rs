@@ -222,6 +222,50 @@ fn accumulators_hold_whole_windows_of_extreme_input() {
     assert_eq!(*cal.sums(), Default::default());
 }
 
+/// A code at either end of the ADC range, on either bridge alone, is
+/// SATURATED (killed the cargo-mutants mutant that made y's test need both
+/// ends at once); one LSB inside is not.
+#[test]
+fn each_range_end_of_each_bridge_saturates() {
+    let c = PipelineConfig::default();
+    let full = 1i64 << (c.adc_bits - 1);
+    let m = full / 2;
+    for (x, y, sat) in
+        [(-full, m, true), (full - 1, m, true), (m, -full, true), (m, full - 1, true), (-full + 1, full - 2, false)]
+    {
+        let mut cal = FxCalibrator::new(c.clone()).unwrap();
+        let o = cal.step(x, y);
+        assert_eq!(o.status & status::SATURATED != 0, sat, "({x}, {y})");
+    }
+}
+
+/// `FxSums::fits` refuses each sum one past its accumulator width, at both
+/// signs, and accepts it at the limit.
+#[test]
+fn sums_one_past_their_width_do_not_fit() {
+    use amrcomp_model::fxp::accumulate::FxSums;
+    let f = PipelineConfig::default().formats();
+    let widths =
+        [f.acc_tri_num, f.acc_tri_num, f.acc_tri_den, f.acc_pair_num, f.acc_pair_den, f.acc_pair_num, f.acc_pair_den];
+    for (i, &w) in widths.iter().enumerate() {
+        let max = (1i128 << (w - 1)) - 1;
+        for (v, fits) in [(max, true), (-max - 1, true), (max + 1, false), (-max - 2, false)] {
+            let mut s = FxSums::default();
+            let field = [
+                &mut s.tri_num1,
+                &mut s.tri_num2,
+                &mut s.tri_den,
+                &mut s.pair_num7,
+                &mut s.pair_den7,
+                &mut s.pair_num8,
+                &mut s.pair_den8,
+            ];
+            *field.into_iter().nth(i).unwrap() = v;
+            assert_eq!(s.fits(&f), fits, "sum {i} = {v} in {w} bits");
+        }
+    }
+}
+
 /// The fixed model meets the accuracy target on the paper's cases too,
 /// over a fixed range (the second half: never empty, whatever the model
 /// reports), and settles.

@@ -6,7 +6,9 @@
 // if ovf_i or hi >= den), then per step rem <- 2*rem + next bit of lo; if
 // rem >= den: rem -= den, quotient bit 1. den = 0 gives the all-ones
 // quotient and by_zero; overflow likewise. done_o pulses for one clock when
-// q_o and the flags are valid.
+// q_o and the flags are valid. A start while busy abandons the division in
+// progress (its done_o never comes). hdl/formal/divider_props.sv states
+// this as properties; scripts/formal proves them.
 `default_nettype none
 module divider #(
   parameter integer DenW = 56,   // denominator
@@ -44,7 +46,8 @@ module divider #(
   always @(*) begin
     {busy_d, ovf_d, zero_d, q_d, lo_d, rem_d, den_d, cnt_d} = {busy_q, ovf_q, zero_q, q_q, lo_q, rem_q, den_q, cnt_q};
     done_d = 1'b0;
-    if (start_i) begin
+    if (start_i) begin  // also while busy: the new division replaces the old
+      busy_d = 1'b0;
       ovf_d = 1'b0;
       zero_d = 1'b0;
       q_d = {QuotW{1'b0}};
