@@ -31,6 +31,7 @@ def main():
         test_module="test_golden",
         test_dir=str(here),
         build_dir=str(work / f"build-{sim}"),
+        results_xml=str(work / f"results-{sim}.xml"),  # not into the source tree
         extra_env={
             "AMRCOMP_HEADER": str(work / "amrcomp_cfg.vh"),
             "AMRCOMP_VECTORS": vectors,

@@ -1,11 +1,14 @@
 """The golden-vector check of tb_golden.sv as a cocotb test.
 
 Reads the vectors of `amrcomp golden` (AMRCOMP_VECTORS: the folder with
-stimulus.hex and expected.hex) and the configuration's header
+stimulus.hex, expected.hex and factors.hex) and the configuration's header
 (AMRCOMP_HEADER: amrcomp_cfg.vh, for the widths), drives amrcomp_top with
 the input always valid and the output always ready, and compares every
-output word {status, theta, vout1ca, vout2ca} with the expected one.
-AMRCOMP_SAMPLES limits the samples checked. Run by scripts/cocotb.
+output word {status, theta, vout1ca, vout2ca} with the expected one, and
+the factor outputs with factors.hex line k when the output of that line's
+sample is taken (docs/golden-vectors.md); an output carrying UPDATED must
+have its line. AMRCOMP_SAMPLES limits the samples checked. Run by
+scripts/cocotb.
 """
 
 import os
@@ -55,6 +58,15 @@ async def golden_vectors(dut):
     assert len(gold) == len(stim), f"{vectors}: {len(stim)} stimulus words but {len(gold)} expected"
     adc, comp, angle = p["AdcBits"], p["CompW"], p["AngleW"]
     mask = (1 << adc) - 1
+    # factors.hex: {sample (32 bits), o1, o2, g1, g2, t, t1, mean_r}, the
+    # lines whose sample is among those checked.
+    fields = [("offset1_o", p["OffsetW"]), ("offset2_o", p["OffsetW"]), ("g1_o", p["GainW"]), ("g2_o", p["GainW"]),
+              ("t_o", p["TW"]), ("t1_o", p["TW"]), ("mean_r_o", p["RW"])]
+    fac_w = sum(w for _, w in fields)
+    fac = [(w >> fac_w, w & ((1 << fac_w) - 1)) for w in read_hex(os.path.join(vectors, "factors.hex"), None)]
+    fac = [f for f in fac if f[0] < len(stim)]
+    assert fac and fac[0][0] == 0, f"{vectors}/factors.hex: no line for sample 0 (the reset factors)"
+    updated = 1 << p["StatusBitUpdated"]
 
     cocotb.start_soon(Clock(dut.clk_i, 10, units="ns").start())
     dut.rst_ni.value = 0
@@ -66,7 +78,7 @@ async def golden_vectors(dut):
         await RisingEdge(dut.clk_i)
     dut.rst_ni.value = 1
 
-    i_in = i_out = errors = 0
+    i_in = i_out = errors = k = 0
     limit = 4 * p["ClocksPerSample"] * len(stim) + 1000
     for _ in range(limit):
         await FallingEdge(dut.clk_i)
@@ -83,6 +95,20 @@ async def golden_vectors(dut):
                 if errors < 10:
                     dut._log.error("sample %d: got %x, expected %x", i_out, got, gold[i_out])
                 errors += 1
+            if k < len(fac) and fac[k][0] == i_out:
+                word = 0
+                for name, w in fields:
+                    word = (word << w) | int(getattr(dut, name).value)
+                if word != fac[k][1]:
+                    if errors < 10:
+                        dut._log.error("factors.hex line %d (sample %d): got %x, expected %x", k + 1, i_out, word,
+                                       fac[k][1])
+                    errors += 1
+                k += 1
+            elif int(dut.out_status_o.value) & updated:
+                if errors < 10:
+                    dut._log.error("sample %d: UPDATED without its factors.hex line", i_out)
+                errors += 1
             i_out += 1
             if i_out == len(gold):
                 break
@@ -95,5 +121,6 @@ async def golden_vectors(dut):
         else:
             dut.in_valid_i.value = 0
     assert i_out == len(gold), f"timeout: {i_out} of {len(gold)} outputs"
+    assert k == len(fac), f"factors.hex lines {k + 1}.. (of {len(fac)}) never reached"
     assert errors == 0, f"{errors} mismatches in {len(gold)} samples"
-    dut._log.info("PASS %d", len(gold))
+    dut._log.info("PASS %d (%d factors.hex lines)", len(gold), k)
