@@ -129,8 +129,10 @@ module solver #(
   reg signed [OffsetW-1:0] eo1_q, eo2_q;
   reg        [RW-1:0]  ea1_q, ea2_q;
   reg signed [SeedXW-1:0]  sx_q, sy_q, p_q, q_q, ad_q, as_q, bd_q, bs_q;
-  reg signed [SeedMW-1:0]  kpq_q, kab_q, dl_q, tmp_q, tmp2_q, u_q, v_q, w_q, z_q, m11_q, m12_q, m21_q, m22_q;
-  reg signed [SeedNW-1:0] nn_q;
+  // The seed's products and sums live in the register file (regfile, block
+  // RAM) and in one accumulator, acc_q (also the estimate's scratch product).
+  reg signed [SeedNW-1:0] acc_q;
+  reg                  ph_q;  // seed step phase: 0 read the register file, 1 execute
   reg        [QRhoW-1:0] rho_q;
   reg signed [SeedEW-1:0]  cu2_q, cv2_q, pp_q, ya_q, yb_q;
   // Levels.
@@ -161,7 +163,6 @@ module solver #(
       assign stall = mul_use && !rdy;
     end
   endgenerate
-  wire signed [SeedMW-1:0]  mpm = mp[SeedMW-1:0];   // products held in the SeedMW-bit registers
   wire signed [SeedNW-1:0] mpn = mp[SeedNW-1:0];
 
   // The shared divider and square root.
@@ -225,7 +226,90 @@ module solver #(
     end
   endfunction
 
-  wire [SeedNW-1:0] ann = nn_q[SeedNW-1] ? -nn_q : nn_q;
+  wire [SeedNW-1:0] ann = acc_q[SeedNW-1] ? -acc_q : acc_q;
+
+  // The seed on the register file (model: fxp::extremes::seed). Each step k
+  // takes two clocks: the read phase (ph_q = 0) reads words ra, rb into rda,
+  // rdb; the execute phase forms the product of the step (the base terms,
+  // rho, rda or rdb as operands) and the one ALU result
+  //   alu = c + (x <<< sh)  or  c - (x <<< sh),  c in {0, rda, acc}, x in {product, rda, rdb},
+  // sh in {0, 1, SeedRhoFrac}, written to word wa and/or loaded into acc. Every
+  // value is exact in SeedNW bits; the operands fit the multiplier.
+  localparam [3:0] R_KPQ = 4'd0, R_KAB = 4'd1, R_DL = 4'd2, R_TMP = 4'd3, R_TMP2 = 4'd4, R_T3 = 4'd5,
+                   R_U = 4'd6, R_V = 4'd7, R_W = 4'd8, R_Z = 4'd9, R_M11 = 4'd10, R_M12 = 4'd11,
+                   R_M21 = 4'd12, R_M22 = 4'd13;
+  localparam [1:0] C_ZERO = 2'd0, C_RDA = 2'd1, C_ACC = 2'd2;
+  localparam [1:0] X_MP = 2'd0, X_RDA = 2'd1, X_RDB = 2'd2;
+  localparam [1:0] SH_0 = 2'd0, SH_1 = 2'd1, SH_RHO = 2'd2;
+  reg  [3:0] rf_ra, rf_rb, rf_wa;
+  reg        rf_wr, acc_ld, alu_neg;
+  reg  [1:0] c_sel, x_sel, sh_sel;
+  wire signed [SeedNW-1:0] rda, rdb;
+  always @(*) begin
+    rf_ra = R_TMP; rf_rb = R_DL; rf_wa = R_TMP; rf_wr = 1'b0; acc_ld = 1'b0;
+    c_sel = C_ZERO; x_sel = X_MP; sh_sel = SH_0; alu_neg = 1'b0;
+    case (k_q)
+      6'd0: begin rf_wa = R_KPQ; rf_wr = 1'b1; end                                      // kpq = p*q
+      6'd1: begin rf_wa = R_KAB; rf_wr = 1'b1; end                                      // kab = ad*bd
+      6'd2: begin rf_ra = R_KPQ; rf_rb = R_KAB; c_sel = C_RDA; x_sel = X_RDB; alu_neg = 1'b1;
+                  rf_wa = R_DL; rf_wr = 1'b1; end                                       // dl = kpq - kab
+      6'd3: begin rf_wr = 1'b1; end                                                     // tmp = p*p
+      6'd4: begin acc_ld = 1'b1; end                                                    // acc = tmp*dl
+      6'd5: begin rf_wa = R_U; rf_wr = 1'b1; end                                        // u = as*bd
+      6'd6: begin rf_wa = R_V; rf_wr = 1'b1; end                                        // v = p*bs
+      6'd7: begin rf_ra = R_U; rf_rb = R_V; c_sel = C_ACC; sh_sel = SH_1; alu_neg = 1'b1;
+                  rf_wa = R_M11; rf_wr = 1'b1; end                                      // m11 = acc - 2*u*v
+      6'd8: begin rf_wr = 1'b1; end                                                     // tmp = as*as
+      6'd9: begin c_sel = C_RDA; rf_wa = R_T3; rf_wr = 1'b1; end                        // t3 = tmp + ad*ad
+      6'd10: begin rf_ra = R_T3; acc_ld = 1'b1; end                                     // acc = t3*dl
+      6'd11: begin rf_rb = R_KAB; c_sel = C_ACC; sh_sel = SH_1; rf_wa = R_M12; rf_wr = 1'b1; end  // m12 = acc + 2*tmp*kab
+      6'd12: begin rf_wr = 1'b1; end                                                    // tmp = bs*bs
+      6'd13: begin c_sel = C_RDA; rf_wa = R_T3; rf_wr = 1'b1; end                       // t3 = tmp + bd*bd
+      6'd14: begin rf_ra = R_T3; acc_ld = 1'b1; end                                     // acc = t3*dl
+      6'd15: begin rf_rb = R_KAB; c_sel = C_ACC; sh_sel = SH_1; rf_wa = R_M21; rf_wr = 1'b1; end  // m21 = acc + 2*tmp*kab
+      6'd16: begin rf_wr = 1'b1; end                                                    // tmp = q*q
+      6'd17: begin acc_ld = 1'b1; end                                                   // acc = tmp*dl
+      6'd18: begin rf_wa = R_W; rf_wr = 1'b1; end                                       // w = q*bs
+      6'd19: begin rf_wa = R_Z; rf_wr = 1'b1; end                                       // z = ad*as
+      6'd20: begin rf_ra = R_W; rf_rb = R_Z; c_sel = C_ACC; sh_sel = SH_1; alu_neg = 1'b1;
+                   rf_wa = R_M22; rf_wr = 1'b1; end                                     // m22 = acc - 2*w*z
+      6'd21: begin rf_ra = R_M11; rf_rb = R_M21; c_sel = C_RDA; x_sel = X_RDB; alu_neg = 1'b1;
+                   acc_ld = 1'b1; end                                                   // acc = m11 - m21
+      6'd22: begin rf_ra = R_M22; rf_rb = R_M12; c_sel = C_RDA; x_sel = X_RDB; alu_neg = 1'b1; end  // m22 - m12
+      6'd23: begin rf_wr = 1'b1; end                                                    // tmp = sx*dl
+      6'd24: begin rf_wa = R_TMP2; rf_wr = 1'b1; end                                    // tmp2 = q*as
+      6'd25: begin rf_ra = R_TMP2; rf_wa = R_TMP2; rf_wr = 1'b1; end                    // tmp2 = tmp2*rho
+      6'd26: begin rf_wa = R_U; rf_wr = 1'b1; end                                       // u = bd*bs
+      6'd27: begin rf_ra = R_TMP2; rf_rb = R_U; c_sel = C_RDA; x_sel = X_RDB; sh_sel = SH_RHO; alu_neg = 1'b1;
+                   rf_wa = R_T3; rf_wr = 1'b1; end                                      // t3 = tmp2 - (u << RH)
+      6'd28: begin rf_ra = R_T3; acc_ld = 1'b1; end                                     // acc = t3*ad
+      6'd29: begin c_sel = C_ACC; x_sel = X_RDA; sh_sel = SH_RHO; acc_ld = 1'b1; end    // acc = acc + (tmp << RH)
+      6'd30: ;                                                                          // o1 = acc / (dl << RH+1)
+      6'd31: begin rf_wr = 1'b1; end                                                    // tmp = sy*rho
+      6'd32: begin rf_wr = 1'b1; end                                                    // tmp = tmp*dl
+      6'd33: begin rf_ra = R_Z; rf_wa = R_TMP2; rf_wr = 1'b1; end                       // tmp2 = z*rho
+      6'd34: begin rf_ra = R_TMP2; rf_rb = R_V; c_sel = C_RDA; x_sel = X_RDB; sh_sel = SH_RHO; alu_neg = 1'b1;
+                   rf_wa = R_T3; rf_wr = 1'b1; end                                      // t3 = tmp2 - (v << RH)
+      6'd35: begin rf_rb = R_T3; c_sel = C_RDA; alu_neg = 1'b1; acc_ld = 1'b1; end      // acc = tmp - t3*bd
+      6'd36: begin rf_ra = R_DL; rf_wa = R_TMP2; rf_wr = 1'b1; end                      // tmp2 = dl*rho
+      6'd37: begin rf_rb = R_TMP2; end                                                  // o2 = acc / (2*tmp2)
+      6'd39: begin rf_wr = 1'b1; end                                                    // tmp = pp*pp
+      6'd40: begin c_sel = C_RDA; rf_wr = 1'b1; end                                     // tmp = tmp + cu2*cu2
+      6'd41: begin rf_wa = R_TMP2; rf_wr = 1'b1; end                                    // tmp2 = ya*ya
+      6'd42: begin rf_ra = R_TMP2; c_sel = C_RDA; rf_wa = R_TMP2; rf_wr = 1'b1; end     // tmp2 = tmp2 + yb*yb
+      6'd43: begin rf_ra = R_TMP2; rf_rb = R_TMP; end                                   // A1^2 from tmp, tmp2*rho
+      default: ;
+    endcase
+  end
+  wire signed [SeedNW-1:0] alu_c = (c_sel == C_RDA) ? rda : (c_sel == C_ACC) ? acc_q : {SeedNW{1'b0}};
+  wire signed [SeedNW-1:0] alu_x0 = (x_sel == X_RDA) ? rda : (x_sel == X_RDB) ? rdb : mpn;
+  wire signed [SeedNW-1:0] alu_x = (sh_sel == SH_1) ? (alu_x0 <<< 1) : (sh_sel == SH_RHO) ? (alu_x0 <<< SeedRhoFrac) : alu_x0;
+  wire signed [SeedNW-1:0] alu = alu_c + (alu_x ^ {SeedNW{alu_neg}}) + {{(SeedNW - 1){1'b0}}, alu_neg};
+  wire rf_step = (st_q == S_SEED) && !stall;
+  regfile #(.Width(SeedNW), .AddrW(4)) u_rf (
+    .clk_i, .we_i(rf_step && ph_q && rf_wr), .wa_i(rf_wa), .wd_i(alu),
+    .re_i(rf_step && !ph_q), .ra_i(rf_ra), .rb_i(rf_rb), .rda_o(rda), .rdb_o(rdb)
+  );
 
   // Operands of the shared multiplier, by state and step.
   always @(*) begin
@@ -237,47 +321,48 @@ module solver #(
         6'd0: begin mul_use = 1'b1; ma = cu_q; mb = $signed({1'b0, wt_q}); end
         6'd1: begin mul_use = 1'b1; ma = cv_q; mb = $signed({1'b0, wt1_q}); end
         6'd2: begin mul_use = 1'b1; ma = $signed({1'b0, s1_q}); mb = $signed({1'b0, wt_q}); end
-        6'd3: begin mul_use = 1'b1; ma = tmp_q; mb = $signed({1'b0, wt_q}); end
+        6'd3: begin mul_use = 1'b1; ma = acc_q; mb = $signed({1'b0, wt_q}); end
         6'd4: begin mul_use = 1'b1; ma = $signed({1'b0, s2_q}); mb = $signed({1'b0, wt1_q}); end
-        6'd5: begin mul_use = 1'b1; ma = tmp_q; mb = $signed({1'b0, wt1_q}); end
+        6'd5: begin mul_use = 1'b1; ma = acc_q; mb = $signed({1'b0, wt1_q}); end
         default: ;
       endcase
+      // The seed's products, in its execute phase (ph_q).
       S_SEED: case (k_q)
-        6'd0: begin mul_use = 1'b1; ma = p_q; mb = q_q; end
-        6'd1: begin mul_use = 1'b1; ma = ad_q; mb = bd_q; end
-        6'd3: begin mul_use = 1'b1; ma = p_q; mb = p_q; end
-        6'd4: begin mul_use = 1'b1; ma = tmp_q; mb = dl_q; end
-        6'd5: begin mul_use = 1'b1; ma = as_q; mb = bd_q; end
-        6'd6: begin mul_use = 1'b1; ma = p_q; mb = bs_q; end
-        6'd7: begin mul_use = 1'b1; ma = u_q; mb = v_q; end
-        6'd8: begin mul_use = 1'b1; ma = as_q; mb = as_q; end
-        6'd9: begin mul_use = 1'b1; ma = ad_q; mb = ad_q; end
-        6'd10: begin mul_use = 1'b1; ma = tmp_q + tmp2_q; mb = dl_q; end
-        6'd11: begin mul_use = 1'b1; ma = tmp_q; mb = kab_q; end
-        6'd12: begin mul_use = 1'b1; ma = bs_q; mb = bs_q; end
-        6'd13: begin mul_use = 1'b1; ma = bd_q; mb = bd_q; end
-        6'd14: begin mul_use = 1'b1; ma = tmp_q + tmp2_q; mb = dl_q; end
-        6'd15: begin mul_use = 1'b1; ma = tmp_q; mb = kab_q; end
-        6'd16: begin mul_use = 1'b1; ma = q_q; mb = q_q; end
-        6'd17: begin mul_use = 1'b1; ma = tmp_q; mb = dl_q; end
-        6'd18: begin mul_use = 1'b1; ma = q_q; mb = bs_q; end
-        6'd19: begin mul_use = 1'b1; ma = ad_q; mb = as_q; end
-        6'd20: begin mul_use = 1'b1; ma = w_q; mb = z_q; end
-        6'd22: begin mul_use = 1'b1; ma = sx_q; mb = dl_q; end
-        6'd23: begin mul_use = 1'b1; ma = q_q; mb = as_q; end
-        6'd24: begin mul_use = 1'b1; ma = tmp2_q; mb = $signed({1'b0, rho_q}); end
-        6'd25: begin mul_use = 1'b1; ma = bd_q; mb = bs_q; end
-        6'd26: begin mul_use = 1'b1; ma = tmp2_q - (u_q <<< SeedRhoFrac); mb = ad_q; end
-        6'd28: begin mul_use = 1'b1; ma = sy_q; mb = $signed({1'b0, rho_q}); end
-        6'd29: begin mul_use = 1'b1; ma = tmp_q; mb = dl_q; end
-        6'd30: begin mul_use = 1'b1; ma = z_q; mb = $signed({1'b0, rho_q}); end
-        6'd31: begin mul_use = 1'b1; ma = (v_q <<< SeedRhoFrac) - tmp2_q; mb = bd_q; end
-        6'd32: begin mul_use = 1'b1; ma = dl_q; mb = $signed({1'b0, rho_q}); end
-        6'd35: begin mul_use = 1'b1; ma = pp_q; mb = pp_q; end
-        6'd36: begin mul_use = 1'b1; ma = cu2_q; mb = cu2_q; end
-        6'd37: begin mul_use = 1'b1; ma = ya_q; mb = ya_q; end
-        6'd38: begin mul_use = 1'b1; ma = yb_q; mb = yb_q; end
-        6'd39: begin mul_use = 1'b1; ma = tmp2_q; mb = $signed({1'b0, rho_q}); end
+        6'd0: begin mul_use = ph_q; ma = p_q; mb = q_q; end
+        6'd1: begin mul_use = ph_q; ma = ad_q; mb = bd_q; end
+        6'd3: begin mul_use = ph_q; ma = p_q; mb = p_q; end
+        6'd4: begin mul_use = ph_q; ma = rda; mb = rdb; end
+        6'd5: begin mul_use = ph_q; ma = as_q; mb = bd_q; end
+        6'd6: begin mul_use = ph_q; ma = p_q; mb = bs_q; end
+        6'd7: begin mul_use = ph_q; ma = rda; mb = rdb; end
+        6'd8: begin mul_use = ph_q; ma = as_q; mb = as_q; end
+        6'd9: begin mul_use = ph_q; ma = ad_q; mb = ad_q; end
+        6'd10: begin mul_use = ph_q; ma = rda; mb = rdb; end
+        6'd11: begin mul_use = ph_q; ma = rda; mb = rdb; end
+        6'd12: begin mul_use = ph_q; ma = bs_q; mb = bs_q; end
+        6'd13: begin mul_use = ph_q; ma = bd_q; mb = bd_q; end
+        6'd14: begin mul_use = ph_q; ma = rda; mb = rdb; end
+        6'd15: begin mul_use = ph_q; ma = rda; mb = rdb; end
+        6'd16: begin mul_use = ph_q; ma = q_q; mb = q_q; end
+        6'd17: begin mul_use = ph_q; ma = rda; mb = rdb; end
+        6'd18: begin mul_use = ph_q; ma = q_q; mb = bs_q; end
+        6'd19: begin mul_use = ph_q; ma = ad_q; mb = as_q; end
+        6'd20: begin mul_use = ph_q; ma = rda; mb = rdb; end
+        6'd23: begin mul_use = ph_q; ma = sx_q; mb = rdb; end
+        6'd24: begin mul_use = ph_q; ma = q_q; mb = as_q; end
+        6'd25: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
+        6'd26: begin mul_use = ph_q; ma = bd_q; mb = bs_q; end
+        6'd28: begin mul_use = ph_q; ma = rda; mb = ad_q; end
+        6'd31: begin mul_use = ph_q; ma = sy_q; mb = $signed({1'b0, rho_q}); end
+        6'd32: begin mul_use = ph_q; ma = rda; mb = rdb; end
+        6'd33: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
+        6'd35: begin mul_use = ph_q; ma = rdb; mb = bd_q; end
+        6'd36: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
+        6'd39: begin mul_use = ph_q; ma = pp_q; mb = pp_q; end
+        6'd40: begin mul_use = ph_q; ma = cu2_q; mb = cu2_q; end
+        6'd41: begin mul_use = ph_q; ma = ya_q; mb = ya_q; end
+        6'd42: begin mul_use = ph_q; ma = yb_q; mb = yb_q; end
+        6'd43: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
         default: ;
       endcase
       S_DLT: case (k_q)
@@ -519,8 +604,7 @@ module solver #(
       gear_q <= G_SEED; cov_q <= 1'b0; fail_q <= 1'b0;
       cu_q <= '0; cv_q <= '0; s1_q <= '0; s2_q <= '0; eo1_q <= '0; eo2_q <= '0; ea1_q <= '0; ea2_q <= '0;
       sx_q <= '0; sy_q <= '0; p_q <= '0; q_q <= '0; ad_q <= '0; as_q <= '0; bd_q <= '0; bs_q <= '0;
-      kpq_q <= '0; kab_q <= '0; dl_q <= '0; tmp_q <= '0; tmp2_q <= '0; u_q <= '0; v_q <= '0; w_q <= '0; z_q <= '0;
-      m11_q <= '0; m12_q <= '0; m21_q <= '0; m22_q <= '0; nn_q <= '0; rho_q <= '0;
+      acc_q <= '0; ph_q <= 1'b0; rho_q <= '0;
       cu2_q <= '0; cv2_q <= '0; pp_q <= '0; ya_q <= '0; yb_q <= '0;
       d2a_q <= '0; d2b_q <= '0; lim_q <= '0; da1_q <= '0; da2_q <= '0; nr_q <= '0;
       drun_q <= 1'b0; nrun_q <= 1'b0; dlvl_q <= '0; nlvl_q <= '0; use_q <= '0;
@@ -612,114 +696,77 @@ module solver #(
           case (k_q)
             6'd0: eo1_q <= sat_o(rshr($signed({mp[MulPW-1], mp}), ShiftOffset) + $signed(wo1_q));
             6'd1: eo2_q <= sat_o(rshr($signed({mp[MulPW-1], mp}), ShiftOffset) + $signed(wo2_q));
-            6'd2: tmp_q <= mpm;
+            6'd2: acc_q <= mpn;
             6'd3: ea1_q <= sat_r(rshr($signed({mp[MulPW-1], mp}), ShiftA2));
-            6'd4: tmp_q <= mpm;
+            6'd4: acc_q <= mpn;
             6'd5: begin ea2_q <= sat_r(rshr($signed({mp[MulPW-1], mp}), ShiftA2)); k_q <= 6'd0; st_q <= S_LVL0; end
             default: ;
           endcase
         end
-        // The seed: the conic through the four extreme samples (model: fxp::extremes::seed).
-        S_SEED: begin
+        // The seed: the conic through the four extreme samples (model:
+        // fxp::extremes::seed); the register file's steps are above, the
+        // tests, divisions and the base-term registers here.
+        S_SEED: if (!ph_q) begin
+          ph_q <= 1'b1;
+        end else begin
+          ph_q <= 1'b0;
           k_q <= k_q + 6'd1;
+          if (acc_ld) acc_q <= alu;
           case (k_q)
-            6'd0: kpq_q <= mpm;
-            6'd1: kab_q <= mpm;
-            6'd2: begin
-              dl_q <= kpq_q - kab_q;
-              if (p_q <= 0 || q_q <= 0 || kpq_q - kab_q <= 0) begin
-                reject(1'b0);
-              end
-            end
-            6'd3: tmp_q <= mpm;
-            6'd4: m11_q <= mpm;
-            6'd5: u_q <= mpm;
-            6'd6: v_q <= mpm;
-            6'd7: m11_q <= m11_q - (mpm <<< 1);
-            6'd8: tmp_q <= mpm;
-            6'd9: tmp2_q <= mpm;
-            6'd10: m12_q <= mpm;
-            6'd11: m12_q <= m12_q + (mpm <<< 1);
-            6'd12: tmp_q <= mpm;
-            6'd13: tmp2_q <= mpm;
-            6'd14: m21_q <= mpm;
-            6'd15: m21_q <= m21_q + (mpm <<< 1);
-            6'd16: tmp_q <= mpm;
-            6'd17: m22_q <= mpm;
-            6'd18: w_q <= mpm;
-            6'd19: z_q <= mpm;
-            6'd20: m22_q <= m22_q - (mpm <<< 1);
-            6'd21: begin
-              if (m11_q - m21_q <= 0 || m22_q - m12_q <= 0) begin
+            6'd2: if (p_q <= 0 || q_q <= 0 || alu <= 0) reject(1'b0);
+            6'd22: begin
+              if (acc_q <= 0 || alu <= 0) begin
                 reject(1'b0);
               end else begin
-                
-                dv_den <= {{(DivDenW - SeedMW){1'b0}}, m22_q - m12_q};
-                divide({{(DivNumW - SeedMW){1'b0}}, m11_q - m21_q} << (SeedRhoFrac + 1), QRhoW[6:0], S_SEED);
+                dv_den <= {{(DivDenW - SeedMW){1'b0}}, alu[SeedMW-1:0]};
+                divide({{(DivNumW - SeedMW){1'b0}}, acc_q[SeedMW-1:0]} << (SeedRhoFrac + 1), QRhoW[6:0], S_SEED);
               end
             end
-            6'd22: begin
+            6'd23: begin
               rho_q <= rq[QRhoW-1:0];
               if (rq_fail || rq == '0) begin
                 reject(1'b0);
               end
-              tmp_q <= mpm;
             end
-            6'd23: tmp2_q <= mpm;
-            6'd24: tmp2_q <= mpm;
-            6'd25: u_q <= mpm;
-            6'd26: nn_q <= (tmp_q <<< SeedRhoFrac) + mpn;
-            6'd27: begin
-              
-              dv_den <= {{(DivDenW - SeedMW){1'b0}}, dl_q} << (SeedRhoFrac + 1);
+            6'd30: begin
+              dv_den <= {{(DivDenW - SeedMW){1'b0}}, rdb[SeedMW-1:0]} << (SeedRhoFrac + 1);
               divide({{(DivNumW - SeedNW){1'b0}}, ann} << (OffsetFrac + 1), OffsetW[6:0], S_SEED);
             end
-            6'd28: begin
-              eo1_q <= sat_o(nn_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
+            6'd31: begin
+              eo1_q <= sat_o(acc_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
               fail_q <= rq_fail;
-              tmp_q <= mpm;
             end
-            6'd29: tmp_q <= mpm;
-            6'd30: tmp2_q <= mpm;
-            6'd31: nn_q <= tmp_q + mpn;
-            6'd32: tmp2_q <= mpm;
-            6'd33: begin
-              
-              dv_den <= {{(DivDenW - SeedMW){1'b0}}, tmp2_q} << 1;
+            6'd37: begin
+              dv_den <= {{(DivDenW - SeedMW){1'b0}}, rdb[SeedMW-1:0]} << 1;
               divide({{(DivNumW - SeedNW){1'b0}}, ann} << (OffsetFrac + 1), OffsetW[6:0], S_SEED);
             end
-            6'd34: begin
+            6'd38: begin
               if (fail_q || rq_fail) begin
                 reject(1'b0);
               end
-              eo2_q <= sat_o(nn_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
+              eo2_q <= sat_o(acc_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
               cu2_q <= ($signed(eo1_q) <<< 1) - ($signed(sx_q) <<< OffsetFrac);
-              cv2_q <= ($signed(sat_o(nn_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}))) <<< 1)
+              cv2_q <= ($signed(sat_o(acc_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}))) <<< 1)
                      - ($signed(sy_q) <<< OffsetFrac);
               pp_q <= $signed(p_q) <<< OffsetFrac;
             end
-            6'd35: begin
+            6'd39: begin
               ya_q <= ((($signed(ey1_q) <<< 1) - $signed(sy_q)) <<< OffsetFrac) - cv2_q;
               yb_q <= ((($signed(ey3_q) <<< 1) - $signed(sy_q)) <<< OffsetFrac) - cv2_q;
-              tmp_q <= mpm;
             end
-            6'd36: tmp_q <= tmp_q + mpm;
-            6'd37: tmp2_q <= mpm;
-            6'd38: tmp2_q <= tmp2_q + mpm;
-            6'd39: begin
-              ea1_q <= sat_r(rshr(($signed({{(MulPW + 1 - SeedMW){tmp_q[SeedMW-1]}}, tmp_q}) <<< (SeedRhoFrac + 1))
+            6'd43: begin
+              ea1_q <= sat_r(rshr(($signed({{(MulPW + 1 - SeedMW){rdb[SeedMW-1]}}, rdb[SeedMW-1:0]}) <<< (SeedRhoFrac + 1))
                                   + $signed({mp[MulPW-1], mp}), 2 * OffsetFrac + SeedRhoFrac + 3 - RFrac));
             end
-            6'd40: begin
+            6'd44: begin
               if (ea1_q == '0) begin
                 reject(1'b0);
               end else begin
-                
                 dv_den <= {{(DivDenW - QRhoW){1'b0}}, rho_q};
                 divide({{(DivNumW - RW){1'b0}}, ea1_q} << (SeedRhoFrac + 1), RW[6:0], S_SEED);
               end
             end
-            6'd41: begin
+            6'd45: begin
               ea2_q <= rq[RW-1:0];
               if (rq_fail || rq == '0) begin
                 reject(1'b0);
