@@ -392,9 +392,9 @@ fn solver_budget_of_the_default() {
     let parallel = PipelineConfig { clocks_per_sample: 1, ..PipelineConfig::default() };
     assert_eq!(folded.clocks_per_sample, 32);
     assert_eq!(parallel.solver_cycles(), 511);
-    let (sums, seed) = (511 + 11 * 36u64, 447 + 40 * 36u64);
+    let (sums, seed) = (511 + 11 * 36u64, 449 + 40 * 36u64);
     assert!(seed > sums, "the seed path is the longer when folded");
     assert_eq!(folded.solver_cycles(), seed);
-    assert_eq!(seed, 1887);
+    assert_eq!(seed, 1889);
     assert!(folded.validate().is_ok() && parallel.validate().is_ok());
 }

@@ -234,16 +234,21 @@ module solver #(
   // rho, rda or rdb as operands) and the one ALU result
   //   alu = c + (x <<< sh)  or  c - (x <<< sh),  c in {0, rda, acc}, x in {product, rda, rdb},
   // sh in {0, 1, SeedRhoFrac}, written to word wa and/or loaded into acc. Every
-  // value is exact in SeedNW bits; the operands fit the multiplier.
+  // value is exact in SeedNW bits; the operands fit the multiplier. The step's
+  // read addresses come from k_q in its read phase; the rest of its decode is
+  // registered at the read edge (*_q), so that the execute phase's path starts
+  // at registers: k_q -> decode -> ALU -> the reject test was the solver's
+  // longest path (46.8 ns, Yosys sta). For the same reason the seed's tests
+  // read words and registers, never the ALU (dl in step 3, m22 - m12 in 23).
   localparam [3:0] R_KPQ = 4'd0, R_KAB = 4'd1, R_DL = 4'd2, R_TMP = 4'd3, R_TMP2 = 4'd4, R_T3 = 4'd5,
                    R_U = 4'd6, R_V = 4'd7, R_W = 4'd8, R_Z = 4'd9, R_M11 = 4'd10, R_M12 = 4'd11,
                    R_M21 = 4'd12, R_M22 = 4'd13;
   localparam [1:0] C_ZERO = 2'd0, C_RDA = 2'd1, C_ACC = 2'd2;
   localparam [1:0] X_MP = 2'd0, X_RDA = 2'd1, X_RDB = 2'd2;
   localparam [1:0] SH_0 = 2'd0, SH_1 = 2'd1, SH_RHO = 2'd2;
-  reg  [3:0] rf_ra, rf_rb, rf_wa;
-  reg        rf_wr, acc_ld, alu_neg;
-  reg  [1:0] c_sel, x_sel, sh_sel;
+  reg  [3:0] rf_ra, rf_rb, rf_wa, rf_wa_q;
+  reg        rf_wr, acc_ld, alu_neg, rf_wr_q, acc_ld_q, alu_neg_q;
+  reg  [1:0] c_sel, x_sel, sh_sel, c_sel_q, x_sel_q, sh_sel_q;
   wire signed [SeedNW-1:0] rda, rdb;
   always @(*) begin
     rf_ra = R_TMP; rf_rb = R_DL; rf_wa = R_TMP; rf_wr = 1'b0; acc_ld = 1'b0;
@@ -253,7 +258,7 @@ module solver #(
       6'd1: begin rf_wa = R_KAB; rf_wr = 1'b1; end                                      // kab = ad*bd
       6'd2: begin rf_ra = R_KPQ; rf_rb = R_KAB; c_sel = C_RDA; x_sel = X_RDB; alu_neg = 1'b1;
                   rf_wa = R_DL; rf_wr = 1'b1; end                                       // dl = kpq - kab
-      6'd3: begin rf_wr = 1'b1; end                                                     // tmp = p*p
+      6'd3: begin rf_wr = 1'b1; end                                                     // tmp = p*p; test dl (word b)
       6'd4: begin acc_ld = 1'b1; end                                                    // acc = tmp*dl
       6'd5: begin rf_wa = R_U; rf_wr = 1'b1; end                                        // u = as*bd
       6'd6: begin rf_wa = R_V; rf_wr = 1'b1; end                                        // v = p*bs
@@ -275,39 +280,48 @@ module solver #(
                    rf_wa = R_M22; rf_wr = 1'b1; end                                     // m22 = acc - 2*w*z
       6'd21: begin rf_ra = R_M11; rf_rb = R_M21; c_sel = C_RDA; x_sel = X_RDB; alu_neg = 1'b1;
                    acc_ld = 1'b1; end                                                   // acc = m11 - m21
-      6'd22: begin rf_ra = R_M22; rf_rb = R_M12; c_sel = C_RDA; x_sel = X_RDB; alu_neg = 1'b1; end  // m22 - m12
-      6'd23: begin rf_wr = 1'b1; end                                                    // tmp = sx*dl
-      6'd24: begin rf_wa = R_TMP2; rf_wr = 1'b1; end                                    // tmp2 = q*as
-      6'd25: begin rf_ra = R_TMP2; rf_wa = R_TMP2; rf_wr = 1'b1; end                    // tmp2 = tmp2*rho
-      6'd26: begin rf_wa = R_U; rf_wr = 1'b1; end                                       // u = bd*bs
-      6'd27: begin rf_ra = R_TMP2; rf_rb = R_U; c_sel = C_RDA; x_sel = X_RDB; sh_sel = SH_RHO; alu_neg = 1'b1;
+      6'd22: begin rf_ra = R_M22; rf_rb = R_M12; c_sel = C_RDA; x_sel = X_RDB; alu_neg = 1'b1;
+                   rf_wa = R_T3; rf_wr = 1'b1; end                                      // t3 = m22 - m12
+      6'd23: begin rf_rb = R_T3; end                                                    // rho = acc / t3
+      6'd24: begin rf_wr = 1'b1; end                                                    // tmp = sx*dl
+      6'd25: begin rf_wa = R_TMP2; rf_wr = 1'b1; end                                    // tmp2 = q*as
+      6'd26: begin rf_ra = R_TMP2; rf_wa = R_TMP2; rf_wr = 1'b1; end                    // tmp2 = tmp2*rho
+      6'd27: begin rf_wa = R_U; rf_wr = 1'b1; end                                       // u = bd*bs
+      6'd28: begin rf_ra = R_TMP2; rf_rb = R_U; c_sel = C_RDA; x_sel = X_RDB; sh_sel = SH_RHO; alu_neg = 1'b1;
                    rf_wa = R_T3; rf_wr = 1'b1; end                                      // t3 = tmp2 - (u << RH)
-      6'd28: begin rf_ra = R_T3; acc_ld = 1'b1; end                                     // acc = t3*ad
-      6'd29: begin c_sel = C_ACC; x_sel = X_RDA; sh_sel = SH_RHO; acc_ld = 1'b1; end    // acc = acc + (tmp << RH)
-      6'd30: ;                                                                          // o1 = acc / (dl << RH+1)
-      6'd31: begin rf_wr = 1'b1; end                                                    // tmp = sy*rho
-      6'd32: begin rf_wr = 1'b1; end                                                    // tmp = tmp*dl
-      6'd33: begin rf_ra = R_Z; rf_wa = R_TMP2; rf_wr = 1'b1; end                       // tmp2 = z*rho
-      6'd34: begin rf_ra = R_TMP2; rf_rb = R_V; c_sel = C_RDA; x_sel = X_RDB; sh_sel = SH_RHO; alu_neg = 1'b1;
+      6'd29: begin rf_ra = R_T3; acc_ld = 1'b1; end                                     // acc = t3*ad
+      6'd30: begin c_sel = C_ACC; x_sel = X_RDA; sh_sel = SH_RHO; acc_ld = 1'b1; end    // acc = acc + (tmp << RH)
+      6'd31: ;                                                                          // o1 = acc / (dl << RH+1)
+      6'd32: begin rf_wr = 1'b1; end                                                    // tmp = sy*rho
+      6'd33: begin rf_wr = 1'b1; end                                                    // tmp = tmp*dl
+      6'd34: begin rf_ra = R_Z; rf_wa = R_TMP2; rf_wr = 1'b1; end                       // tmp2 = z*rho
+      6'd35: begin rf_ra = R_TMP2; rf_rb = R_V; c_sel = C_RDA; x_sel = X_RDB; sh_sel = SH_RHO; alu_neg = 1'b1;
                    rf_wa = R_T3; rf_wr = 1'b1; end                                      // t3 = tmp2 - (v << RH)
-      6'd35: begin rf_rb = R_T3; c_sel = C_RDA; alu_neg = 1'b1; acc_ld = 1'b1; end      // acc = tmp - t3*bd
-      6'd36: begin rf_ra = R_DL; rf_wa = R_TMP2; rf_wr = 1'b1; end                      // tmp2 = dl*rho
-      6'd37: begin rf_rb = R_TMP2; end                                                  // o2 = acc / (2*tmp2)
-      6'd39: begin rf_wr = 1'b1; end                                                    // tmp = pp*pp
-      6'd40: begin c_sel = C_RDA; rf_wr = 1'b1; end                                     // tmp = tmp + cu2*cu2
-      6'd41: begin rf_wa = R_TMP2; rf_wr = 1'b1; end                                    // tmp2 = ya*ya
-      6'd42: begin rf_ra = R_TMP2; c_sel = C_RDA; rf_wa = R_TMP2; rf_wr = 1'b1; end     // tmp2 = tmp2 + yb*yb
-      6'd43: begin rf_ra = R_TMP2; rf_rb = R_TMP; end                                   // A1^2 from tmp, tmp2*rho
+      6'd36: begin rf_rb = R_T3; c_sel = C_RDA; alu_neg = 1'b1; acc_ld = 1'b1; end      // acc = tmp - t3*bd
+      6'd37: begin rf_ra = R_DL; rf_wa = R_TMP2; rf_wr = 1'b1; end                      // tmp2 = dl*rho
+      6'd38: begin rf_rb = R_TMP2; end                                                  // o2 = acc / (2*tmp2)
+      6'd40: begin rf_wr = 1'b1; end                                                    // tmp = pp*pp
+      6'd41: begin c_sel = C_RDA; rf_wr = 1'b1; end                                     // tmp = tmp + cu2*cu2
+      6'd42: begin rf_wa = R_TMP2; rf_wr = 1'b1; end                                    // tmp2 = ya*ya
+      6'd43: begin rf_ra = R_TMP2; c_sel = C_RDA; rf_wa = R_TMP2; rf_wr = 1'b1; end     // tmp2 = tmp2 + yb*yb
+      6'd44: begin rf_ra = R_TMP2; rf_rb = R_TMP; end                                   // A1^2 from tmp, tmp2*rho
       default: ;
     endcase
   end
-  wire signed [SeedNW-1:0] alu_c = (c_sel == C_RDA) ? rda : (c_sel == C_ACC) ? acc_q : {SeedNW{1'b0}};
-  wire signed [SeedNW-1:0] alu_x0 = (x_sel == X_RDA) ? rda : (x_sel == X_RDB) ? rdb : mpn;
-  wire signed [SeedNW-1:0] alu_x = (sh_sel == SH_1) ? (alu_x0 <<< 1) : (sh_sel == SH_RHO) ? (alu_x0 <<< SeedRhoFrac) : alu_x0;
-  wire signed [SeedNW-1:0] alu = alu_c + (alu_x ^ {SeedNW{alu_neg}}) + {{(SeedNW - 1){1'b0}}, alu_neg};
   wire rf_step = (st_q == S_SEED) && !stall;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      {rf_wa_q, rf_wr_q, acc_ld_q, alu_neg_q, c_sel_q, x_sel_q, sh_sel_q} <= '0;
+    end else if (rf_step && !ph_q) begin
+      {rf_wa_q, rf_wr_q, acc_ld_q, alu_neg_q, c_sel_q, x_sel_q, sh_sel_q} <= {rf_wa, rf_wr, acc_ld, alu_neg, c_sel, x_sel, sh_sel};
+    end
+  end
+  wire signed [SeedNW-1:0] alu_c = (c_sel_q == C_RDA) ? rda : (c_sel_q == C_ACC) ? acc_q : {SeedNW{1'b0}};
+  wire signed [SeedNW-1:0] alu_x0 = (x_sel_q == X_RDA) ? rda : (x_sel_q == X_RDB) ? rdb : mpn;
+  wire signed [SeedNW-1:0] alu_x = (sh_sel_q == SH_1) ? (alu_x0 <<< 1) : (sh_sel_q == SH_RHO) ? (alu_x0 <<< SeedRhoFrac) : alu_x0;
+  wire signed [SeedNW-1:0] alu = alu_c + (alu_x ^ {SeedNW{alu_neg_q}}) + {{(SeedNW - 1){1'b0}}, alu_neg_q};
   regfile #(.Width(SeedNW), .AddrW(4)) u_rf (
-    .clk_i, .we_i(rf_step && ph_q && rf_wr), .wa_i(rf_wa), .wd_i(alu),
+    .clk_i, .we_i(rf_step && ph_q && rf_wr_q), .wa_i(rf_wa_q), .wd_i(alu),
     .re_i(rf_step && !ph_q), .ra_i(rf_ra), .rb_i(rf_rb), .rda_o(rda), .rdb_o(rdb)
   );
 
@@ -348,21 +362,21 @@ module solver #(
         6'd18: begin mul_use = ph_q; ma = q_q; mb = bs_q; end
         6'd19: begin mul_use = ph_q; ma = ad_q; mb = as_q; end
         6'd20: begin mul_use = ph_q; ma = rda; mb = rdb; end
-        6'd23: begin mul_use = ph_q; ma = sx_q; mb = rdb; end
-        6'd24: begin mul_use = ph_q; ma = q_q; mb = as_q; end
-        6'd25: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
-        6'd26: begin mul_use = ph_q; ma = bd_q; mb = bs_q; end
-        6'd28: begin mul_use = ph_q; ma = rda; mb = ad_q; end
-        6'd31: begin mul_use = ph_q; ma = sy_q; mb = $signed({1'b0, rho_q}); end
-        6'd32: begin mul_use = ph_q; ma = rda; mb = rdb; end
-        6'd33: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
-        6'd35: begin mul_use = ph_q; ma = rdb; mb = bd_q; end
-        6'd36: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
-        6'd39: begin mul_use = ph_q; ma = pp_q; mb = pp_q; end
-        6'd40: begin mul_use = ph_q; ma = cu2_q; mb = cu2_q; end
-        6'd41: begin mul_use = ph_q; ma = ya_q; mb = ya_q; end
-        6'd42: begin mul_use = ph_q; ma = yb_q; mb = yb_q; end
-        6'd43: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
+        6'd24: begin mul_use = ph_q; ma = sx_q; mb = rdb; end
+        6'd25: begin mul_use = ph_q; ma = q_q; mb = as_q; end
+        6'd26: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
+        6'd27: begin mul_use = ph_q; ma = bd_q; mb = bs_q; end
+        6'd29: begin mul_use = ph_q; ma = rda; mb = ad_q; end
+        6'd32: begin mul_use = ph_q; ma = sy_q; mb = $signed({1'b0, rho_q}); end
+        6'd33: begin mul_use = ph_q; ma = rda; mb = rdb; end
+        6'd34: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
+        6'd36: begin mul_use = ph_q; ma = rdb; mb = bd_q; end
+        6'd37: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
+        6'd40: begin mul_use = ph_q; ma = pp_q; mb = pp_q; end
+        6'd41: begin mul_use = ph_q; ma = cu2_q; mb = cu2_q; end
+        6'd42: begin mul_use = ph_q; ma = ya_q; mb = ya_q; end
+        6'd43: begin mul_use = ph_q; ma = yb_q; mb = yb_q; end
+        6'd44: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
         default: ;
       endcase
       S_DLT: case (k_q)
@@ -711,36 +725,36 @@ module solver #(
         end else begin
           ph_q <= 1'b0;
           k_q <= k_q + 6'd1;
-          if (acc_ld) acc_q <= alu;
+          if (acc_ld_q) acc_q <= alu;
           case (k_q)
-            6'd2: if (p_q <= 0 || q_q <= 0 || alu <= 0) reject(1'b0);
-            6'd22: begin
-              if (acc_q <= 0 || alu <= 0) begin
+            6'd3: if (p_q <= 0 || q_q <= 0 || rdb <= 0) reject(1'b0);
+            6'd23: begin
+              if (acc_q <= 0 || rdb <= 0) begin
                 reject(1'b0);
               end else begin
-                dv_den <= {{(DivDenW - SeedMW){1'b0}}, alu[SeedMW-1:0]};
+                dv_den <= {{(DivDenW - SeedMW){1'b0}}, rdb[SeedMW-1:0]};
                 divide({{(DivNumW - SeedMW){1'b0}}, acc_q[SeedMW-1:0]} << (SeedRhoFrac + 1), QRhoW[6:0], S_SEED);
               end
             end
-            6'd23: begin
+            6'd24: begin
               rho_q <= rq[QRhoW-1:0];
               if (rq_fail || rq == '0) begin
                 reject(1'b0);
               end
             end
-            6'd30: begin
+            6'd31: begin
               dv_den <= {{(DivDenW - SeedMW){1'b0}}, rdb[SeedMW-1:0]} << (SeedRhoFrac + 1);
               divide({{(DivNumW - SeedNW){1'b0}}, ann} << (OffsetFrac + 1), OffsetW[6:0], S_SEED);
             end
-            6'd31: begin
+            6'd32: begin
               eo1_q <= sat_o(acc_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
               fail_q <= rq_fail;
             end
-            6'd37: begin
+            6'd38: begin
               dv_den <= {{(DivDenW - SeedMW){1'b0}}, rdb[SeedMW-1:0]} << 1;
               divide({{(DivNumW - SeedNW){1'b0}}, ann} << (OffsetFrac + 1), OffsetW[6:0], S_SEED);
             end
-            6'd38: begin
+            6'd39: begin
               if (fail_q || rq_fail) begin
                 reject(1'b0);
               end
@@ -750,15 +764,15 @@ module solver #(
                      - ($signed(sy_q) <<< OffsetFrac);
               pp_q <= $signed(p_q) <<< OffsetFrac;
             end
-            6'd39: begin
+            6'd40: begin
               ya_q <= ((($signed(ey1_q) <<< 1) - $signed(sy_q)) <<< OffsetFrac) - cv2_q;
               yb_q <= ((($signed(ey3_q) <<< 1) - $signed(sy_q)) <<< OffsetFrac) - cv2_q;
             end
-            6'd43: begin
+            6'd44: begin
               ea1_q <= sat_r(rshr(($signed({{(MulPW + 1 - SeedMW){rdb[SeedMW-1]}}, rdb[SeedMW-1:0]}) <<< (SeedRhoFrac + 1))
                                   + $signed({mp[MulPW-1], mp}), 2 * OffsetFrac + SeedRhoFrac + 3 - RFrac));
             end
-            6'd44: begin
+            6'd45: begin
               if (ea1_q == '0) begin
                 reject(1'b0);
               end else begin
@@ -766,7 +780,7 @@ module solver #(
                 divide({{(DivNumW - RW){1'b0}}, ea1_q} << (SeedRhoFrac + 1), RW[6:0], S_SEED);
               end
             end
-            6'd45: begin
+            6'd46: begin
               ea2_q <= rq[RW-1:0];
               if (rq_fail || rq == '0) begin
                 reject(1'b0);

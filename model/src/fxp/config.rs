@@ -464,8 +464,8 @@ impl PipelineConfig {
     /// ramp divisions (`drift_o` bits; none without a drift loop) and 57
     /// clocks of products, levels, the tracking update (10: two detector
     /// clocks, six terms through three register stages) and bookkeeping; the
-    /// seed path the ratio, 2 offset and 1 squared-amplitude division and 129
-    /// clocks (46 steps on the solver's register file, each a read clock and
+    /// seed path the ratio, 2 offset and 1 squared-amplitude division and 131
+    /// clocks (47 steps on the solver's register file, each a read clock and
     /// an execute clock, and the bookkeeping); both then
     /// 2 A²/R and 2 gain divisions and 2 roots. `cosim/configs/tight.toml`
     /// runs the RTL with a tick one clock longer than this count (one clock
@@ -480,7 +480,7 @@ impl PipelineConfig {
         let tail = 2 * div(f.q_ratio) + 2 * div(f.q_gain) + 2 * (f.sqrt as u64 + 2);
         let ramps = if self.drift_shift > 0 { 2 * div(f.drift_o) } else { 0 };
         let sums = 2 * div(f.q_centre) + 2 * div(f.q_axis) + 57 + ramps + 11 * mul;
-        let seed = div(f.q_rho) + 2 * div(f.offset) + div(f.r) + 129 + 40 * mul;
+        let seed = div(f.q_rho) + 2 * div(f.offset) + div(f.r) + 131 + 40 * mul;
         sums.max(seed) + tail
     }
 
