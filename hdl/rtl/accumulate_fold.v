@@ -163,35 +163,63 @@ module accumulate_fold #(
     endcase
   end
 
-  // The pass accumulator: load, add or subtract p_i shifted by 0, LowW or 2 * LowW.
+  // The pass accumulator: load, add or subtract p_i shifted by 0, LowW or
+  // 2 * LowW, on one adder: acc_d = base + (x ^ neg) + neg, base 0 (a load)
+  // or acc_q, the carry-in neg entering below the LSB (cin_add).
   wire [2*MulW+PassW-1:0] p_ext = {{PassW{p_i[2*MulW-1]}}, p_i};
   wire signed [PassW-1:0] pw = p_ext[PassW-1:0];
   wire signed [PassW-1:0] p1 = pw <<< LowW, p2 = pw <<< (2 * LowW);
-  reg signed [PassW-1:0] acc_d;
+  reg  [1:0] px_sel;  // 0 none, 1 pw, 2 p1, 3 p2
+  reg        pbase, pneg;  // base acc_q; subtract
   always @(*) begin
+    px_sel = 2'd0; pbase = 1'b1; pneg = 1'b0;
     case (t_q)
-      5'd8, 5'd10:  acc_d = pw;
-      5'd12:        acc_d = p2;
-      5'd16, 5'd20: acc_d = p1;
-      5'd9, 5'd15, 5'd17, 5'd21: acc_d = acc_q + pw;
-      5'd13, 5'd14: acc_d = acc_q + p1;
-      5'd11, 5'd19, 5'd23: acc_d = acc_q - pw;
-      5'd18, 5'd22: acc_d = acc_q - p1;
-      default:      acc_d = acc_q;
+      5'd8, 5'd10:  begin px_sel = 2'd1; pbase = 1'b0; end
+      5'd12:        begin px_sel = 2'd3; pbase = 1'b0; end
+      5'd16, 5'd20: begin px_sel = 2'd2; pbase = 1'b0; end
+      5'd9, 5'd15, 5'd17, 5'd21: px_sel = 2'd1;
+      5'd13, 5'd14: px_sel = 2'd2;
+      5'd11, 5'd19, 5'd23: begin px_sel = 2'd1; pneg = 1'b1; end
+      5'd18, 5'd22: begin px_sel = 2'd2; pneg = 1'b1; end
+      default: ;
     endcase
   end
+  wire [PassW-1:0] px_w = (px_sel == 2'd1) ? pw : (px_sel == 2'd2) ? p1 : (px_sel == 2'd3) ? p2 : {PassW{1'b0}};
+  // s + (neg ? -x : x) mod 2^W on one W-bit adder with carry-in neg: the LSB
+  // of {s, 1} + {x ^ neg, neg} carries neg into bit 1.
+  function automatic [PassW:0] cin_add(input [PassW-1:0] s, input [PassW-1:0] x, input neg);
+    cin_add = {s, 1'b1} + {x ^ {PassW{neg}}, neg};
+  endfunction
+  wire [PassW:0] acc_sum = cin_add(pbase ? acc_q : {PassW{1'b0}}, px_w, pneg);
+  wire signed [PassW-1:0] acc_d = acc_sum[PassW:1];
 
-  // Sign folding and accumulation (terms fit their sums by construction).
-  wire signed [TriNumW-1:0] num2 = acc_q[TriNumW-1:0];
+  // Sign folding and accumulation (terms fit their sums by construction):
+  // each sum adds its term or subtracts it, on one adder with a carry-in
+  // (sum_add), never a negation and an adder.
+  localparam integer SumW = (AccPairNumW > AccTriNumW) ? AccPairNumW : AccTriNumW;  // >= the den sums
+  function automatic [SumW:0] sum_add(input [SumW-1:0] s, input [SumW-1:0] x, input neg);
+    sum_add = {s, 1'b1} + {x ^ {SumW{neg}}, neg};
+  endfunction
+  localparam integer TermW = (PairNumW > TriNumW) ? PairNumW : TriNumW;  // every term (TriNumW > TriDenW > SqW), signed
+  function automatic [SumW-1:0] sx_sum(input signed [TermW-1:0] x);  // x sign-extended
+    sx_sum = {{(SumW - TermW){x[TermW-1]}}, x};
+  endfunction
+  wire signed [TermW-1:0] t_n1 = {{(TermW - TriNumW){n1_q[TriNumW-1]}}, n1_q};
+  wire signed [TermW-1:0] t_n2 = {{(TermW - TriNumW){acc_q[TriNumW-1]}}, acc_q[TriNumW-1:0]};
+  wire signed [TermW-1:0] t_den = {{(TermW - TriDenW){den_q[TriDenW-1]}}, den_q};
+  wire signed [TermW-1:0] t_pn = {{(TermW - PairNumW){pn_q[PairNumW-1]}}, pn_q};
+  wire signed [TermW-1:0] t_q7 = {{(TermW - SqW){q7_q[SqW-1]}}, q7_q};
+  wire signed [TermW-1:0] t_d8 = {{(TermW - SqW){d8_q[SqW-1]}}, d8_q};
   wire den_neg = den_q[TriDenW-1];
-  wire signed [TriNumW-1:0] f1 = den_neg ? -n1_q : n1_q;
-  wire signed [TriNumW-1:0] f2 = den_neg ? -num2 : num2;
-  wire [TriDenW-1:0] fd = (den_neg ? -den_q : den_q) << 1;
   wire d7_neg = !q7_q[SqW-1] && (q7_q != {SqW{1'b0}});  // d7 = -q7 < 0
-  wire signed [PairNumW-1:0] f7 = d7_neg ? -pn_q : pn_q;
-  wire signed [PairNumW-1:0] f8 = d8_q[SqW-1] ? -pn_q : pn_q;
-  wire [SqW-1:0] a7 = q7_q[SqW-1] ? -q7_q : q7_q;
-  wire [SqW-1:0] a8 = d8_q[SqW-1] ? -d8_q : d8_q;
+  // tri_den += 2|den/2|, pair_den7 += |q7|, pair_den8 += |d8|.
+  wire [SumW:0] sum1 = sum_add({{(SumW - AccTriNumW){1'b0}}, tri_num1_o}, sx_sum(t_n1), den_neg);
+  wire [SumW:0] sum2 = sum_add({{(SumW - AccTriNumW){1'b0}}, tri_num2_o}, sx_sum(t_n2), den_neg);
+  wire [SumW:0] sumd = sum_add({{(SumW - AccTriDenW){1'b0}}, tri_den_o}, sx_sum(t_den) << 1, den_neg);
+  wire [SumW:0] sum7 = sum_add({{(SumW - AccPairNumW){1'b0}}, pair_num7_o}, sx_sum(t_pn), d7_neg);
+  wire [SumW:0] sum8 = sum_add({{(SumW - AccPairNumW){1'b0}}, pair_num8_o}, sx_sum(t_pn), d8_q[SqW-1]);
+  wire [SumW:0] sumd7 = sum_add({{(SumW - AccPairDenW){1'b0}}, pair_den7_o}, sx_sum(t_q7), q7_q[SqW-1]);
+  wire [SumW:0] sumd8 = sum_add({{(SumW - AccPairDenW){1'b0}}, pair_den8_o}, sx_sum(t_d8), d8_q[SqW-1]);
   wire last = (t_q == LastPass);
   wire add_tri = last && do_tri_q;
   wire add_pair = last && do_pair_q;
@@ -248,15 +276,15 @@ module accumulate_fold #(
       if (t_q == 5'd16) pn_q <= acc_q[PairNumW-1:0];
       if (t_q == 5'd20) n1_q <= acc_q[TriNumW-1:0];
       if (add_tri) begin
-        tri_num1_o <= tri_num1_o + {{(AccTriNumW - TriNumW){f1[TriNumW-1]}}, f1};
-        tri_num2_o <= tri_num2_o + {{(AccTriNumW - TriNumW){f2[TriNumW-1]}}, f2};
-        tri_den_o <= tri_den_o + {{(AccTriDenW - TriDenW){1'b0}}, fd};
+        tri_num1_o <= sum1[AccTriNumW:1];
+        tri_num2_o <= sum2[AccTriNumW:1];
+        tri_den_o <= sumd[AccTriDenW:1];
       end
       if (add_pair) begin
-        pair_num7_o <= pair_num7_o + {{(AccPairNumW - PairNumW){f7[PairNumW-1]}}, f7};
-        pair_den7_o <= pair_den7_o + {{(AccPairDenW - SqW){1'b0}}, a7};
-        pair_num8_o <= pair_num8_o + {{(AccPairNumW - PairNumW){f8[PairNumW-1]}}, f8};
-        pair_den8_o <= pair_den8_o + {{(AccPairDenW - SqW){1'b0}}, a8};
+        pair_num7_o <= sum7[AccPairNumW:1];
+        pair_den7_o <= sumd7[AccPairDenW:1];
+        pair_num8_o <= sum8[AccPairNumW:1];
+        pair_den8_o <= sumd8[AccPairDenW:1];
       end
     end
   end

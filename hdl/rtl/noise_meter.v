@@ -35,11 +35,16 @@ module noise_meter #(
   wire [InW:0] ady = dy[InW] ? -dy : dy;
   wire [InW+1:0] l1 = {1'b0, adx} + {1'b0, ady};
   wire signed [Rad2W+2:0] d2 = $signed({3'b000, r2_i}) - $signed({2'b00, r1_q, 1'b0}) + $signed({3'b000, r0_q});
-  wire [Rad2W+2:0] ad2 = d2[Rad2W+2] ? -d2 : d2;
   wire term = usable_i && h[0] && h[1] && l1 <= {1'b0, Step};
   wire [SumW-1:0]   sum_b = clear_i ? {SumW{1'b0}} : sum_q;
   wire [CountW-1:0] cnt_b = clear_i ? {CountW{1'b0}} : count_q;
-  wire [SumW-1:0]   sum_d = term ? sum_b + {{(SumW - Rad2W - 3){1'b0}}, ad2} : sum_b;
+  // sum_b + |d2| on one adder with a carry-in: d2 or its complement plus
+  // the carry (bit 0 of {s, 1} + {x, c} carries c), no negation in front of
+  // the sum (it was the design's longest path, r2 -> d2 -> -d2 -> sum).
+  wire neg = term && d2[Rad2W+2];
+  wire [SumW-1:0] ad2_x = term ? {{(SumW - Rad2W - 3){1'b0}}, d2 ^ {(Rad2W + 3){neg}}} : {SumW{1'b0}};  // |d2| - neg, >= 0
+  wire [SumW:0]   sum_c = {sum_b, 1'b1} + {ad2_x, neg};
+  wire [SumW-1:0] sum_d = sum_c[SumW:1];
   wire [CountW-1:0] count_d = term ? cnt_b + {{(CountW - 1){1'b0}}, 1'b1} : cnt_b;
   // The history: a usable sample shifts in, an unusable one empties it.
   wire [Rad2W-1:0]     r1_d = usable_i ? r2_i : r1_q;

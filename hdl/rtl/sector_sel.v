@@ -11,9 +11,11 @@ module sector_sel #(
 );
   wire [InW:0] ax = x_i[InW-1] ? -{x_i[InW-1], x_i} : {x_i[InW-1], x_i};
   wire [InW:0] ay = y_i[InW-1] ? -{y_i[InW-1], y_i} : {y_i[InW-1], y_i};
+  // x > 0 as the sign and a zero test (a compare with 0 is a subtractor in Yosys).
+  wire xpos = !x_i[InW-1] && x_i != '0, ypos = !y_i[InW-1] && y_i != '0;
   always @(*) begin
-    if (ax >= ay) s_o = (x_i > 0) ? 2'd0 : 2'd2;
-    else s_o = (y_i > 0) ? 2'd1 : 2'd3;
+    if (ax >= ay) s_o = xpos ? 2'd0 : 2'd2;
+    else s_o = ypos ? 2'd1 : 2'd3;
   end
 endmodule
 `default_nettype wire

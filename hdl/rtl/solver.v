@@ -227,6 +227,10 @@ module solver #(
   endfunction
 
   wire [SeedNW-1:0] ann = acc_q[SeedNW-1] ? -acc_q : acc_q;
+  // The estimate's offset o = sat(W.o + round_shift(c*W.t, ShiftOffset)) of
+  // bridge 1 (S_EST step 0) or 2 (step 1): one adder and saturation for both.
+  wire signed [OffsetW-1:0] est_wo = k_q[0] ? wo2_q : wo1_q;
+  wire signed [OffsetW-1:0] est_o = sat_o(rshr($signed({mp[MulPW-1], mp}), ShiftOffset) + $signed(est_wo));
 
   // The seed on the register file (model: fxp::extremes::seed). Each step k
   // takes two clocks: the read phase (ph_q = 0) reads words ra, rb into rda,
@@ -515,6 +519,10 @@ module solver #(
   wire signed [OffsetW:0] nu2 = $signed(eo2_q) - $signed(b_o2_i);
   wire signed [OffsetW:0] de1 = $signed(eo1_q) - $signed(wo1_q);
   wire signed [OffsetW:0] de2 = $signed(eo2_q) - $signed(wo2_q);
+  // x > 0 and x <= 0 (here and in the seed's tests) as the sign and a zero
+  // test: Yosys builds a compare with 0 as a full-width subtractor (at 89
+  // bits 122 LUT4 and 88 carries, against about 31 LUT4 for these).
+  wire de1_pos = !de1[OffsetW] && de1 != '0, de2_pos = !de2[OffsetW] && de2 != '0;
   // The tracking update (S_TRK, step k = k_q):
   //   k 0/1: bridge 1/2's detector state det, its gains a = min(alpha, sh)
   //          and b = min(beta, j), and v = sat(B.v + e.a - W.a);
@@ -530,7 +538,7 @@ module solver #(
   wire [3:0] trm = k_q[3:0] - 4'd2;  // the term entering the first stage
   wire       trm_b = (trm == 4'd1) || (trm == 4'd3);  // a second offset term
   wire       trm_a = (trm == 4'd4) || (trm == 4'd5);  // an amplitude term
-  wire [DetectW-1:0] dn = trk_b2 ? detect(b_det2_i, e2lvl_q, de2 > 0, nlvl_q) : detect(b_det1_i, e1lvl_q, de1 > 0, nlvl_q);
+  wire [DetectW-1:0] dn = trk_b2 ? detect(b_det2_i, e2lvl_q, de2_pos, nlvl_q) : detect(b_det1_i, e1lvl_q, de1_pos, nlvl_q);
   wire [9:0] ab_n = AbTable[dn[10:6]*10 +: 10];
   wire [4:0] ga_n = (ab_n[9:5] < shv) ? ab_n[9:5] : shv, gb_n = (ab_n[4:0] < jv) ? ab_n[4:0] : jv;
   reg  [4:0] ga1_q, gb1_q, ga2_q, gb2_q;
@@ -633,7 +641,7 @@ module solver #(
           an1_q <= tri_num1_i[AccTriNumW-1] ? -tri_num1_i : tri_num1_i; n1neg_q <= tri_num1_i[AccTriNumW-1];
           an2_q <= tri_num2_i[AccTriNumW-1] ? -tri_num2_i : tri_num2_i; n2neg_q <= tri_num2_i[AccTriNumW-1];
           // The estimator's sums are unusable (tested here, off S_CHECK's path).
-          sbad_q <= tri_den_i == '0 || pair_den7_i == '0 || pair_den8_i == '0 || pair_num7_i <= 0 || pair_num8_i <= 0;
+          sbad_q <= tri_den_i == '0 || pair_den7_i == '0 || pair_den8_i == '0 || pair_num7_i[AccPairNumW-1] || pair_num7_i == '0 || pair_num8_i[AccPairNumW-1] || pair_num8_i == '0;
           d_q <= tri_den_i;
           n7_q <= pair_num7_i; n8_q <= pair_num8_i; d7_q <= pair_den7_i; d8_q <= pair_den8_i;
           ex1_q <= ex1_i; ey1_q <= ey1_i; ex2_q <= ex2_i; ey2_q <= ey2_i;
@@ -708,8 +716,8 @@ module solver #(
         S_EST: begin
           k_q <= k_q + 6'd1;
           case (k_q)
-            6'd0: eo1_q <= sat_o(rshr($signed({mp[MulPW-1], mp}), ShiftOffset) + $signed(wo1_q));
-            6'd1: eo2_q <= sat_o(rshr($signed({mp[MulPW-1], mp}), ShiftOffset) + $signed(wo2_q));
+            6'd0: eo1_q <= est_o;
+            6'd1: eo2_q <= est_o;
             6'd2: acc_q <= mpn;
             6'd3: ea1_q <= sat_r(rshr($signed({mp[MulPW-1], mp}), ShiftA2));
             6'd4: acc_q <= mpn;
@@ -727,9 +735,9 @@ module solver #(
           k_q <= k_q + 6'd1;
           if (acc_ld_q) acc_q <= alu;
           case (k_q)
-            6'd3: if (p_q <= 0 || q_q <= 0 || rdb <= 0) reject(1'b0);
+            6'd3: if (p_q[SeedXW-1] || p_q == '0 || q_q[SeedXW-1] || q_q == '0 || rdb[SeedNW-1] || rdb == '0) reject(1'b0);
             6'd23: begin
-              if (acc_q <= 0 || rdb <= 0) begin
+              if (acc_q[SeedNW-1] || acc_q == '0 || rdb[SeedNW-1] || rdb == '0) begin
                 reject(1'b0);
               end else begin
                 dv_den <= {{(DivDenW - SeedMW){1'b0}}, rdb[SeedMW-1:0]};
