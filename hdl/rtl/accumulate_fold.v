@@ -190,8 +190,8 @@ module accumulate_fold #(
   function automatic [PassW:0] cin_add(input [PassW-1:0] s, input [PassW-1:0] x, input neg);
     cin_add = {s, 1'b1} + {x ^ {PassW{neg}}, neg};
   endfunction
-  wire [PassW:0] acc_sum = cin_add(pbase ? acc_q : {PassW{1'b0}}, px_w, pneg);
-  wire signed [PassW-1:0] acc_d = acc_sum[PassW:1];
+  wire [PassW:0] acc_cin = cin_add(pbase ? acc_q : {PassW{1'b0}}, px_w, pneg);
+  wire signed [PassW-1:0] acc_d = acc_cin[PassW:1];
 
   // Sign folding and accumulation (terms fit their sums by construction):
   // each sum adds its term or subtracts it, on one adder with a carry-in

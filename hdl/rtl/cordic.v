@@ -59,9 +59,14 @@ module cordic #(
   localparam integer SW = 2 * XyW + ZW;
   localparam integer LastIdxI = (Stages - 1) * PerClock;  // pipelined: the last stage's first
   localparam [IdxW-1:0] LastIdx = LastIdxI[IdxW-1:0];
+  // Each of x, y, z adds or subtracts on one adder with a carry-in (a - b =
+  // a + ~b + 1; bit 0 of {a, 1} + {b ^ c, c} carries c), not an adder, a
+  // subtractor and a multiplexer.
   function automatic [SW-1:0] iterate(input [SW-1:0] xyz, input [IdxW-1:0] idx);
     reg signed [XyW-1:0] x, y, dx, dy;
     reg signed [ZW-1:0] z;
+    reg [XyW:0] x_cin, y_cin;
+    reg [ZW:0] z_cin;
     reg [IdxW-1:0] k;
     reg m;
     integer j;
@@ -73,9 +78,12 @@ module cordic #(
         dx = y >>> k;
         dy = x >>> k;
         if (k < Iter[IdxW-1:0]) begin
-          x = m ? x - dx : x + dx;
-          y = m ? y + dy : y - dy;
-          z = m ? z - $signed(Atan[k*ZW +: ZW]) : z + $signed(Atan[k*ZW +: ZW]);
+          x_cin = {x, 1'b1} + {dx ^ {XyW{m}}, m};                    // m ? x - dx : x + dx
+          y_cin = {y, 1'b1} + {dy ^ {XyW{!m}}, !m};                  // m ? y + dy : y - dy
+          z_cin = {z, 1'b1} + {Atan[k*ZW +: ZW] ^ {ZW{m}}, m};       // m ? z - atan : z + atan
+          x = x_cin[XyW:1];
+          y = y_cin[XyW:1];
+          z = z_cin[ZW:1];
         end
       end
       iterate = {x, y, z};

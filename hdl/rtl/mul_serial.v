@@ -28,7 +28,12 @@ module mul_serial #(
   reg [CountW-1:0] n_q;  // steps to go; 0 idle
   wire signed [OpAW:0] a_w = {a_i[OpAW-1], a_i};
   wire last = (n_q == {{(CountW - 1){1'b0}}, 1'b1});
-  wire signed [OpAW:0] sum = !lo_q[0] ? hi_q : (last ? hi_q - a_w : hi_q + a_w);
+  // hi + a, hi - a (at b's sign bit) or hi, on one adder with a carry-in:
+  // bit 0 of {hi, 1} + {x ^ sub, sub} carries sub (hi - a = hi + ~a + 1).
+  wire sub = lo_q[0] && last;
+  wire [OpAW:0] a_x = (lo_q[0] ? a_w : {(OpAW + 1){1'b0}}) ^ {(OpAW + 1){sub}};
+  wire [OpAW+1:0] sum_cin = {hi_q, 1'b1} + {a_x, sub};
+  wire signed [OpAW:0] sum = sum_cin[OpAW+1:1];
   wire [ProdW+OpAW+OpBW:0] prod = {{ProdW{hi_q[OpAW]}}, hi_q, lo_q};
   assign p_o = prod[ProdW-1:0];  // the product fits OpAW + OpBW bits
   reg signed [OpAW:0]  hi_d;

@@ -43,8 +43,8 @@ module noise_meter #(
   // the sum (it was the design's longest path, r2 -> d2 -> -d2 -> sum).
   wire neg = term && d2[Rad2W+2];
   wire [SumW-1:0] ad2_x = term ? {{(SumW - Rad2W - 3){1'b0}}, d2 ^ {(Rad2W + 3){neg}}} : {SumW{1'b0}};  // |d2| - neg, >= 0
-  wire [SumW:0]   sum_c = {sum_b, 1'b1} + {ad2_x, neg};
-  wire [SumW-1:0] sum_d = sum_c[SumW:1];
+  wire [SumW:0]   sum_cin = {sum_b, 1'b1} + {ad2_x, neg};
+  wire [SumW-1:0] sum_d = sum_cin[SumW:1];
   wire [CountW-1:0] count_d = term ? cnt_b + {{(CountW - 1){1'b0}}, 1'b1} : cnt_b;
   // The history: a usable sample shifts in, an unusable one empties it.
   wire [Rad2W-1:0]     r1_d = usable_i ? r2_i : r1_q;
