@@ -40,11 +40,13 @@ module noise_meter #(
   wire [CountW-1:0] cnt_b = clear_i ? {CountW{1'b0}} : count_q;
   // sum_b + |d2| on one adder with a carry-in: d2 or its complement plus
   // the carry (bit 0 of {s, 1} + {x, c} carries c), no negation in front of
-  // the sum (it was the design's longest path, r2 -> d2 -> -d2 -> sum).
-  wire neg = term && d2[Rad2W+2];
-  wire [SumW-1:0] ad2_x = term ? {{(SumW - Rad2W - 3){1'b0}}, d2 ^ {(Rad2W + 3){neg}}} : {SumW{1'b0}};  // |d2| - neg, >= 0
+  // the sum (r2 -> d2 -> -d2 -> sum was the design's longest path). term
+  // selects after the adder, off its carry chain (gating the adder's input
+  // with it made dx -> |dx| + |dy| -> term -> the 64-bit sum the longest).
+  wire neg = d2[Rad2W+2];
+  wire [SumW-1:0] ad2_x = {{(SumW - Rad2W - 3){1'b0}}, d2 ^ {(Rad2W + 3){neg}}};  // |d2| - neg, >= 0
   wire [SumW:0]   sum_cin = {sum_b, 1'b1} + {ad2_x, neg};
-  wire [SumW-1:0] sum_d = sum_cin[SumW:1];
+  wire [SumW-1:0] sum_d = term ? sum_cin[SumW:1] : sum_b;
   wire [CountW-1:0] count_d = term ? cnt_b + {{(CountW - 1){1'b0}}, 1'b1} : cnt_b;
   // The history: a usable sample shifts in, an unusable one empties it.
   wire [Rad2W-1:0]     r1_d = usable_i ? r2_i : r1_q;
