@@ -62,6 +62,36 @@ fn variants(h: &BTreeMap<String, i64>) -> Vec<Variant> {
         v("sector_sel_small", "sector_sel", vec![("InW", 5)]),
         v("sector_sel_cfg", "sector_sel", vec![("InW", p("CompW"))]),
         v("coverage_cfg", "coverage", vec![("CountW", p("CountW"))]),
+        // accumulate_fold at small points on a narrow multiplier (every
+        // wide operand split), and at the configured widths.
+        v(
+            "acc_fold_small",
+            "accumulate_fold",
+            vec![
+                ("PointW", 5),
+                ("AnchorDecim", 1),
+                ("AnchorSlots", 1),
+                ("AccTriNumW", 40),
+                ("AccTriDenW", 30),
+                ("AccPairNumW", 44),
+                ("AccPairDenW", 30),
+                ("MulW", 7),
+            ],
+        ),
+        v(
+            "acc_fold_cfg",
+            "accumulate_fold",
+            vec![
+                ("PointW", p("PointW")),
+                ("AnchorDecim", p("AnchorDecim")),
+                ("AnchorSlots", p("AnchorSlots")),
+                ("AccTriNumW", p("AccTriNumW")),
+                ("AccTriDenW", p("AccTriDenW")),
+                ("AccPairNumW", p("AccPairNumW")),
+                ("AccPairDenW", p("AccPairDenW")),
+                ("MulW", p("FoldMulW")),
+            ],
+        ),
         cordic(h, "cordic_comb", 0, 1, p("CordicIter")),
         cordic(h, "cordic_fold", 1, 1, p("CordicPerClock")),
         cordic(h, "cordic_fold3", 1, 1, 3),

@@ -85,9 +85,15 @@ impl Block {
         self.eval();
     }
 
-    /// An asynchronous reset pulse (`rst_ni` low, then high) between clocks.
+    /// An asynchronous reset pulse (`rst_ni` high, low, then high) between
+    /// clocks. It starts high: a new instance's inputs are 0, and without a
+    /// falling edge `always @(negedge rst_ni)` never resets (the registers
+    /// would keep Verilator's zeros, not their reset values: the anchor
+    /// LFSR's seed 0xACE1, found by the accumulate_fold block test).
     pub fn reset(&mut self) {
         self.set("clk_i", 0, 1);
+        self.set("rst_ni", 1, 1);
+        self.eval();
         self.set("rst_ni", 0, 1);
         self.eval();
         self.set("rst_ni", 1, 1);

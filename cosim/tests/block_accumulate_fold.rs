@@ -1,0 +1,161 @@
+//! Block test of `accumulate_fold` (the folded window accumulators) against
+//! its model twin: `online::accumulate::SectorRegs` (anchors, LFSR, store
+//! rule, the anchor move) and `fxp::accumulate::accumulate` (the exact
+//! triple and pair terms, sign-folded into the seven sums).
+//!
+//! The test plays the top's part: it drives a sample's step (`en_i` for one
+//! clock, with clear/empty/move/use and the point), is the shared
+//! multiplier (`p_i` in clock t + 1 is `mul_a_o * mul_b_o` of clock t), and
+//! checks the sums after every edge: unchanged (but for the step's clear)
+//! up to edge FOLD_SUM_EDGES − FOLD_STEP_EDGES after the step, the model's
+//! from that edge on. Steps come FOLD_MIN_CLOCKS to FOLD_MIN_CLOCKS + 8
+//! clocks apart (the top's shortest sample period and more). Run at small
+//! points on a narrow multiplier (every wide operand split into a high and
+//! a low part) and at the configured widths; points are random with the
+//! corners (±full scale, 0, ±1) overweighted.
+
+use amrcomp_cosim::block::Block;
+use amrcomp_model::fxp::accumulate::{accumulate, FxSums};
+use amrcomp_model::fxp::arith::wrap_s;
+use amrcomp_model::fxp::config::{FOLD_MIN_CLOCKS, FOLD_STEP_EDGES, FOLD_SUM_EDGES};
+use amrcomp_model::online::accumulate::SectorRegs;
+use proptest::prelude::*;
+
+/// What the top does at one sample's step.
+#[derive(Clone, Copy, Debug)]
+struct Step {
+    clear: bool,
+    empty: bool,
+    /// An anchor move (by `d`), exclusive with `empty` as in the top.
+    mv: bool,
+    use_: bool,
+    s: u8,
+    /// The point and the move as (corner choice, raw value) pairs, fitted
+    /// to the block's PointW by `coord`.
+    p: ((u8, i64), (u8, i64)),
+    d: ((u8, i64), (u8, i64)),
+    /// Clocks from this step to the next beyond FOLD_MIN_CLOCKS.
+    gap: u32,
+}
+
+/// A coordinate of `bits` bits: a corner (−full scale, full scale, 0, 1,
+/// −1) for a choice below 5 (one time in four), else the raw value wrapped.
+fn coord((c, raw): (u8, i64), bits: u32) -> i64 {
+    let (lo, hi) = (-(1i64 << (bits - 1)), (1i64 << (bits - 1)) - 1);
+    match c {
+        0 => lo,
+        1 => hi,
+        2 => 0,
+        3 => 1,
+        4 => -1,
+        _ => wrap_s(i128::from(raw), bits) as i64,
+    }
+}
+
+const SUMS: [&str; 7] =
+    ["tri_num1_o", "tri_num2_o", "tri_den_o", "pair_num7_o", "pair_den7_o", "pair_num8_o", "pair_den8_o"];
+
+fn model_sums(s: &FxSums) -> [i128; 7] {
+    [s.tri_num1, s.tri_num2, s.tri_den, s.pair_num7, s.pair_den7, s.pair_num8, s.pair_den8]
+}
+
+/// The RTL's sums, each read at its width (the numerators signed).
+fn rtl_sums(b: &Block) -> [i128; 7] {
+    let (tn, td, pn, pd) =
+        (b.param("AccTriNumW"), b.param("AccTriDenW"), b.param("AccPairNumW"), b.param("AccPairDenW"));
+    let w = [tn, tn, td, pn, pd, pn, pd];
+    let signed = [true, true, false, true, false, true, false];
+    let mut out = [0i128; 7];
+    for i in 0..7 {
+        out[i] = if signed[i] { b.get_signed(SUMS[i], w[i] as u32) } else { b.get(SUMS[i]) as i128 };
+    }
+    out
+}
+
+/// One clock with the multiplier's product of the last clock on `p_i`.
+fn clock(b: &mut Block, prod: &mut i128) {
+    let mw = b.param("MulW") as u32;
+    b.set("p_i", *prod, 2 * mw);
+    b.eval();
+    let (a, m) = (b.get_signed("mul_a_o", mw), b.get_signed("mul_b_o", mw));
+    b.clock();
+    *prod = a * m;
+}
+
+fn run(name: &str, steps: &[Step]) -> Result<(), TestCaseError> {
+    let mut b = Block::new(name);
+    let pw = b.param("PointW") as u32;
+    let mut regs = SectorRegs::<i64>::new(b.param("AnchorDecim") as u32, b.param("AnchorSlots") as u32);
+    let mut sums = FxSums::default();
+    let mut prod = 0i128;
+    let land = FOLD_SUM_EDGES - FOLD_STEP_EDGES;
+    b.reset();
+    for (k, st) in steps.iter().enumerate() {
+        b.set("en_i", 1, 1);
+        b.set("clear_i", i128::from(st.clear), 1);
+        b.set("empty_i", i128::from(st.empty), 1);
+        b.set("move_i", i128::from(st.mv), 1);
+        let (dx, dy) = (coord(st.d.0, pw), coord(st.d.1, pw));
+        let p = (coord(st.p.0, pw), coord(st.p.1, pw));
+        b.set("dx_i", i128::from(dx), pw);
+        b.set("dy_i", i128::from(dy), pw);
+        b.set("use_i", i128::from(st.use_), 1);
+        b.set("s_i", i128::from(st.s), 2);
+        b.set("px_i", i128::from(p.0), pw);
+        b.set("py_i", i128::from(p.1), pw);
+        clock(&mut b, &mut prod);
+        b.set("en_i", 0, 1);
+        // The model, in the top's order: the move, the empty, the clear, the sample.
+        if st.mv {
+            let w = |v: i64, d: i64| wrap_s(i128::from(v) + i128::from(d), pw) as i64;
+            regs.map_all(|(x, y)| (w(x, dx), w(y, dy)));
+        }
+        if st.empty {
+            regs.clear();
+        }
+        if st.clear {
+            sums = FxSums::default();
+        }
+        let before = model_sums(&sums);
+        if st.use_ {
+            accumulate(&mut regs, st.s, p, &mut sums, false);
+        }
+        let after = model_sums(&sums);
+        // After edge e of the step (e = 0: the step's own edge).
+        for e in 0..FOLD_MIN_CLOCKS + st.gap {
+            if e > 0 {
+                clock(&mut b, &mut prod);
+            }
+            let want = if e < land { before } else { after };
+            prop_assert_eq!(rtl_sums(&b), want, "{}: step {} ({:?}, p {:?}), edge {} after it", name, k, st, p, e);
+        }
+    }
+    Ok(())
+}
+
+fn steps(n: usize) -> impl Strategy<Value = Vec<Step>> {
+    let c = || (0u8..20, any::<i64>());
+    let step = (0u8..40, 0u8..60, 0u8..30, 0u8..10, 0u8..4, (c(), c()), (c(), c()), 0u32..9);
+    prop::collection::vec(step, 1..n).prop_map(|v| {
+        v.into_iter()
+            .map(|(cl, em, mv, us, s, p, d, gap)| {
+                let empty = em == 0;
+                Step { clear: cl == 0, empty, mv: mv == 0 && !empty, use_: us != 0, s, p, d, gap }
+            })
+            .collect()
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    #[test]
+    fn accumulate_fold_small_matches_the_model(st in steps(400)) {
+        run("acc_fold_small", &st)?;
+    }
+
+    #[test]
+    fn accumulate_fold_configured_matches_the_model(st in steps(400)) {
+        run("acc_fold_cfg", &st)?;
+    }
+}
