@@ -193,31 +193,16 @@ module solver #(
   // use the quotient.
   wire [DivQW:0] rq_half = ({1'b0, dv_q} + {{DivQW{1'b0}}, 1'b1}) >> 1;
   wire [DivQW:0] rq_ones = ~({(DivQW + 1){1'b1}} << rq_bits);
-  wire rq_fail_d = dv_ovf || dv_zero || (rq_half > rq_ones);
+  wire rq_fail_d = dv_ovf || dv_zero || (|(rq_half & ~rq_ones));  // rq_half > rq_ones
   reg  [DivQW:0] rq;
   reg         rq_fail;
+  // The centre +-q (S_CU: N1's sign, S_CV: N2's), as (q ^ s) + s.
+  wire        rq_cneg = (st_q == S_CU) ? n1neg_q : n2neg_q;
+  wire signed [QCentreW:0] rq_c = ({1'b0, rq[QCentreW-1:0]} ^ {(QCentreW + 1){rq_cneg}}) + {{QCentreW{1'b0}}, rq_cneg};
 
-  // Round half up then drop s bits (model: arith::round_shr), s >= 0 a constant.
-  function automatic signed [MulPW:0] rshr(input signed [MulPW:0] x, input integer s);
-    rshr = (s == 0) ? x : ((x + ($signed({{MulPW{1'b0}}, 1'b1}) <<< (s - 1))) >>> s);
-  endfunction
-  // Saturate to a signed OffsetW-bit offset: out of range iff the bits above
-  // the offset's sign are not all copies of the sign.
-  function automatic signed [OffsetW-1:0] sat_o(input signed [MulPW:0] x);
-    reg signed [OffsetW-1:0] maxv;
-    begin
-      maxv = {1'b0, {(OffsetW - 1){1'b1}}};
-      if (!x[MulPW] && (|x[MulPW-1:OffsetW-1])) sat_o = maxv;
-      else if (x[MulPW] && !(&x[MulPW-1:OffsetW-1])) sat_o = ~maxv;
-      else sat_o = x[OffsetW-1:0];
-    end
-  endfunction
-  // Saturate to an unsigned RW-bit register (negative to 0).
-  function automatic [RW-1:0] sat_r(input signed [MulPW:0] x);
-    if (x[MulPW]) sat_r = {RW{1'b0}};
-    else if (|x[MulPW-1:RW]) sat_r = {RW{1'b1}};
-    else sat_r = x[RW-1:0];
-  endfunction
+  // Rounding and saturation (model: arith::round_shr, sat) are round_sat_shr
+  // instances on the widths each value needs: the estimate's offsets and
+  // amplitudes, the anchor move, the seed's offsets and A1^2, the tracking sums.
   function automatic [3:0] bitlen8(input [8:0] x);
     integer i;
     begin
@@ -226,11 +211,31 @@ module solver #(
     end
   endfunction
 
-  wire [SeedNW-1:0] ann = acc_q[SeedNW-1] ? -acc_q : acc_q;
+  // |acc| as (acc ^ s) + s, s its sign: one incrementer, no negation and multiplexer.
+  wire [SeedNW-1:0] ann = (acc_q ^ {SeedNW{acc_q[SeedNW-1]}}) + {{(SeedNW - 1){1'b0}}, acc_q[SeedNW-1]};
   // The estimate's offset o = sat(W.o + round_shift(c*W.t, ShiftOffset)) of
   // bridge 1 (S_EST step 0) or 2 (step 1): one adder and saturation for both.
   wire signed [OffsetW-1:0] est_wo = k_q[0] ? wo2_q : wo1_q;
-  wire signed [OffsetW-1:0] est_o = sat_o(rshr($signed({mp[MulPW-1], mp}), ShiftOffset) + $signed(est_wo));
+  localparam integer EstRW = MulPW - ShiftOffset + 1;  // round_shift(c*W.t, ShiftOffset)'s bits
+  localparam integer EstSW = ((EstRW > OffsetW) ? EstRW : OffsetW) + 1;
+  wire signed [EstRW-1:0] est_r;
+  round_sat_shr #(.InW(MulPW), .Shift(ShiftOffset), .OutW(EstRW)) u_est_r (.x_i(mp), .y_o(est_r));
+  wire signed [EstSW-1:0] est_s = $signed({{(EstSW - EstRW){est_r[EstRW-1]}}, est_r}) + $signed({{(EstSW - OffsetW){est_wo[OffsetW-1]}}, est_wo});
+  wire signed [OffsetW-1:0] est_o;
+  round_sat_shr #(.InW(EstSW), .Shift(0), .OutW(OffsetW)) u_est_o (.x_i(est_s), .y_o(est_o));
+  // a^2 = sat_u(round_shift(s*W.t^2, ShiftA2)) (S_EST steps 3, 5).
+  wire [RW-1:0] est_a;
+  round_sat_shr #(.InW(MulPW), .Shift(ShiftA2), .OutW(RW), .OutSigned(0)) u_est_a (.x_i(mp), .y_o(est_a));
+  // The seed's offsets: sat(+-rq), the sign of acc (steps 32, 39).
+  wire signed [DivQW+1:0] rq_sg = ({1'b0, rq} ^ {(DivQW + 2){acc_q[SeedNW-1]}}) + {{(DivQW + 1){1'b0}}, acc_q[SeedNW-1]};
+  wire signed [OffsetW-1:0] seed_o;
+  round_sat_shr #(.InW(DivQW + 2), .Shift(0), .OutW(OffsetW)) u_seed_o (.x_i(rq_sg), .y_o(seed_o));
+  // The seed's A1^2: sat_u(round_shift((m << (RH + 1)) + product, 2*OffsetFrac + RH + 3 - RFrac)) (step 44).
+  localparam integer SeedAShift = 2 * OffsetFrac + SeedRhoFrac + 3 - RFrac;
+  wire signed [MulPW:0] seed_as = ($signed({{(MulPW + 1 - SeedMW){rdb[SeedMW-1]}}, rdb[SeedMW-1:0]}) <<< (SeedRhoFrac + 1))
+                                + $signed({mp[MulPW-1], mp});
+  wire [RW-1:0] seed_a;
+  round_sat_shr #(.InW(MulPW + 1), .Shift(SeedAShift), .OutW(RW), .OutSigned(0)) u_seed_a (.x_i(seed_as), .y_o(seed_a));
 
   // The seed on the register file (model: fxp::extremes::seed). Each step k
   // takes two clocks: the read phase (ph_q = 0) reads words ra, rb into rda,
@@ -453,12 +458,8 @@ module solver #(
     sx_r = $signed({{(TrkW - RW){1'b0}}, x});
   endfunction
   // Saturate a TrkW-bit sum to the offset and amplitude registers.
-  function automatic signed [OffsetW-1:0] tsat_o(input signed [TrkW-1:0] x);
-    tsat_o = sat_o({{(MulPW + 1 - TrkW){x[TrkW-1]}}, x});
-  endfunction
-  function automatic [RW-1:0] tsat_r(input signed [TrkW-1:0] x);
-    tsat_r = sat_r({{(MulPW + 1 - TrkW){x[TrkW-1]}}, x});
-  endfunction
+  wire signed [OffsetW-1:0] tsat_o;
+  wire        [RW-1:0]      tsat_r;
   // The window's shifts, registered in S_CHECK from the latched n and
   // tracked count (off the tracking update's critical path).
   reg [4:0] shv, jv;
@@ -558,6 +559,8 @@ module solver #(
   reg  signed [TrkW-1:0]   tb_q;   // stage 1: its base
   reg                    tacc1_q, tz_q;  // stage 1: add to acc; the term is zero
   reg  signed [TrkW-1:0]   tacc_q;  // stage 2
+  round_sat_shr #(.InW(TrkW), .Shift(0), .OutW(OffsetW)) u_tsat_o (.x_i(tacc_q), .y_o(tsat_o));
+  round_sat_shr #(.InW(TrkW), .Shift(0), .OutW(RW), .OutSigned(0)) u_tsat_r (.x_i(tacc_q), .y_o(tsat_r));
   wire signed [TrkW-1:0] tsum = (tacc1_q ? tacc_q : tb_q) + (tz_q ? {TrkW{1'b0}} : {{(TrkW - TrkDiffW){tr_q[TrkDiffW-1]}}, tr_q});
   wire signed [TrkW-1:0] nv_t = vsat(trk_b2 ? $signed(b_v4_i) + sx_r(ea2_q) - sx_r(wa2_q)
                                           : $signed(b_v3_i) + sx_r(ea1_q) - sx_r(wa1_q), DriftAW);
@@ -567,9 +570,13 @@ module solver #(
   wire [4:0] rs1 = eng1 ? gb1_q : jv, rs2 = eng2 ? gb2_q : jv;
   wire [OffsetW:0] ra1 = rn1[OffsetW] ? -rn1 : rn1, ra2 = rn2[OffsetW] ? -rn2 : rn2;
   wire rneg = (st_q == S_RP2) ? rn2[OffsetW] : rn1[OffsetW];
-  wire signed [TrkW-1:0] rq_s = rneg ? -$signed({1'b0, rq}) : $signed({1'b0, rq});
+  wire signed [TrkW-1:0] rq_s = ({{(TrkW - DivQW - 1){1'b0}}, rq} ^ {TrkW{rneg}}) + {{(TrkW - 1){1'b0}}, rneg};
   wire signed [TrkW-1:0] rv = vsat(((st_q == S_RP2) ? $signed(b_v2_i) : $signed(b_v1_i)) + rq_s, DriftOW);
-  wire signed [MulPW:0] dmove = rshr($signed({mp[MulPW-1], mp}), GainShift + EstDrop);
+  // round_shr(product, GainShift + EstDrop) mod 2^PointW needs the product's
+  // low GainShift + EstDrop + PointW bits only.
+  localparam integer DmoveInW = GainShift + EstDrop + PointW;
+  wire [PointW:0] dmove;
+  round_sat_shr #(.InW(DmoveInW), .Shift(GainShift + EstDrop), .OutW(PointW + 1)) u_dmove (.x_i(mp[DmoveInW-1:0]), .y_o(dmove));
   wire [RW+1:0] rsum = {2'b00, a1_o} + {2'b00, a2_o} + 1;
   // The running mean of the levels: m + ((8*dev - m) >>> k).
   wire signed [9:0] mdiff = $signed({2'b00, dlvl_q, 3'b000}) - $signed({2'b00, b_mlv_i});
@@ -638,8 +645,9 @@ module solver #(
       sq_start <= 1'b0;
       if (!stall) case (st_q)
         S_IDLE: if (start_i) begin
-          an1_q <= tri_num1_i[AccTriNumW-1] ? -tri_num1_i : tri_num1_i; n1neg_q <= tri_num1_i[AccTriNumW-1];
-          an2_q <= tri_num2_i[AccTriNumW-1] ? -tri_num2_i : tri_num2_i; n2neg_q <= tri_num2_i[AccTriNumW-1];
+          an1_q <= (tri_num1_i ^ {AccTriNumW{tri_num1_i[AccTriNumW-1]}}) + {{(AccTriNumW - 1){1'b0}}, tri_num1_i[AccTriNumW-1]};
+          an2_q <= (tri_num2_i ^ {AccTriNumW{tri_num2_i[AccTriNumW-1]}}) + {{(AccTriNumW - 1){1'b0}}, tri_num2_i[AccTriNumW-1]};
+          n1neg_q <= tri_num1_i[AccTriNumW-1]; n2neg_q <= tri_num2_i[AccTriNumW-1];
           // The estimator's sums are unusable (tested here, off S_CHECK's path).
           sbad_q <= tri_den_i == '0 || pair_den7_i == '0 || pair_den8_i == '0 || pair_num7_i[AccPairNumW-1] || pair_num7_i == '0 || pair_num8_i[AccPairNumW-1] || pair_num8_i == '0;
           d_q <= tri_den_i;
@@ -687,13 +695,13 @@ module solver #(
           end
         end
         S_CU: begin
-          cu_q <= n1neg_q ? -$signed({1'b0, rq[QCentreW-1:0]}) : $signed({1'b0, rq[QCentreW-1:0]});
+          cu_q <= rq_c;
           fail_q <= fail_q | rq_fail;
            dv_den <= {{(DivDenW - AccTriDenW){1'b0}}, d_q};
           divide({{(DivNumW - AccTriNumW){1'b0}}, an2_q} << (DivFrac + 1), QCentreW[6:0], S_CV);
         end
         S_CV: begin
-          cv_q <= n2neg_q ? -$signed({1'b0, rq[QCentreW-1:0]}) : $signed({1'b0, rq[QCentreW-1:0]});
+          cv_q <= rq_c;
           fail_q <= fail_q | rq_fail;
            dv_den <= {{(DivDenW - AccPairDenW){1'b0}}, d7_q};
           divide({{(DivNumW - AccPairNumW){1'b0}}, n7_q} << (AxisFrac + 1), QAxisW[6:0], S_S1);
@@ -719,9 +727,9 @@ module solver #(
             6'd0: eo1_q <= est_o;
             6'd1: eo2_q <= est_o;
             6'd2: acc_q <= mpn;
-            6'd3: ea1_q <= sat_r(rshr($signed({mp[MulPW-1], mp}), ShiftA2));
+            6'd3: ea1_q <= est_a;
             6'd4: acc_q <= mpn;
-            6'd5: begin ea2_q <= sat_r(rshr($signed({mp[MulPW-1], mp}), ShiftA2)); k_q <= 6'd0; st_q <= S_LVL0; end
+            6'd5: begin ea2_q <= est_a; k_q <= 6'd0; st_q <= S_LVL0; end
             default: ;
           endcase
         end
@@ -755,7 +763,7 @@ module solver #(
               divide({{(DivNumW - SeedNW){1'b0}}, ann} << (OffsetFrac + 1), OffsetW[6:0], S_SEED);
             end
             6'd32: begin
-              eo1_q <= sat_o(acc_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
+              eo1_q <= seed_o;
               fail_q <= rq_fail;
             end
             6'd38: begin
@@ -766,9 +774,9 @@ module solver #(
               if (fail_q || rq_fail) begin
                 reject(1'b0);
               end
-              eo2_q <= sat_o(acc_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}));
+              eo2_q <= seed_o;
               cu2_q <= ($signed(eo1_q) <<< 1) - ($signed(sx_q) <<< OffsetFrac);
-              cv2_q <= ($signed(sat_o(acc_q[SeedNW-1] ? -$signed({1'b0, rq}) : $signed({1'b0, rq}))) <<< 1)
+              cv2_q <= ($signed(seed_o) <<< 1)
                      - ($signed(sy_q) <<< OffsetFrac);
               pp_q <= $signed(p_q) <<< OffsetFrac;
             end
@@ -777,8 +785,7 @@ module solver #(
               yb_q <= ((($signed(ey3_q) <<< 1) - $signed(sy_q)) <<< OffsetFrac) - cv2_q;
             end
             6'd44: begin
-              ea1_q <= sat_r(rshr(($signed({{(MulPW + 1 - SeedMW){rdb[SeedMW-1]}}, rdb[SeedMW-1:0]}) <<< (SeedRhoFrac + 1))
-                                  + $signed({mp[MulPW-1], mp}), 2 * OffsetFrac + SeedRhoFrac + 3 - RFrac));
+              ea1_q <= seed_a;
             end
             6'd45: begin
               if (ea1_q == '0) begin
@@ -868,10 +875,10 @@ module solver #(
           tz_q <= trm_b && !eng_t;
           tacc_q <= tsum;
           case (k_q[3:0])
-            4'd5: o1_o <= tsat_o(tacc_q);
-            4'd7: o2_o <= tsat_o(tacc_q);
-            4'd8: a1_o <= tsat_r(tacc_q);
-            4'd9: begin a2_o <= tsat_r(tacc_q); k_q <= 6'd0; st_q <= S_DLT; end
+            4'd5: o1_o <= tsat_o;
+            4'd7: o2_o <= tsat_o;
+            4'd8: a1_o <= tsat_r;
+            4'd9: begin a2_o <= tsat_r; k_q <= 6'd0; st_q <= S_DLT; end
             default: ;
           endcase
         end
