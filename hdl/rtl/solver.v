@@ -142,6 +142,12 @@ module solver #(
   reg                  drun_q, nrun_q, e1run_q, e2run_q;
   reg        [4:0]     dlvl_q, nlvl_q, e1lvl_q, e2lvl_q;
   reg        [1:0]     use_q;  // 0 whole, 1 track
+  // The level scan's tests against zero-extended bounds, as a test of the
+  // high bits and a compare of the low ones (not one compare at the wide
+  // width): da <= 2*W.r, nsum <= nr.
+  wire da1_le = !(|da1_q[LvlDevW-1:RW+1]) && (da1_q[RW:0] <= {wr_q, 1'b0});
+  wire da2_le = !(|da2_q[LvlDevW-1:RW+1]) && (da2_q[RW:0] <= {wr_q, 1'b0});
+  wire nsum_le = (|nr_q[LvlNoiseW-1:NoiseSumW]) || (nsum_q <= nr_q[NoiseSumW-1:0]);
 
   // The shared multiplier: one product a clock (Folded = 0), or serial,
   // one bit of mb a clock (mul_serial), the FSM stalled until its product
@@ -334,6 +340,58 @@ module solver #(
     .re_i(rf_step && !ph_q), .ra_i(rf_ra), .rb_i(rf_rb), .rda_o(rda), .rdb_o(rdb)
   );
 
+  // The seed's product operands (execute phase) by step: a register-file
+  // word or one of the narrow base terms (SeedOpW bits, sign-extended after
+  // the selection, so that the step multiplexer is SeedOpW bits wide, not MulAW).
+  localparam integer SeedOpW = (SeedEW > SeedXW) ? SeedEW : SeedXW;
+  localparam [1:0] A_NAR = 2'd0, A_RDA = 2'd1, A_RDB = 2'd2;
+  localparam [1:0] B_NAR = 2'd0, B_RDB = 2'd1, B_RHO = 2'd2;
+  reg                     sd_mul;
+  reg  [1:0]              sd_as, sd_bs;
+  reg  signed [SeedOpW-1:0] sd_an, sd_bn;
+  always @(*) begin
+    sd_mul = 1'b0; sd_as = A_NAR; sd_bs = B_NAR;
+    sd_an = {SeedOpW{1'b0}}; sd_bn = {SeedOpW{1'b0}};
+    case (k_q)
+      6'd0: begin sd_mul = 1'b1; sd_an = p_q; sd_bn = q_q; end
+      6'd1: begin sd_mul = 1'b1; sd_an = ad_q; sd_bn = bd_q; end
+      6'd3: begin sd_mul = 1'b1; sd_an = p_q; sd_bn = p_q; end
+      6'd4: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd5: begin sd_mul = 1'b1; sd_an = as_q; sd_bn = bd_q; end
+      6'd6: begin sd_mul = 1'b1; sd_an = p_q; sd_bn = bs_q; end
+      6'd7: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd8: begin sd_mul = 1'b1; sd_an = as_q; sd_bn = as_q; end
+      6'd9: begin sd_mul = 1'b1; sd_an = ad_q; sd_bn = ad_q; end
+      6'd10: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd11: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd12: begin sd_mul = 1'b1; sd_an = bs_q; sd_bn = bs_q; end
+      6'd13: begin sd_mul = 1'b1; sd_an = bd_q; sd_bn = bd_q; end
+      6'd14: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd15: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd16: begin sd_mul = 1'b1; sd_an = q_q; sd_bn = q_q; end
+      6'd17: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd18: begin sd_mul = 1'b1; sd_an = q_q; sd_bn = bs_q; end
+      6'd19: begin sd_mul = 1'b1; sd_an = ad_q; sd_bn = as_q; end
+      6'd20: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd24: begin sd_mul = 1'b1; sd_an = sx_q; sd_bs = B_RDB; end
+      6'd25: begin sd_mul = 1'b1; sd_an = q_q; sd_bn = as_q; end
+      6'd26: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RHO; end
+      6'd27: begin sd_mul = 1'b1; sd_an = bd_q; sd_bn = bs_q; end
+      6'd29: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bn = ad_q; end
+      6'd32: begin sd_mul = 1'b1; sd_an = sy_q; sd_bs = B_RHO; end
+      6'd33: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd34: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RHO; end
+      6'd36: begin sd_mul = 1'b1; sd_as = A_RDB; sd_bn = bd_q; end
+      6'd37: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RHO; end
+      6'd40: begin sd_mul = 1'b1; sd_an = pp_q; sd_bn = pp_q; end
+      6'd41: begin sd_mul = 1'b1; sd_an = cu2_q; sd_bn = cu2_q; end
+      6'd42: begin sd_mul = 1'b1; sd_an = ya_q; sd_bn = ya_q; end
+      6'd43: begin sd_mul = 1'b1; sd_an = yb_q; sd_bn = yb_q; end
+      6'd44: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RHO; end
+      default: ;
+    endcase
+  end
+
   // Operands of the shared multiplier, by state and step.
   always @(*) begin
     mul_use = 1'b0;
@@ -350,44 +408,11 @@ module solver #(
         default: ;
       endcase
       // The seed's products, in its execute phase (ph_q).
-      S_SEED: case (k_q)
-        6'd0: begin mul_use = ph_q; ma = p_q; mb = q_q; end
-        6'd1: begin mul_use = ph_q; ma = ad_q; mb = bd_q; end
-        6'd3: begin mul_use = ph_q; ma = p_q; mb = p_q; end
-        6'd4: begin mul_use = ph_q; ma = rda; mb = rdb; end
-        6'd5: begin mul_use = ph_q; ma = as_q; mb = bd_q; end
-        6'd6: begin mul_use = ph_q; ma = p_q; mb = bs_q; end
-        6'd7: begin mul_use = ph_q; ma = rda; mb = rdb; end
-        6'd8: begin mul_use = ph_q; ma = as_q; mb = as_q; end
-        6'd9: begin mul_use = ph_q; ma = ad_q; mb = ad_q; end
-        6'd10: begin mul_use = ph_q; ma = rda; mb = rdb; end
-        6'd11: begin mul_use = ph_q; ma = rda; mb = rdb; end
-        6'd12: begin mul_use = ph_q; ma = bs_q; mb = bs_q; end
-        6'd13: begin mul_use = ph_q; ma = bd_q; mb = bd_q; end
-        6'd14: begin mul_use = ph_q; ma = rda; mb = rdb; end
-        6'd15: begin mul_use = ph_q; ma = rda; mb = rdb; end
-        6'd16: begin mul_use = ph_q; ma = q_q; mb = q_q; end
-        6'd17: begin mul_use = ph_q; ma = rda; mb = rdb; end
-        6'd18: begin mul_use = ph_q; ma = q_q; mb = bs_q; end
-        6'd19: begin mul_use = ph_q; ma = ad_q; mb = as_q; end
-        6'd20: begin mul_use = ph_q; ma = rda; mb = rdb; end
-        6'd24: begin mul_use = ph_q; ma = sx_q; mb = rdb; end
-        6'd25: begin mul_use = ph_q; ma = q_q; mb = as_q; end
-        6'd26: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
-        6'd27: begin mul_use = ph_q; ma = bd_q; mb = bs_q; end
-        6'd29: begin mul_use = ph_q; ma = rda; mb = ad_q; end
-        6'd32: begin mul_use = ph_q; ma = sy_q; mb = $signed({1'b0, rho_q}); end
-        6'd33: begin mul_use = ph_q; ma = rda; mb = rdb; end
-        6'd34: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
-        6'd36: begin mul_use = ph_q; ma = rdb; mb = bd_q; end
-        6'd37: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
-        6'd40: begin mul_use = ph_q; ma = pp_q; mb = pp_q; end
-        6'd41: begin mul_use = ph_q; ma = cu2_q; mb = cu2_q; end
-        6'd42: begin mul_use = ph_q; ma = ya_q; mb = ya_q; end
-        6'd43: begin mul_use = ph_q; ma = yb_q; mb = yb_q; end
-        6'd44: begin mul_use = ph_q; ma = rda; mb = $signed({1'b0, rho_q}); end
-        default: ;
-      endcase
+      S_SEED: begin
+        mul_use = ph_q && sd_mul;
+        ma = (sd_as == A_RDA) ? rda : (sd_as == A_RDB) ? rdb : sd_an;
+        mb = (sd_bs == B_RDB) ? rdb : (sd_bs == B_RHO) ? $signed({1'b0, rho_q}) : sd_bn;
+      end
       S_DLT: case (k_q)
         6'd0: begin mul_use = 1'b1; ma = $signed(b_o1_i) - $signed(o1_o); mb = $signed({1'b0, b_g1_i}); end
         6'd1: begin mul_use = 1'b1; ma = $signed(b_o2_i) - $signed(o2_o); mb = $signed({1'b0, b_g2_i}); end
@@ -547,8 +572,9 @@ module solver #(
   wire eng2 = det2_o[10:6] != 5'd0;
   wire                 eng_t = trk_b2 ? eng2 : eng1;
   wire signed [OffsetW:0]  nu_t = trk_b2 ? nu2 : nu1;
-  wire signed [RW+1:0] da_t = trk_b2 ? $signed({2'b00, ea2_q}) - $signed({2'b00, b_a2_i})
-                                     : $signed({2'b00, ea1_q}) - $signed({2'b00, b_a1_i});
+  // The bridge's operands are selected first, then one adder for both.
+  wire        [RW-1:0] ea_t = trk_b2 ? ea2_q : ea1_q;
+  wire signed [RW+1:0] da_t = $signed({2'b00, ea_t}) - $signed({2'b00, trk_b2 ? b_a2_i : b_a1_i});
   wire signed [TrkDiffW-1:0] tx_t = trm_a ? {{(TrkDiffW - RW - 2){da_t[RW+1]}}, da_t} : {{(TrkDiffW - OffsetW - 1){nu_t[OffsetW]}}, nu_t};
   wire [5:0] ts_t = trm_b ? {1'b0, trk_b2 ? gb2_q : gb1_q} + 6'd1
                   : (!trm_a && eng_t) ? {1'b0, trk_b2 ? ga2_q : ga1_q} : {1'b0, shv};
@@ -562,12 +588,16 @@ module solver #(
   round_sat_shr #(.InW(TrkW), .Shift(0), .OutW(OffsetW)) u_tsat_o (.x_i(tacc_q), .y_o(tsat_o));
   round_sat_shr #(.InW(TrkW), .Shift(0), .OutW(RW), .OutSigned(0)) u_tsat_r (.x_i(tacc_q), .y_o(tsat_r));
   wire signed [TrkW-1:0] tsum = (tacc1_q ? tacc_q : tb_q) + (tz_q ? {TrkW{1'b0}} : {{(TrkW - TrkDiffW){tr_q[TrkDiffW-1]}}, tr_q});
-  wire signed [TrkW-1:0] nv_t = vsat(trk_b2 ? $signed(b_v4_i) + sx_r(ea2_q) - sx_r(wa2_q)
-                                          : $signed(b_v3_i) + sx_r(ea1_q) - sx_r(wa1_q), DriftAW);
+  wire signed [DriftAW-1:0] bv_t = trk_b2 ? b_v4_i : b_v3_i;
+  wire signed [TrkW-1:0] nv_t = vsat($signed({{(TrkW - DriftAW){bv_t[DriftAW-1]}}, bv_t}) + sx_r(ea_t) - sx_r(trk_b2 ? wa2_q : wa1_q), DriftAW);
   // The ramp divisions: |num| * 2^RampFrac / (n * 2^s), num = nu engaged, e slow;
   // S_RP1 ends bridge 1's and S_RP2 bridge 2's.
   wire signed [OffsetW:0] rn1 = eng1 ? nu1 : de1, rn2 = eng2 ? nu2 : de2;
   wire [4:0] rs1 = eng1 ? gb1_q : jv, rs2 = eng2 ? gb2_q : jv;
+  // The ramps' denominator n * 2^s (S_DLT: bridge 1's s, S_RP1: bridge 2's) on
+  // one shifter of the 9 + 31 bits it can reach.
+  wire [4:0]  rs_t = (st_q == S_RP1) ? rs2 : rs1;
+  wire [39:0] rden = {31'b0, n_q} << rs_t;
   wire [OffsetW:0] ra1 = rn1[OffsetW] ? -rn1 : rn1, ra2 = rn2[OffsetW] ? -rn2 : rn2;
   wire rneg = (st_q == S_RP2) ? rn2[OffsetW] : rn1[OffsetW];
   wire signed [TrkW-1:0] rq_s = ({{(TrkW - DivQW - 1){1'b0}}, rq} ^ {TrkW{rneg}}) + {{(TrkW - 1){1'b0}}, rneg};
@@ -832,15 +862,14 @@ module solver #(
           endcase
         end
         S_LVL: begin
-          if (drun_q && d2a_q <= lim_q && d2b_q <= lim_q
-              && da1_q <= {{(LvlDevW - RW - 1){1'b0}}, wr_q, 1'b0} && da2_q <= {{(LvlDevW - RW - 1){1'b0}}, wr_q, 1'b0})
+          if (drun_q && d2a_q <= lim_q && d2b_q <= lim_q && da1_le && da2_le)
             dlvl_q <= k_q[4:0];
           else drun_q <= 1'b0;
           if (e1run_q && d2a_q <= lim_q) e1lvl_q <= k_q[4:0];
           else e1run_q <= 1'b0;
           if (e2run_q && d2b_q <= lim_q) e2lvl_q <= k_q[4:0];
           else e2run_q <= 1'b0;
-          if (nrun_q && {{(LvlNoiseW - NoiseSumW){1'b0}}, nsum_q} <= nr_q) nlvl_q <= k_q[4:0];
+          if (nrun_q && nsum_le) nlvl_q <= k_q[4:0];
           else nrun_q <= 1'b0;
           lim_q <= lim_q >> 2;
           da1_q <= da1_q << 1;
@@ -891,7 +920,7 @@ module solver #(
               dy_o <= dmove[PointW-1:0];
               if (use_q == 2'd1 && DriftShift != 0) begin
                 
-                dv_den <= {{(DivDenW - 9){1'b0}}, n_q} << rs1;
+                dv_den <= rden;
                 divide({{(DivNumW - OffsetW - 1){1'b0}}, ra1} << (RampFrac + 1), DriftOW[6:0], S_RP1);
               end else begin
                 st_q <= S_R;
@@ -902,7 +931,7 @@ module solver #(
         S_RP1: begin
           v1_o <= rv[DriftOW-1:0];
           
-          dv_den <= {{(DivDenW - 9){1'b0}}, n_q} << rs2;
+          dv_den <= rden;
           divide({{(DivNumW - OffsetW - 1){1'b0}}, ra2} << (RampFrac + 1), DriftOW[6:0], S_RP2);
         end
         S_RP2: begin
