@@ -145,6 +145,11 @@ module solver #(
   // The level scan's tests against zero-extended bounds, as a test of the
   // high bits and a compare of the low ones (not one compare at the wide
   // width): da <= 2*W.r, nsum <= nr.
+  // |e.a - W.a| as (d ^ s) + s of the difference d (no compare, one subtractor).
+  wire signed [RW:0] dda1 = $signed({1'b0, ea1_q}) - $signed({1'b0, wa1_q});
+  wire signed [RW:0] dda2 = $signed({1'b0, ea2_q}) - $signed({1'b0, wa2_q});
+  wire [RW:0] ada1 = (dda1 ^ {(RW + 1){dda1[RW]}}) + {{RW{1'b0}}, dda1[RW]};
+  wire [RW:0] ada2 = (dda2 ^ {(RW + 1){dda2[RW]}}) + {{RW{1'b0}}, dda2[RW]};
   wire da1_le = !(|da1_q[LvlDevW-1:RW+1]) && (da1_q[RW:0] <= {wr_q, 1'b0});
   wire da2_le = !(|da2_q[LvlDevW-1:RW+1]) && (da2_q[RW:0] <= {wr_q, 1'b0});
   wire nsum_le = (|nr_q[LvlNoiseW-1:NoiseSumW]) || (nsum_q <= nr_q[NoiseSumW-1:0]);
@@ -419,8 +424,8 @@ module solver #(
         default: ;
       endcase
       S_LVL0: case (k_q)
-        6'd0: begin mul_use = 1'b1; ma = eo1_q - wo1_q; mb = eo1_q - wo1_q; end
-        6'd1: begin mul_use = 1'b1; ma = eo2_q - wo2_q; mb = eo2_q - wo2_q; end
+        6'd0: begin mul_use = 1'b1; ma = de1; mb = de1; end
+        6'd1: begin mul_use = 1'b1; ma = de2; mb = de2; end
         6'd2: begin mul_use = 1'b1; ma = $signed({1'b0, wr_q}); mb = $signed({1'b0, ncnt_q}); end
         default: ;
       endcase
@@ -845,8 +850,8 @@ module solver #(
             6'd2: begin
               nr_q <= ({{(LvlNoiseW - NoiseCountW - RW){1'b0}}, mp[NoiseCountW+RW-1:0]} << (2 + 2 * CompFrac)) >> (1 + RFrac);
               lim_q <= ({{(LvlOffW - RW){1'b0}}, wr_q} << (2 * OffsetFrac)) >> (RFrac + 2);
-              da1_q <= {{(LvlDevW - RW){1'b0}}, (ea1_q >= wa1_q) ? ea1_q - wa1_q : wa1_q - ea1_q} << 1;
-              da2_q <= {{(LvlDevW - RW){1'b0}}, (ea2_q >= wa2_q) ? ea2_q - wa2_q : wa2_q - ea2_q} << 1;
+              da1_q <= {{(LvlDevW - RW - 1){1'b0}}, ada1} << 1;
+              da2_q <= {{(LvlDevW - RW - 1){1'b0}}, ada2} << 1;
               drun_q <= 1'b1;
               e1run_q <= 1'b1;
               e2run_q <= 1'b1;
