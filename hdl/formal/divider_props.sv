@@ -7,7 +7,7 @@
 //     (qbits_i steps, 1..QuotW; an immediate result the next clock);
 //   * at done_o: den = 0 → by_zero, the all-ones qbits-bit quotient;
 //     hi ≥ den or ovf_i → overflow, all ones; else q = floor(num / den),
-//     num = hi·2^qbits + (the top qbits bits of lo), no flag.
+//     num = hi·2^qbits + (the top qbits bits of lo, the rest of lo zero), no flag.
 // A start while busy restarts the divider (the last start's result is owed).
 `default_nettype none
 module divider_props #(
@@ -33,8 +33,11 @@ module divider_props #(
     .by_zero_o(zero)
   );
 
-  // The caller's contract: 1 ≤ qbits ≤ QuotW at a start.
+  // The caller's contract: 1 ≤ qbits ≤ QuotW at a start, and lo's bits
+  // below its top qbits zero (lo left-aligned, as the solver's dsplit
+  // shifts it: the divider's lo register then becomes the quotient's).
   always @(*) if (start_i) assume (qbits_i >= 1 && qbits_i <= QuotW);
+  always @(*) if (start_i) assume ((lo_i & ~({QuotW{1'b1}} << (QuotW - qbits_i))) == {QuotW{1'b0}});
 
   reg owed_q;
   reg [7:0] age_q;

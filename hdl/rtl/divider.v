@@ -9,6 +9,11 @@
 // q_o and the flags are valid. A start while busy abandons the division in
 // progress (its done_o never comes). hdl/formal/divider_props.sv states
 // this as properties; scripts/formal proves them.
+//
+// The quotient shares the numerator's register: each step shifts lo left
+// and the quotient bit enters at bit 0, so after qbits steps the qbits
+// bits of lo are gone and the register holds q (the bits above it the
+// zeros below lo's left-aligned bits, shifted up).
 `default_nettype none
 module divider #(
   parameter integer DenW = 56,   // denominator
@@ -32,8 +37,7 @@ module divider #(
   reg             done_q, done_d;
   reg             ovf_q, ovf_d;
   reg             zero_q, zero_d;
-  reg [QuotW-1:0] q_q, q_d;
-  reg [QuotW-1:0] lo_q, lo_d;
+  reg [QuotW-1:0] lo_q, lo_d;  // lo's remaining bits above, the quotient's below
   reg [DenW:0]    rem_q, rem_d;
   reg [DenW-1:0]  den_q, den_d;
   reg [BitsW-1:0] cnt_q, cnt_d;
@@ -44,20 +48,19 @@ module divider #(
   wire [DenW:0]    rem_n = ge ? rem_sh - {1'b0, den_q} : rem_sh;
 
   always @(*) begin
-    {busy_d, ovf_d, zero_d, q_d, lo_d, rem_d, den_d, cnt_d} = {busy_q, ovf_q, zero_q, q_q, lo_q, rem_q, den_q, cnt_q};
+    {busy_d, ovf_d, zero_d, lo_d, rem_d, den_d, cnt_d} = {busy_q, ovf_q, zero_q, lo_q, rem_q, den_q, cnt_q};
     done_d = 1'b0;
     if (start_i) begin  // also while busy: the new division replaces the old
       busy_d = 1'b0;
       ovf_d = 1'b0;
       zero_d = 1'b0;
-      q_d = {QuotW{1'b0}};
       if (den_i == {DenW{1'b0}}) begin
         zero_d = 1'b1;
-        q_d = ones;
+        lo_d = ones;
         done_d = 1'b1;
       end else if (ovf_i || hi_i >= den_i) begin
         ovf_d = 1'b1;
-        q_d = ones;
+        lo_d = ones;
         done_d = 1'b1;
       end else begin
         busy_d = 1'b1;
@@ -68,8 +71,7 @@ module divider #(
       end
     end else if (busy_q) begin
       rem_d = rem_n;
-      lo_d = lo_q << 1;
-      q_d = {q_q[QuotW-2:0], ge};
+      lo_d = {lo_q[QuotW-2:0], ge};
       cnt_d = cnt_q - 1'b1;
       if (cnt_q == {{(BitsW - 1){1'b0}}, 1'b1}) begin
         busy_d = 1'b0;
@@ -81,20 +83,18 @@ module divider #(
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       {busy_q, done_q, ovf_q, zero_q} <= 4'b0000;
-      q_q <= {QuotW{1'b0}};
       lo_q <= {QuotW{1'b0}};
       rem_q <= {(DenW + 1){1'b0}};
       den_q <= {DenW{1'b0}};
       cnt_q <= {BitsW{1'b0}};
     end else begin
       {busy_q, done_q, ovf_q, zero_q} <= {busy_d, done_d, ovf_d, zero_d};
-      q_q <= q_d;
       lo_q <= lo_d;
       rem_q <= rem_d;
       den_q <= den_d;
       cnt_q <= cnt_d;
     end
   end
-  assign {done_o, q_o, overflow_o, by_zero_o} = {done_q, q_q, ovf_q, zero_q};
+  assign {done_o, q_o, overflow_o, by_zero_o} = {done_q, lo_q, ovf_q, zero_q};
 endmodule
 `default_nettype wire

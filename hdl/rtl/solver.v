@@ -113,7 +113,6 @@ module solver #(
   reg        [AccTriDenW-1:0] d_q;
   reg signed [AccPairNumW-1:0] n7_q, n8_q;
   reg        [AccPairDenW-1:0] d7_q, d8_q;
-  reg signed [AdcBits-1:0]  ex1_q, ey1_q, ex2_q, ey2_q, ex3_q, ey3_q, ex4_q, ey4_q;
   reg        [3:0]     evld_q;
   reg        [NoiseSumW-1:0] nsum_q;
   reg        [NoiseCountW-1:0] ncnt_q;
@@ -397,39 +396,59 @@ module solver #(
     endcase
   end
 
-  // Operands of the shared multiplier, by state and step.
+  // Operands of the shared multiplier, by state and step. Operand a is a
+  // register-file word, the accumulator, or one narrow value (MaNW bits,
+  // sign-extended after the selection, so the state and step multiplexers
+  // are MaNW bits wide, not MulAW).
+  localparam integer MaNW0 = (QCentreW + 1 > QAxisW + 1) ? QCentreW + 1 : QAxisW + 1;
+  localparam integer MaNW1 = (SeedOpW > OffsetW + 1) ? SeedOpW : OffsetW + 1;
+  localparam integer MaNW2 = (MaNW0 > MaNW1) ? MaNW0 : MaNW1;
+  localparam integer MaNW = (MaNW2 > RW + 1) ? MaNW2 : RW + 1;
+  localparam [1:0] MA_N = 2'd0, MA_RDA = 2'd1, MA_RDB = 2'd2, MA_ACC = 2'd3;
+  reg  [1:0]             ma_ws;
+  reg  signed [MaNW-1:0] ma_n;
+  // The anchor move's B.o - o of bridge 1 (S_DLT step 0) or 2 (step 1), one subtractor.
+  wire signed [OffsetW:0] dlt_d = k_q[0] ? $signed(b_o2_i) - $signed(o2_o) : $signed(b_o1_i) - $signed(o1_o);
   always @(*) begin
     mul_use = 1'b0;
-    ma = {MulAW{1'b0}};
+    ma_ws = MA_N;
+    ma_n = {MaNW{1'b0}};
     mb = {MulBW{1'b0}};
     case (st_q)
       S_EST: case (k_q)
-        6'd0: begin mul_use = 1'b1; ma = cu_q; mb = $signed({1'b0, wt_q}); end
-        6'd1: begin mul_use = 1'b1; ma = cv_q; mb = $signed({1'b0, wt1_q}); end
-        6'd2: begin mul_use = 1'b1; ma = $signed({1'b0, s1_q}); mb = $signed({1'b0, wt_q}); end
-        6'd3: begin mul_use = 1'b1; ma = acc_q; mb = $signed({1'b0, wt_q}); end
-        6'd4: begin mul_use = 1'b1; ma = $signed({1'b0, s2_q}); mb = $signed({1'b0, wt1_q}); end
-        6'd5: begin mul_use = 1'b1; ma = acc_q; mb = $signed({1'b0, wt1_q}); end
+        6'd0: begin mul_use = 1'b1; ma_n = cu_q; mb = $signed({1'b0, wt_q}); end
+        6'd1: begin mul_use = 1'b1; ma_n = cv_q; mb = $signed({1'b0, wt1_q}); end
+        6'd2: begin mul_use = 1'b1; ma_n = $signed({1'b0, s1_q}); mb = $signed({1'b0, wt_q}); end
+        6'd3: begin mul_use = 1'b1; ma_ws = MA_ACC; mb = $signed({1'b0, wt_q}); end
+        6'd4: begin mul_use = 1'b1; ma_n = $signed({1'b0, s2_q}); mb = $signed({1'b0, wt1_q}); end
+        6'd5: begin mul_use = 1'b1; ma_ws = MA_ACC; mb = $signed({1'b0, wt1_q}); end
         default: ;
       endcase
       // The seed's products, in its execute phase (ph_q).
       S_SEED: begin
         mul_use = ph_q && sd_mul;
-        ma = (sd_as == A_RDA) ? rda : (sd_as == A_RDB) ? rdb : sd_an;
+        ma_ws = (sd_as == A_RDA) ? MA_RDA : (sd_as == A_RDB) ? MA_RDB : MA_N;
+        ma_n = sd_an;
         mb = (sd_bs == B_RDB) ? rdb : (sd_bs == B_RHO) ? $signed({1'b0, rho_q}) : sd_bn;
       end
-      S_DLT: case (k_q)
-        6'd0: begin mul_use = 1'b1; ma = $signed(b_o1_i) - $signed(o1_o); mb = $signed({1'b0, b_g1_i}); end
-        6'd1: begin mul_use = 1'b1; ma = $signed(b_o2_i) - $signed(o2_o); mb = $signed({1'b0, b_g2_i}); end
-        default: ;
-      endcase
+      S_DLT: if (k_q[5:1] == 5'd0) begin
+        mul_use = 1'b1; ma_n = dlt_d; mb = $signed({1'b0, k_q[0] ? b_g2_i : b_g1_i});
+      end
       S_LVL0: case (k_q)
-        6'd0: begin mul_use = 1'b1; ma = de1; mb = de1; end
-        6'd1: begin mul_use = 1'b1; ma = de2; mb = de2; end
-        6'd2: begin mul_use = 1'b1; ma = $signed({1'b0, wr_q}); mb = $signed({1'b0, ncnt_q}); end
+        6'd0: begin mul_use = 1'b1; ma_n = de1; mb = de1; end
+        6'd1: begin mul_use = 1'b1; ma_n = de2; mb = de2; end
+        6'd2: begin mul_use = 1'b1; ma_n = $signed({1'b0, wr_q}); mb = $signed({1'b0, ncnt_q}); end
         default: ;
       endcase
       default: ;
+    endcase
+  end
+  always @(*) begin
+    case (ma_ws)
+      MA_RDA:  ma = rda;
+      MA_RDB:  ma = rdb;
+      MA_ACC:  ma = acc_q;
+      default: ma = ma_n;
     endcase
   end
 
@@ -661,7 +680,6 @@ module solver #(
       n_q <= '0;
       e1run_q <= 1'b0; e2run_q <= 1'b0; e1lvl_q <= '0; e2lvl_q <= '0;
       an1_q <= '0; an2_q <= '0; n1neg_q <= 1'b0; n2neg_q <= 1'b0; sbad_q <= 1'b0; d_q <= '0; n7_q <= '0; n8_q <= '0; d7_q <= '0; d8_q <= '0;
-      ex1_q <= '0; ey1_q <= '0; ex2_q <= '0; ey2_q <= '0; ex3_q <= '0; ey3_q <= '0; ex4_q <= '0; ey4_q <= '0;
       evld_q <= '0; nsum_q <= '0; ncnt_q <= '0;
       wo1_q <= '0; wo2_q <= '0; wt_q <= '0; wt1_q <= '0;
       wa1_q <= '0; wa2_q <= '0; wr_q <= '0;
@@ -687,8 +705,18 @@ module solver #(
           sbad_q <= tri_den_i == '0 || pair_den7_i == '0 || pair_den8_i == '0 || pair_num7_i[AccPairNumW-1] || pair_num7_i == '0 || pair_num8_i[AccPairNumW-1] || pair_num8_i == '0;
           d_q <= tri_den_i;
           n7_q <= pair_num7_i; n8_q <= pair_num8_i; d7_q <= pair_den7_i; d8_q <= pair_den8_i;
-          ex1_q <= ex1_i; ey1_q <= ey1_i; ex2_q <= ex2_i; ey2_q <= ey2_i;
-          ex3_q <= ex3_i; ey3_q <= ey3_i; ex4_q <= ex4_i; ey4_q <= ey4_i; evld_q <= evld_i;
+          // The seed's base terms from the extremes (used only by gear Seed;
+          // the extremes themselves are not kept: step 40's 2*ey1 - sy and
+          // 2*ey3 - sy are as + ad and as - ad).
+          sx_q <= $signed(ex1_i) + $signed(ex3_i);
+          sy_q <= $signed(ey2_i) + $signed(ey4_i);
+          p_q <= $signed(ex1_i) - $signed(ex3_i);
+          q_q <= $signed(ey2_i) - $signed(ey4_i);
+          ad_q <= $signed(ey1_i) - $signed(ey3_i);
+          as_q <= $signed(ey1_i) + $signed(ey3_i) - $signed(ey2_i) - $signed(ey4_i);
+          bd_q <= $signed(ex2_i) - $signed(ex4_i);
+          bs_q <= $signed(ex2_i) + $signed(ex4_i) - $signed(ex1_i) - $signed(ex3_i);
+          evld_q <= evld_i;
           nsum_q <= nsum_i; ncnt_q <= ncnt_i;
           wo1_q <= w_o1_i; wo2_q <= w_o2_i; wt_q <= w_t_i; wt1_q <= w_t1_i;
           wa1_q <= w_a1_i; wa2_q <= w_a2_i; wr_q <= w_r_i;
@@ -712,14 +740,6 @@ module solver #(
             if (evld_q != 4'b1111) begin
               reject(1'b0);
             end else begin
-              sx_q <= $signed(ex1_q) + $signed(ex3_q);
-              sy_q <= $signed(ey2_q) + $signed(ey4_q);
-              p_q <= $signed(ex1_q) - $signed(ex3_q);
-              q_q <= $signed(ey2_q) - $signed(ey4_q);
-              ad_q <= $signed(ey1_q) - $signed(ey3_q);
-              as_q <= $signed(ey1_q) + $signed(ey3_q) - $signed(ey2_q) - $signed(ey4_q);
-              bd_q <= $signed(ex2_q) - $signed(ex4_q);
-              bs_q <= $signed(ex2_q) + $signed(ex4_q) - $signed(ex1_q) - $signed(ex3_q);
               st_q <= S_SEED;
             end
           end else if (sbad_q) begin
@@ -816,8 +836,8 @@ module solver #(
               pp_q <= $signed(p_q) <<< OffsetFrac;
             end
             6'd40: begin
-              ya_q <= ((($signed(ey1_q) <<< 1) - $signed(sy_q)) <<< OffsetFrac) - cv2_q;
-              yb_q <= ((($signed(ey3_q) <<< 1) - $signed(sy_q)) <<< OffsetFrac) - cv2_q;
+              ya_q <= (($signed(as_q) + $signed(ad_q)) <<< OffsetFrac) - cv2_q;  // 2*ey1 - sy
+              yb_q <= (($signed(as_q) - $signed(ad_q)) <<< OffsetFrac) - cv2_q;  // 2*ey3 - sy
             end
             6'd44: begin
               ea1_q <= seed_a;
