@@ -9,6 +9,7 @@
 //     hi ≥ den or ovf_i → overflow, all ones; else q = floor(num / den),
 //     num = hi·2^qbits + (the top qbits bits of lo, the rest of lo zero), no flag.
 // A start while busy restarts the divider (the last start's result is owed).
+// The caller holds den_i from a start until its result (assumed).
 `default_nettype none
 module divider_props #(
   parameter integer DenW = 4,
@@ -45,6 +46,8 @@ module divider_props #(
   reg [QuotW-1:0] l_q;
   reg [BitsW-1:0] n_q;
   reg o_q;
+  // den_i held from a start while its result is owed (the divider keeps no copy).
+  always @(*) if (!start_i && owed_q) assume (den_i == d_q);
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       owed_q <= 1'b0;

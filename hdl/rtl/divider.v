@@ -7,7 +7,8 @@
 // rem >= den: rem -= den, quotient bit 1. den = 0 gives the all-ones
 // quotient and by_zero; overflow likewise. done_o pulses for one clock when
 // q_o and the flags are valid. A start while busy abandons the division in
-// progress (its done_o never comes). hdl/formal/divider_props.sv states
+// progress (its done_o never comes). The caller holds den_i from the start
+// to done_o: the divider has no copy of it. hdl/formal/divider_props.sv states
 // this as properties; scripts/formal proves them.
 //
 // The quotient shares the numerator's register: each step shifts lo left
@@ -39,16 +40,17 @@ module divider #(
   reg             zero_q, zero_d;
   reg [QuotW-1:0] lo_q, lo_d;  // lo's remaining bits above, the quotient's below
   reg [DenW:0]    rem_q, rem_d;
-  reg [DenW-1:0]  den_q, den_d;
   reg [BitsW-1:0] cnt_q, cnt_d;
 
   wire [QuotW-1:0] ones = ~({QuotW{1'b1}} << qbits_i);
   wire [DenW:0]    rem_sh = {rem_q[DenW-1:0], lo_q[QuotW-1]};
-  wire             ge = rem_sh >= {1'b0, den_q};
-  wire [DenW:0]    rem_n = ge ? rem_sh - {1'b0, den_q} : rem_sh;
+  // rem >= den and rem - den on one subtractor: its borrow is the compare.
+  wire [DenW+1:0]  rem_df = {1'b0, rem_sh} - {2'b00, den_i};
+  wire             ge = !rem_df[DenW+1];
+  wire [DenW:0]    rem_n = ge ? rem_df[DenW:0] : rem_sh;
 
   always @(*) begin
-    {busy_d, ovf_d, zero_d, lo_d, rem_d, den_d, cnt_d} = {busy_q, ovf_q, zero_q, lo_q, rem_q, den_q, cnt_q};
+    {busy_d, ovf_d, zero_d, lo_d, rem_d, cnt_d} = {busy_q, ovf_q, zero_q, lo_q, rem_q, cnt_q};
     done_d = 1'b0;
     if (start_i) begin  // also while busy: the new division replaces the old
       busy_d = 1'b0;
@@ -65,7 +67,6 @@ module divider #(
       end else begin
         busy_d = 1'b1;
         lo_d = lo_i;
-        den_d = den_i;
         rem_d = {1'b0, hi_i};
         cnt_d = qbits_i;
       end
@@ -85,13 +86,11 @@ module divider #(
       {busy_q, done_q, ovf_q, zero_q} <= 4'b0000;
       lo_q <= {QuotW{1'b0}};
       rem_q <= {(DenW + 1){1'b0}};
-      den_q <= {DenW{1'b0}};
       cnt_q <= {BitsW{1'b0}};
     end else begin
       {busy_q, done_q, ovf_q, zero_q} <= {busy_d, done_d, ovf_d, zero_d};
       lo_q <= lo_d;
       rem_q <= rem_d;
-      den_q <= den_d;
       cnt_q <= cnt_d;
     end
   end

@@ -23,8 +23,10 @@ module isqrt #(
 
   wire [RootW+4:0] rem_sh = {rem_q, x_q[2*RootW-1 -: 2]};
   wire [RootW+4:0] trial = {3'b000, root_q, 2'b01};
-  wire             ge = rem_sh >= trial;
-  wire [RootW+4:0] rem_n = ge ? rem_sh - trial : rem_sh;
+  // rem >= trial and rem - trial on one subtractor: its borrow is the compare.
+  wire [RootW+5:0] rem_df = {1'b0, rem_sh} - {1'b0, trial};
+  wire             ge = !rem_df[RootW+5];
+  wire [RootW+4:0] rem_n = ge ? rem_df[RootW+4:0] : rem_sh;
 
   always @(*) begin
     {busy_d, root_d, x_d, rem_d, cnt_d} = {busy_q, root_q, x_q, rem_q, cnt_q};

@@ -101,9 +101,10 @@ module solver #(
                    S_Q1 = 5'd12, S_R1 = 5'd13, S_G1 = 5'd14, S_Q2 = 5'd15, S_R2 = 5'd16, S_G2 = 5'd17,
                    S_FIN = 5'd18, S_WAIT = 5'd19, S_DLT = 5'd20, S_RP1 = 5'd21, S_RP2 = 5'd22,
                    S_TRK = 5'd23, S_RND = 5'd24;
-  localparam integer LvlDevW = RW + 34;         // shifted amplitude deviations in the level scan
   localparam integer LvlOffW = ((2 * OffsetW + 2) > (RW + 2 * OffsetFrac + 1)) ? (2 * OffsetW + 2) : (RW + 2 * OffsetFrac + 1);  // offset level test
-  localparam integer LvlNoiseW = NoiseSumW + RW + 2;    // noise level bound
+  // The noise level's bound: the count times W.r, scaled by 2^(2 + 2*CompFrac - 1 - RFrac),
+  // below 2^(NoiseCountW + RW + 1 + 2*CompFrac - RFrac).
+  localparam integer LvlNoiseW = NoiseCountW + RW + 1 + 2 * CompFrac - RFrac;
 
   reg [4:0] st_q, ret_q;
   reg [5:0] k_q;      // seed step, level n
@@ -136,22 +137,33 @@ module solver #(
   reg signed [SeedEW-1:0]  cu2_q, cv2_q, pp_q, ya_q, yb_q;
   // Levels.
   reg        [LvlOffW-1:0] d2a_q, d2b_q, lim_q;
-  reg        [LvlDevW-1:0] da1_q, da2_q;
+  reg        [RW-1:0]  dab_q;  // the amplitudes' bound at level k: floor(2*W.r / 2^k)
   reg        [LvlNoiseW-1:0] nr_q;
   reg                  drun_q, nrun_q, e1run_q, e2run_q;
   reg        [4:0]     dlvl_q, nlvl_q, e1lvl_q, e2lvl_q;
   reg        [1:0]     use_q;  // 0 whole, 1 track
-  // The level scan's tests against zero-extended bounds, as a test of the
-  // high bits and a compare of the low ones (not one compare at the wide
-  // width): da <= 2*W.r, nsum <= nr.
-  // |e.a - W.a| as (d ^ s) + s of the difference d (no compare, one subtractor).
+  // The level scan's tests. Level k holds for the amplitudes while
+  // |e.a - W.a| * 2^k <= 2*W.r, i.e. |e.a - W.a| <= floor(2*W.r / 2^k): the
+  // deviation stays as it is (e.a and W.a hold through the scan) and the
+  // bound halves each level. nsum <= nr as a test of the high bits and a
+  // compare of the low ones.
   wire signed [RW:0] dda1 = $signed({1'b0, ea1_q}) - $signed({1'b0, wa1_q});
   wire signed [RW:0] dda2 = $signed({1'b0, ea2_q}) - $signed({1'b0, wa2_q});
-  wire [RW:0] ada1 = (dda1 ^ {(RW + 1){dda1[RW]}}) + {{RW{1'b0}}, dda1[RW]};
+  wire [RW:0] ada1 = (dda1 ^ {(RW + 1){dda1[RW]}}) + {{RW{1'b0}}, dda1[RW]};  // |d| = (d ^ s) + s
   wire [RW:0] ada2 = (dda2 ^ {(RW + 1){dda2[RW]}}) + {{RW{1'b0}}, dda2[RW]};
-  wire da1_le = !(|da1_q[LvlDevW-1:RW+1]) && (da1_q[RW:0] <= {wr_q, 1'b0});
-  wire da2_le = !(|da2_q[LvlDevW-1:RW+1]) && (da2_q[RW:0] <= {wr_q, 1'b0});
-  wire nsum_le = (|nr_q[LvlNoiseW-1:NoiseSumW]) || (nsum_q <= nr_q[NoiseSumW-1:0]);
+  wire da1_le = ada1 <= {1'b0, dab_q};
+  wire da2_le = ada2 <= {1'b0, dab_q};
+  wire nsum_le;
+  // nr at level 0: the count times W.r (product step 2 of S_LVL0) times 2^(2 + 2*CompFrac), before the shift by 1 + RFrac.
+  localparam integer NrIW = NoiseCountW + RW + 2 + 2 * CompFrac;
+  wire [NrIW-1:0] nr_init = {{(2 + 2 * CompFrac){1'b0}}, mp[NoiseCountW+RW-1:0]} << (2 + 2 * CompFrac);
+  generate
+    if (LvlNoiseW < NoiseSumW) begin : g_nsum_hi
+      assign nsum_le = !(|nsum_q[NoiseSumW-1:LvlNoiseW]) && (nsum_q[LvlNoiseW-1:0] <= nr_q);
+    end else begin : g_nsum_lo
+      assign nsum_le = {{(LvlNoiseW - NoiseSumW + 1){1'b0}}, nsum_q} <= {1'b0, nr_q};
+    end
+  endgenerate
 
   // The shared multiplier: one product a clock (Folded = 0), or serial,
   // one bit of mb a clock (mul_serial), the FSM stalled until its product
@@ -175,7 +187,10 @@ module solver #(
   endgenerate
   wire signed [SeedNW-1:0] mpn = mp[SeedNW-1:0];
 
-  // The shared divider and square root.
+  // The shared divider and square root. Both take their operands at the
+  // start: the square root rq, the rounded quotient (held: nothing writes rq
+  // before the next division); the divider dv_hi, dv_lo and dv_den, and
+  // dv_den also through the division (it holds until the next call).
   reg           dv_start;
   reg           dv_hov;  // the numerator's part above the quotient reaches 2^DivDenW
   reg  [DivDenW-1:0] dv_hi;   // the numerator's part above the quotient bits
@@ -190,10 +205,9 @@ module solver #(
     .done_o(dv_done), .q_o(dv_q), .overflow_o(dv_ovf), .by_zero_o(dv_zero)
   );
   reg              sq_start;
-  reg  [2*SqrtW-1:0] sq_x;
   wire             sq_done;
   wire [SqrtW-1:0]   sq_root;
-  isqrt #(.RootW(SqrtW)) u_sqrt (.clk_i, .rst_ni, .start_i(sq_start), .x_i(sq_x), .done_o(sq_done), .root_o(sq_root));
+  isqrt #(.RootW(SqrtW)) u_sqrt (.clk_i, .rst_ni, .start_i(sq_start), .x_i(rq[2*SqrtW-1:0]), .done_o(sq_done), .root_o(sq_root));
 
   // div_round_u: the divider ran on 2*num with qbits+1 steps; halve with +1;
   // a failure or a quotient above qbits bits gives all ones and a flag.
@@ -688,10 +702,10 @@ module solver #(
       sx_q <= '0; sy_q <= '0; p_q <= '0; q_q <= '0; ad_q <= '0; as_q <= '0; bd_q <= '0; bs_q <= '0;
       acc_q <= '0; ph_q <= 1'b0; rho_q <= '0;
       cu2_q <= '0; cv2_q <= '0; pp_q <= '0; ya_q <= '0; yb_q <= '0;
-      d2a_q <= '0; d2b_q <= '0; lim_q <= '0; da1_q <= '0; da2_q <= '0; nr_q <= '0;
+      d2a_q <= '0; d2b_q <= '0; lim_q <= '0; dab_q <= '0; nr_q <= '0;
       drun_q <= 1'b0; nrun_q <= 1'b0; dlvl_q <= '0; nlvl_q <= '0; use_q <= '0;
       dv_start <= 1'b0; dv_hov <= 1'b0; dv_hi <= '0; dv_lo <= '0; dv_den <= '0; dv_qbits <= {{(DivBitsW - 1){1'b0}}, 1'b1}; rq_bits <= 7'd1; rq <= '0; rq_fail <= 1'b0;
-      sq_start <= 1'b0; sq_x <= '0;
+      sq_start <= 1'b0;
     end else begin
       done_o <= 1'b0;
       dv_start <= 1'b0;
@@ -868,10 +882,9 @@ module solver #(
             6'd0: d2a_q <= mp[LvlOffW-1:0];
             6'd1: d2b_q <= mp[LvlOffW-1:0];
             6'd2: begin
-              nr_q <= ({{(LvlNoiseW - NoiseCountW - RW){1'b0}}, mp[NoiseCountW+RW-1:0]} << (2 + 2 * CompFrac)) >> (1 + RFrac);
+              nr_q <= nr_init >> (1 + RFrac);
               lim_q <= ({{(LvlOffW - RW){1'b0}}, wr_q} << (2 * OffsetFrac)) >> (RFrac + 2);
-              da1_q <= {{(LvlDevW - RW - 1){1'b0}}, ada1} << 1;
-              da2_q <= {{(LvlDevW - RW - 1){1'b0}}, ada2} << 1;
+              dab_q <= wr_q;  // floor(2*W.r / 2^1)
               drun_q <= 1'b1;
               e1run_q <= 1'b1;
               e2run_q <= 1'b1;
@@ -897,8 +910,7 @@ module solver #(
           if (nrun_q && nsum_le) nlvl_q <= k_q[4:0];
           else nrun_q <= 1'b0;
           lim_q <= lim_q >> 2;
-          da1_q <= da1_q << 1;
-          da2_q <= da2_q << 1;
+          dab_q <= dab_q >> 1;
           nr_q <= nr_q >> 1;
           k_q <= k_q + 6'd1;
           if (k_q == 6'd31) st_q <= S_USE;
@@ -975,7 +987,7 @@ module solver #(
         end
         S_Q1: begin
           fail_q <= rq_fail;
-          sq_x <= rq[2*SqrtW-1:0]; sq_start <= 1'b1; st_q <= S_R1;
+          sq_start <= 1'b1; st_q <= S_R1;
         end
         S_R1: if (sq_done) begin
           t_o <= {{(TW - SqrtW){1'b0}}, sq_root};
@@ -992,7 +1004,7 @@ module solver #(
         end
         S_Q2: begin
           fail_q <= fail_q | rq_fail;
-          sq_x <= rq[2*SqrtW-1:0]; sq_start <= 1'b1; st_q <= S_R2;
+          sq_start <= 1'b1; st_q <= S_R2;
         end
         S_R2: if (sq_done) begin
           t1_o <= {{(TW - SqrtW){1'b0}}, sq_root};
