@@ -22,13 +22,20 @@ struct Variant {
     literals: Vec<(&'static str, String)>,
 }
 
-/// The integer localparams of a generated header.
+/// The integer localparams of a generated header, and its sized decimal
+/// ones (`localparam [CompW:0] NoiseStep = 24'd52432;`) as their values.
 fn header_params(text: &str) -> BTreeMap<String, i64> {
     text.lines()
         .filter_map(|l| {
-            let rest = l.trim().strip_prefix("localparam integer ")?;
+            let l = l.trim();
+            let rest = match l.strip_prefix("localparam integer ") {
+                Some(r) => r,
+                None => l.strip_prefix("localparam [")?.split_once("] ")?.1,
+            };
             let (name, v) = rest.split_once(" = ")?;
-            Some((name.to_string(), v.split(';').next()?.trim().parse().ok()?))
+            let v = v.split(';').next()?.trim();
+            let v = v.split_once("'d").map_or(v, |(_, d)| d);
+            Some((name.to_string(), v.parse().ok()?))
         })
         .collect()
 }
@@ -62,6 +69,20 @@ fn variants(h: &BTreeMap<String, i64>) -> Vec<Variant> {
         v("sector_sel_small", "sector_sel", vec![("InW", 5)]),
         v("sector_sel_cfg", "sector_sel", vec![("InW", p("CompW"))]),
         v("coverage_cfg", "coverage", vec![("CountW", p("CountW"))]),
+        // noise_meter at 5-bit points and 8-bit r2 (a 16-bit sum), and at the
+        // configured widths and step.
+        v("noise_small", "noise_meter", vec![("InW", 5), ("Rad2W", 8), ("SumW", 16), ("CountW", 7), ("Step", 6)]),
+        v(
+            "noise_cfg",
+            "noise_meter",
+            vec![
+                ("InW", p("CompW")),
+                ("Rad2W", p("NoiseR2W")),
+                ("SumW", p("NoiseSumW")),
+                ("CountW", p("NoiseCountW")),
+                ("Step", p("NoiseStep")),
+            ],
+        ),
         // accumulate_fold at small points on a narrow multiplier (every
         // wide operand split), and at the configured widths.
         v(

@@ -8,6 +8,7 @@ use amrcomp_cosim::block::Block;
 use amrcomp_model::fxp::arith::round_sat_shr;
 use amrcomp_model::fxp::compensate::{gain_mul, offset_sub};
 use amrcomp_model::fxp::divider::{div_u, DivOut};
+use amrcomp_model::fxp::noise::FxNoiseMeter;
 use amrcomp_model::fxp::sqrt::isqrt;
 use amrcomp_model::fxp::PipelineConfig;
 use amrcomp_model::online::sector::{sector, Coverage};
@@ -273,6 +274,74 @@ proptest! {
             }
             prop_assert_eq!(b.get("full_cycle_o") == 1, m.full_cycle(), "step {}", i);
         }
+    }
+}
+
+/// One step of the noise meter on the RTL and on its twin: the RTL's
+/// order (a window restart, then a gap, then the sample: visited if usable,
+/// else the run breaks), the sum and the count compared after the edge.
+#[allow(clippy::too_many_arguments)]
+fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, en: bool, clear: bool, gap: bool, usable: bool, p: (i64, i64), r2: i128) {
+    let (w, rw, step) = (b.param("InW") as u32, b.param("Rad2W") as u32, b.param("Step"));
+    b.set("en_i", i128::from(en), 1);
+    b.set("clear_i", i128::from(clear), 1);
+    b.set("gap_i", i128::from(gap), 1);
+    b.set("usable_i", i128::from(usable), 1);
+    b.set("x_i", i128::from(p.0), w);
+    b.set("y_i", i128::from(p.1), w);
+    b.set("r2_i", r2, rw);
+    b.clock();
+    if en {
+        if clear {
+            m.restart();
+        }
+        if gap {
+            m.gap();
+        }
+        if usable {
+            m.visit(p, r2, step);
+        } else {
+            m.gap();
+        }
+    }
+}
+
+/// A noise-meter stream: points that mostly move less than `step` (the
+/// terms that count) and sometimes jump, r2 anywhere in its range, random
+/// restarts, gaps, unusable samples and clocks without a sample.
+fn noise_stream(b: &mut Block, steps: &[(u8, u8, u8, u8, u8, u64, u64, u128)]) -> Result<(), TestCaseError> {
+    let (w, rw, sw, step) = (b.param("InW") as u32, b.param("Rad2W") as u32, b.param("SumW") as u32, b.param("Step"));
+    let lim = (1i64 << (w - 1)) - 1;
+    let mut m = FxNoiseMeter::default();
+    let mut p = (0i64, 0i64);
+    for (i, &(en, clr, gap, use_, jump, rx, ry, r2)) in steps.iter().enumerate() {
+        let span = if jump == 0 { 2 * lim as u64 + 1 } else { (step as u64 / 2).max(1) };
+        let mv = |v: i64, r: u64| (v + (r % (2 * span + 1)) as i64 - span as i64).clamp(-lim - 1, lim);
+        p = (mv(p.0, rx), mv(p.1, ry));
+        let r2 = (r2 >> (128 - rw)) as i128;
+        noise_step(b, &mut m, en != 0, clr == 0, gap == 0, use_ != 0, p, r2);
+        let sum = (m.sum as u128) & ((1u128 << sw) - 1);
+        prop_assert_eq!(b.get("sum_o"), sum, "noise_meter: sum after step {}", i);
+        prop_assert_eq!(b.get("count_o"), u128::from(m.count), "noise_meter: count after step {}", i);
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    #[test]
+    fn noise_meter_small_follows_the_model(steps in prop::collection::vec((0u8..8, 0u8..30, 0u8..12, 0u8..6, 0u8..4, any::<u64>(), any::<u64>(), any::<u128>()), 1..100)) {
+        let mut b = Block::new("noise_small");
+        b.reset();
+        noise_stream(&mut b, &steps)?;
+    }
+
+    #[test]
+    fn noise_meter_configured_follows_the_model(steps in prop::collection::vec((0u8..8, 0u8..60, 0u8..30, 0u8..10, 0u8..6, any::<u64>(), any::<u64>(), any::<u128>()), 1..1500)) {
+        let mut b = Block::new("noise_cfg");
+        b.reset();
+        noise_stream(&mut b, &steps)?;
     }
 }
 

@@ -53,6 +53,10 @@ module anchor_ctl #(
   assign i1_o = index(s_i + 2'd1, slot);
   assign i2_o = index(s_i + 2'd2, slot);
   wire [Anchors-1:0] av = empty_i ? {Anchors{1'b0}} : av_q;
+  // The stored anchor's one-hot index: a decoder (1 << i0 is a barrel shifter).
+  reg [Anchors-1:0] i0_hot;
+  integer hi;
+  always @(*) for (hi = 0; hi < Anchors; hi = hi + 1) i0_hot[hi] = (i0_o == hi[IdxW-1:0]);
   assign b_vld_o = av[i1_o];
   assign c_vld_o = av[i2_o];
   assign store_o = use_i && (!av[i0_o] || ((lfsr_d & ((16'd1 << AnchorDecim) - 16'd1)) == 16'd0));
@@ -67,7 +71,7 @@ module anchor_ctl #(
       mx_q <= {PointW{1'b0}};
       my_q <= {PointW{1'b0}};
     end else if (en_i) begin
-      av_q <= av | (store_o ? ({{(Anchors - 1){1'b0}}, 1'b1} << i0_o) : {Anchors{1'b0}});
+      av_q <= av | (store_o ? i0_hot : {Anchors{1'b0}});
       mx_q <= mx_o;
       my_q <= my_o;
       if (use_i) lfsr_q <= lfsr_d;

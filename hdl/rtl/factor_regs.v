@@ -54,24 +54,21 @@ module factor_regs #(
   assign {o1_o, o2_o, g1_o, g2_o, t_o, t1_o, a1_o, a2_o, r_o, v1_o, v2_o, v3_o, v4_o, lvl_o, trk_o, mlv_o, det1_o, det2_o} =
          {o1_q, o2_q, g1_q, g2_q, t_q, t1_q, a1_q, a2_q, r_q, v1_q, v2_q, v3_q, v4_q, lvl_q, trk_q, mlv_q, det1_q, det2_q};
 
-  // The ramp: {o, frac} + v, saturated to OffsetW + RampFrac bits.
+  // The ramp: {o, frac} + v, saturated to OffsetW + RampFrac bits (round_sat_shr
+  // with no shift: the saturation alone).
   localparam integer RampW = OffsetW + RampFrac;
-  function automatic [RampW-1:0] ramp(input signed [OffsetW-1:0] o, input [RampFrac-1:0] f, input signed [DriftOW-1:0] v);
-    reg signed [RampW+1:0] s, maxv;
-    begin
-      s = $signed({{2{o[OffsetW-1]}}, o, f}) + $signed({{(RampW + 2 - DriftOW){v[DriftOW-1]}}, v});
-      maxv = $signed({3'b000, {(RampW - 1){1'b1}}});
-      if (s > maxv) ramp = maxv[RampW-1:0];
-      else if (s < ~maxv) ramp = ~maxv[RampW-1:0];
-      else ramp = s[RampW-1:0];
-    end
+  function automatic signed [RampW+1:0] ramp_sum(input signed [OffsetW-1:0] o, input [RampFrac-1:0] f, input signed [DriftOW-1:0] v);
+    ramp_sum = $signed({{2{o[OffsetW-1]}}, o, f}) + $signed({{(RampW + 2 - DriftOW){v[DriftOW-1]}}, v});
   endfunction
   wire signed [OffsetW-1:0] base_o1 = swap_i ? new_o1_i : o1_q;
   wire signed [OffsetW-1:0] base_o2 = swap_i ? new_o2_i : o2_q;
   wire signed [DriftOW-1:0] act_v1 = swap_i ? new_v1_i : v1_q;  // the ramps this tick applies
   wire signed [DriftOW-1:0] act_v2 = swap_i ? new_v2_i : v2_q;
-  wire [RampW-1:0] ext1 = ramp(base_o1, swap_i ? {RampFrac{1'b0}} : f1_q, act_v1);
-  wire [RampW-1:0] ext2 = ramp(base_o2, swap_i ? {RampFrac{1'b0}} : f2_q, act_v2);
+  wire signed [RampW+1:0] rs1 = ramp_sum(base_o1, swap_i ? {RampFrac{1'b0}} : f1_q, act_v1);
+  wire signed [RampW+1:0] rs2 = ramp_sum(base_o2, swap_i ? {RampFrac{1'b0}} : f2_q, act_v2);
+  wire [RampW-1:0] ext1, ext2;
+  round_sat_shr #(.InW(RampW + 2), .Shift(0), .OutW(RampW)) u_ramp1 (.x_i(rs1), .y_o(ext1));
+  round_sat_shr #(.InW(RampW + 2), .Shift(0), .OutW(RampW)) u_ramp2 (.x_i(rs2), .y_o(ext2));
   assign act_o1_o = tick_i ? ext1[RampW-1:RampFrac] : base_o1;
   assign act_o2_o = tick_i ? ext2[RampW-1:RampFrac] : base_o2;
   assign act_g1_o = swap_i ? new_g1_i : g1_q;

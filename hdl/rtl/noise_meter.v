@@ -31,8 +31,9 @@ module noise_meter #(
   wire [1:0] h = gap_i ? 2'b00 : h_q;
   wire signed [InW:0] dx = $signed({x_i[InW-1], x_i}) - $signed({px_q[InW-1], px_q});
   wire signed [InW:0] dy = $signed({y_i[InW-1], y_i}) - $signed({py_q[InW-1], py_q});
-  wire [InW:0] adx = dx[InW] ? -dx : dx;
-  wire [InW:0] ady = dy[InW] ? -dy : dy;
+  // |d| = (d ^ s) + s, s its sign: one incrementer, no negation and multiplexer.
+  wire [InW:0] adx = (dx ^ {(InW + 1){dx[InW]}}) + {{InW{1'b0}}, dx[InW]};
+  wire [InW:0] ady = (dy ^ {(InW + 1){dy[InW]}}) + {{InW{1'b0}}, dy[InW]};
   wire [InW+1:0] l1 = {1'b0, adx} + {1'b0, ady};
   wire signed [Rad2W+2:0] d2 = $signed({3'b000, r2_i}) - $signed({2'b00, r1_q, 1'b0}) + $signed({3'b000, r0_q});
   wire term = usable_i && h[0] && h[1] && l1 <= {1'b0, Step};

@@ -20,8 +20,9 @@ module step_gate #(
   reg                vld_q;
   wire signed [InW:0] dx = $signed({x_i[InW-1], x_i}) - $signed({lx_q[InW-1], lx_q});
   wire signed [InW:0] dy = $signed({y_i[InW-1], y_i}) - $signed({ly_q[InW-1], ly_q});
-  wire [InW:0] adx = dx[InW] ? -dx : dx;
-  wire [InW:0] ady = dy[InW] ? -dy : dy;
+  // |d| = (d ^ s) + s, s its sign: one incrementer, no negation and multiplexer.
+  wire [InW:0] adx = (dx ^ {(InW + 1){dx[InW]}}) + {{InW{1'b0}}, dx[InW]};
+  wire [InW:0] ady = (dy ^ {(InW + 1){dy[InW]}}) + {{InW{1'b0}}, dy[InW]};
   wire [InW+1:0] l1 = {1'b0, adx} + {1'b0, ady};
   assign pass_o = usable_i && (forget_i || !vld_q || l1 >= {1'b0, MinStep});
 
