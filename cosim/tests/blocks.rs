@@ -280,8 +280,9 @@ proptest! {
 /// One step of the noise meter on the RTL and on its twin: the RTL's
 /// order (a window restart, then a gap, then the sample: visited if usable,
 /// else the run breaks), the sum and the count compared after the edge.
-#[allow(clippy::too_many_arguments)]
-fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, en: bool, clear: bool, gap: bool, usable: bool, p: (i64, i64), r2: i128) {
+/// `flags` are (en, clear, gap, usable).
+fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, flags: (bool, bool, bool, bool), p: (i64, i64), r2: i128) {
+    let (en, clear, gap, usable) = flags;
     let (w, rw, step) = (b.param("InW") as u32, b.param("Rad2W") as u32, b.param("Step"));
     b.set("en_i", i128::from(en), 1);
     b.set("clear_i", i128::from(clear), 1);
@@ -306,10 +307,14 @@ fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, en: bool, clear: bool, gap: b
     }
 }
 
+/// One drawn step: (en, clear, gap, usable, jump) selectors, the x and y
+/// moves, r2's bits.
+type NoiseDraw = (u8, u8, u8, u8, u8, u64, u64, u128);
+
 /// A noise-meter stream: points that mostly move less than `step` (the
 /// terms that count) and sometimes jump, r2 anywhere in its range, random
 /// restarts, gaps, unusable samples and clocks without a sample.
-fn noise_stream(b: &mut Block, steps: &[(u8, u8, u8, u8, u8, u64, u64, u128)]) -> Result<(), TestCaseError> {
+fn noise_stream(b: &mut Block, steps: &[NoiseDraw]) -> Result<(), TestCaseError> {
     let (w, rw, sw, step) = (b.param("InW") as u32, b.param("Rad2W") as u32, b.param("SumW") as u32, b.param("Step"));
     let lim = (1i64 << (w - 1)) - 1;
     let mut m = FxNoiseMeter::default();
@@ -319,7 +324,7 @@ fn noise_stream(b: &mut Block, steps: &[(u8, u8, u8, u8, u8, u64, u64, u128)]) -
         let mv = |v: i64, r: u64| (v + (r % (2 * span + 1)) as i64 - span as i64).clamp(-lim - 1, lim);
         p = (mv(p.0, rx), mv(p.1, ry));
         let r2 = (r2 >> (128 - rw)) as i128;
-        noise_step(b, &mut m, en != 0, clr == 0, gap == 0, use_ != 0, p, r2);
+        noise_step(b, &mut m, (en != 0, clr == 0, gap == 0, use_ != 0), p, r2);
         let sum = (m.sum as u128) & ((1u128 << sw) - 1);
         prop_assert_eq!(b.get("sum_o"), sum, "noise_meter: sum after step {}", i);
         prop_assert_eq!(b.get("count_o"), u128::from(m.count), "noise_meter: count after step {}", i);
