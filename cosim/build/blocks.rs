@@ -69,6 +69,9 @@ fn variants(h: &BTreeMap<String, i64>) -> Vec<Variant> {
         v("sector_sel_small", "sector_sel", vec![("InW", 5)]),
         v("sector_sel_cfg", "sector_sel", vec![("InW", p("CompW"))]),
         v("coverage_cfg", "coverage", vec![("CountW", p("CountW"))]),
+        // step_gate at 5-bit points, and at the configured width and step.
+        v("step_gate_small", "step_gate", vec![("InW", 5), ("MinStep", 4)]),
+        v("step_gate_cfg", "step_gate", vec![("InW", p("CompW")), ("MinStep", p("MinStep"))]),
         // noise_meter at 5-bit points and 8-bit r2 (a 16-bit sum), and at the
         // configured widths and step.
         v("noise_small", "noise_meter", vec![("InW", 5), ("Rad2W", 8), ("SumW", 16), ("CountW", 7), ("Step", 6)]),

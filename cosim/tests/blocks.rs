@@ -8,6 +8,7 @@ use amrcomp_cosim::block::Block;
 use amrcomp_model::fxp::arith::round_sat_shr;
 use amrcomp_model::fxp::compensate::{gain_mul, offset_sub};
 use amrcomp_model::fxp::divider::{div_u, DivOut};
+use amrcomp_model::fxp::gate::StepGate;
 use amrcomp_model::fxp::noise::FxNoiseMeter;
 use amrcomp_model::fxp::sqrt::isqrt;
 use amrcomp_model::fxp::PipelineConfig;
@@ -307,6 +308,38 @@ fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, flags: (bool, bool, bool, boo
     }
 }
 
+/// A step-gate stream: points that move about the step (below and above
+/// it) and sometimes jump, forgets, unusable samples and clocks without a
+/// sample; pass_o (combinational, before the edge) against the twin's at
+/// every sample.
+fn gate_stream(b: &mut Block, steps: &[(u8, u8, u8, u8, u64, u64)]) -> Result<(), TestCaseError> {
+    let (w, step) = (b.param("InW") as u32, b.param("MinStep"));
+    let lim = (1i64 << (w - 1)) - 1;
+    let mut g = StepGate::default();
+    let mut p = (0i64, 0i64);
+    for (i, &(en, fg, use_, jump, rx, ry)) in steps.iter().enumerate() {
+        let span = if jump == 0 { 2 * lim as u64 + 1 } else { (step as u64 / 2).max(1) };
+        let mv = |v: i64, r: u64| (v + (r % (2 * span + 1)) as i64 - span as i64).clamp(-lim - 1, lim);
+        p = (mv(p.0, rx), mv(p.1, ry));
+        let (en, forget, usable) = (en != 0, fg == 0, use_ != 0);
+        b.set("en_i", i128::from(en), 1);
+        b.set("forget_i", i128::from(forget), 1);
+        b.set("usable_i", i128::from(usable), 1);
+        b.set("x_i", i128::from(p.0), w);
+        b.set("y_i", i128::from(p.1), w);
+        b.eval();
+        if en {
+            if forget {
+                g.forget();
+            }
+            let want = usable && g.pass(p, step);
+            prop_assert_eq!(b.get("pass_o") == 1, want, "step_gate: pass at step {} ({:?})", i, p);
+        }
+        b.clock();
+    }
+    Ok(())
+}
+
 /// One drawn step: (en, clear, gap, usable, jump) selectors, the x and y
 /// moves, r2's bits.
 type NoiseDraw = (u8, u8, u8, u8, u8, u64, u64, u128);
@@ -334,6 +367,20 @@ fn noise_stream(b: &mut Block, steps: &[NoiseDraw]) -> Result<(), TestCaseError>
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    #[test]
+    fn step_gate_small_follows_the_model(steps in prop::collection::vec((0u8..8, 0u8..20, 0u8..8, 0u8..4, any::<u64>(), any::<u64>()), 1..200)) {
+        let mut b = Block::new("step_gate_small");
+        b.reset();
+        gate_stream(&mut b, &steps)?;
+    }
+
+    #[test]
+    fn step_gate_configured_follows_the_model(steps in prop::collection::vec((0u8..8, 0u8..40, 0u8..10, 0u8..6, any::<u64>(), any::<u64>()), 1..1500)) {
+        let mut b = Block::new("step_gate_cfg");
+        b.reset();
+        gate_stream(&mut b, &steps)?;
+    }
 
     #[test]
     fn noise_meter_small_follows_the_model(steps in prop::collection::vec((0u8..8, 0u8..30, 0u8..12, 0u8..6, 0u8..4, any::<u64>(), any::<u64>(), any::<u128>()), 1..100)) {

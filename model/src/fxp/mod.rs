@@ -33,6 +33,7 @@ pub mod cordic;
 pub mod divider;
 pub mod extremes;
 pub mod factors;
+pub mod gate;
 pub mod hdl;
 pub mod layout;
 pub mod levels;
@@ -90,7 +91,7 @@ pub struct FxCalibrator {
     sums: FxSums,
     extremes: Extremes<i64>,
     noise: FxNoiseMeter,
-    last_used: Option<(i64, i64)>,
+    gate: gate::StepGate,
     seq: Sequencer<FxState>,
 }
 
@@ -134,7 +135,7 @@ impl FxCalibrator {
             sums: FxSums::default(),
             extremes: Extremes::default(),
             noise: FxNoiseMeter::default(),
-            last_used: None,
+            gate: gate::StepGate::default(),
             seq,
             f,
             cfg,
@@ -202,7 +203,7 @@ impl FxCalibrator {
             }
             if tick.restart {
                 self.regs.clear();
-                self.last_used = None;
+                self.gate.forget();
             }
             // The ramp (unless HOLD): (o·2^16 + frac) + r, saturated to offset + 16 bits.
             if !self.seq.holding() {
@@ -251,8 +252,7 @@ impl FxCalibrator {
             let s = sector(xca, yca);
             self.seq.coverage.visit(s);
             self.noise.visit((xca, yca), r2, self.noise_step);
-            if self.last_used.is_none_or(|q| (xca - q.0).abs() + (yca - q.1).abs() >= self.min_step) {
-                self.last_used = Some((xca, yca));
+            if self.gate.pass((xca, yca), self.min_step) {
                 self.extremes.visit((x, y));
                 let ed = self.cfg.est_drop_bits;
                 let p = (
