@@ -308,6 +308,14 @@ fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, flags: (bool, bool, bool, boo
     }
 }
 
+/// The next point of a stream: a jump anywhere in [-lim - 1, lim], or a move
+/// of at most step / 2 in each coordinate (|dx| + |dy| up to the step).
+fn walk(p: (i64, i64), lim: i64, step: i64, jump: bool, (rx, ry): (u64, u64)) -> (i64, i64) {
+    let span = if jump { 2 * lim as u64 + 1 } else { (step as u64 / 2).max(1) };
+    let mv = |v: i64, r: u64| (v + (r % (2 * span + 1)) as i64 - span as i64).clamp(-lim - 1, lim);
+    (mv(p.0, rx), mv(p.1, ry))
+}
+
 /// A step-gate stream: points that move about the step (below and above
 /// it) and sometimes jump, forgets, unusable samples and clocks without a
 /// sample; pass_o (combinational, before the edge) against the twin's at
@@ -318,9 +326,7 @@ fn gate_stream(b: &mut Block, steps: &[(u8, u8, u8, u8, u64, u64)]) -> Result<()
     let mut g = StepGate::default();
     let mut p = (0i64, 0i64);
     for (i, &(en, fg, use_, jump, rx, ry)) in steps.iter().enumerate() {
-        let span = if jump == 0 { 2 * lim as u64 + 1 } else { (step as u64 / 2).max(1) };
-        let mv = |v: i64, r: u64| (v + (r % (2 * span + 1)) as i64 - span as i64).clamp(-lim - 1, lim);
-        p = (mv(p.0, rx), mv(p.1, ry));
+        p = walk(p, lim, step, jump == 0, (rx, ry));
         let (en, forget, usable) = (en != 0, fg == 0, use_ != 0);
         b.set("en_i", i128::from(en), 1);
         b.set("forget_i", i128::from(forget), 1);
@@ -353,9 +359,7 @@ fn noise_stream(b: &mut Block, steps: &[NoiseDraw]) -> Result<(), TestCaseError>
     let mut m = FxNoiseMeter::default();
     let mut p = (0i64, 0i64);
     for (i, &(en, clr, gap, use_, jump, rx, ry, r2)) in steps.iter().enumerate() {
-        let span = if jump == 0 { 2 * lim as u64 + 1 } else { (step as u64 / 2).max(1) };
-        let mv = |v: i64, r: u64| (v + (r % (2 * span + 1)) as i64 - span as i64).clamp(-lim - 1, lim);
-        p = (mv(p.0, rx), mv(p.1, ry));
+        p = walk(p, lim, step, jump == 0, (rx, ry));
         let r2 = (r2 >> (128 - rw)) as i128;
         noise_step(b, &mut m, (en != 0, clr == 0, gap == 0, use_ != 0), p, r2);
         let sum = (m.sum as u128) & ((1u128 << sw) - 1);
