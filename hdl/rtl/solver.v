@@ -265,7 +265,7 @@ module solver #(
   // takes two clocks: the read phase (ph_q = 0) reads words ra, rb into rda,
   // rdb; the execute phase forms the product of the step (the base terms,
   // rho, rda or rdb as operands) and the one ALU result
-  //   alu = c + (x <<< sh)  or  c - (x <<< sh),  c in {0, rda, acc}, x in {product, rda, rdb},
+  //   alu = c + (x <<< sh)  or  c - (x <<< sh),  c in {0, rda, acc}, x in {product, rdb},
   // sh in {0, 1, SeedRhoFrac}, written to word wa and/or loaded into acc. Every
   // value is exact in SeedNW bits; the operands fit the multiplier. The step's
   // read addresses come from k_q in its read phase; the rest of its decode is
@@ -277,11 +277,12 @@ module solver #(
                    R_U = 4'd6, R_V = 4'd7, R_W = 4'd8, R_Z = 4'd9, R_M11 = 4'd10, R_M12 = 4'd11,
                    R_M21 = 4'd12, R_M22 = 4'd13;
   localparam [1:0] C_ZERO = 2'd0, C_RDA = 2'd1, C_ACC = 2'd2;
-  localparam [1:0] X_MP = 2'd0, X_RDA = 2'd1, X_RDB = 2'd2;
+  localparam X_MP = 1'b0, X_RDB = 1'b1;
   localparam [1:0] SH_0 = 2'd0, SH_1 = 2'd1, SH_RHO = 2'd2;
   reg  [3:0] rf_ra, rf_rb, rf_wa, rf_wa_q;
   reg        rf_wr, acc_ld, alu_neg, rf_wr_q, acc_ld_q, alu_neg_q;
-  reg  [1:0] c_sel, x_sel, sh_sel, c_sel_q, x_sel_q, sh_sel_q;
+  reg  [1:0] c_sel, sh_sel, c_sel_q, sh_sel_q;
+  reg        x_sel, x_sel_q;
   wire signed [SeedNW-1:0] rda, rdb;
   always @(*) begin
     rf_ra = R_TMP; rf_rb = R_DL; rf_wa = R_TMP; rf_wr = 1'b0; acc_ld = 1'b0;
@@ -323,7 +324,7 @@ module solver #(
       6'd28: begin rf_ra = R_TMP2; rf_rb = R_U; c_sel = C_RDA; x_sel = X_RDB; sh_sel = SH_RHO; alu_neg = 1'b1;
                    rf_wa = R_T3; rf_wr = 1'b1; end                                      // t3 = tmp2 - (u << RH)
       6'd29: begin rf_ra = R_T3; acc_ld = 1'b1; end                                     // acc = t3*ad
-      6'd30: begin c_sel = C_ACC; x_sel = X_RDA; sh_sel = SH_RHO; acc_ld = 1'b1; end    // acc = acc + (tmp << RH)
+      6'd30: begin rf_rb = R_TMP; c_sel = C_ACC; x_sel = X_RDB; sh_sel = SH_RHO; acc_ld = 1'b1; end  // acc = acc + (tmp << RH)
       6'd31: ;                                                                          // o1 = acc / (dl << RH+1)
       6'd32: begin rf_wr = 1'b1; end                                                    // tmp = sy*rho
       6'd33: begin rf_wr = 1'b1; end                                                    // tmp = tmp*dl
@@ -350,7 +351,7 @@ module solver #(
     end
   end
   wire signed [SeedNW-1:0] alu_c = (c_sel_q == C_RDA) ? rda : (c_sel_q == C_ACC) ? acc_q : {SeedNW{1'b0}};
-  wire signed [SeedNW-1:0] alu_x0 = (x_sel_q == X_RDA) ? rda : (x_sel_q == X_RDB) ? rdb : mpn;
+  wire signed [SeedNW-1:0] alu_x0 = (x_sel_q == X_RDB) ? rdb : mpn;
   wire signed [SeedNW-1:0] alu_x = (sh_sel_q == SH_1) ? (alu_x0 <<< 1) : (sh_sel_q == SH_RHO) ? (alu_x0 <<< SeedRhoFrac) : alu_x0;
   wire signed [SeedNW-1:0] alu = alu_c + (alu_x ^ {SeedNW{alu_neg_q}}) + {{(SeedNW - 1){1'b0}}, alu_neg_q};
   regfile #(.Width(SeedNW), .AddrW(4)) u_rf (
@@ -636,7 +637,9 @@ module solver #(
   // one shifter of the 9 + 31 bits it can reach.
   wire [4:0]  rs_t = (st_q == S_RP1) ? rs2 : rs1;
   wire [39:0] rden = {31'b0, n_q} << rs_t;
-  wire [OffsetW:0] ra1 = rn1[OffsetW] ? -rn1 : rn1, ra2 = rn2[OffsetW] ? -rn2 : rn2;
+  // |num| of the ramp being started (S_DLT: bridge 1's, S_RP1: bridge 2's), one (x ^ s) + s.
+  wire signed [OffsetW:0] rn_t = (st_q == S_RP1) ? rn2 : rn1;
+  wire [OffsetW:0] ra_t = (rn_t ^ {(OffsetW + 1){rn_t[OffsetW]}}) + {{OffsetW{1'b0}}, rn_t[OffsetW]};
   wire rneg = (st_q == S_RP2) ? rn2[OffsetW] : rn1[OffsetW];
   wire signed [TrkW-1:0] rq_s = ({{(TrkW - DivQW - 1){1'b0}}, rq} ^ {TrkW{rneg}}) + {{(TrkW - 1){1'b0}}, rneg};
   wire signed [TrkW-1:0] rv = vsat(((st_q == S_RP2) ? $signed(b_v2_i) : $signed(b_v1_i)) + rq_s, DriftOW);
@@ -666,12 +669,85 @@ module solver #(
     end
   endfunction
 
-  // Starts the divider on num / dv_den (dv_den set beside the call) for a
-  // rounded quotient of qbits bits; the FSM waits and resumes at ret.
-  task automatic divide(input [DivNumW-1:0] num, input [6:0] qbits, input [4:0] ret);
+  // The divider's calls by operand class: the calls of a class share their
+  // numerator's and denominator's sources (bridge 1's or 2's value selected
+  // first, by the state) and their shifts, so that each operand register
+  // has one multiplexer input a class, not one a call site:
+  //   D_CEN   S_CHECK, S_CU: |N1|, |N2| * 2^(DivFrac+1) / d, QCentreW bits;
+  //   D_AXIS  S_CV, S_S1:    n7 / d7, n8 / d8, * 2^(AxisFrac+1), QAxisW;
+  //   D_RHO   seed step 23:  acc * 2^(RH+1) / t3 (word b), QRhoW;
+  //   D_OFF1  seed step 31:  |acc| * 2^(OffsetFrac+1) / (word b << RH+1), OffsetW;
+  //   D_OFF2  seed step 38:  |acc| * 2^(OffsetFrac+1) / (word b << 1), OffsetW;
+  //   D_SA    seed step 45:  A1^2 * 2^(RH+1) / rho, RW;
+  //   D_RAMP  S_DLT, S_RP1:  |num1|, |num2| * 2^(RampFrac+1) / (n << s), DriftOW;
+  //   D_RATIO S_R, S_G1:     A1^2, A2^2 * 2^(2 TFrac+1) / R, QRatioW (R = rsum / 2
+  //                          in both: a1, a2 do not change in between);
+  //   D_ONE   S_R1, S_R2:    2^(TFrac+GainFrac+1) / t, QGainW.
+  localparam [3:0] D_CEN = 4'd0, D_AXIS = 4'd1, D_RHO = 4'd2, D_OFF1 = 4'd3, D_OFF2 = 4'd4, D_SA = 4'd5,
+                   D_RAMP = 4'd6, D_RATIO = 4'd7, D_ONE = 4'd8;
+  reg [3:0] dcls;
+  always @(*) begin
+    case (st_q)
+      S_CHECK, S_CU: dcls = D_CEN;
+      S_CV, S_S1:    dcls = D_AXIS;
+      S_DLT, S_RP1:  dcls = D_RAMP;
+      S_R, S_G1:     dcls = D_RATIO;
+      S_R1, S_R2:    dcls = D_ONE;
+      default:       dcls = (k_q == 6'd23) ? D_RHO : (k_q == 6'd31) ? D_OFF1 : (k_q == 6'd38) ? D_OFF2 : D_SA;
+    endcase
+  end
+  wire [AccTriNumW-1:0]  an_t = (st_q == S_CU) ? an2_q : an1_q;
+  wire [AccPairNumW-1:0] n78_t = (st_q == S_S1) ? n8_q : n7_q;
+  wire [AccPairDenW-1:0] d78_t = (st_q == S_S1) ? d8_q : d7_q;
+  wire [RW-1:0]          a12_t = (st_q == S_G1) ? a2_o : a1_o;
+  reg  [DivDenW+DivQW:0] dc_split;  // {ovf, hi, lo} of the class's numerator
+  reg  [6:0]             dc_qb;     // the rounded quotient's bits
+  reg  [DivDenW-1:0]     dc_den;
+  always @(*) begin
+    case (dcls)
+      D_CEN: begin
+        dc_split = dsplit({{(DivNumW - AccTriNumW){1'b0}}, an_t} << (DivFrac + 1), QCentreW[6:0] + 7'd1);
+        dc_qb = QCentreW[6:0]; dc_den = {{(DivDenW - AccTriDenW){1'b0}}, d_q};
+      end
+      D_AXIS: begin
+        dc_split = dsplit({{(DivNumW - AccPairNumW){1'b0}}, n78_t} << (AxisFrac + 1), QAxisW[6:0] + 7'd1);
+        dc_qb = QAxisW[6:0]; dc_den = {{(DivDenW - AccPairDenW){1'b0}}, d78_t};
+      end
+      D_RHO: begin
+        dc_split = dsplit({{(DivNumW - SeedMW){1'b0}}, acc_q[SeedMW-1:0]} << (SeedRhoFrac + 1), QRhoW[6:0] + 7'd1);
+        dc_qb = QRhoW[6:0]; dc_den = {{(DivDenW - SeedMW){1'b0}}, rdb[SeedMW-1:0]};
+      end
+      D_OFF1, D_OFF2: begin
+        dc_split = dsplit({{(DivNumW - SeedNW){1'b0}}, ann} << (OffsetFrac + 1), OffsetW[6:0] + 7'd1);
+        dc_qb = OffsetW[6:0];
+        dc_den = {{(DivDenW - SeedMW){1'b0}}, rdb[SeedMW-1:0]} << ((dcls == D_OFF1) ? (SeedRhoFrac + 1) : 1);
+      end
+      D_SA: begin
+        dc_split = dsplit({{(DivNumW - RW){1'b0}}, ea1_q} << (SeedRhoFrac + 1), RW[6:0] + 7'd1);
+        dc_qb = RW[6:0]; dc_den = {{(DivDenW - QRhoW){1'b0}}, rho_q};
+      end
+      D_RAMP: begin
+        dc_split = dsplit({{(DivNumW - OffsetW - 1){1'b0}}, ra_t} << (RampFrac + 1), DriftOW[6:0] + 7'd1);
+        dc_qb = DriftOW[6:0]; dc_den = rden;
+      end
+      D_RATIO: begin
+        dc_split = dsplit({{(DivNumW - RW - 2 * TFrac - 1){1'b0}}, a12_t, {(2 * TFrac + 1){1'b0}}}, QRatioW[6:0] + 7'd1);
+        dc_qb = QRatioW[6:0]; dc_den = {{(DivDenW - RW){1'b0}}, rsum[RW:1]};
+      end
+      default: begin  // D_ONE
+        dc_split = dsplit({{(DivNumW - TFrac - GainFrac - 2){1'b0}}, 1'b1, {(TFrac + GainFrac + 1){1'b0}}}, QGainW[6:0] + 7'd1);
+        dc_qb = QGainW[6:0]; dc_den = {{(DivDenW - SqrtW){1'b0}}, sq_root};
+      end
+    endcase
+  end
+
+  // Starts the divider on the class's operands (dcls) for a rounded
+  // quotient of dc_qb bits; the FSM waits and resumes at ret.
+  task automatic divide(input [4:0] ret);
     begin
-      {dv_hov, dv_hi, dv_lo} <= dsplit(num, qbits + 7'd1);
-      dv_qbits <= qbits + 7'd1; rq_bits <= qbits; dv_start <= 1'b1;
+      {dv_hov, dv_hi, dv_lo} <= dc_split;
+      dv_den <= dc_den;
+      dv_qbits <= dc_qb[DivBitsW-1:0] + 1'b1; rq_bits <= dc_qb; dv_start <= 1'b1;
       ret_q <= ret; st_q <= S_WAIT;
     end
   endtask
@@ -759,27 +835,23 @@ module solver #(
           end else if (sbad_q) begin
             reject(1'b0);
           end else begin
-            dv_den <= {{(DivDenW - AccTriDenW){1'b0}}, d_q};
-            divide({{(DivNumW - AccTriNumW){1'b0}}, an1_q} << (DivFrac + 1), QCentreW[6:0], S_CU);
+            divide(S_CU);
           end
         end
         S_CU: begin
           cu_q <= rq_c;
           fail_q <= fail_q | rq_fail;
-           dv_den <= {{(DivDenW - AccTriDenW){1'b0}}, d_q};
-          divide({{(DivNumW - AccTriNumW){1'b0}}, an2_q} << (DivFrac + 1), QCentreW[6:0], S_CV);
+          divide(S_CV);
         end
         S_CV: begin
           cv_q <= rq_c;
           fail_q <= fail_q | rq_fail;
-           dv_den <= {{(DivDenW - AccPairDenW){1'b0}}, d7_q};
-          divide({{(DivNumW - AccPairNumW){1'b0}}, n7_q} << (AxisFrac + 1), QAxisW[6:0], S_S1);
+          divide(S_S1);
         end
         S_S1: begin
           s1_q <= rq[QAxisW-1:0];
           fail_q <= fail_q | rq_fail | (rq == '0);
-           dv_den <= {{(DivDenW - AccPairDenW){1'b0}}, d8_q};
-          divide({{(DivNumW - AccPairNumW){1'b0}}, n8_q} << (AxisFrac + 1), QAxisW[6:0], S_S2);
+          divide(S_S2);
         end
         S_S2: begin
           s2_q <= rq[QAxisW-1:0];
@@ -817,8 +889,7 @@ module solver #(
               if (acc_q[SeedNW-1] || acc_q == '0 || rdb[SeedNW-1] || rdb == '0) begin
                 reject(1'b0);
               end else begin
-                dv_den <= {{(DivDenW - SeedMW){1'b0}}, rdb[SeedMW-1:0]};
-                divide({{(DivNumW - SeedMW){1'b0}}, acc_q[SeedMW-1:0]} << (SeedRhoFrac + 1), QRhoW[6:0], S_SEED);
+                divide(S_SEED);
               end
             end
             6'd24: begin
@@ -828,16 +899,14 @@ module solver #(
               end
             end
             6'd31: begin
-              dv_den <= {{(DivDenW - SeedMW){1'b0}}, rdb[SeedMW-1:0]} << (SeedRhoFrac + 1);
-              divide({{(DivNumW - SeedNW){1'b0}}, ann} << (OffsetFrac + 1), OffsetW[6:0], S_SEED);
+              divide(S_SEED);
             end
             6'd32: begin
               eo1_q <= seed_o;
               fail_q <= rq_fail;
             end
             6'd38: begin
-              dv_den <= {{(DivDenW - SeedMW){1'b0}}, rdb[SeedMW-1:0]} << 1;
-              divide({{(DivNumW - SeedNW){1'b0}}, ann} << (OffsetFrac + 1), OffsetW[6:0], S_SEED);
+              divide(S_SEED);
             end
             6'd39: begin
               if (fail_q || rq_fail) begin
@@ -860,8 +929,7 @@ module solver #(
               if (ea1_q == '0) begin
                 reject(1'b0);
               end else begin
-                dv_den <= {{(DivDenW - QRhoW){1'b0}}, rho_q};
-                divide({{(DivNumW - RW){1'b0}}, ea1_q} << (SeedRhoFrac + 1), RW[6:0], S_SEED);
+                divide(S_SEED);
               end
             end
             6'd46: begin
@@ -956,9 +1024,7 @@ module solver #(
             default: begin
               dy_o <= dmove[PointW-1:0];
               if (use_q == 2'd1 && DriftShift != 0) begin
-                
-                dv_den <= rden;
-                divide({{(DivNumW - OffsetW - 1){1'b0}}, ra1} << (RampFrac + 1), DriftOW[6:0], S_RP1);
+                divide(S_RP1);
               end else begin
                 st_q <= S_R;
               end
@@ -967,9 +1033,7 @@ module solver #(
         end
         S_RP1: begin
           v1_o <= rv[DriftOW-1:0];
-          
-          dv_den <= rden;
-          divide({{(DivNumW - OffsetW - 1){1'b0}}, ra2} << (RampFrac + 1), DriftOW[6:0], S_RP2);
+          divide(S_RP2);
         end
         S_RP2: begin
           v2_o <= rv[DriftOW-1:0];
@@ -980,9 +1044,7 @@ module solver #(
           if (rsum[RW+1:1] == '0 || a1_o == '0 || a2_o == '0) begin
             reject(1'b0);
           end else begin
-            
-            dv_den <= {{(DivDenW - RW){1'b0}}, rsum[RW:1]};
-            divide({{(DivNumW - RW - 2 * TFrac - 1){1'b0}}, a1_o, {(2 * TFrac + 1){1'b0}}}, QRatioW[6:0], S_Q1);
+            divide(S_Q1);
           end
         end
         S_Q1: begin
@@ -991,16 +1053,12 @@ module solver #(
         end
         S_R1: if (sq_done) begin
           t_o <= {{(TW - SqrtW){1'b0}}, sq_root};
-          
-          dv_den <= {{(DivDenW - SqrtW){1'b0}}, sq_root};
-          divide({{(DivNumW - TFrac - GainFrac - 2){1'b0}}, 1'b1, {(TFrac + GainFrac + 1){1'b0}}}, QGainW[6:0], S_G1);
+          divide(S_G1);
         end
         S_G1: begin
           g1_o <= rq[GainW-1:0];
           fail_q <= fail_q | rq_fail | (t_o == '0);
-          
-          dv_den <= {{(DivDenW - RW){1'b0}}, r_o};
-          divide({{(DivNumW - RW - 2 * TFrac - 1){1'b0}}, a2_o, {(2 * TFrac + 1){1'b0}}}, QRatioW[6:0], S_Q2);
+          divide(S_Q2);
         end
         S_Q2: begin
           fail_q <= fail_q | rq_fail;
@@ -1008,9 +1066,7 @@ module solver #(
         end
         S_R2: if (sq_done) begin
           t1_o <= {{(TW - SqrtW){1'b0}}, sq_root};
-          
-          dv_den <= {{(DivDenW - SqrtW){1'b0}}, sq_root};
-          divide({{(DivNumW - TFrac - GainFrac - 2){1'b0}}, 1'b1, {(TFrac + GainFrac + 1){1'b0}}}, QGainW[6:0], S_G2);
+          divide(S_G2);
         end
         S_G2: begin
           g2_o <= rq[GainW-1:0];
