@@ -69,6 +69,53 @@ fn variants(h: &BTreeMap<String, i64>) -> Vec<Variant> {
         v("sector_sel_small", "sector_sel", vec![("InW", 5)]),
         v("sector_sel_cfg", "sector_sel", vec![("InW", p("CompW"))]),
         v("coverage_cfg", "coverage", vec![("CountW", p("CountW"))]),
+        // sequencer: short ticks and windows (closing by coverage and at the
+        // last tick), the same with Coarse, the configured lengths, and the
+        // longest window (255 ticks) on 2-sample ticks; the status bits from
+        // the header.
+        seq(h, "seq_small", 3, 3, 4, 0),
+        seq(h, "seq_coarse", 3, 3, 4, 1),
+        seq(h, "seq_cfg", p("CountW"), p("WindowLen"), p("MaxWindowTicks"), p("Coarse")),
+        seq(h, "seq_long", 2, 2, 255, 0),
+        // factor_regs at 3-bit offsets with ramps of up to 8 LSB a tick (the
+        // saturation reached often), and at the configured widths.
+        v(
+            "factor_regs_small",
+            "factor_regs",
+            vec![
+                ("OffsetW", 3),
+                ("GainW", 4),
+                ("TW", 4),
+                ("RW", 5),
+                ("DriftOW", 20),
+                ("DriftAW", 6),
+                ("RampFrac", p("RampFrac")),
+                ("DetectW", p("DetectW")),
+                ("InitG", 5),
+                ("InitT", 6),
+                ("InitR", 7),
+            ],
+        ),
+        v(
+            "factor_regs_cfg",
+            "factor_regs",
+            vec![
+                ("OffsetW", p("OffsetW")),
+                ("GainW", p("GainW")),
+                ("TW", p("TW")),
+                ("RW", p("RW")),
+                ("DriftOW", p("DriftOW")),
+                ("DriftAW", p("DriftAW")),
+                ("RampFrac", p("RampFrac")),
+                ("DetectW", p("DetectW")),
+                ("InitG", p("InitG")),
+                ("InitT", p("InitT")),
+                ("InitR", p("InitR")),
+            ],
+        ),
+        // extremes at 3-bit codes (ties everywhere), and at the ADC's width.
+        v("extremes_small", "extremes", vec![("CodeW", 3)]),
+        v("extremes_cfg", "extremes", vec![("CodeW", p("AdcBits"))]),
         // step_gate at 5-bit points, and at the configured width and step.
         v("step_gate_small", "step_gate", vec![("InW", 5), ("MinStep", 4)]),
         v("step_gate_cfg", "step_gate", vec![("InW", p("CompW")), ("MinStep", p("MinStep"))]),
@@ -121,6 +168,31 @@ fn variants(h: &BTreeMap<String, i64>) -> Vec<Variant> {
         cordic(h, "cordic_fold3", 1, 1, 3),
         cordic(h, "cordic_pipe", 0, 5, (p("CordicIter") + 4) / 5),
     ]
+}
+
+/// A sequencer with the header's status word and bit positions.
+fn seq(h: &BTreeMap<String, i64>, name: &'static str, count_w: i64, len: i64, max_ticks: i64, coarse: i64) -> Variant {
+    let p = |n: &str| *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n}")));
+    let mut params = vec![
+        ("CountW", count_w),
+        ("WindowLen", len),
+        ("MaxWindowTicks", max_ticks),
+        ("StatusW", p("StatusW")),
+        ("Coarse", coarse),
+    ];
+    for (param, bit) in [
+        ("BitConverged", "StatusBitConverged"),
+        ("BitUpdated", "StatusBitUpdated"),
+        ("BitHold", "StatusBitHold"),
+        ("BitNoCoverage", "StatusBitNoCoverage"),
+        ("BitSingular", "StatusBitSingular"),
+        ("BitInitial", "StatusBitInitial"),
+        ("BitAcquiring", "StatusBitAcquiring"),
+        ("BitCoarse", "StatusBitCoarse"),
+    ] {
+        params.push((param, p(bit)));
+    }
+    Variant { name, module: "sequencer", params, literals: vec![] }
 }
 
 /// The default configuration's CORDIC in one schedule: its atan table from

@@ -11,8 +11,10 @@ use amrcomp_model::fxp::divider::{div_u, DivOut};
 use amrcomp_model::fxp::gate::StepGate;
 use amrcomp_model::fxp::noise::FxNoiseMeter;
 use amrcomp_model::fxp::sqrt::isqrt;
-use amrcomp_model::fxp::PipelineConfig;
+use amrcomp_model::fxp::{FxFactors, FxState, PipelineConfig};
+use amrcomp_model::online::extremes::Extremes;
 use amrcomp_model::online::sector::{sector, Coverage};
+use amrcomp_model::online::sequencer::{Gear, Reject, Sequencer, Solution, Tick};
 use proptest::prelude::*;
 
 fn clog2(n: i64) -> u32 {
@@ -346,6 +348,264 @@ fn gate_stream(b: &mut Block, steps: &[(u8, u8, u8, u8, u64, u64)]) -> Result<()
     Ok(())
 }
 
+/// One drawn sequencer step: (en, sector move, done, outcome, next gear, converged).
+type SeqDraw = (u8, u8, u16, u8, u8, bool);
+
+/// A sequencer stream: consumed samples (their sectors walk mostly
+/// forward, so windows close by coverage as well as at their last tick) and
+/// clocks without one, and solver outcomes (update, rejection for either
+/// reason, re-acquisition) at random clocks, also on a sample's clock. The
+/// twin's coverage gives covered_i, as coverage.v does in the top. On
+/// every sample, the tick's answers, the gear, HOLD and the status word
+/// against the twin's. Returns the longest window handed over, in ticks.
+fn seq_stream(b: &mut Block, steps: &[SeqDraw]) -> Result<u32, TestCaseError> {
+    let sw = b.param("StatusW") as u32;
+    let mut m = Sequencer::<()>::new(b.param("WindowLen") as u32, b.param("MaxWindowTicks") as u32);
+    if b.param("Coarse") != 0 {
+        m.set_coarse();
+    }
+    let gear = |g: Gear| match g {
+        Gear::Seed => 0u128,
+        Gear::Refine => 1,
+        Gear::Track => 2,
+    };
+    let (mut s, mut longest) = (0u8, 0u32);
+    for (i, &(en, mv, done, out, next, conv)) in steps.iter().enumerate() {
+        let (en, done) = (en != 0, done == 0);
+        let (upd, rej, nocov) = (out < 4, (4..7).contains(&out), out == 5);
+        b.set("en_i", i128::from(en), 1);
+        b.set("covered_i", i128::from(m.coverage.full_cycle()), 1);
+        b.set("sol_done_i", i128::from(done), 1);
+        b.set("sol_update_i", i128::from(upd), 1);
+        b.set("sol_reject_i", i128::from(rej), 1);
+        b.set("sol_nocov_i", i128::from(nocov), 1);
+        b.set("sol_next_i", i128::from(next % 3), 2);
+        b.set("sol_conv_i", i128::from(conv), 1);
+        b.eval();
+        if en {
+            let t = m.begin_sample();
+            let at = |what: &str| format!("sequencer: {what} at step {i}");
+            prop_assert_eq!(b.get("tick_o") == 1, t.is_some(), "{}", at("tick_o"));
+            let t = t.unwrap_or(Tick { solve: None, swap_in: None, restart: false, window_ticks: 0 });
+            prop_assert_eq!(b.get("solve_o") == 1, t.solve.is_some(), "{}", at("solve_o"));
+            prop_assert_eq!(b.get("swap_o") == 1, t.swap_in.is_some(), "{}", at("swap_o"));
+            prop_assert_eq!(b.get("restart_o") == 1, t.restart, "{}", at("restart_o"));
+            prop_assert_eq!(b.get("clear_o") == 1, t.solve.is_some() || t.restart, "{}", at("clear_o"));
+            if t.solve.is_some() {
+                prop_assert_eq!(b.get("win_ticks_o"), u128::from(t.window_ticks), "{}", at("win_ticks_o"));
+                longest = longest.max(t.window_ticks);
+            }
+            prop_assert_eq!(b.get("gear_o"), gear(m.gear()), "{}", at("gear_o"));
+            prop_assert_eq!(b.get("hold_o") == 1, m.holding(), "{}", at("hold_o"));
+            let st = m.end_sample(0);
+            prop_assert_eq!(b.get("status_o"), u128::from(st) & ((1u128 << sw) - 1), "{}", at("status_o"));
+            s = (s + match mv {
+                0..=11 => 1,
+                12..=14 => 3,
+                15..=17 => 0,
+                _ => 2,
+            }) % 4;
+            m.coverage.visit(s);
+        }
+        if done {
+            let next = [Gear::Seed, Gear::Refine, Gear::Track][usize::from(next % 3)];
+            m.set_pending(if upd {
+                Ok(Solution { update: Some(()), next, converged: conv })
+            } else if rej {
+                Err(if nocov { Reject::NoCoverage } else { Reject::Singular })
+            } else {
+                Ok(Solution { update: None, next, converged: conv })
+            });
+        }
+        b.clock();
+    }
+    Ok(longest)
+}
+
+/// One drawn factor_regs step: (swap, tick) selectors and the raw bits of
+/// the new state's eighteen registers.
+type FacDraw = (u8, u8, [u128; 18]);
+
+/// The factor registers' widths, in port order (o1, o2, g1, g2, t, t1, a1,
+/// a2, r, v1, v2, v3, v4, lvl, trk, mlv, det1, det2) and whether each is signed.
+fn fac_widths(b: &Block) -> [(u32, bool); 18] {
+    let w = |n: &str| b.param(n) as u32;
+    let (o, g, t, r, vo, va, d) =
+        (w("OffsetW"), w("GainW"), w("TW"), w("RW"), w("DriftOW"), w("DriftAW"), w("DetectW"));
+    [
+        (o, true),
+        (o, true),
+        (g, false),
+        (g, false),
+        (t, false),
+        (t, false),
+        (r, false),
+        (r, false),
+        (r, false),
+        (vo, true),
+        (vo, true),
+        (va, true),
+        (va, true),
+        (5, false),
+        (8, false),
+        (8, false),
+        (d, false),
+        (d, false),
+    ]
+}
+
+/// The twin's state as the eighteen registers' values, in port order; the
+/// drift detectors' bits are kept beside it (factor_regs only holds them).
+fn fac_regs(st: &FxState, det: [i128; 2]) -> [i128; 18] {
+    let f = &st.f;
+    [
+        f.offset1.into(),
+        f.offset2.into(),
+        f.g1.into(),
+        f.g2.into(),
+        f.t.into(),
+        f.t1.into(),
+        f.a1sq.into(),
+        f.a2sq.into(),
+        f.mean_r.into(),
+        st.drift[0].into(),
+        st.drift[1].into(),
+        st.drift[2].into(),
+        st.drift[3].into(),
+        st.level.into(),
+        st.tracked.into(),
+        st.mean_level.into(),
+        det[0],
+        det[1],
+    ]
+}
+
+const FAC_PORTS: [&str; 18] =
+    ["o1", "o2", "g1", "g2", "t", "t1", "a1", "a2", "r", "v1", "v2", "v3", "v4", "lvl", "trk", "mlv", "det1", "det2"];
+
+/// A factor_regs stream: swaps of random states (any value of each
+/// register) and ticks, alone and together, and clocks with neither; the
+/// offsets and gains the sample uses (act_*, before the edge) and every
+/// register after it against the twin ([`FxState`], whose `ramp` is the
+/// calibrator's).
+fn fac_stream(b: &mut Block, steps: &[FacDraw]) -> Result<(), TestCaseError> {
+    let ws = fac_widths(b);
+    let ob = ws[0].0;
+    let val = |raw: u128, (bits, signed): (u32, bool)| -> i128 {
+        let v = (raw >> (128 - bits)) as i128;
+        if signed {
+            (v << (128 - bits)) >> (128 - bits)
+        } else {
+            v
+        }
+    };
+    let init = FxFactors {
+        offset1: 0,
+        offset2: 0,
+        g1: b.param("InitG") as u64,
+        g2: b.param("InitG") as u64,
+        t: b.param("InitT") as u64,
+        t1: b.param("InitT") as u64,
+        a1sq: b.param("InitR") as u64,
+        a2sq: b.param("InitR") as u64,
+        mean_r: b.param("InitR") as u64,
+    };
+    let (mut st, mut det) = (FxState::initial(init), [0i128; 2]);
+    for (i, &(sw, tk, raw)) in steps.iter().enumerate() {
+        let (swap, tick) = (sw == 0, tk == 0);
+        let new: Vec<i128> = raw.iter().zip(ws).map(|(&r, w)| val(r, w)).collect();
+        b.set("swap_i", i128::from(swap), 1);
+        b.set("tick_i", i128::from(tick), 1);
+        for (k, port) in FAC_PORTS.iter().enumerate() {
+            b.set(&format!("new_{port}_i"), new[k], ws[k].0);
+        }
+        b.eval();
+        if swap {
+            let f = FxFactors {
+                offset1: new[0] as i64,
+                offset2: new[1] as i64,
+                g1: new[2] as u64,
+                g2: new[3] as u64,
+                t: new[4] as u64,
+                t1: new[5] as u64,
+                a1sq: new[6] as u64,
+                a2sq: new[7] as u64,
+                mean_r: new[8] as u64,
+            };
+            st = FxState::initial(f);
+            st.drift = [new[9] as i64, new[10] as i64, new[11] as i64, new[12] as i64];
+            (st.level, st.tracked, st.mean_level) = (new[13] as u32, new[14] as u32, new[15] as u32);
+            det = [new[16], new[17]];
+        }
+        prop_assert_eq!(b.get("act_g1_o"), u128::from(st.f.g1), "factor_regs: act_g1_o at step {}", i);
+        prop_assert_eq!(b.get("act_g2_o"), u128::from(st.f.g2), "factor_regs: act_g2_o at step {}", i);
+        if tick {
+            st.ramp(ob);
+        }
+        prop_assert_eq!(b.get_signed("act_o1_o", ob), i128::from(st.f.offset1), "factor_regs: act_o1_o at step {}", i);
+        prop_assert_eq!(b.get_signed("act_o2_o", ob), i128::from(st.f.offset2), "factor_regs: act_o2_o at step {}", i);
+        b.clock();
+        let want = fac_regs(&st, det);
+        for (k, port) in FAC_PORTS.iter().enumerate() {
+            let got =
+                if ws[k].1 { b.get_signed(&format!("{port}_o"), ws[k].0) } else { b.get(&format!("{port}_o")) as i128 };
+            prop_assert_eq!(got, want[k], "factor_regs: {}_o after step {}", port, i);
+        }
+    }
+    Ok(())
+}
+
+/// A code for the extremes' stream: any value, or (half the time) one of
+/// four, so that ties are common at any width.
+fn code() -> impl Strategy<Value = i128> {
+    prop_oneof![any::<i128>(), (-2i128..2).prop_map(|v| v << 126)]
+}
+
+/// An extremes stream: (en, clear, visit) selectors and the two codes of
+/// each step; after every clock the valid bits and the four held samples
+/// (x_max, y_max, x_min, y_min, in the RTL's order) against the twin's,
+/// whose window restarts at a clear. At 3 bits, and with [`code`] at the
+/// ADC's width, ties (the first sample kept) are common.
+fn extremes_stream(b: &mut Block, steps: &[(u8, u8, u8, i128, i128)]) -> Result<(), TestCaseError> {
+    let w = b.param("CodeW") as u32;
+    let mut m = Extremes::<i64>::default();
+    for (i, &(en, clr, vis, x, y)) in steps.iter().enumerate() {
+        let (en, clear, visit) = (en != 0, clr == 0, vis != 0);
+        let (x, y) = (x >> (128 - w), y >> (128 - w));
+        b.set("en_i", i128::from(en), 1);
+        b.set("clear_i", i128::from(clear), 1);
+        b.set("visit_i", i128::from(visit), 1);
+        b.set("x_i", x, w);
+        b.set("y_i", y, w);
+        b.clock();
+        if en {
+            if clear {
+                m = Extremes::default();
+            }
+            if visit {
+                m.visit((x as i64, y as i64));
+            }
+        }
+        let want = m.points();
+        prop_assert_eq!(
+            b.get("vld_o"),
+            if want.is_some() { 0b1111 } else { 0 },
+            "extremes: valid bits after step {}",
+            i
+        );
+        if let Some(pts) = want {
+            for (k, &(px, py)) in pts.iter().enumerate() {
+                let got = (
+                    b.get_signed(&format!("x{}_o", k + 1), w) as i64,
+                    b.get_signed(&format!("y{}_o", k + 1), w) as i64,
+                );
+                prop_assert_eq!(got, (px, py), "extremes: point {} after step {}", k + 1, i);
+            }
+        }
+    }
+    Ok(())
+}
+
 /// One drawn step: (en, clear, gap, usable, jump) selectors, the x and y
 /// moves, r2's bits.
 type NoiseDraw = (u8, u8, u8, u8, u8, u64, u64, u128);
@@ -384,6 +644,59 @@ proptest! {
         let mut b = Block::new("step_gate_cfg");
         b.reset();
         gate_stream(&mut b, &steps)?;
+    }
+
+    #[test]
+    fn sequencer_small_follows_the_model(steps in prop::collection::vec((0u8..3, 0u8..20, 0u16..12, 0u8..8, 0u8..3, any::<bool>()), 1..400), coarse: bool) {
+        let mut b = Block::new(if coarse { "seq_coarse" } else { "seq_small" });
+        b.reset();
+        seq_stream(&mut b, &steps)?;
+    }
+
+    #[test]
+    fn sequencer_configured_follows_the_model(steps in prop::collection::vec((0u8..3, 0u8..20, 0u16..400, 0u8..8, 0u8..3, any::<bool>()), 1..6000)) {
+        let mut b = Block::new("seq_cfg");
+        b.reset();
+        seq_stream(&mut b, &steps)?;
+    }
+
+    /// The longest window, 255 ticks: the sectors never cover a cycle, so
+    /// each window closes at its last tick (the tick counter's range end);
+    /// the outcomes are rejections only (an accepted seed would restart the
+    /// window before its last tick).
+    #[test]
+    fn sequencer_longest_window_follows_the_model(steps in prop::collection::vec((1u8..3, 15u8..19, 0u16..60, 4u8..7, 0u8..3, any::<bool>()), 1200..2400)) {
+        let mut b = Block::new("seq_long");
+        b.reset();
+        prop_assert_eq!(seq_stream(&mut b, &steps)?, 255, "sequencer: no window of 255 ticks");
+    }
+
+    #[test]
+    fn factor_regs_small_follows_the_model(steps in prop::collection::vec((0u8..6, 0u8..2, any::<[u128; 18]>()), 1..300)) {
+        let mut b = Block::new("factor_regs_small");
+        b.reset();
+        fac_stream(&mut b, &steps)?;
+    }
+
+    #[test]
+    fn factor_regs_configured_follows_the_model(steps in prop::collection::vec((0u8..6, 0u8..3, any::<[u128; 18]>()), 1..300)) {
+        let mut b = Block::new("factor_regs_cfg");
+        b.reset();
+        fac_stream(&mut b, &steps)?;
+    }
+
+    #[test]
+    fn extremes_small_follows_the_model(steps in prop::collection::vec((0u8..6, 0u8..15, 0u8..4, any::<i128>(), any::<i128>()), 1..200)) {
+        let mut b = Block::new("extremes_small");
+        b.reset();
+        extremes_stream(&mut b, &steps)?;
+    }
+
+    #[test]
+    fn extremes_configured_follows_the_model(steps in prop::collection::vec((0u8..6, 0u8..60, 0u8..4, code(), code()), 1..1500)) {
+        let mut b = Block::new("extremes_cfg");
+        b.reset();
+        extremes_stream(&mut b, &steps)?;
     }
 
     #[test]

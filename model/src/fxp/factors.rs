@@ -5,10 +5,10 @@ use fixed::types::extra::{LeEqU64, Unsigned};
 use fixed::{FixedI64, FixedU64};
 use serde::Serialize;
 
-use super::arith::{smax, smin, umax};
+use super::arith::{sat_s, smax, smin, umax};
 use super::config::PipelineConfig;
 use crate::error::ModelError;
-use crate::online::drift::Detector;
+use crate::online::drift::{Detector, RAMP_FRAC};
 use crate::Factors;
 
 /// Raw factor registers. Formats: offsets signed LSB·2^−OF; gains g = 1/t
@@ -63,6 +63,19 @@ impl FxState {
             level: 0,
             tracked: 0,
             mean_level: 0,
+        }
+    }
+
+    /// One tick of the offsets' ramps (the calibrator's, unless HOLD; the
+    /// RTL's `factor_regs`): `(o·2^RAMP_FRAC + frac) + v`, saturated to
+    /// `offset_bits + RAMP_FRAC` bits, split back into the offset and its
+    /// fraction.
+    pub fn ramp(&mut self, offset_bits: u32) {
+        for (i, o) in [&mut self.f.offset1, &mut self.f.offset2].into_iter().enumerate() {
+            let ext = ((*o as i128) << RAMP_FRAC) + self.frac[i] as i128 + self.drift[i] as i128;
+            let ext = sat_s(ext, offset_bits + RAMP_FRAC).0;
+            *o = (ext >> RAMP_FRAC) as i64;
+            self.frac[i] = (ext & ((1 << RAMP_FRAC) - 1)) as u32;
         }
     }
 }

@@ -42,7 +42,7 @@ pub mod solver;
 pub mod sqrt;
 
 use accumulate::{accumulate, FxSums};
-use arith::{round_sat_shr, round_shr, sat_s, wrap_s};
+use arith::{round_sat_shr, round_shr, wrap_s};
 use compensate::{gain_mul, offset_sub};
 pub use config::{Formats, PipelineConfig};
 use cordic::CordicTable;
@@ -52,7 +52,6 @@ use solver::FxWindow;
 
 use crate::error::ModelError;
 use crate::online::accumulate::SectorRegs;
-use crate::online::drift::RAMP_FRAC;
 use crate::online::extremes::Extremes;
 use crate::online::sector::sector;
 use crate::online::sequencer::Sequencer;
@@ -205,15 +204,9 @@ impl FxCalibrator {
                 self.regs.clear();
                 self.gate.forget();
             }
-            // The ramp (unless HOLD): (o·2^16 + frac) + r, saturated to offset + 16 bits.
+            // The ramp (unless HOLD).
             if !self.seq.holding() {
-                let st = &mut self.state;
-                for (i, o) in [&mut st.f.offset1, &mut st.f.offset2].into_iter().enumerate() {
-                    let ext = ((*o as i128) << RAMP_FRAC) + st.frac[i] as i128 + st.drift[i] as i128;
-                    let ext = sat_s(ext, self.f.offset + RAMP_FRAC).0;
-                    *o = (ext >> RAMP_FRAC) as i64;
-                    st.frac[i] = (ext & ((1 << RAMP_FRAC) - 1)) as u32;
-                }
+                self.state.ramp(self.f.offset);
             }
             if let Some(covered) = tick.solve {
                 let win = FxWindow {
