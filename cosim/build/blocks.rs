@@ -40,7 +40,7 @@ fn header_params(text: &str) -> BTreeMap<String, i64> {
         .collect()
 }
 
-fn variants(h: &BTreeMap<String, i64>) -> Vec<Variant> {
+fn variants(h: &BTreeMap<String, i64>, rtl: &Path) -> Vec<Variant> {
     let p = |n: &str| *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n}")));
     let v = |name, module, params: Vec<(&'static str, i64)>| Variant { name, module, params, literals: vec![] };
     vec![
@@ -163,11 +163,71 @@ fn variants(h: &BTreeMap<String, i64>) -> Vec<Variant> {
                 ("MulW", p("FoldMulW")),
             ],
         ),
+        // accumulate (the parallel schedule's: every term in the sample's
+        // clock) at small points and at the configured widths.
+        v(
+            "acc_par_small",
+            "accumulate",
+            vec![
+                ("PointW", 5),
+                ("AnchorDecim", 1),
+                ("AnchorSlots", 1),
+                ("AccTriNumW", 40),
+                ("AccTriDenW", 30),
+                ("AccPairNumW", 44),
+                ("AccPairDenW", 30),
+            ],
+        ),
+        v(
+            "acc_par_cfg",
+            "accumulate",
+            vec![
+                ("PointW", p("PointW")),
+                ("AnchorDecim", p("AnchorDecim")),
+                ("AnchorSlots", p("AnchorSlots")),
+                ("AccTriNumW", p("AccTriNumW")),
+                ("AccTriDenW", p("AccTriDenW")),
+                ("AccPairNumW", p("AccPairNumW")),
+                ("AccPairDenW", p("AccPairDenW")),
+            ],
+        ),
         cordic(h, "cordic_comb", 0, 1, p("CordicIter")),
         cordic(h, "cordic_fold", 1, 1, p("CordicPerClock")),
         cordic(h, "cordic_fold3", 1, 1, 3),
         cordic(h, "cordic_pipe", 0, 5, (p("CordicIter") + 4) / 5),
+        // the solver at the configured widths, on the serial multiplier (the
+        // folded schedule) and on the parallel one.
+        solver(h, rtl, "solver_fold", 1),
+        solver(h, rtl, "solver_par", 0),
     ]
+}
+
+/// The solver at the default configuration's widths: every integer
+/// parameter of its declaration from the header, but `Folded` (the
+/// multiplier: 1 serial, 0 parallel); the alpha-beta table from the model
+/// (`online::drift::ab_shifts`), packed as the top packs it.
+fn solver(h: &BTreeMap<String, i64>, rtl: &Path, name: &'static str, folded: i64) -> Variant {
+    let file = rtl.join("solver.v");
+    let src = std::fs::read_to_string(&file).unwrap_or_else(|e| fail(&format!("{}: {e}", file.display())));
+    let decl = src.split("module solver").nth(1).and_then(|m| m.split(") (").next()).unwrap_or("");
+    let mut params = vec![];
+    for item in decl.split("parameter integer ").skip(1) {
+        let n = item.split(|c: char| !(c.is_alphanumeric() || c == '_')).next().unwrap_or("");
+        let v = if n == "Folded" {
+            folded
+        } else {
+            *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n} (solver)")))
+        };
+        params.push((&*Box::leak(n.to_string().into_boxed_str()), v));
+    }
+    let max_k = amrcomp_model::online::drift::MAX_K;
+    // Entry k at bits [k*10 +: 10], k = 1..=MAX_K + 1 (0 at k = 0): {a, b}.
+    let mut bits = String::new();
+    for k in (0..=max_k + 1).rev() {
+        let (a, b) = if k == 0 { (0, 0) } else { amrcomp_model::online::drift::ab_shifts(k) };
+        let _ = write!(bits, "{a:05b}{b:05b}");
+    }
+    Variant { name, module: "solver", params, literals: vec![("AbTable", format!("{}'b{bits}", (max_k + 2) * 10))] }
 }
 
 /// A sequencer with the header's status word and bit positions.
@@ -259,7 +319,7 @@ pub fn build(ctx: &Ctx, cache: &super::cache::Cache, inputs: &[&[u8]], header: &
     let mut bindings =
         String::from("/// The block variants this crate was built with.\npub static BLOCKS: &[BlockVt] = &[\n");
     let mut externs = String::new();
-    for v in variants(&h) {
+    for v in variants(&h, rtl) {
         let file = rtl.join(format!("{}.v", v.module));
         let src = std::fs::read_to_string(&file).unwrap_or_else(|e| fail(&format!("{}: {e}", file.display())));
         let names = ports(&src, v.module);

@@ -1,18 +1,24 @@
-//! Block test of `accumulate_fold` (the folded window accumulators) against
-//! its model twin: `online::accumulate::SectorRegs` (anchors, LFSR, store
-//! rule, the anchor move) and `fxp::accumulate::accumulate` (the exact
-//! triple and pair terms, sign-folded into the seven sums).
+//! Block tests of the window accumulators against their model twin:
+//! `online::accumulate::SectorRegs` (anchors, LFSR, store rule, the anchor
+//! move, in `anchor_ctl`) and `fxp::accumulate::accumulate` (the exact
+//! triple and pair terms, sign-folded into the seven sums), for both
+//! schedules' modules: `accumulate_fold` (the folded one, its terms on the
+//! shared multiplier over the sample's clocks) and `accumulate` (the
+//! parallel one, every term in the sample's clock).
 //!
 //! The test plays the top's part: it drives a sample's step (`en_i` for one
-//! clock, with clear/empty/move/use and the point), is the shared
-//! multiplier (`p_i` in clock t + 1 is `mul_a_o * mul_b_o` of clock t), and
-//! checks the sums after every edge: unchanged (but for the step's clear)
-//! up to edge FOLD_SUM_EDGES − FOLD_STEP_EDGES after the step, the model's
-//! from that edge on. Steps come FOLD_MIN_CLOCKS to FOLD_MIN_CLOCKS + 8
-//! clocks apart (the top's shortest sample period and more). Run at small
-//! points on a narrow multiplier (every wide operand split into a high and
-//! a low part) and at the configured widths; points are random with the
-//! corners (±full scale, 0, ±1) overweighted.
+//! clock, with clear/empty/move/use and the point) and checks the sums
+//! after every edge. For `accumulate_fold` it is also the shared
+//! multiplier (`p_i` in clock t + 1 is `mul_a_o * mul_b_o` of clock t); the
+//! sums are unchanged (but for the step's clear) up to edge
+//! FOLD_SUM_EDGES − FOLD_STEP_EDGES after the step, the model's from that
+//! edge on. `accumulate`'s are the model's from the step's own edge on.
+//! Steps come FOLD_MIN_CLOCKS to FOLD_MIN_CLOCKS + 8 clocks apart (the
+//! folded top's shortest sample period and more; the parallel module gets
+//! the same streams). Run at small points (on a narrow multiplier for the
+//! folded module: every wide operand split into a high and a low part) and
+//! at the configured widths; points are random with the corners (±full
+//! scale, 0, ±1) overweighted.
 
 use amrcomp_cosim::block::Block;
 use amrcomp_model::fxp::accumulate::{accumulate, FxSums};
@@ -72,8 +78,13 @@ fn rtl_sums(b: &Block) -> [i128; 7] {
     out
 }
 
-/// One clock with the multiplier's product of the last clock on `p_i`.
-fn clock(b: &mut Block, prod: &mut i128) {
+/// One clock; for the folded module with the multiplier's product of the
+/// last clock on `p_i` (`prod` is `None` for the parallel one).
+fn clock(b: &mut Block, prod: &mut Option<i128>) {
+    let Some(prod) = prod else {
+        b.clock();
+        return;
+    };
     let mw = b.param("MulW") as u32;
     b.set("p_i", *prod, 2 * mw);
     b.eval();
@@ -82,13 +93,15 @@ fn clock(b: &mut Block, prod: &mut i128) {
     *prod = a * m;
 }
 
-fn run(name: &str, steps: &[Step]) -> Result<(), TestCaseError> {
+/// A stream of steps through block variant `name` (`folded`: an
+/// `accumulate_fold`, else an `accumulate`).
+fn run(name: &str, folded: bool, steps: &[Step]) -> Result<(), TestCaseError> {
     let mut b = Block::new(name);
     let pw = b.param("PointW") as u32;
     let mut regs = SectorRegs::<i64>::new(b.param("AnchorDecim") as u32, b.param("AnchorSlots") as u32);
     let mut sums = FxSums::default();
-    let mut prod = 0i128;
-    let land = FOLD_SUM_EDGES - FOLD_STEP_EDGES;
+    let mut prod = folded.then_some(0i128);
+    let land = if folded { FOLD_SUM_EDGES - FOLD_STEP_EDGES } else { 0 };
     b.reset();
     for (k, st) in steps.iter().enumerate() {
         b.set("en_i", 1, 1);
@@ -151,11 +164,21 @@ proptest! {
 
     #[test]
     fn accumulate_fold_small_matches_the_model(st in steps(400)) {
-        run("acc_fold_small", &st)?;
+        run("acc_fold_small", true, &st)?;
     }
 
     #[test]
     fn accumulate_fold_configured_matches_the_model(st in steps(400)) {
-        run("acc_fold_cfg", &st)?;
+        run("acc_fold_cfg", true, &st)?;
+    }
+
+    #[test]
+    fn accumulate_parallel_small_matches_the_model(st in steps(400)) {
+        run("acc_par_small", false, &st)?;
+    }
+
+    #[test]
+    fn accumulate_parallel_configured_matches_the_model(st in steps(400)) {
+        run("acc_par_cfg", false, &st)?;
     }
 }
