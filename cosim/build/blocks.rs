@@ -301,7 +301,25 @@ fn ports(src: &str, module: &str) -> Vec<String> {
         .collect()
 }
 
-/// Verilates and compiles every variant; returns the Rust bindings.
+/// Mutants of single modules to build in place of variants (the block
+/// stage of `scripts/mutants --rtl`): `AMRCOMP_BLOCK_MUTANTS` holds
+/// `variant=path` pairs separated by `;`, each path a Verilog file with the
+/// mutated module under its own name and its parameters bound (Yosys's
+/// `write_verilog` of the elaborated, mutated module and its submodules).
+fn mutants() -> BTreeMap<String, std::path::PathBuf> {
+    println!("cargo:rerun-if-env-changed=AMRCOMP_BLOCK_MUTANTS");
+    let spec = std::env::var("AMRCOMP_BLOCK_MUTANTS").unwrap_or_default();
+    let mut m = BTreeMap::new();
+    for item in spec.split(';').filter(|s| !s.is_empty()) {
+        let (name, path) = item
+            .split_once('=')
+            .unwrap_or_else(|| fail(&format!("AMRCOMP_BLOCK_MUTANTS: `{item}` is not variant=path")));
+        println!("cargo:rerun-if-changed={path}");
+        m.insert(name.to_string(), std::path::PathBuf::from(path));
+    }
+    m
+}
+
 /// Where the blocks are built from and into.
 pub struct Ctx<'a> {
     pub rtl: &'a Path,
@@ -316,6 +334,7 @@ pub struct Ctx<'a> {
 pub fn build(ctx: &Ctx, cache: &super::cache::Cache, inputs: &[&[u8]], header: &str) -> String {
     let Ctx { rtl, csrc, out, verilator, vinc } = *ctx;
     let h = header_params(header);
+    let mutants = mutants();
     let mut bindings =
         String::from("/// The block variants this crate was built with.\npub static BLOCKS: &[BlockVt] = &[\n");
     let mut externs = String::new();
@@ -354,6 +373,10 @@ pub fn build(ctx: &Ctx, cache: &super::cache::Cache, inputs: &[&[u8]], header: &
         let key = format!("{:?} {:?} {:?}", v.module, v.params, v.literals);
         let mut all: Vec<&[u8]> = inputs.to_vec();
         all.extend([key.as_bytes(), shim.as_bytes()]);
+        let mutant = mutants.get(v.name).map(|p| (p, super::cache::read_all(std::slice::from_ref(p))));
+        if let Some((_, text)) = &mutant {
+            all.push(text);
+        }
         cache.link(&lib, &all, out, || {
             let dir = out.join("blocks").join(v.name);
             if dir.exists() {
@@ -363,15 +386,20 @@ pub fn build(ctx: &Ctx, cache: &super::cache::Cache, inputs: &[&[u8]], header: &
             // A module's own submodules (gain_mul uses round_sat_shr): every file is given.
             let mut cmd = Command::new(verilator);
             cmd.args(["--cc", "-O3", "-Wno-fatal", "--top-module", v.module, "--prefix", &prefix, "--Mdir"]).arg(&dir);
-            for (k, val) in &v.params {
-                cmd.arg(format!("-G{k}={val}"));
+            if let Some((path, _)) = &mutant {
+                // A mutant: the module with its parameters bound, alone.
+                cmd.arg(path);
+            } else {
+                for (k, val) in &v.params {
+                    cmd.arg(format!("-G{k}={val}"));
+                }
+                for (k, val) in &v.literals {
+                    cmd.arg(format!("-G{k}={val}"));
+                }
+                cmd.args(
+                    files_with_ext(rtl, "v").into_iter().filter(|p| p.file_stem().is_some_and(|s| s != "amrcomp_top")),
+                );
             }
-            for (k, val) in &v.literals {
-                cmd.arg(format!("-G{k}={val}"));
-            }
-            cmd.args(
-                files_with_ext(rtl, "v").into_iter().filter(|p| p.file_stem().is_some_and(|s| s != "amrcomp_top")),
-            );
             let st = cmd.status().unwrap_or_else(|e| fail(&format!("running verilator: {e}")));
             if !st.success() {
                 fail(&format!("verilator failed on block {}", v.name));
@@ -409,5 +437,8 @@ pub fn build(ctx: &Ctx, cache: &super::cache::Cache, inputs: &[&[u8]], header: &
         );
     }
     bindings.push_str("];\n");
+    if let Some(n) = mutants.keys().find(|n| !bindings.contains(&format!("name: {n:?},"))) {
+        fail(&format!("AMRCOMP_BLOCK_MUTANTS: no block variant {n}"));
+    }
     externs + &bindings
 }
