@@ -31,7 +31,7 @@ use amrcomp_model::fxp::solver::{solve, FxWindow};
 use amrcomp_model::fxp::{FxCalibrator, FxState, PipelineConfig};
 use amrcomp_model::online::drift::Detector;
 use amrcomp_model::online::extremes::Extremes;
-use amrcomp_model::online::sequencer::{Gear, Reject};
+use amrcomp_model::online::sequencer::{Gear, Reject, Solution};
 use amrcomp_model::paper;
 use proptest::prelude::*;
 use std::sync::OnceLock;
@@ -265,9 +265,12 @@ fn make(d: &Draw, blk: &Block) -> Case {
     Case { sums, ext, noise, covered: d.covered != 0, ticks: u32::from(d.ticks), gear, w, b }
 }
 
+/// The model's outcome of a case.
+type Outcome = Result<Solution<FxState>, Reject>;
+
 /// Presents a case, starts the solver, waits for done_o and checks
-/// everything against `solve`.
-fn run(blk: &mut Block, cs: &Case) -> Result<(), TestCaseError> {
+/// everything against `solve`; returns the model's outcome.
+fn run(blk: &mut Block, cs: &Case) -> Result<Outcome, TestCaseError> {
     let cfg = PipelineConfig::default();
     let f = cfg.formats();
     let names = [
@@ -354,9 +357,9 @@ fn run(blk: &mut Block, cs: &Case) -> Result<(), TestCaseError> {
     let win = FxWindow { sums: s, extremes: &cs.ext, noise: &cs.noise, covered: cs.covered, ticks: cs.ticks };
     let want = solve(&win, &cs.w, b, cs.gear, &cfg, &f);
     let (upd, rej, noc) = (blk.get("update_o"), blk.get("reject_o"), blk.get("nocov_o"));
-    match want {
+    match &want {
         Err(r) => {
-            prop_assert_eq!((upd, rej, noc), (0, 1, u128::from(r == Reject::NoCoverage)), "solver: reject {:?}", r);
+            prop_assert_eq!((upd, rej, noc), (0, 1, u128::from(*r == Reject::NoCoverage)), "solver: reject {:?}", r);
         }
         Ok(sol) => {
             prop_assert_eq!((rej, blk.get("next_o")), (0, gear_code(sol.next)), "solver: next gear");
@@ -434,7 +437,7 @@ fn run(blk: &mut Block, cs: &Case) -> Result<(), TestCaseError> {
         }
     }
     blk.clock();
-    Ok(())
+    Ok(want)
 }
 
 /// Which outcomes a run of draws reached: (reject, re-acquisition,
@@ -442,20 +445,16 @@ fn run(blk: &mut Block, cs: &Case) -> Result<(), TestCaseError> {
 fn stream(name: &str, draws: &[Draw]) -> Result<[u32; 6], TestCaseError> {
     let mut blk = Block::new(name);
     blk.reset();
-    let cfg = PipelineConfig::default();
-    let f = cfg.formats();
     let mut seen = [0u32; 6];
     for (i, d) in draws.iter().enumerate() {
         let cs = make(d, &blk);
-        run(&mut blk, &cs).map_err(|e| {
+        let outcome = run(&mut blk, &cs).map_err(|e| {
             TestCaseError::fail(format!(
                 "{e}\n  at draw {i}: {d:?}\n  {:?}\n  gear {:?}, covered {}, ticks {}\n  W {:?}\n  B {:?}",
                 cs.sums, cs.gear, cs.covered, cs.ticks, cs.w, cs.b
             ))
         })?;
-        let win =
-            FxWindow { sums: &cs.sums, extremes: &cs.ext, noise: &cs.noise, covered: cs.covered, ticks: cs.ticks };
-        match solve(&win, &cs.w, &cs.b, cs.gear, &cfg, &f) {
+        match outcome {
             Err(_) => seen[0] += 1,
             Ok(s) => match s.update {
                 None => seen[1] += 1,
