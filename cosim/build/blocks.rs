@@ -43,6 +43,21 @@ fn header_params(text: &str) -> BTreeMap<String, i64> {
 fn variants(h: &BTreeMap<String, i64>, rtl: &Path) -> Vec<Variant> {
     let p = |n: &str| *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n}")));
     let v = |name, module, params: Vec<(&'static str, i64)>| Variant { name, module, params, literals: vec![] };
+    // The accumulators' points, anchors and sums: small, and the header's.
+    let acc_small: Vec<(&'static str, i64)> = vec![
+        ("PointW", 5),
+        ("AnchorDecim", 1),
+        ("AnchorSlots", 1),
+        ("AccTriNumW", 40),
+        ("AccTriDenW", 30),
+        ("AccPairNumW", 44),
+        ("AccPairDenW", 30),
+    ];
+    let acc_cfg: Vec<(&'static str, i64)> =
+        ["PointW", "AnchorDecim", "AnchorSlots", "AccTriNumW", "AccTriDenW", "AccPairNumW", "AccPairDenW"]
+            .into_iter()
+            .map(|n| (n, p(n)))
+            .collect();
     vec![
         v("divider_small", "divider", vec![("DenW", 5), ("QuotW", 6)]),
         v("divider_cfg", "divider", vec![("DenW", p("DivDenW")), ("QuotW", p("DivQW"))]),
@@ -134,63 +149,12 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path) -> Vec<Variant> {
             ],
         ),
         // accumulate_fold at small points on a narrow multiplier (every
-        // wide operand split), and at the configured widths.
-        v(
-            "acc_fold_small",
-            "accumulate_fold",
-            vec![
-                ("PointW", 5),
-                ("AnchorDecim", 1),
-                ("AnchorSlots", 1),
-                ("AccTriNumW", 40),
-                ("AccTriDenW", 30),
-                ("AccPairNumW", 44),
-                ("AccPairDenW", 30),
-                ("MulW", 7),
-            ],
-        ),
-        v(
-            "acc_fold_cfg",
-            "accumulate_fold",
-            vec![
-                ("PointW", p("PointW")),
-                ("AnchorDecim", p("AnchorDecim")),
-                ("AnchorSlots", p("AnchorSlots")),
-                ("AccTriNumW", p("AccTriNumW")),
-                ("AccTriDenW", p("AccTriDenW")),
-                ("AccPairNumW", p("AccPairNumW")),
-                ("AccPairDenW", p("AccPairDenW")),
-                ("MulW", p("FoldMulW")),
-            ],
-        ),
-        // accumulate (the parallel schedule's: every term in the sample's
-        // clock) at small points and at the configured widths.
-        v(
-            "acc_par_small",
-            "accumulate",
-            vec![
-                ("PointW", 5),
-                ("AnchorDecim", 1),
-                ("AnchorSlots", 1),
-                ("AccTriNumW", 40),
-                ("AccTriDenW", 30),
-                ("AccPairNumW", 44),
-                ("AccPairDenW", 30),
-            ],
-        ),
-        v(
-            "acc_par_cfg",
-            "accumulate",
-            vec![
-                ("PointW", p("PointW")),
-                ("AnchorDecim", p("AnchorDecim")),
-                ("AnchorSlots", p("AnchorSlots")),
-                ("AccTriNumW", p("AccTriNumW")),
-                ("AccTriDenW", p("AccTriDenW")),
-                ("AccPairNumW", p("AccPairNumW")),
-                ("AccPairDenW", p("AccPairDenW")),
-            ],
-        ),
+        // wide operand split), and at the configured widths; accumulate (the
+        // parallel schedule's: every term in the sample's clock) at the same.
+        v("acc_fold_small", "accumulate_fold", [acc_small.clone(), vec![("MulW", 7)]].concat()),
+        v("acc_fold_cfg", "accumulate_fold", [acc_cfg.clone(), vec![("MulW", p("FoldMulW"))]].concat()),
+        v("acc_par_small", "accumulate", acc_small),
+        v("acc_par_cfg", "accumulate", acc_cfg),
         cordic(h, "cordic_comb", 0, 1, p("CordicIter")),
         cordic(h, "cordic_fold", 1, 1, p("CordicPerClock")),
         cordic(h, "cordic_fold3", 1, 1, 3),
