@@ -148,6 +148,12 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path) -> Vec<Variant> {
                 ("Step", p("NoiseStep")),
             ],
         ),
+        // anchor_ctl (the sector anchors' control both accumulators hold) at
+        // 5-bit points, two slots a sector and every second LFSR state
+        // replacing, and at the configured widths (the accumulators' first
+        // three parameters).
+        v("anchor_small", "anchor_ctl", acc_small[..3].to_vec()),
+        v("anchor_cfg", "anchor_ctl", acc_cfg[..3].to_vec()),
         // accumulate_fold at small points on a narrow multiplier (every
         // wide operand split), and at the configured widths; accumulate (the
         // parallel schedule's: every term in the sample's clock) at the same.

@@ -18,7 +18,9 @@
 //! both ramps occur), on denominators of any size, with the rounding of
 //! the numerator random; one draw in eight takes raw sums (the singular
 //! tests, signs, zeros). The extreme samples are those of a stretch of the
-//! case's trace (the seed's conic), or raw codes.
+//! case's trace (the seed's conic), four points of an ellipse of drawn
+//! offsets and amplitudes (imbalances up to 2^9.5, where the seed's
+//! divisions fail), or raw codes.
 //!
 //! Starts come back to back (the next start on the clock after `done_o`)
 //! and without a reset between draws.
@@ -101,9 +103,11 @@ struct Draw {
     dens: [u8; 3],
     raw: [u128; 9],
     /// The extremes: a stretch of case `ext.0`'s codes at `ext.1` of
-    /// length `ext.2`, or raw codes when `ext.3` is 0.
+    /// length `ext.2`, raw codes when `ext.3` is 0, or an ellipse of drawn
+    /// offsets and amplitudes (from the raw bits) when it is 1.
     ext: (u8, u16, u16, u8),
     noise: (u8, u16),
+    /// B's offsets moved (`moved.0` 0), or W's and B's near a rail (1).
     moved: (u8, i64, i64),
     /// B's detectors, drawn (any state) when the top bit is set.
     det: [u16; 2],
@@ -153,12 +157,23 @@ fn make(d: &Draw, blk: &Block) -> Case {
     let c = corpus();
     let p = |n: &str| blk.param(n) as u32;
     let wi = d.w % c.states.len();
-    let w = c.states[wi];
+    let mut w = c.states[wi];
     let mut b = c.states[(wi + d.b_ahead).min(c.states.len() - 1)];
     let ob = p("OffsetW");
     if d.moved.0 == 0 {
         b.f.offset1 = wrap_s(i128::from(b.f.offset1 + d.moved.1), ob) as i64;
         b.f.offset2 = wrap_s(i128::from(b.f.offset2 + d.moved.2), ob) as i64;
+    }
+    if d.moved.0 == 1 {
+        // W and B near a rail of the offset registers (both moved alike, so
+        // the estimate stays near W): the tracking sums' saturation.
+        let lim = (1i64 << (ob - 1)) - 1;
+        let rail = |o: i64, m: i64| if m >= 0 { lim - m - o } else { -lim - 1 - m - o };
+        let (d1, d2) = (rail(w.f.offset1, d.moved.1), rail(w.f.offset2, d.moved.2));
+        for st in [&mut w, &mut b] {
+            st.f.offset1 = wrap_s(i128::from(st.f.offset1 + d1), ob) as i64;
+            st.f.offset2 = wrap_s(i128::from(st.f.offset2 + d2), ob) as i64;
+        }
     }
     for (k, &r) in d.det.iter().enumerate() {
         if r & 0x8000 != 0 {
@@ -241,7 +256,21 @@ fn make(d: &Draw, blk: &Block) -> Case {
         }
     };
     let mut ext = Extremes::default();
-    if d.ext.3 != 0 {
+    if d.ext.3 == 1 {
+        // Four points of an ellipse near the axes (phases 90k° ± 20°), the
+        // amplitudes log-uniform over 2^5..2^14.5 codes each, so that
+        // imbalances up to 2^9.5 make the seed's ρ and A2² fail or vanish.
+        let lim = (1i64 << (p("AdcBits") - 1)) - 1;
+        let r = d.raw[7];
+        let amp = |bits: u128| 2f64.powf(5.0 + (bits % 1000) as f64 * 9.5 / 1000.0);
+        let off = |bits: u128| ((bits % 8192) as i64 - 4096) as f64;
+        let (a1, a2, o1, o2) = (amp(r), amp(r >> 10), off(r >> 20), off(r >> 33));
+        for k in 0..4 {
+            let ph = (90.0 * f64::from(k) + ((d.raw[8] >> (8 * k)) % 41) as f64 - 20.0).to_radians();
+            let at = |o: f64, a: f64, c: f64| ((o + a * c).round() as i64).clamp(-lim - 1, lim);
+            ext.visit((at(o1, a1, ph.cos()), at(o2, a2, ph.sin())));
+        }
+    } else if d.ext.3 != 0 {
         let codes = &c.codes[d.ext.0 as usize % c.codes.len()];
         let at = d.ext.1 as usize % (codes.len() - 2000);
         for &pt in &codes[at..at + d.ext.2 as usize] {

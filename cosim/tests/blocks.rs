@@ -239,15 +239,26 @@ proptest! {
         prop_assert_eq!(b.get_signed("xc_o", yw) as i64, offset_sub(x as i64, o as i64, of));
     }
 
+    /// Any pair, and near-ties: |y| = |x| + d for a small d, |x| of any
+    /// bit length (zero included), the signs drawn (the compare |x| >= |y|
+    /// and the zero tests decide only there).
     #[test]
-    fn sector_sel_configured_random(x in any::<i128>(), y in any::<i128>()) {
+    fn sector_sel_configured_random(x in any::<i128>(), y in any::<i128>(), tie: bool, len in 0u32..32, d in -3i128..=3, sx: bool, sy: bool, swap: bool) {
         let mut b = Block::new("sector_sel_cfg");
         let w = b.param("InW") as u32;
-        let (x, y) = (x >> (128 - w), y >> (128 - w));
+        let (x, y) = if tie {
+            let lim = (1i128 << (w - 1)) - 1;
+            let m = (x.rem_euclid(1i128 << 62) >> (62 - len.min(w - 1))).min(lim);
+            let n = (m + d).clamp(0, lim);
+            let (m, n) = if swap { (n, m) } else { (m, n) };
+            (if sx { -m } else { m }, if sy { -n } else { n })
+        } else {
+            (x >> (128 - w), y >> (128 - w))
+        };
         b.set("x_i", x, w);
         b.set("y_i", y, w);
         b.eval();
-        prop_assert_eq!(b.get("s_o"), u128::from(sector(x as i64, y as i64)));
+        prop_assert_eq!(b.get("s_o"), u128::from(sector(x as i64, y as i64)), "sector_sel({}, {})", x, y);
     }
 
     /// Coverage over a window's worth of samples: mostly neighbouring
@@ -310,11 +321,37 @@ fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, flags: (bool, bool, bool, boo
     }
 }
 
-/// The next point of a stream: a jump anywhere in [-lim - 1, lim], or a move
-/// of at most step / 2 in each coordinate (|dx| + |dy| up to the step).
-fn walk(p: (i64, i64), lim: i64, step: i64, jump: bool, (rx, ry): (u64, u64)) -> (i64, i64) {
-    let span = if jump { 2 * lim as u64 + 1 } else { (step as u64 / 2).max(1) };
-    let mv = |v: i64, r: u64| (v + (r % (2 * span + 1)) as i64 - span as i64).clamp(-lim - 1, lim);
+/// How a stream's point moves: anywhere, by at most step / 2 in each
+/// coordinate, or by |dx| + |dy| within 2 of the step (the gate's edge).
+#[derive(Clone, Copy)]
+enum Move {
+    Jump,
+    Near,
+    Edge,
+}
+
+impl Move {
+    /// A stream's draw (0 a jump, 1 an edge move, else a near one).
+    fn of(sel: u8) -> Move {
+        match sel {
+            0 => Move::Jump,
+            1 => Move::Edge,
+            _ => Move::Near,
+        }
+    }
+}
+
+/// The next point of a stream (clamped to [-lim - 1, lim]).
+fn walk(p: (i64, i64), lim: i64, step: i64, how: Move, (rx, ry): (u64, u64)) -> (i64, i64) {
+    let clamp = |v: i64| v.clamp(-lim - 1, lim);
+    if let Move::Edge = how {
+        let total = (step + (rx % 5) as i64 - 2).max(0);
+        let ax = (ry % (total as u64 + 1)) as i64;
+        let sg = |bit: u64| if (rx >> bit) & 1 == 1 { -1 } else { 1 };
+        return (clamp(p.0 + sg(8) * ax), clamp(p.1 + sg(9) * (total - ax)));
+    }
+    let span = if let Move::Jump = how { 2 * lim as u64 + 1 } else { (step as u64 / 2).max(1) };
+    let mv = |v: i64, r: u64| clamp(v + (r % (2 * span + 1)) as i64 - span as i64);
     (mv(p.0, rx), mv(p.1, ry))
 }
 
@@ -328,7 +365,7 @@ fn gate_stream(b: &mut Block, steps: &[(u8, u8, u8, u8, u64, u64)]) -> Result<()
     let mut g = StepGate::default();
     let mut p = (0i64, 0i64);
     for (i, &(en, fg, use_, jump, rx, ry)) in steps.iter().enumerate() {
-        p = walk(p, lim, step, jump == 0, (rx, ry));
+        p = walk(p, lim, step, Move::of(jump), (rx, ry));
         let (en, forget, usable) = (en != 0, fg == 0, use_ != 0);
         b.set("en_i", i128::from(en), 1);
         b.set("forget_i", i128::from(forget), 1);
@@ -487,14 +524,18 @@ const FAC_PORTS: [&str; 18] =
 /// register) and ticks, alone and together, and clocks with neither; the
 /// offsets and gains the sample uses (act_*, before the edge) and every
 /// register after it against the twin ([`FxState`], whose `ramp` is the
-/// calibrator's).
-fn fac_stream(b: &mut Block, steps: &[FacDraw]) -> Result<(), TestCaseError> {
+/// calibrator's). With `scaled`, each value is shifted right by a drawn
+/// count below its width (arithmetically if signed): magnitudes of every
+/// size, so that small ramps move the offsets' fractions for many ticks
+/// without saturating.
+fn fac_stream(b: &mut Block, steps: &[FacDraw], scaled: bool) -> Result<(), TestCaseError> {
     let ws = fac_widths(b);
     let ob = ws[0].0;
     let val = |raw: u128, (bits, signed): (u32, bool)| -> i128 {
         let v = (raw >> (128 - bits)) as i128;
-        if signed {
-            (v << (128 - bits)) >> (128 - bits)
+        let v = if signed { (v << (128 - bits)) >> (128 - bits) } else { v };
+        if scaled {
+            v >> ((raw & 0x7f) as u32 % bits)
         } else {
             v
         }
@@ -610,6 +651,28 @@ fn extremes_stream(b: &mut Block, steps: &[(u8, u8, u8, i128, i128)]) -> Result<
 /// moves, r2's bits.
 type NoiseDraw = (u8, u8, u8, u8, u8, u64, u64, u128);
 
+/// The sum's top bits: |d2| at its largest, 2 (2^Rad2W - 1), at every
+/// term (r2 alternating 0 and full scale, the point still), for as many
+/// terms as the count holds, the sum and count checked every 1 024 samples.
+#[test]
+fn noise_meter_configured_sum_reaches_its_top_bits() {
+    let mut b = Block::new("noise_cfg");
+    b.reset();
+    let (rw, sw, cw) = (b.param("Rad2W") as u32, b.param("SumW") as u32, b.param("CountW") as u32);
+    let mut m = FxNoiseMeter::default();
+    let full = (1i128 << rw) - 1;
+    let samples = (1u32 << cw) + 1; // 2^CountW - 1 terms
+    for i in 0..samples {
+        noise_step(&mut b, &mut m, (true, i == 0, false, true), (0, 0), if i % 2 == 0 { 0 } else { full });
+        if i % 1024 == 0 || i + 1 == samples {
+            assert_eq!(b.get("sum_o"), m.sum as u128 & ((1u128 << sw) - 1), "noise_meter: sum after sample {i}");
+            assert_eq!(b.get("count_o"), u128::from(m.count), "noise_meter: count after sample {i}");
+        }
+    }
+    assert_eq!(m.count, (1 << cw) - 1, "noise_meter: not every term counted");
+    assert!(m.sum >> (sw - 2) != 0, "noise_meter: the sum never reached bit {}", sw - 2);
+}
+
 /// A noise-meter stream: points that mostly move less than `step` (the
 /// terms that count) and sometimes jump, r2 anywhere in its range, random
 /// restarts, gaps, unusable samples and clocks without a sample.
@@ -619,7 +682,7 @@ fn noise_stream(b: &mut Block, steps: &[NoiseDraw]) -> Result<(), TestCaseError>
     let mut m = FxNoiseMeter::default();
     let mut p = (0i64, 0i64);
     for (i, &(en, clr, gap, use_, jump, rx, ry, r2)) in steps.iter().enumerate() {
-        p = walk(p, lim, step, jump == 0, (rx, ry));
+        p = walk(p, lim, step, Move::of(jump), (rx, ry));
         let r2 = (r2 >> (128 - rw)) as i128;
         noise_step(b, &mut m, (en != 0, clr == 0, gap == 0, use_ != 0), p, r2);
         let sum = (m.sum as u128) & ((1u128 << sw) - 1);
@@ -675,14 +738,24 @@ proptest! {
     fn factor_regs_small_follows_the_model(steps in prop::collection::vec((0u8..6, 0u8..2, any::<[u128; 18]>()), 1..300)) {
         let mut b = Block::new("factor_regs_small");
         b.reset();
-        fac_stream(&mut b, &steps)?;
+        fac_stream(&mut b, &steps, false)?;
     }
 
     #[test]
     fn factor_regs_configured_follows_the_model(steps in prop::collection::vec((0u8..6, 0u8..3, any::<[u128; 18]>()), 1..300)) {
         let mut b = Block::new("factor_regs_cfg");
         b.reset();
-        fac_stream(&mut b, &steps)?;
+        fac_stream(&mut b, &steps, false)?;
+    }
+
+    /// Long runs of ticks between rare swaps, values of every magnitude:
+    /// the offsets' RampFrac fraction bits carry into the offsets only
+    /// after many ticks of a small ramp.
+    #[test]
+    fn factor_regs_configured_long_ramps(steps in prop::collection::vec((0u8..150, 0u8..2, any::<[u128; 18]>()), 500..2000)) {
+        let mut b = Block::new("factor_regs_cfg");
+        b.reset();
+        fac_stream(&mut b, &steps, true)?;
     }
 
     #[test]

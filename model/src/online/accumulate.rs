@@ -73,6 +73,11 @@ impl<T: Copy> SectorRegs<T> {
         self.slot = ((self.lfsr >> 8) & self.slot_mask) as usize;
     }
 
+    /// The slot the last [`Self::next_slot`] picked (0 before the first).
+    pub fn slot(&self) -> usize {
+        self.slot
+    }
+
     /// The anchors of the new sample in sector `s`: its slot of sectors
     /// `s+1` and `s+2` (mod 4).
     #[inline]
