@@ -70,6 +70,17 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path) -> Vec<Variant> {
             "round_sat_shr",
             vec![("InW", 2 * p("FoldMulW")), ("Shift", p("GainShift")), ("OutW", p("CompW"))],
         ),
+        // The solver's A² (s·W.t², MulPW bits, by ShiftA2 to RW bits,
+        // unsigned): one of its own roundings, at widths the header holds.
+        v(
+            "rss_a2",
+            "round_sat_shr",
+            vec![("InW", p("MulPW")), ("Shift", p("ShiftA2")), ("OutW", p("RW")), ("OutSigned", 0)],
+        ),
+        // The solver's register file at 2-bit addresses and 5-bit words, and
+        // at its own (SeedNW bits, 16 words, as solver.v instantiates it).
+        v("regfile_small", "regfile", vec![("Width", 5), ("AddrW", 2)]),
+        v("regfile_cfg", "regfile", vec![("Width", p("SeedNW")), ("AddrW", 4)]),
         v("gain_mul_small", "gain_mul", vec![("InW", 5), ("GainW", 4), ("Shift", 3), ("OutW", 4)]),
         v(
             "gain_mul_cfg",

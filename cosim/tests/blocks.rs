@@ -5,7 +5,7 @@
 //! both results.
 
 use amrcomp_cosim::block::Block;
-use amrcomp_model::fxp::arith::round_sat_shr;
+use amrcomp_model::fxp::arith::{round_sat_shr, round_shr, sat_u};
 use amrcomp_model::fxp::compensate::{gain_mul, offset_sub};
 use amrcomp_model::fxp::divider::{div_u, DivOut};
 use amrcomp_model::fxp::gate::StepGate;
@@ -131,6 +131,23 @@ fn round_sat_shr_small_exhaustive() {
     }
 }
 
+/// The solver's A² rounding at its corners: every single bit, every run
+/// of ones from bit 0, and their negations (each bit above the output
+/// then decides the saturation alone, which random values, with many high
+/// bits set, almost never make it do).
+#[test]
+fn round_sat_shr_unsigned_a2_corners() {
+    let mut b = Block::new("rss_a2");
+    let (iw, s, ow) = (b.param("InW") as u32, b.param("Shift") as u32, b.param("OutW") as u32);
+    for k in 0..iw - 1 {
+        for x in [1i128 << k, (1i128 << k) - 1, -(1i128 << k), 1 - (1i128 << k)] {
+            b.set("x_i", x, iw);
+            b.eval();
+            assert_eq!(b.get("y_o") as i128, sat_u(round_shr(x, s), ow).0, "rss_a2: x = {x}");
+        }
+    }
+}
+
 #[test]
 fn gain_mul_small_exhaustive() {
     let mut b = Block::new("gain_mul_small");
@@ -211,6 +228,19 @@ proptest! {
         let mut b = Block::new(if which { "rss_point" } else { "rss_gain" });
         let iw = b.param("InW") as u32;
         check_rss(&mut b, x >> (128 - iw));
+    }
+
+    /// The solver's A² rounding (unsigned saturation), x of every bit
+    /// length and sign, so that each bit above the output decides the
+    /// saturation alone in some case.
+    #[test]
+    fn round_sat_shr_unsigned_a2(x in any::<i128>(), len in 0u32..128) {
+        let mut b = Block::new("rss_a2");
+        let (iw, s, ow) = (b.param("InW") as u32, b.param("Shift") as u32, b.param("OutW") as u32);
+        let x = (x << (128 - iw)) >> (128 - iw) >> (len % iw);
+        b.set("x_i", x, iw);
+        b.eval();
+        prop_assert_eq!(b.get("y_o") as i128, sat_u(round_shr(x, s), ow).0, "rss_a2: x = {}", x);
     }
 
     #[test]
