@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::cost::{self, Cost};
 use crate::search::Metric;
-use crate::{toml_file, trace_io, InputError};
+use crate::{out_path, toml_file, InputError};
 
 #[derive(Args)]
 pub struct ExploreArgs {
@@ -462,11 +462,11 @@ fn write_outputs(
         if ii_col { "clocks_per_sample," } else { "" }
     );
     let csv = std::iter::once(header.clone()).chain(rows.iter().map(line)).collect::<Vec<_>>().join("\n") + "\n";
-    trace_io::write_atomically(&out.join("results.csv"), |w| w.write_all(csv.as_bytes()))?;
+    out_path::write_with(&out.join("results.csv"), &[], |w| w.write_all(csv.as_bytes()))?;
     let json = serde_json::to_string_pretty(
         &serde_json::json!({ "points": rows, "rejected": rejected.iter().map(|(p, e)| serde_json::json!({"fields": p, "reason": e})).collect::<Vec<_>>() }),
     )?;
-    trace_io::write_atomically(&out.join("results.json"), |w| w.write_all(json.as_bytes()))?;
+    out_path::write_with(&out.join("results.json"), &[], |w| w.write_all(json.as_bytes()))?;
     let front = pareto(rows, metric, |c| c.lut4);
     let fronts: [(&str, &str, Area, &[usize]); 2] = [
         ("pareto", "iCE40 LUT4 (synth_ice40 -dsp)", |c| c.lut4, &front),
@@ -481,7 +481,7 @@ fn write_outputs(
         let pcsv =
             std::iter::once(header.clone()).chain(front.iter().map(|&i| line(&rows[i]))).collect::<Vec<_>>().join("\n")
                 + "\n";
-        trace_io::write_atomically(&out.join(format!("{name}.csv")), |w| w.write_all(pcsv.as_bytes()))?;
+        out_path::write_with(&out.join(format!("{name}.csv")), &[], |w| w.write_all(pcsv.as_bytes()))?;
         let point = |r: &Row| r.cost.map(|c| (area(&c) as f64, metric.of(&r.acc)));
         crate::plots::pareto_svg(
             &out.join(format!("{name}.svg")),
@@ -527,6 +527,6 @@ fn write_outputs(
             let _ = writeln!(md, "- {p:?}: {e}");
         }
     }
-    trace_io::write_atomically(&out.join("report.md"), |w| w.write_all(md.as_bytes()))?;
+    out_path::write_with(&out.join("report.md"), &[], |w| w.write_all(md.as_bytes()))?;
     Ok(())
 }

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use amrcomp_model::fxp::hdl::header;
 use clap::Args;
 
-use crate::{load_pipeline_config, trace_io};
+use crate::{load_pipeline_config, out_path};
 
 #[derive(Args)]
 pub struct HdlParamsArgs {
@@ -42,7 +42,10 @@ pub fn hdl_params(a: &HdlParamsArgs) -> anyhow::Result<()> {
     };
     let h = header(&cfg);
     match &a.out {
-        Some(p) => trace_io::write_atomically(p, |w| w.write_all(h.as_bytes()))?,
+        Some(p) => {
+            let inputs: Vec<&std::path::Path> = a.config.iter().chain(&a.manifest).map(PathBuf::as_path).collect();
+            out_path::write_with(p, &inputs, |w| w.write_all(h.as_bytes()))?
+        }
         None => print!("{h}"),
     }
     Ok(())

@@ -9,7 +9,7 @@ use amrcomp_model::paper::{self, CaseResult, Table6, Table6Row};
 use anyhow::Context;
 use serde::Serialize;
 
-use crate::{goals_report, plots, trace_io};
+use crate::{goals_report, out_path, plots};
 
 #[derive(Serialize)]
 struct PaperOut<'a> {
@@ -203,7 +203,7 @@ pub fn paper(out: &Path, json: bool) -> anyhow::Result<()> {
         paper::ONLINE_SAMPLES,
         paper::F_ONLINE_HZ
     );
-    trace_io::write_atomically(&out.join("report.md"), |w| w.write_all(report.as_bytes()))?;
+    out_path::write_with(&out.join("report.md"), &[], |w| w.write_all(report.as_bytes()))?;
     if json {
         let o = PaperOut {
             cases: &cases,

@@ -1,11 +1,13 @@
 //! `amrcomp run`: streams a trace through the online calibrator.
 
-use std::path::PathBuf;
+use std::io::Write;
+use std::path::{Path, PathBuf};
 
 use amrcomp_model::{eval, status, CalibratorConfig};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
+use crate::out_path::Output;
 use crate::{load_pipeline_config, toml_file, trace_io, InputError};
 
 /// Which implementation computes.
@@ -19,7 +21,7 @@ pub enum Engine {
 
 #[derive(Args)]
 pub struct RunArgs {
-    /// Trace CSV: vout1,vout2 in volts, optional theta_deg.
+    /// Trace CSV: vout1,vout2 in volts, optional theta_deg; `-` for standard input.
     #[arg(long)]
     input: PathBuf,
     #[arg(long, value_enum, default_value = "float")]
@@ -31,7 +33,7 @@ pub struct RunArgs {
     /// Print the summary as JSON.
     #[arg(long)]
     json: bool,
-    /// Per-sample CSV: theta_deg,vout1ca,vout2ca,status.
+    /// Per-sample CSV: theta_deg,vout1ca,vout2ca,status; `-` for standard output.
     #[arg(long)]
     out: Option<PathBuf>,
 }
@@ -60,6 +62,8 @@ struct Summary {
 /// # Errors
 /// Bad trace or config ([`InputError`]), or a failed write.
 pub fn run(a: &RunArgs) -> anyhow::Result<()> {
+    let inputs: Vec<&Path> = std::iter::once(a.input.as_path()).chain(a.config.as_deref()).collect();
+    let mut out = a.out.as_deref().map(|p| Output::create(p, &inputs)).transpose()?;
     let ((run, raw_factors), tr, truth) = match a.engine {
         Engine::Float => {
             let cfg: CalibratorConfig = match &a.config {
@@ -80,14 +84,16 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
             ((fx.run, Some(fx.raw_factors)), tr, truth)
         }
     };
-    if let Some(path) = &a.out {
-        trace_io::write_atomically(path, |w| {
+    if let Some(mut w) = out.take() {
+        let res = (|| -> std::io::Result<()> {
             writeln!(w, "theta_deg,vout1ca,vout2ca,status")?;
             for o in &run.outputs {
                 writeln!(w, "{},{},{},{}", o.theta_deg, o.vout1ca, o.vout2ca, o.status)?;
             }
             Ok(())
-        })?;
+        })();
+        res.map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", w.shown()))?;
+        w.commit()?;
     }
     let f = run.factors;
     let error_deg = eval::errors(&tr, &run, truth.as_ref());
@@ -102,35 +108,42 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         error_deg,
         raw_factors,
     };
+    // The summary goes to standard error when the per-sample CSV has standard output.
+    let mut say: Box<dyn Write> = if a.out.as_deref() == Some(Path::new("-")) {
+        Box::new(std::io::stderr())
+    } else {
+        Box::new(std::io::stdout().lock())
+    };
     if a.json {
-        println!("{}", serde_json::to_string(&s)?);
+        writeln!(say, "{}", serde_json::to_string(&s)?)?;
         return Ok(());
     }
-    println!("samples       {}", s.samples);
-    println!("updates       {}", s.updates);
-    println!("offset_v      {:.4e} {:.4e}", s.offset_v[0], s.offset_v[1]);
-    println!("t, t1         {:.6} {:.6}", s.t[0], s.t[1]);
-    println!("mean_r_v2     {:.6e}", s.mean_r_v2);
+    writeln!(say, "samples       {}", s.samples)?;
+    writeln!(say, "updates       {}", s.updates)?;
+    writeln!(say, "offset_v      {:.4e} {:.4e}", s.offset_v[0], s.offset_v[1])?;
+    writeln!(say, "t, t1         {:.6} {:.6}", s.t[0], s.t[1])?;
+    writeln!(say, "mean_r_v2     {:.6e}", s.mean_r_v2)?;
     if let Some(r) = &s.raw_factors {
-        println!(
+        writeln!(
+            say,
             "raw factors   offset {} {}, g {} {}, t {} {}, A² {} {}, mean_r {}",
             r.offset1, r.offset2, r.g1, r.g2, r.t, r.t1, r.a1sq, r.a2sq, r.mean_r
-        );
+        )?;
     }
     let last = run.outputs.last().map_or(0, |o| o.status);
-    println!("final status  {} ({})", last, status::describe(last));
+    writeln!(say, "final status  {} ({})", last, status::describe(last))?;
     match s.converged_at_sample {
-        Some(c) => println!("converged at  sample {c}"),
-        None => println!("converged at  never"),
+        Some(c) => writeln!(say, "converged at  sample {c}")?,
+        None => writeln!(say, "converged at  never")?,
     }
     if let Some(e) = &s.error_deg {
         match (e.settled_cycle, e.settled_at_sample) {
             (Some(c), Some(n)) => {
-                println!("settled at    sample {n} (electrical cycle {c}; against the {})", e.settle_reference)
+                writeln!(say, "settled at    sample {n} (electrical cycle {c}; against the {})", e.settle_reference)?
             }
-            _ => println!("settled at    never (against the {})", e.settle_reference),
+            _ => writeln!(say, "settled at    never (against the {})", e.settle_reference)?,
         }
-        println!("max angle error (deg): uncompensated {:.5} (all samples)", e.uncompensated);
+        writeln!(say, "max angle error (deg): uncompensated {:.5} (all samples)", e.uncompensated)?;
         let ranges = [
             ("after settling", e.after_settle),
             ("after cycle 4", e.after_cycle_4),
@@ -139,14 +152,15 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         ];
         for (what, r) in ranges {
             match r {
-                Some(r) => println!(
+                Some(r) => writeln!(
+                    say,
                     "  {what:<16} compensated {:.5}, offset-compensated {:.5}{}  (samples {}..)",
                     r.compensated,
                     r.offset_compensated,
                     r.oracle.map_or(String::new(), |o| format!(", oracle {o:.5}")),
                     r.from_sample
-                ),
-                None => println!("  {what:<16} -  (no such samples)"),
+                )?,
+                None => writeln!(say, "  {what:<16} -  (no such samples)")?,
             }
         }
     }

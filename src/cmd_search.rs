@@ -13,7 +13,7 @@ use anyhow::Context;
 
 use crate::cmd_explore::{eval_set, load_sweep, values, Evaluation, ExploreArgs};
 use crate::search::{trail_csv, Found, Search};
-use crate::{cost, estimate, tb_run, trace_io, InputError};
+use crate::{cost, estimate, out_path, tb_run, InputError};
 use amrcomp_model::explore::{default_knobs, Knob};
 use amrcomp_model::fxp::config::clocks_per_sample_for;
 use amrcomp_model::fxp::PipelineConfig;
@@ -121,7 +121,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
         estimates: no_yosys.is_none(),
     };
     let found = search.run()?;
-    trace_io::write_atomically(&a.out.join("trail.csv"), |w| w.write_all(trail_csv(&found.trail).as_bytes()))?;
+    out_path::write_with(&a.out.join("trail.csv"), &[], |w| w.write_all(trail_csv(&found.trail).as_bytes()))?;
     let toml = format!(
         "# amrcomp explore --target-error {target} --metric {}: {:.5}° (full evaluation {:.5}°)\n{}",
         a.metric.column(),
@@ -129,7 +129,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
         a.metric.of(&found.verified),
         toml::to_string(&found.config)?
     );
-    trace_io::write_atomically(&a.out.join("config.toml"), |w| w.write_all(toml.as_bytes()))?;
+    out_path::write_with(&a.out.join("config.toml"), &[], |w| w.write_all(toml.as_bytes()))?;
 
     // The silicon cost of the start and the result.
     let (est_start, est) = match &no_yosys {
@@ -161,7 +161,8 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
         let codes: Vec<(i64, i64)> =
             sim.trace.vout1.iter().zip(&sim.trace.vout2).map(|(&x, &y)| (adc.code(x), adc.code(y))).collect();
         let vectors = a.out.join("vectors");
-        let updates = crate::cmd_golden::write_vectors(&codes, &found.config, &vectors)?;
+        let (_, updates) =
+            crate::cmd_golden::write_vectors(codes.iter().copied().map(Ok), &found.config, &vectors, &[])?;
         eprintln!("search: co-simulating {} samples of {COSIM_TRACE} under Verilator", codes.len());
         let n = tb_run::check(&found.config, &vectors, codes.len(), updates + 1, &a.cache)
             .with_context(|| format!("co-simulation of the result ({}/config.toml)", a.out.display()))?;
@@ -186,7 +187,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
             None => writeln!(md, "Clock: not checked (pass --fmax to place and route the result)."),
         };
     }
-    trace_io::write_atomically(&a.out.join("search.md"), |w| w.write_all(md.as_bytes()))?;
+    out_path::write_with(&a.out.join("search.md"), &[], |w| w.write_all(md.as_bytes()))?;
     eprintln!("search: done; trail and report in {}/", a.out.display());
     if let Some(Err(m)) = clock {
         anyhow::bail!("the result does not reach --clock-mhz: {m} (search.md, config.toml in {})", a.out.display());

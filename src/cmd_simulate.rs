@@ -6,6 +6,10 @@ use amrcomp_model::sensor::Segment;
 use amrcomp_model::{paper, Adc, SensorSpec};
 use clap::Args;
 
+use std::io::Write;
+
+use crate::out_path::Output;
+use crate::progress::Progress;
 use crate::{toml_file, trace_io, InputError};
 
 /// Sensor description: a TOML file (see `examples/sensor.toml`), a paper
@@ -18,7 +22,7 @@ pub struct SimulateArgs {
     /// Start from the paper's case N (1..=5) of Tables II/III instead of a file.
     #[arg(long, conflicts_with = "sensor")]
     paper_case: Option<u32>,
-    /// Output CSV: vout1,vout2,theta_deg and the true parameters of each sample.
+    /// Output CSV: vout1,vout2,theta_deg and the true parameters of each sample; `-` for standard output.
     #[arg(long)]
     out: PathBuf,
     #[arg(long)]
@@ -110,8 +114,28 @@ fn spec(a: &SimulateArgs) -> Result<SensorSpec, InputError> {
 /// Bad description ([`InputError`]) or a failed write.
 pub fn simulate(a: &SimulateArgs) -> anyhow::Result<()> {
     let s = spec(a)?;
-    let sim = s.simulate().map_err(|e| InputError(e.to_string()))?;
-    trace_io::write_trace(&a.out, &sim.trace, Some(&sim.truth))?;
-    eprintln!("wrote {} samples to {}", sim.trace.len(), a.out.display());
+    let inputs: Vec<&std::path::Path> = a.sensor.iter().map(PathBuf::as_path).collect();
+    let mut out = Output::create(&a.out, &inputs)?;
+    let stream = s.stream().map_err(|e| InputError(e.to_string()))?;
+    let n = stream.len();
+    let mut progress = Progress::new(n as u64, "simulate");
+    let res = (|| -> std::io::Result<()> {
+        out.write_all(trace_io::header(true, true).as_bytes())?;
+        for (i, x) in stream.enumerate() {
+            let sample = trace_io::Sample {
+                vout1: x.vout1,
+                vout2: x.vout2,
+                theta_deg: Some(x.theta_deg),
+                truth: Some([x.offset1_v, x.offset2_v, x.amplitude1_v, x.amplitude2_v]),
+            };
+            trace_io::write_sample(&mut out, &sample)?;
+            progress.tick(i as u64 + 1);
+        }
+        Ok(())
+    })();
+    res.map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", out.shown()))?;
+    out.commit()?;
+    progress.finish();
+    eprintln!("wrote {n} samples to {}", a.out.display());
     Ok(())
 }

@@ -324,7 +324,9 @@ impl SensorSpec {
         Ok(())
     }
 
-    /// The magnetic angle θ (degrees, unwrapped) of every sample.
+    /// The magnetic angle θ (degrees, unwrapped) of every sample, all at
+    /// once: the reference [`SampleStream`] is tested against.
+    #[cfg(test)]
     fn angles_deg(&self, n: usize) -> Vec<f64> {
         let dt = 1.0 / self.sample_rate_hz;
         let mut out = Vec::with_capacity(n);
@@ -355,50 +357,54 @@ impl SensorSpec {
     /// # Errors
     /// The first invalid field, as [`SensorSpec::validate`].
     pub fn simulate(&self) -> Result<Simulated, ModelError> {
-        self.validate()?;
-        let n = self.sample_count();
-        let theta = self.angles_deg(n);
-        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
-        // validate() checked noise_rms_v >= 0 and finite.
-        let noise = Normal::new(0.0, self.noise_rms_v).map_err(|_| ModelError::field("noise_rms_v", "invalid"))?;
-        let duration = n as f64 / self.sample_rate_hz;
-        let alpha = self.alpha_deg.to_radians();
+        let stream = self.stream()?;
+        let n = stream.len();
         let mut sim = Simulated::default();
         let tr = &mut sim.trace;
         let truth = &mut sim.truth;
         tr.vout1.reserve(n);
         tr.vout2.reserve(n);
         let mut th_out = Vec::with_capacity(n);
-        for (i, &th) in theta.iter().enumerate() {
-            let t = i as f64 / self.sample_rate_hz;
-            let (o1, o2, a1, a2) = self.params_at(t, duration);
-            let phi = 2.0 * th.to_radians();
-            let mut s1 = phi.cos();
-            for h in &self.bridge1.harmonics {
-                s1 += h.rel_amplitude * (h.order as f64 * phi + h.phase_deg.to_radians()).cos();
-            }
-            let mut s2 = (phi + alpha).sin();
-            for h in &self.bridge2.harmonics {
-                s2 += h.rel_amplitude * (h.order as f64 * phi + h.phase_deg.to_radians()).sin();
-            }
-            let (n1, n2) =
-                if self.noise_rms_v > 0.0 { (noise.sample(&mut rng), noise.sample(&mut rng)) } else { (0.0, 0.0) };
-            let mut v1 = o1 + a1 * s1 + n1;
-            let mut v2 = o2 + a2 * s2 + n2;
-            if let Some(adc) = &self.adc {
-                v1 = adc.volts(adc.code(v1));
-                v2 = adc.volts(adc.code(v2));
-            }
-            tr.vout1.push(v1);
-            tr.vout2.push(v2);
-            th_out.push(th.rem_euclid(180.0));
-            truth.offset1_v.push(o1);
-            truth.offset2_v.push(o2);
-            truth.amplitude1_v.push(a1);
-            truth.amplitude2_v.push(a2);
+        for s in stream {
+            tr.vout1.push(s.vout1);
+            tr.vout2.push(s.vout2);
+            th_out.push(s.theta_deg);
+            truth.offset1_v.push(s.offset1_v);
+            truth.offset2_v.push(s.offset2_v);
+            truth.amplitude1_v.push(s.amplitude1_v);
+            truth.amplitude2_v.push(s.amplitude2_v);
         }
         tr.theta_deg = Some(th_out);
         Ok(sim)
+    }
+
+    /// The same samples as [`SensorSpec::simulate`], one at a time, in
+    /// constant memory.
+    ///
+    /// # Errors
+    /// The first invalid field, as [`SensorSpec::validate`].
+    pub fn stream(&self) -> Result<SampleStream<'_>, ModelError> {
+        self.validate()?;
+        let n = self.sample_count();
+        // validate() checked noise_rms_v >= 0 and finite.
+        let noise = Normal::new(0.0, self.noise_rms_v).map_err(|_| ModelError::field("noise_rms_v", "invalid"))?;
+        let st = SampleStream {
+            spec: self,
+            n,
+            i: 0,
+            rng: ChaCha8Rng::seed_from_u64(self.seed),
+            noise,
+            duration: n as f64 / self.sample_rate_hz,
+            alpha: self.alpha_deg.to_radians(),
+            seg: 0,
+            active: false,
+            seg_start: 0,
+            seg_end: 0,
+            t_end: 0.0,
+            theta0: self.start_deg,
+            theta: self.start_deg,
+        };
+        Ok(st)
     }
 
     /// Offsets and amplitudes at time `t` of a trace lasting `duration`.
@@ -431,6 +437,157 @@ impl SensorSpec {
                     b2.amplitude_v * (1.0 + d.amplitude2_rel * f),
                 )
             }
+        }
+    }
+}
+
+/// One simulated sample with the truth behind it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimSample {
+    pub vout1: f64,
+    pub vout2: f64,
+    /// True θ, degrees in [0, 180).
+    pub theta_deg: f64,
+    pub offset1_v: f64,
+    pub offset2_v: f64,
+    pub amplitude1_v: f64,
+    pub amplitude2_v: f64,
+}
+
+/// The samples of a [`SensorSpec`], generated one at a time
+/// ([`SensorSpec::stream`]): the angle integrated segment by segment as
+/// [`SensorSpec::simulate`] does, the noise from the same seeded stream.
+pub struct SampleStream<'a> {
+    spec: &'a SensorSpec,
+    n: usize,
+    i: usize,
+    rng: ChaCha8Rng,
+    noise: Normal<f64>,
+    duration: f64,
+    alpha: f64,
+    /// Index of the current segment (`rotation.len()`: past the last).
+    seg: usize,
+    /// Whether segment `seg` has been entered (its end computed).
+    active: bool,
+    seg_start: usize,
+    seg_end: usize,
+    t_end: f64,
+    /// θ where the current segment started.
+    theta0: f64,
+    /// θ after the last segment (held to the end of the trace).
+    theta: f64,
+}
+
+impl SampleStream<'_> {
+    /// Number of samples the stream yields in all.
+    pub fn len(&self) -> usize {
+        self.n
+    }
+
+    /// True for a stream of no sample.
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+
+    /// θ of sample `i` (called with `i` increasing by one), as
+    /// `angles_deg` computes it.
+    fn angle_deg(&mut self) -> f64 {
+        let rot = &self.spec.rotation;
+        let dt = 1.0 / self.spec.sample_rate_hz;
+        loop {
+            if self.seg >= rot.len() {
+                return self.theta;
+            }
+            if !self.active {
+                self.t_end += rot[self.seg].duration_s();
+                self.seg_end = ((self.t_end * self.spec.sample_rate_hz).round() as usize).clamp(self.seg_start, self.n);
+                self.theta0 = self.theta;
+                self.active = true;
+            }
+            if self.i < self.seg_end {
+                return rot[self.seg].angle_deg(self.theta0, (self.i - self.seg_start) as f64 * dt);
+            }
+            // The segment has ended: the next starts where it stands.
+            self.theta = rot[self.seg].angle_deg(self.theta0, (self.seg_end - self.seg_start) as f64 * dt);
+            self.seg_start = self.seg_end;
+            self.seg += 1;
+            self.active = false;
+        }
+    }
+}
+
+impl Iterator for SampleStream<'_> {
+    type Item = SimSample;
+
+    fn next(&mut self) -> Option<SimSample> {
+        if self.i >= self.n {
+            return None;
+        }
+        let spec = self.spec;
+        let th = self.angle_deg();
+        let t = self.i as f64 / spec.sample_rate_hz;
+        let (o1, o2, a1, a2) = spec.params_at(t, self.duration);
+        let phi = 2.0 * th.to_radians();
+        let mut s1 = phi.cos();
+        for h in &spec.bridge1.harmonics {
+            s1 += h.rel_amplitude * (h.order as f64 * phi + h.phase_deg.to_radians()).cos();
+        }
+        let mut s2 = (phi + self.alpha).sin();
+        for h in &spec.bridge2.harmonics {
+            s2 += h.rel_amplitude * (h.order as f64 * phi + h.phase_deg.to_radians()).sin();
+        }
+        let (n1, n2) = if spec.noise_rms_v > 0.0 {
+            (self.noise.sample(&mut self.rng), self.noise.sample(&mut self.rng))
+        } else {
+            (0.0, 0.0)
+        };
+        let mut v1 = o1 + a1 * s1 + n1;
+        let mut v2 = o2 + a2 * s2 + n2;
+        if let Some(adc) = &spec.adc {
+            v1 = adc.volts(adc.code(v1));
+            v2 = adc.volts(adc.code(v2));
+        }
+        self.i += 1;
+        Some(SimSample {
+            vout1: v1,
+            vout2: v2,
+            theta_deg: th.rem_euclid(180.0),
+            offset1_v: o1,
+            offset2_v: o2,
+            amplitude1_v: a1,
+            amplitude2_v: a2,
+        })
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let left = self.n - self.i;
+        (left, Some(left))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The stream's angles are `angles_deg`'s, bit for bit, through every
+    /// kind of segment, an empty one, and the hold past the last.
+    #[test]
+    fn stream_angles_match_the_whole_trace_integration() {
+        let mut s = SensorSpec::simple(0.001, -0.002, 0.07, 0.06, 97.0, 10_000.0, 100);
+        s.rotation = vec![
+            Segment::Constant { speed_hz: 97.0, duration_s: 0.0123 },
+            Segment::Ramp { from_hz: 50.0, to_hz: -80.0, duration_s: 0.02 },
+            Segment::Hold { duration_s: 0.00004 },
+            Segment::Constant { speed_hz: 10.0, duration_s: 0.0 },
+            Segment::Wobble { mean_hz: 40.0, depth_hz: 10.0, mod_hz: 3.0, duration_s: 0.0311 },
+            Segment::Sweep { from_deg: 10.0, to_deg: 150.0, period_s: 0.004, duration_s: 0.01 },
+        ];
+        let n = s.sample_count();
+        let want: Vec<f64> = s.angles_deg(n).iter().map(|t| t.rem_euclid(180.0)).collect();
+        let got: Vec<f64> = s.stream().unwrap().map(|x| x.theta_deg).collect();
+        assert_eq!(got.len(), n);
+        for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+            assert_eq!(g.to_bits(), w.to_bits(), "sample {i}: stream {g}, whole {w}");
         }
     }
 }

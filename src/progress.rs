@@ -1,0 +1,76 @@
+//! Progress of a long stream on standard error: an indicatif bar when
+//! standard error is a terminal, otherwise one plain line every
+//! [`PLAIN_PERIOD`] (none for a run shorter than that), so a log or a CI
+//! job shows that a long run is alive without filling up with bar frames.
+
+use std::io::IsTerminal;
+use std::time::{Duration, Instant};
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// Interval of the plain progress lines.
+pub const PLAIN_PERIOD: Duration = Duration::from_secs(5);
+
+/// Samples between two looks at the clock.
+const CHECK_EVERY: u64 = 1 << 16;
+
+/// The progress of one stream of samples.
+pub struct Progress {
+    bar: Option<ProgressBar>,
+    what: &'static str,
+    len: u64,
+    start: Instant,
+    last: Instant,
+    next_check: u64,
+}
+
+impl Progress {
+    /// Progress over `len` samples (0: unknown, e.g. standard input).
+    pub fn new(len: u64, what: &'static str) -> Progress {
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let b = if len > 0 { ProgressBar::new(len) } else { ProgressBar::no_length() };
+            let template = if len > 0 {
+                format!("{{elapsed}} [{{bar:40}}] {{pos}}/{{len}} samples {what}")
+            } else {
+                format!("{{elapsed}} {{pos}} samples {what}")
+            };
+            b.set_style(ProgressStyle::with_template(&template).unwrap_or(ProgressStyle::default_bar()));
+            b
+        });
+        let now = Instant::now();
+        Progress { bar, what, len, start: now, last: now, next_check: CHECK_EVERY }
+    }
+
+    /// `done` samples so far; cheap between checks.
+    #[inline]
+    pub fn tick(&mut self, done: u64) {
+        if done < self.next_check {
+            return;
+        }
+        self.next_check = done + CHECK_EVERY;
+        if let Some(b) = &self.bar {
+            b.set_position(done);
+            return;
+        }
+        let now = Instant::now();
+        if now.duration_since(self.last) < PLAIN_PERIOD {
+            return;
+        }
+        self.last = now;
+        let secs = now.duration_since(self.start).as_secs_f64();
+        let rate = done as f64 / secs / 1e6;
+        if self.len > 0 {
+            let pct = 100.0 * done as f64 / self.len as f64;
+            eprintln!("amrcomp: {}: {done} of {} samples ({pct:.0} %), {rate:.2} M samples/s", self.what, self.len);
+        } else {
+            eprintln!("amrcomp: {}: {done} samples, {rate:.2} M samples/s", self.what);
+        }
+    }
+
+    /// Removes the bar (the plain lines need no end).
+    pub fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
