@@ -3,12 +3,17 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use amrcomp_model::{eval, status, CalibratorConfig};
+use amrcomp_model::fxp::{FxCalibrator, PipelineConfig};
+use amrcomp_model::{eval, status, Adc, Calibrator, CalibratorConfig};
+use anyhow::Context;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use crate::out_path::Output;
-use crate::{load_pipeline_config, toml_file, trace_io, InputError};
+use crate::progress::Progress;
+use crate::run_score::Scorer;
+use crate::trace_io::TraceReader;
+use crate::{load_pipeline_config, toml_file, InputError};
 
 /// Which implementation computes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -41,6 +46,10 @@ pub struct RunArgs {
 #[derive(Serialize)]
 struct Summary {
     samples: usize,
+    /// Samples with either bridge at or beyond the ADC's full scale
+    /// (saturated, or would be): the fixed engine's configured ADC, the
+    /// default one (±0.1 V, 16 bits) for the float engine.
+    saturated_samples: u64,
     updates: u64,
     offset_v: [f64; 2],
     t: [f64; 2],
@@ -57,53 +66,118 @@ struct Summary {
     raw_factors: Option<amrcomp_model::fxp::FxFactors>,
 }
 
-/// Runs the command.
+/// The calibrator a run streams through.
+enum Engine_ {
+    Float(Box<Calibrator>),
+    Fixed(Box<FxCalibrator>, Box<PipelineConfig>, Adc),
+}
+
+/// Share of saturated samples above which `run` warns on standard error.
+const SATURATED_WARN: f64 = 1e-3;
+
+impl Engine_ {
+    /// The ADC whose full scale bounds the input.
+    fn adc(&self) -> Adc {
+        match self {
+            Engine_::Float(_) => PipelineConfig::default().adc(),
+            Engine_::Fixed(_, _, adc) => *adc,
+        }
+    }
+
+    #[inline]
+    fn step(&mut self, v1: f64, v2: f64) -> amrcomp_model::Output {
+        match self {
+            Engine_::Float(c) => c.step(v1, v2),
+            Engine_::Fixed(c, cfg, adc) => eval::fx_output_volts(cfg, &c.step(adc.code(v1), adc.code(v2))),
+        }
+    }
+}
+
+/// Runs the command: one pass over the trace, one sample at a time
+/// (docs/io.md), the scores from [`Scorer`].
 ///
 /// # Errors
-/// Bad trace or config ([`InputError`]), or a failed write.
+/// Bad trace or config ([`InputError`]), an output that is an input, or a
+/// failed write.
 pub fn run(a: &RunArgs) -> anyhow::Result<()> {
-    let inputs: Vec<&Path> = std::iter::once(a.input.as_path()).chain(a.config.as_deref()).collect();
-    let mut out = a.out.as_deref().map(|p| Output::create(p, &inputs)).transpose()?;
-    let ((run, raw_factors), tr, truth) = match a.engine {
+    let mut engine = match a.engine {
         Engine::Float => {
             let cfg: CalibratorConfig = match &a.config {
                 Some(p) => {
-                    let c: CalibratorConfig = toml_file::load(p)?;
+                    let c: CalibratorConfig = toml_file::load_kind(p, 0)?;
                     c.validate().map_err(|e| InputError(format!("{}: {e}", p.display())))?;
                     c
                 }
                 None => CalibratorConfig::default(),
             };
-            let (tr, truth) = trace_io::read_trace(&a.input)?;
-            ((eval::run(&tr, &cfg).map_err(|e| InputError(e.to_string()))?, None), tr, truth)
+            Engine_::Float(Box::new(Calibrator::new(cfg).map_err(|e| InputError(e.to_string()))?))
         }
         Engine::Fixed => {
             let cfg = load_pipeline_config(a.config.as_deref())?;
-            let (tr, truth) = trace_io::read_trace(&a.input)?;
-            let fx = eval::run_fixed(&tr, &cfg).map_err(|e| InputError(e.to_string()))?;
-            ((fx.run, Some(fx.raw_factors)), tr, truth)
+            let cal = FxCalibrator::new(cfg.clone()).map_err(|e| InputError(e.to_string()))?;
+            let adc = cfg.adc();
+            Engine_::Fixed(Box::new(cal), Box::new(cfg), adc)
         }
     };
-    if let Some(mut w) = out.take() {
-        let res = (|| -> std::io::Result<()> {
-            writeln!(w, "theta_deg,vout1ca,vout2ca,status")?;
-            for o in &run.outputs {
-                writeln!(w, "{},{},{},{}", o.theta_deg, o.vout1ca, o.vout2ca, o.status)?;
-            }
-            Ok(())
-        })();
-        res.map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", w.shown()))?;
+    let inputs: Vec<&Path> = std::iter::once(a.input.as_path()).chain(a.config.as_deref()).collect();
+    let mut out = a.out.as_deref().map(|p| Output::create(p, &inputs)).transpose()?;
+    let mut rdr = TraceReader::open(&a.input)?;
+    let mut scorer = if rdr.has_theta() {
+        Some(Scorer::new(rdr.has_truth()).context("cannot create the scoring spool")?)
+    } else {
+        None
+    };
+    let write_err = |o: &Output, e: std::io::Error| anyhow::anyhow!("{}: cannot write: {e}", o.shown());
+    if let Some(o) = out.as_mut() {
+        o.write_all(b"theta_deg,vout1ca,vout2ca,status\n").map_err(|e| write_err(o, e))?;
+    }
+    let mut progress = Progress::new(0, "run");
+    let (mut samples, mut last, mut saturated) = (0usize, 0u16, 0u64);
+    let adc = engine.adc();
+    while let Some(s) = rdr.next_sample()? {
+        saturated += u64::from(adc.is_saturated(s.vout1) || adc.is_saturated(s.vout2));
+        let o = engine.step(s.vout1, s.vout2);
+        if let Some(w) = out.as_mut() {
+            writeln!(w, "{},{},{},{}", o.theta_deg, o.vout1ca, o.vout2ca, o.status).map_err(|e| write_err(w, e))?;
+        }
+        if let Some(sc) = scorer.as_mut() {
+            sc.push(&s, &o).context("cannot write the scoring spool")?;
+        }
+        last = o.status;
+        samples += 1;
+        progress.tick(samples as u64);
+    }
+    progress.finish();
+    let (f, updates, converged_at, raw_factors) = match &engine {
+        Engine_::Float(c) => (c.factors(), c.updates(), c.first_converged(), None),
+        Engine_::Fixed(c, cfg, _) => {
+            let raw = c.factors();
+            (raw.to_volts(cfg), c.updates(), c.first_converged(), Some(raw))
+        }
+    };
+    let error_deg = match scorer {
+        Some(sc) => sc.finish(converged_at).context("cannot read the scoring spool back")?,
+        None => None,
+    };
+    if let Some(w) = out.take() {
         w.commit()?;
     }
-    let f = run.factors;
-    let error_deg = eval::errors(&tr, &run, truth.as_ref());
+    if saturated as f64 > SATURATED_WARN * samples as f64 {
+        eprintln!(
+            "amrcomp: warning: {}: {saturated} of {samples} samples ({:.2} %) at or beyond the ADC full scale ±{} V (is the trace in volts?)",
+            a.input.display(),
+            100.0 * saturated as f64 / samples as f64,
+            adc.full_scale_v
+        );
+    }
     let s = Summary {
-        samples: tr.len(),
-        updates: run.updates,
+        samples,
+        saturated_samples: saturated,
+        updates,
         offset_v: [f.offset1_v, f.offset2_v],
         t: [f.t, f.t1],
         mean_r_v2: f.mean_r_v2,
-        converged_at_sample: run.converged_at,
+        converged_at_sample: converged_at,
         settled_at_sample: error_deg.and_then(|e| e.settled_at_sample),
         error_deg,
         raw_factors,
@@ -119,6 +193,13 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         return Ok(());
     }
     writeln!(say, "samples       {}", s.samples)?;
+    if s.saturated_samples > 0 {
+        writeln!(
+            say,
+            "saturated     {} (at or beyond the ADC full scale ±{} V)",
+            s.saturated_samples, adc.full_scale_v
+        )?;
+    }
     writeln!(say, "updates       {}", s.updates)?;
     writeln!(say, "offset_v      {:.4e} {:.4e}", s.offset_v[0], s.offset_v[1])?;
     writeln!(say, "t, t1         {:.6} {:.6}", s.t[0], s.t[1])?;
@@ -130,7 +211,6 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
             r.offset1, r.offset2, r.g1, r.g2, r.t, r.t1, r.a1sq, r.a2sq, r.mean_r
         )?;
     }
-    let last = run.outputs.last().map_or(0, |o| o.status);
     writeln!(say, "final status  {} ({})", last, status::describe(last))?;
     match s.converged_at_sample {
         Some(c) => writeln!(say, "converged at  sample {c}")?,

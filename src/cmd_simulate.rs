@@ -60,7 +60,7 @@ pub struct SimulateArgs {
 /// Builds the sensor description from the file or case and the flags.
 fn spec(a: &SimulateArgs) -> Result<SensorSpec, InputError> {
     let mut s = match (&a.sensor, a.paper_case) {
-        (Some(p), _) => toml_file::load::<SensorSpec>(p)?,
+        (Some(p), _) => toml_file::load_kind::<SensorSpec>(p, 2)?,
         (None, n) => {
             let n = n.unwrap_or(5);
             let c = paper::cases()
@@ -114,14 +114,27 @@ fn spec(a: &SimulateArgs) -> Result<SensorSpec, InputError> {
 /// Bad description ([`InputError`]) or a failed write.
 pub fn simulate(a: &SimulateArgs) -> anyhow::Result<()> {
     let s = spec(a)?;
+    let origin = a.sensor.as_ref().map_or("sensor description".to_string(), |p| p.display().to_string());
     let inputs: Vec<&std::path::Path> = a.sensor.iter().map(PathBuf::as_path).collect();
     let mut out = Output::create(&a.out, &inputs)?;
     let stream = s.stream().map_err(|e| InputError(e.to_string()))?;
     let n = stream.len();
     let mut progress = Progress::new(n as u64, "simulate");
-    let res = (|| -> std::io::Result<()> {
+    let res = (|| -> anyhow::Result<()> {
         out.write_all(trace_io::header(true, true).as_bytes())?;
         for (i, x) in stream.enumerate() {
+            let vals = [x.vout1, x.vout2, x.theta_deg, x.offset1_v, x.offset2_v, x.amplitude1_v, x.amplitude2_v];
+            if let Some(k) = vals.iter().position(|v| !v.is_finite()) {
+                let col = match k {
+                    0..=2 => ["vout1", "vout2", "theta_deg"][k],
+                    _ => trace_io::TRUTH_COLUMNS[k - 3],
+                };
+                return Err(InputError(format!(
+                    "{origin}: sample {i}: `{col}` is {}: the description's values overflow f64; nothing written",
+                    vals[k]
+                ))
+                .into());
+            }
             let sample = trace_io::Sample {
                 vout1: x.vout1,
                 vout2: x.vout2,
@@ -133,7 +146,10 @@ pub fn simulate(a: &SimulateArgs) -> anyhow::Result<()> {
         }
         Ok(())
     })();
-    res.map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", out.shown()))?;
+    res.map_err(|e| match e.downcast::<std::io::Error>() {
+        Ok(io) => anyhow::anyhow!("{}: cannot write: {io}", out.shown()),
+        Err(e) => e,
+    })?;
     out.commit()?;
     progress.finish();
     eprintln!("wrote {n} samples to {}", a.out.display());

@@ -18,6 +18,7 @@ mod hexwords;
 mod out_path;
 mod plots;
 mod progress;
+mod run_score;
 mod search;
 mod tb_run;
 mod toml_file;
@@ -112,7 +113,7 @@ fn synth(config: Option<&std::path::Path>, cache: &std::path::Path, estimate: bo
 pub fn load_pipeline_config(path: Option<&std::path::Path>) -> Result<amrcomp_model::fxp::PipelineConfig, InputError> {
     match path {
         Some(p) => {
-            let c: amrcomp_model::fxp::PipelineConfig = toml_file::load(p)?;
+            let c: amrcomp_model::fxp::PipelineConfig = toml_file::load_kind(p, 1)?;
             c.validate().map_err(|e| InputError(format!("{}: {e}", p.display())))?;
             Ok(c)
         }

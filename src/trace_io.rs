@@ -6,19 +6,15 @@
 //! all four are present, to score the oracle beside the calibrator.
 //!
 //! [`TraceReader`] reads one sample at a time (constant memory); `-` is
-//! standard input. [`read_trace`] collects a whole trace for the commands
-//! that need one in memory.
+//! standard input.
 
 use std::fs::File;
 use std::io::{self, BufReader, Read, Write};
 use std::path::Path;
 
-use amrcomp_model::sensor::TrueParams;
-use amrcomp_model::Trace;
-
 use crate::InputError;
 
-/// Columns of the true parameters, in [`TrueParams`] order.
+/// Columns of the true parameters: offsets, then amplitudes, bridge 1 first.
 pub const TRUTH_COLUMNS: [&str; 4] = ["true_offset1_v", "true_offset2_v", "true_amplitude1_v", "true_amplitude2_v"];
 
 /// Read buffer, bytes.
@@ -186,33 +182,6 @@ impl TraceReader {
         self.samples += 1;
         Ok(Some(Sample { vout1, vout2, theta_deg, truth }))
     }
-}
-
-/// Reads a whole trace into memory, naming the file and line of the first
-/// problem.
-///
-/// # Errors
-/// [`InputError`] for a missing file, an empty file, a missing or repeated
-/// column, an over-long row, a field that is not a finite number, or no
-/// sample.
-pub fn read_trace(path: &Path) -> Result<(Trace, Option<TrueParams>), InputError> {
-    let mut r = TraceReader::open(path)?;
-    let mut tr = Trace { theta_deg: r.has_theta().then(Vec::new), ..Trace::default() };
-    let mut truth = r.has_truth().then(TrueParams::default);
-    while let Some(s) = r.next_sample()? {
-        tr.vout1.push(s.vout1);
-        tr.vout2.push(s.vout2);
-        if let (Some(v), Some(th)) = (s.theta_deg, tr.theta_deg.as_mut()) {
-            th.push(v);
-        }
-        if let (Some(v), Some(t)) = (s.truth, truth.as_mut()) {
-            t.offset1_v.push(v[0]);
-            t.offset2_v.push(v[1]);
-            t.amplitude1_v.push(v[2]);
-            t.amplitude2_v.push(v[3]);
-        }
-    }
-    Ok((tr, truth))
 }
 
 /// The header line of a trace file with these columns.

@@ -291,16 +291,31 @@ impl SensorSpec {
             if !(d.is_finite() && d >= 0.0) {
                 return Err(ModelError::field(&at("duration_s"), "must be >= 0"));
             }
+            // An electrical speed above half the sample rate aliases: the
+            // samples would show a slower rotation (and a huge one, 1e308,
+            // overflows the angle to NaN).
+            let nyquist = self.sample_rate_hz / 2.0;
+            let speed = |f: &str, v: f64| {
+                fin(&at(f), v)?;
+                if v.abs() > nyquist {
+                    return Err(ModelError::field(
+                        &at(f),
+                        &format!("{v} Hz is beyond half the sample rate ({nyquist} Hz): the trace would alias"),
+                    ));
+                }
+                Ok(())
+            };
             match *s {
-                Segment::Constant { speed_hz, .. } => fin(&at("speed_hz"), speed_hz)?,
+                Segment::Constant { speed_hz, .. } => speed("speed_hz", speed_hz)?,
                 Segment::Ramp { from_hz, to_hz, .. } => {
-                    fin(&at("from_hz"), from_hz)?;
-                    fin(&at("to_hz"), to_hz)?;
+                    speed("from_hz", from_hz)?;
+                    speed("to_hz", to_hz)?;
                 }
                 Segment::Hold { .. } => {}
                 Segment::Wobble { mean_hz, depth_hz, mod_hz, .. } => {
                     fin(&at("mean_hz"), mean_hz)?;
                     fin(&at("depth_hz"), depth_hz)?;
+                    speed("mean_hz + |depth_hz|", mean_hz.abs() + depth_hz.abs())?;
                     fin(&at("mod_hz"), mod_hz)?;
                 }
                 Segment::Sweep { from_deg, to_deg, period_s, .. } => {

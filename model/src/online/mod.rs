@@ -172,6 +172,13 @@ pub struct CalibratorConfig {
     pub initial: Factors,
 }
 
+/// Largest |initial offset| [`CalibratorConfig::validate`] accepts, V.
+pub const INITIAL_MAX_OFFSET_V: f64 = 10.0;
+/// Largest initial amplitude ratio `t`, `t1` (and smallest, its inverse).
+pub const INITIAL_MAX_RATIO: f64 = 64.0;
+/// Largest initial mean(R²), V².
+pub const INITIAL_MAX_MEAN_R_V2: f64 = 100.0;
+
 impl Default for CalibratorConfig {
     fn default() -> Self {
         CalibratorConfig {
@@ -235,6 +242,29 @@ impl CalibratorConfig {
         }
         if !self.initial.is_valid() {
             return Err(ModelError::field("initial", "factors must be finite, with t, t1, mean_r_v2 > 0"));
+        }
+        // Ranges beyond any AMR bridge a front end can digitise: a factory
+        // calibration outside them is a unit or typing mistake (1e300, mV
+        // for V), not a sensor.
+        let f = &self.initial;
+        for (name, v) in [("initial.offset1_v", f.offset1_v), ("initial.offset2_v", f.offset2_v)] {
+            if v.abs() > INITIAL_MAX_OFFSET_V {
+                return Err(ModelError::field(name, &format!("{v} V is beyond ±{INITIAL_MAX_OFFSET_V} V")));
+            }
+        }
+        for (name, v) in [("initial.t", f.t), ("initial.t1", f.t1)] {
+            if !(1.0 / INITIAL_MAX_RATIO..=INITIAL_MAX_RATIO).contains(&v) {
+                return Err(ModelError::field(
+                    name,
+                    &format!("{v} is outside [1/{INITIAL_MAX_RATIO}, {INITIAL_MAX_RATIO}] (an amplitude ratio)"),
+                ));
+            }
+        }
+        if f.mean_r_v2 > INITIAL_MAX_MEAN_R_V2 {
+            return Err(ModelError::field(
+                "initial.mean_r_v2",
+                &format!("{} V² is beyond {INITIAL_MAX_MEAN_R_V2} V² (a radius of 10 V)", f.mean_r_v2),
+            ));
         }
         Ok(())
     }
