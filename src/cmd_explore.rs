@@ -64,23 +64,74 @@ pub struct ExploreArgs {
     /// Synthesis cache folder.
     #[arg(long, default_value = "target/explore-cache")]
     pub(crate) cache: PathBuf,
+    /// Refuse a sweep of more points than this (counted before anything
+    /// is made).
+    #[arg(long, default_value_t = 10_000)]
+    pub(crate) max_points: u64,
 }
+
+/// Largest `evaluation.samples` (per trace; each trace is held in memory
+/// for the sweep): the sensor model's own limit.
+const MAX_EVAL_SAMPLES: usize = 200_000_000;
 
 /// A field's values: a list, or an inclusive range with a step.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(untagged)]
+#[derive(Clone, Debug)]
 pub(crate) enum Values {
     List(Vec<u32>),
-    Range {
-        from: u32,
-        to: u32,
-        #[serde(default = "one")]
-        step: u32,
-    },
+    Range { from: u32, to: u32, step: u32 },
 }
 
-fn one() -> u32 {
-    1
+/// What a `[vary]` value must look like, for the messages.
+const VALUES_SHAPE: &str =
+    "a list of integers (`[10, 15, 20]`) or a range `{ from = 10, to = 20, step = 5 }` (step optional, 1 by default)";
+
+impl<'de> Deserialize<'de> for Values {
+    /// By hand rather than `untagged`, so that a wrong shape says what was
+    /// expected and an unknown key of a range table is an error.
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Values, D::Error> {
+        use serde::de::Error;
+        let int = |v: &toml::Value, what: &str| -> Result<u32, D::Error> {
+            match v {
+                toml::Value::Integer(i) => {
+                    u32::try_from(*i).map_err(|_| D::Error::custom(format!("{what}: {i} is not in 0..={}", u32::MAX)))
+                }
+                other => Err(D::Error::custom(format!("{what}: expected an integer, found `{other}`"))),
+            }
+        };
+        match toml::Value::deserialize(d)? {
+            toml::Value::Array(a) => a
+                .iter()
+                .enumerate()
+                .map(|(i, v)| int(v, &format!("element {i}")))
+                .collect::<Result<_, _>>()
+                .map(Values::List),
+            toml::Value::Table(t) => {
+                if let Some(k) = t.keys().find(|k| !["from", "to", "step"].contains(&k.as_str())) {
+                    return Err(D::Error::custom(format!("unknown key `{k}` in a range: expected {VALUES_SHAPE}")));
+                }
+                let need = |k: &str| {
+                    t.get(k).ok_or_else(|| D::Error::custom(format!("a range needs `{k}`: expected {VALUES_SHAPE}")))
+                };
+                let step = match t.get("step") {
+                    Some(v) => int(v, "step")?,
+                    None => 1,
+                };
+                Ok(Values::Range { from: int(need("from")?, "from")?, to: int(need("to")?, "to")?, step })
+            }
+            other => Err(D::Error::custom(format!("found `{other}`: expected {VALUES_SHAPE}"))),
+        }
+    }
+}
+
+impl Values {
+    /// How many values, without making them.
+    pub(crate) fn count(&self) -> u64 {
+        match *self {
+            Values::List(ref l) => l.len() as u64,
+            Values::Range { from, to, step } if step > 0 && to >= from => u64::from((to - from) / step) + 1,
+            Values::Range { .. } => 0,
+        }
+    }
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -165,7 +216,12 @@ pub(crate) fn with_fields(fields: &BTreeMap<String, u32>) -> Result<PipelineConf
     t.try_into().map_err(|e: toml::de::Error| e.to_string())
 }
 
-pub(crate) fn values(name: &str, v: &Values) -> Result<Vec<u32>, String> {
+/// The values of `vary.NAME`, refused when there are more than `max`
+/// (counted before any is made).
+pub(crate) fn values(name: &str, v: &Values, max: u64) -> Result<Vec<u32>, String> {
+    if v.count() > max {
+        return Err(format!("vary.{name}: {} values, more than --max-points {max}", v.count()));
+    }
     let out: Vec<u32> = match v {
         Values::List(l) => l.clone(),
         Values::Range { from, to, step } => {
@@ -192,15 +248,30 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
     let Some(path) = &a.sweep else {
         return Err(InputError("explore: --sweep or --target-error is required".into()).into());
     };
-    let sweep = load_sweep(path)?;
+    let sweep = load_sweep(path, a.max_points)?;
     let shown = path.display().to_string();
     let bad = |m: String| InputError(format!("{shown}: {m}"));
+    if sweep.vary.is_empty() {
+        return Err(bad("vary: names no field".into()).into());
+    }
+    // The size first: nothing is made for a sweep above the limit.
+    let sizes: Vec<String> = sweep.vary.iter().map(|(k, v)| format!("{} {k}", v.count())).collect();
+    let total = sweep.vary.values().try_fold(1u64, |n, v| n.checked_mul(v.count()));
+    match total {
+        Some(n) if n <= a.max_points => {}
+        _ => {
+            let n = total.map_or("more than 2^64".to_string(), |n| n.to_string());
+            return Err(bad(format!(
+                "vary: {n} points ({}), more than --max-points {}: narrow [vary] or raise --max-points",
+                sizes.join(" × "),
+                a.max_points
+            ))
+            .into());
+        }
+    }
     let mut axes: Vec<(String, Vec<u32>)> = Vec::new();
     for (k, v) in &sweep.vary {
-        axes.push((k.clone(), values(k, v).map_err(bad)?));
-    }
-    if axes.is_empty() {
-        return Err(bad("vary: names no field".into()).into());
+        axes.push((k.clone(), values(k, v, a.max_points).map_err(bad)?));
     }
     // Cartesian product of the axes.
     let mut points: Vec<BTreeMap<String, u32>> = vec![sweep.base.clone()];
@@ -333,13 +404,17 @@ pub(crate) fn bar(len: usize, what: &str) -> ProgressBar {
 ///
 /// # Errors
 /// [`InputError`] naming the file and the field.
-pub(crate) fn load_sweep(path: &Path) -> anyhow::Result<Sweep> {
+pub(crate) fn load_sweep(path: &Path, max_points: u64) -> anyhow::Result<Sweep> {
     let sweep: Sweep = toml_file::load(path)?;
     let bad = |m: String| InputError(format!("{}: {m}", path.display()));
     with_fields(&sweep.base).map_err(|e| bad(format!("base: {e}")))?;
     for (k, v) in &sweep.vary {
         with_fields(&BTreeMap::from([(k.clone(), 0)])).map_err(|e| bad(format!("vary: {e}")))?;
-        values(k, v).map_err(bad)?;
+        values(k, v, max_points).map_err(bad)?;
+    }
+    let n = sweep.evaluation.samples;
+    if !(1..=MAX_EVAL_SAMPLES).contains(&n) {
+        return Err(bad(format!("evaluation.samples: {n} is not in 1..={MAX_EVAL_SAMPLES} (samples per trace)")).into());
     }
     Ok(sweep)
 }

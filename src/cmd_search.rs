@@ -29,7 +29,11 @@ const COSIM_TRACE: &str = "varying-reversing-25pct";
 
 /// The search space: the default one, or the sweep's `[vary]` fields, each
 /// over its listed values' span, in the default's direction.
-fn knobs(vary: &BTreeMap<String, crate::cmd_explore::Values>, sweep: &Path) -> Result<Vec<Knob>, InputError> {
+fn knobs(
+    vary: &BTreeMap<String, crate::cmd_explore::Values>,
+    sweep: &Path,
+    max_points: u64,
+) -> Result<Vec<Knob>, InputError> {
     let all = default_knobs();
     if vary.is_empty() {
         return Ok(all);
@@ -41,7 +45,7 @@ fn knobs(vary: &BTreeMap<String, crate::cmd_explore::Values>, sweep: &Path) -> R
             let names: Vec<&str> = all.iter().map(|k| k.field.as_str()).collect();
             return Err(bad(format!("not a word length the search narrows (one of {})", names.join(", "))));
         };
-        let vs = values(name, v).map_err(|e| InputError(format!("{}: {e}", sweep.display())))?;
+        let vs = values(name, v, max_points).map_err(|e| InputError(format!("{}: {e}", sweep.display())))?;
         let (lo, hi) = (vs.iter().copied().min().unwrap_or(0), vs.iter().copied().max().unwrap_or(0));
         out.push(if k.narrow < k.wide {
             Knob { field: name.clone(), wide: hi, narrow: lo }
@@ -63,12 +67,12 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
     }
     let (evaluation, base, vary, origin) = match a.sweep.as_deref() {
         Some(p) => {
-            let s = load_sweep(p)?;
+            let s = load_sweep(p, a.max_points)?;
             (s.evaluation, s.base, s.vary, p.to_path_buf())
         }
         None => (Evaluation::default(), BTreeMap::new(), BTreeMap::new(), Path::new("sweep.toml").to_path_buf()),
     };
-    let knobs = knobs(&vary, &origin)?;
+    let knobs = knobs(&vary, &origin, a.max_points)?;
     if let Some(k) = knobs.iter().find(|k| base.contains_key(&k.field)) {
         return Err(InputError(format!("{}: base.{}: also a searched field", origin.display(), k.field)).into());
     }

@@ -50,6 +50,17 @@ fn bad_sweeps_name_the_field() {
         ("[vary]\nest_drop_bits = { from = 5, to = 2 }\n", "est_drop_bits: empty range"),
         ("[vary]\n", "names no field"),
         ("[vary]\nest_drop_bits = [1]\n[base]\nnope = 3\n", "nope"),
+        // Issue 12: shapes, unknown range keys, sizes before allocation, the right field.
+        ("[vary]\nest_drop_bits = { from = 1, to = 3, stride = 2 }\n", "unknown key `stride` in a range"),
+        ("[vary]\nest_drop_bits = \"abc\"\n", "expected a list of integers"),
+        ("[vary]\nest_drop_bits = { from = 1 }\n", "a range needs `to`"),
+        ("[vary]\nest_drop_bits = [1, -2]\n", "element 1: -2 is not in"),
+        ("[vary]\nest_drop_bits = { from = 0, to = 4000000000 }\n", "4000000001 values, more than --max-points 10000"),
+        (
+            "[vary]\nest_drop_bits = { from = 0, to = 199 }\ncordic_iterations = { from = 0, to = 99 }\n",
+            "20000 points (100 cordic_iterations × 200 est_drop_bits), more than --max-points 10000",
+        ),
+        ("[vary]\nest_drop_bits = [1]\n[evaluation]\nsamples = 1000000000000\n", "evaluation.samples"),
     ] {
         let s = sweep(dir.path(), text);
         let o = amrcomp(&["explore", "--sweep", &s, "--out", dir.path().join("y").to_str().unwrap(), "--no-synth"]);
