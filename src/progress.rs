@@ -1,6 +1,7 @@
 //! Progress of a long stream on standard error: an indicatif bar when
 //! standard error is a terminal, otherwise one plain line every
-//! [`PLAIN_PERIOD`] (none for a run shorter than that), so a log or a CI
+//! [`PLAIN_PERIOD`] (none for a run shorter than that; the environment's
+//! `AMRCOMP_PROGRESS_PERIOD_S` sets another interval), so a log or a CI
 //! job shows that a long run is alive without filling up with bar frames.
 
 use std::io::IsTerminal;
@@ -8,8 +9,18 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-/// Interval of the plain progress lines.
+/// Interval of the plain progress lines, unless `AMRCOMP_PROGRESS_PERIOD_S`
+/// (seconds, may be fractional) says otherwise.
 pub const PLAIN_PERIOD: Duration = Duration::from_secs(5);
+
+/// The interval of the plain lines: [`PLAIN_PERIOD`] or the environment's.
+fn plain_period() -> Duration {
+    std::env::var("AMRCOMP_PROGRESS_PERIOD_S")
+        .ok()
+        .and_then(|v| v.parse::<f64>().ok())
+        .filter(|s| s.is_finite() && *s >= 0.0)
+        .map_or(PLAIN_PERIOD, Duration::from_secs_f64)
+}
 
 /// Samples between two looks at the clock.
 const CHECK_EVERY: u64 = 1 << 16;
@@ -22,6 +33,7 @@ pub struct Progress {
     start: Instant,
     last: Instant,
     next_check: u64,
+    period: Duration,
 }
 
 impl Progress {
@@ -38,7 +50,7 @@ impl Progress {
             b
         });
         let now = Instant::now();
-        Progress { bar, what, len, start: now, last: now, next_check: CHECK_EVERY }
+        Progress { bar, what, len, start: now, last: now, next_check: CHECK_EVERY, period: plain_period() }
     }
 
     /// `done` samples so far; cheap between checks.
@@ -53,7 +65,7 @@ impl Progress {
             return;
         }
         let now = Instant::now();
-        if now.duration_since(self.last) < PLAIN_PERIOD {
+        if now.duration_since(self.last) < self.period {
             return;
         }
         self.last = now;

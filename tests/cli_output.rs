@@ -301,3 +301,27 @@ fn folder_and_block_like_nodes_are_refused() {
     let o = amrcomp(&["golden", "--input", s(&input), "--out", "-"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
+
+#[test]
+fn progress_off_a_terminal_is_plain_lines_on_stderr() {
+    // 300 000 samples, a line at every check (each 65 536 samples) with a
+    // zero interval; stderr is a pipe here, not a terminal.
+    let o = bin()
+        .args(["simulate", "--paper-case", "1", "--speed-hz", "2000", "--duration-s", "0.3", "--out", "-"])
+        .env("AMRCOMP_PROGRESS_PERIOD_S", "0")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let e = stderr(&o);
+    let lines: Vec<&str> = e.lines().filter(|l| l.starts_with("amrcomp: simulate: ")).collect();
+    assert_eq!(lines.len(), 4, "{e}");
+    assert!(lines[0].contains("65536 of 300000 samples"), "{e}");
+    assert!(!e.contains('\r') && !e.contains('\u{1b}'), "terminal control characters off a terminal: {e:?}");
+    // Nothing of it on stdout: the trace is intact.
+    let out = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(out.lines().count(), 300_001);
+    assert!(!out.contains("amrcomp"));
+    // The default interval (5 s) prints nothing for a short run.
+    let o = amrcomp(&["simulate", "--paper-case", "1", "--speed-hz", "2000", "--duration-s", "0.3", "--out", "-"]);
+    assert!(!stderr(&o).contains("amrcomp: simulate:"), "{}", stderr(&o));
+}
