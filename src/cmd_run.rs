@@ -1,12 +1,19 @@
 //! `amrcomp run`: streams a trace through the online calibrator.
 
-use std::path::PathBuf;
+use std::io::Write;
+use std::path::{Path, PathBuf};
 
-use amrcomp_model::{eval, status, CalibratorConfig};
+use amrcomp_model::fxp::{FxCalibrator, PipelineConfig};
+use amrcomp_model::{eval, status, Adc, Calibrator, CalibratorConfig};
+use anyhow::Context;
 use clap::{Args, ValueEnum};
 use serde::Serialize;
 
-use crate::{load_pipeline_config, toml_file, trace_io, InputError};
+use crate::out_path::Output;
+use crate::progress::Progress;
+use crate::run_score::Scorer;
+use crate::trace_io::TraceReader;
+use crate::{load_pipeline_config, toml_file, InputError};
 
 /// Which implementation computes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -19,7 +26,7 @@ pub enum Engine {
 
 #[derive(Args)]
 pub struct RunArgs {
-    /// Trace CSV: vout1,vout2 in volts, optional theta_deg.
+    /// Trace CSV: vout1,vout2 in volts, optional theta_deg; `-` for standard input.
     #[arg(long)]
     input: PathBuf,
     #[arg(long, value_enum, default_value = "float")]
@@ -31,7 +38,7 @@ pub struct RunArgs {
     /// Print the summary as JSON.
     #[arg(long)]
     json: bool,
-    /// Per-sample CSV: theta_deg,vout1ca,vout2ca,status.
+    /// Per-sample CSV: theta_deg,vout1ca,vout2ca,status; `-` for standard output.
     #[arg(long)]
     out: Option<PathBuf>,
 }
@@ -39,6 +46,10 @@ pub struct RunArgs {
 #[derive(Serialize)]
 struct Summary {
     samples: usize,
+    /// Samples with either bridge at or beyond the ADC's full scale
+    /// (saturated, or would be): the fixed engine's configured ADC, the
+    /// default one (±0.1 V, 16 bits) for the float engine.
+    saturated_samples: u64,
     updates: u64,
     offset_v: [f64; 2],
     t: [f64; 2],
@@ -55,82 +66,164 @@ struct Summary {
     raw_factors: Option<amrcomp_model::fxp::FxFactors>,
 }
 
-/// Runs the command.
+/// The calibrator a run streams through.
+enum Engine_ {
+    Float(Box<Calibrator>),
+    Fixed(Box<FxCalibrator>, Box<PipelineConfig>, Adc),
+}
+
+/// Share of saturated samples above which `run` warns on standard error.
+const SATURATED_WARN: f64 = 1e-3;
+
+impl Engine_ {
+    /// The ADC whose full scale bounds the input.
+    fn adc(&self) -> Adc {
+        match self {
+            Engine_::Float(_) => PipelineConfig::default().adc(),
+            Engine_::Fixed(_, _, adc) => *adc,
+        }
+    }
+
+    #[inline]
+    fn step(&mut self, v1: f64, v2: f64) -> amrcomp_model::Output {
+        match self {
+            Engine_::Float(c) => c.step(v1, v2),
+            Engine_::Fixed(c, cfg, adc) => eval::fx_output_volts(cfg, &c.step(adc.code(v1), adc.code(v2))),
+        }
+    }
+}
+
+/// Runs the command: one pass over the trace, one sample at a time
+/// (docs/io.md), the scores from [`Scorer`].
 ///
 /// # Errors
-/// Bad trace or config ([`InputError`]), or a failed write.
+/// Bad trace or config ([`InputError`]), an output that is an input, or a
+/// failed write.
 pub fn run(a: &RunArgs) -> anyhow::Result<()> {
-    let ((run, raw_factors), tr, truth) = match a.engine {
+    let mut engine = match a.engine {
         Engine::Float => {
             let cfg: CalibratorConfig = match &a.config {
                 Some(p) => {
-                    let c: CalibratorConfig = toml_file::load(p)?;
+                    let c: CalibratorConfig = toml_file::load_kind(p, 0)?;
                     c.validate().map_err(|e| InputError(format!("{}: {e}", p.display())))?;
                     c
                 }
                 None => CalibratorConfig::default(),
             };
-            let (tr, truth) = trace_io::read_trace(&a.input)?;
-            ((eval::run(&tr, &cfg).map_err(|e| InputError(e.to_string()))?, None), tr, truth)
+            Engine_::Float(Box::new(Calibrator::new(cfg).map_err(|e| InputError(e.to_string()))?))
         }
         Engine::Fixed => {
             let cfg = load_pipeline_config(a.config.as_deref())?;
-            let (tr, truth) = trace_io::read_trace(&a.input)?;
-            let fx = eval::run_fixed(&tr, &cfg).map_err(|e| InputError(e.to_string()))?;
-            ((fx.run, Some(fx.raw_factors)), tr, truth)
+            let cal = FxCalibrator::new(cfg.clone()).map_err(|e| InputError(e.to_string()))?;
+            let adc = cfg.adc();
+            Engine_::Fixed(Box::new(cal), Box::new(cfg), adc)
         }
     };
-    if let Some(path) = &a.out {
-        trace_io::write_atomically(path, |w| {
-            writeln!(w, "theta_deg,vout1ca,vout2ca,status")?;
-            for o in &run.outputs {
-                writeln!(w, "{},{},{},{}", o.theta_deg, o.vout1ca, o.vout2ca, o.status)?;
-            }
-            Ok(())
-        })?;
+    let inputs: Vec<&Path> = std::iter::once(a.input.as_path()).chain(a.config.as_deref()).collect();
+    let mut out = a.out.as_deref().map(|p| Output::create(p, &inputs)).transpose()?;
+    let mut rdr = TraceReader::open(&a.input)?;
+    let mut scorer = if rdr.has_theta() {
+        Some(Scorer::new(rdr.has_truth()).context("cannot create the scoring spool")?)
+    } else {
+        None
+    };
+    let write_err = |o: &Output, e: std::io::Error| anyhow::anyhow!("{}: cannot write: {e}", o.shown());
+    if let Some(o) = out.as_mut() {
+        o.write_all(b"theta_deg,vout1ca,vout2ca,status\n").map_err(|e| write_err(o, e))?;
     }
-    let f = run.factors;
-    let error_deg = eval::errors(&tr, &run, truth.as_ref());
+    let mut progress = Progress::new(0, "run");
+    let (mut samples, mut last, mut saturated) = (0usize, 0u16, 0u64);
+    let adc = engine.adc();
+    while let Some(s) = rdr.next_sample()? {
+        saturated += u64::from(adc.is_saturated(s.vout1) || adc.is_saturated(s.vout2));
+        let o = engine.step(s.vout1, s.vout2);
+        if let Some(w) = out.as_mut() {
+            writeln!(w, "{},{},{},{}", o.theta_deg, o.vout1ca, o.vout2ca, o.status).map_err(|e| write_err(w, e))?;
+        }
+        if let Some(sc) = scorer.as_mut() {
+            sc.push(&s, &o).context("cannot write the scoring spool")?;
+        }
+        last = o.status;
+        samples += 1;
+        progress.tick(samples as u64);
+    }
+    progress.finish();
+    let (f, updates, converged_at, raw_factors) = match &engine {
+        Engine_::Float(c) => (c.factors(), c.updates(), c.first_converged(), None),
+        Engine_::Fixed(c, cfg, _) => {
+            let raw = c.factors();
+            (raw.to_volts(cfg), c.updates(), c.first_converged(), Some(raw))
+        }
+    };
+    let error_deg = match scorer {
+        Some(sc) => sc.finish(converged_at).context("cannot read the scoring spool back")?,
+        None => None,
+    };
+    if let Some(w) = out.take() {
+        w.commit()?;
+    }
+    if saturated as f64 > SATURATED_WARN * samples as f64 {
+        eprintln!(
+            "amrcomp: warning: {}: {saturated} of {samples} samples ({:.2} %) at or beyond the ADC full scale ±{} V (is the trace in volts?)",
+            a.input.display(),
+            100.0 * saturated as f64 / samples as f64,
+            adc.full_scale_v
+        );
+    }
     let s = Summary {
-        samples: tr.len(),
-        updates: run.updates,
+        samples,
+        saturated_samples: saturated,
+        updates,
         offset_v: [f.offset1_v, f.offset2_v],
         t: [f.t, f.t1],
         mean_r_v2: f.mean_r_v2,
-        converged_at_sample: run.converged_at,
+        converged_at_sample: converged_at,
         settled_at_sample: error_deg.and_then(|e| e.settled_at_sample),
         error_deg,
         raw_factors,
     };
+    // The summary goes to standard error when the per-sample CSV has standard output.
+    let mut say: Box<dyn Write> = if a.out.as_deref() == Some(Path::new("-")) {
+        Box::new(std::io::stderr())
+    } else {
+        Box::new(std::io::stdout().lock())
+    };
     if a.json {
-        println!("{}", serde_json::to_string(&s)?);
+        writeln!(say, "{}", serde_json::to_string(&s)?)?;
         return Ok(());
     }
-    println!("samples       {}", s.samples);
-    println!("updates       {}", s.updates);
-    println!("offset_v      {:.4e} {:.4e}", s.offset_v[0], s.offset_v[1]);
-    println!("t, t1         {:.6} {:.6}", s.t[0], s.t[1]);
-    println!("mean_r_v2     {:.6e}", s.mean_r_v2);
+    writeln!(say, "samples       {}", s.samples)?;
+    if s.saturated_samples > 0 {
+        writeln!(
+            say,
+            "saturated     {} (at or beyond the ADC full scale ±{} V)",
+            s.saturated_samples, adc.full_scale_v
+        )?;
+    }
+    writeln!(say, "updates       {}", s.updates)?;
+    writeln!(say, "offset_v      {:.4e} {:.4e}", s.offset_v[0], s.offset_v[1])?;
+    writeln!(say, "t, t1         {:.6} {:.6}", s.t[0], s.t[1])?;
+    writeln!(say, "mean_r_v2     {:.6e}", s.mean_r_v2)?;
     if let Some(r) = &s.raw_factors {
-        println!(
+        writeln!(
+            say,
             "raw factors   offset {} {}, g {} {}, t {} {}, A² {} {}, mean_r {}",
             r.offset1, r.offset2, r.g1, r.g2, r.t, r.t1, r.a1sq, r.a2sq, r.mean_r
-        );
+        )?;
     }
-    let last = run.outputs.last().map_or(0, |o| o.status);
-    println!("final status  {} ({})", last, status::describe(last));
+    writeln!(say, "final status  {} ({})", last, status::describe(last))?;
     match s.converged_at_sample {
-        Some(c) => println!("converged at  sample {c}"),
-        None => println!("converged at  never"),
+        Some(c) => writeln!(say, "converged at  sample {c}")?,
+        None => writeln!(say, "converged at  never")?,
     }
     if let Some(e) = &s.error_deg {
         match (e.settled_cycle, e.settled_at_sample) {
             (Some(c), Some(n)) => {
-                println!("settled at    sample {n} (electrical cycle {c}; against the {})", e.settle_reference)
+                writeln!(say, "settled at    sample {n} (electrical cycle {c}; against the {})", e.settle_reference)?
             }
-            _ => println!("settled at    never (against the {})", e.settle_reference),
+            _ => writeln!(say, "settled at    never (against the {})", e.settle_reference)?,
         }
-        println!("max angle error (deg): uncompensated {:.5} (all samples)", e.uncompensated);
+        writeln!(say, "max angle error (deg): uncompensated {:.5} (all samples)", e.uncompensated)?;
         let ranges = [
             ("after settling", e.after_settle),
             ("after cycle 4", e.after_cycle_4),
@@ -139,14 +232,15 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         ];
         for (what, r) in ranges {
             match r {
-                Some(r) => println!(
+                Some(r) => writeln!(
+                    say,
                     "  {what:<16} compensated {:.5}, offset-compensated {:.5}{}  (samples {}..)",
                     r.compensated,
                     r.offset_compensated,
                     r.oracle.map_or(String::new(), |o| format!(", oracle {o:.5}")),
                     r.from_sample
-                ),
-                None => println!("  {what:<16} -  (no such samples)"),
+                )?,
+                None => writeln!(say, "  {what:<16} -  (no such samples)")?,
             }
         }
     }

@@ -13,7 +13,7 @@ use anyhow::Context;
 
 use crate::cmd_explore::{eval_set, load_sweep, values, Evaluation, ExploreArgs};
 use crate::search::{trail_csv, Found, Search};
-use crate::{cost, estimate, tb_run, trace_io, InputError};
+use crate::{cost, estimate, out_path, tb_run, InputError};
 use amrcomp_model::explore::{default_knobs, Knob};
 use amrcomp_model::fxp::config::clocks_per_sample_for;
 use amrcomp_model::fxp::PipelineConfig;
@@ -29,7 +29,11 @@ const COSIM_TRACE: &str = "varying-reversing-25pct";
 
 /// The search space: the default one, or the sweep's `[vary]` fields, each
 /// over its listed values' span, in the default's direction.
-fn knobs(vary: &BTreeMap<String, crate::cmd_explore::Values>, sweep: &Path) -> Result<Vec<Knob>, InputError> {
+fn knobs(
+    vary: &BTreeMap<String, crate::cmd_explore::Values>,
+    sweep: &Path,
+    max_points: u64,
+) -> Result<Vec<Knob>, InputError> {
     let all = default_knobs();
     if vary.is_empty() {
         return Ok(all);
@@ -41,7 +45,7 @@ fn knobs(vary: &BTreeMap<String, crate::cmd_explore::Values>, sweep: &Path) -> R
             let names: Vec<&str> = all.iter().map(|k| k.field.as_str()).collect();
             return Err(bad(format!("not a word length the search narrows (one of {})", names.join(", "))));
         };
-        let vs = values(name, v).map_err(|e| InputError(format!("{}: {e}", sweep.display())))?;
+        let vs = values(name, v, max_points).map_err(|e| InputError(format!("{}: {e}", sweep.display())))?;
         let (lo, hi) = (vs.iter().copied().min().unwrap_or(0), vs.iter().copied().max().unwrap_or(0));
         out.push(if k.narrow < k.wide {
             Knob { field: name.clone(), wide: hi, narrow: lo }
@@ -63,12 +67,12 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
     }
     let (evaluation, base, vary, origin) = match a.sweep.as_deref() {
         Some(p) => {
-            let s = load_sweep(p)?;
+            let s = load_sweep(p, a.max_points)?;
             (s.evaluation, s.base, s.vary, p.to_path_buf())
         }
         None => (Evaluation::default(), BTreeMap::new(), BTreeMap::new(), Path::new("sweep.toml").to_path_buf()),
     };
-    let knobs = knobs(&vary, &origin)?;
+    let knobs = knobs(&vary, &origin, a.max_points)?;
     if let Some(k) = knobs.iter().find(|k| base.contains_key(&k.field)) {
         return Err(InputError(format!("{}: base.{}: also a searched field", origin.display(), k.field)).into());
     }
@@ -121,7 +125,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
         estimates: no_yosys.is_none(),
     };
     let found = search.run()?;
-    trace_io::write_atomically(&a.out.join("trail.csv"), |w| w.write_all(trail_csv(&found.trail).as_bytes()))?;
+    out_path::write_with(&a.out.join("trail.csv"), &[], |w| w.write_all(trail_csv(&found.trail).as_bytes()))?;
     let toml = format!(
         "# amrcomp explore --target-error {target} --metric {}: {:.5}° (full evaluation {:.5}°)\n{}",
         a.metric.column(),
@@ -129,7 +133,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
         a.metric.of(&found.verified),
         toml::to_string(&found.config)?
     );
-    trace_io::write_atomically(&a.out.join("config.toml"), |w| w.write_all(toml.as_bytes()))?;
+    out_path::write_with(&a.out.join("config.toml"), &[], |w| w.write_all(toml.as_bytes()))?;
 
     // The silicon cost of the start and the result.
     let (est_start, est) = match &no_yosys {
@@ -161,7 +165,8 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
         let codes: Vec<(i64, i64)> =
             sim.trace.vout1.iter().zip(&sim.trace.vout2).map(|(&x, &y)| (adc.code(x), adc.code(y))).collect();
         let vectors = a.out.join("vectors");
-        let updates = crate::cmd_golden::write_vectors(&codes, &found.config, &vectors)?;
+        let (_, updates) =
+            crate::cmd_golden::write_vectors(codes.iter().copied().map(Ok), &found.config, &vectors, &[])?;
         eprintln!("search: co-simulating {} samples of {COSIM_TRACE} under Verilator", codes.len());
         let n = tb_run::check(&found.config, &vectors, codes.len(), updates + 1, &a.cache)
             .with_context(|| format!("co-simulation of the result ({}/config.toml)", a.out.display()))?;
@@ -186,7 +191,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
             None => writeln!(md, "Clock: not checked (pass --fmax to place and route the result)."),
         };
     }
-    trace_io::write_atomically(&a.out.join("search.md"), |w| w.write_all(md.as_bytes()))?;
+    out_path::write_with(&a.out.join("search.md"), &[], |w| w.write_all(md.as_bytes()))?;
     eprintln!("search: done; trail and report in {}/", a.out.display());
     if let Some(Err(m)) = clock {
         anyhow::bail!("the result does not reach --clock-mhz: {m} (search.md, config.toml in {})", a.out.display());

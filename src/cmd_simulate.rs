@@ -6,6 +6,10 @@ use amrcomp_model::sensor::Segment;
 use amrcomp_model::{paper, Adc, SensorSpec};
 use clap::Args;
 
+use std::io::Write;
+
+use crate::out_path::Output;
+use crate::progress::Progress;
 use crate::{toml_file, trace_io, InputError};
 
 /// Sensor description: a TOML file (see `examples/sensor.toml`), a paper
@@ -18,7 +22,7 @@ pub struct SimulateArgs {
     /// Start from the paper's case N (1..=5) of Tables II/III instead of a file.
     #[arg(long, conflicts_with = "sensor")]
     paper_case: Option<u32>,
-    /// Output CSV: vout1,vout2,theta_deg and the true parameters of each sample.
+    /// Output CSV: vout1,vout2,theta_deg and the true parameters of each sample; `-` for standard output.
     #[arg(long)]
     out: PathBuf,
     #[arg(long)]
@@ -56,7 +60,7 @@ pub struct SimulateArgs {
 /// Builds the sensor description from the file or case and the flags.
 fn spec(a: &SimulateArgs) -> Result<SensorSpec, InputError> {
     let mut s = match (&a.sensor, a.paper_case) {
-        (Some(p), _) => toml_file::load::<SensorSpec>(p)?,
+        (Some(p), _) => toml_file::load_kind::<SensorSpec>(p, 2)?,
         (None, n) => {
             let n = n.unwrap_or(5);
             let c = paper::cases()
@@ -110,8 +114,44 @@ fn spec(a: &SimulateArgs) -> Result<SensorSpec, InputError> {
 /// Bad description ([`InputError`]) or a failed write.
 pub fn simulate(a: &SimulateArgs) -> anyhow::Result<()> {
     let s = spec(a)?;
-    let sim = s.simulate().map_err(|e| InputError(e.to_string()))?;
-    trace_io::write_trace(&a.out, &sim.trace, Some(&sim.truth))?;
-    eprintln!("wrote {} samples to {}", sim.trace.len(), a.out.display());
+    let origin = a.sensor.as_ref().map_or("sensor description".to_string(), |p| p.display().to_string());
+    let inputs: Vec<&std::path::Path> = a.sensor.iter().map(PathBuf::as_path).collect();
+    let mut out = Output::create(&a.out, &inputs)?;
+    let stream = s.stream().map_err(|e| InputError(e.to_string()))?;
+    let n = stream.len();
+    let mut progress = Progress::new(n as u64, "simulate");
+    let res = (|| -> anyhow::Result<()> {
+        out.write_all(trace_io::header(true, true).as_bytes())?;
+        for (i, x) in stream.enumerate() {
+            let vals = [x.vout1, x.vout2, x.theta_deg, x.offset1_v, x.offset2_v, x.amplitude1_v, x.amplitude2_v];
+            if let Some(k) = vals.iter().position(|v| !v.is_finite()) {
+                let col = match k {
+                    0..=2 => ["vout1", "vout2", "theta_deg"][k],
+                    _ => trace_io::TRUTH_COLUMNS[k - 3],
+                };
+                return Err(InputError(format!(
+                    "{origin}: sample {i}: `{col}` is {}: the description's values overflow f64; nothing written",
+                    vals[k]
+                ))
+                .into());
+            }
+            let sample = trace_io::Sample {
+                vout1: x.vout1,
+                vout2: x.vout2,
+                theta_deg: Some(x.theta_deg),
+                truth: Some([x.offset1_v, x.offset2_v, x.amplitude1_v, x.amplitude2_v]),
+            };
+            trace_io::write_sample(&mut out, &sample)?;
+            progress.tick(i as u64 + 1);
+        }
+        Ok(())
+    })();
+    res.map_err(|e| match e.downcast::<std::io::Error>() {
+        Ok(io) => anyhow::anyhow!("{}: cannot write: {io}", out.shown()),
+        Err(e) => e,
+    })?;
+    out.commit()?;
+    progress.finish();
+    eprintln!("wrote {n} samples to {}", a.out.display());
     Ok(())
 }
