@@ -1,22 +1,8 @@
 //! The command line, end to end: bad input gives a clear error naming the
 //! file and line, exit code 2, no panic, and leaves existing outputs alone.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn amrcomp(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_amrcomp")).args(args).output().expect("run amrcomp")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
+mod common;
+use common::{amrcomp, stderr, write};
 
 /// Runs `amrcomp run` on a CSV text; checks exit 2, the file name, the
 /// expected words and that nothing panicked.

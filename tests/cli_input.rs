@@ -3,22 +3,11 @@
 //! simulation parameters that alias or overflow, and a settings file of the
 //! wrong kind.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
-fn amrcomp(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_amrcomp")).args(args).output().expect("run amrcomp")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
+mod common;
+use common::{amrcomp, stderr, write};
 
 fn refused(o: &Output, words: &[&str]) {
     let e = stderr(o);
