@@ -5,7 +5,7 @@
 //! While the trace streams, [`Scorer::push`] keeps what needs no knowledge
 //! of the end: the uncompensated max error, and the electrical cycles
 //! (first sample, max error of the run and of the oracle in each) for the
-//! settle time: three numbers per cycle, not per sample. The ranges
+//! settle time, spooled to disk by [`crate::run_cycles`]. The ranges
 //! scored from a point known only at the end (the settled cycle, the second
 //! half) are computed by a second pass over a spool: an unlinked temporary
 //! file (in `$TMPDIR`, gone when the process ends, however it ends) that
@@ -18,9 +18,9 @@ use std::io::{self, BufReader, BufWriter, Read, Seek, Write};
 
 use amrcomp_model::eval::{Errors, RangeErrors};
 use amrcomp_model::metrics::{theta_deg, wrap_err_deg};
-use amrcomp_model::settle::CycleErrors;
 use amrcomp_model::Output;
 
+use crate::run_cycles::Cycles;
 use crate::trace_io::Sample;
 
 /// Spool buffer, bytes.
@@ -34,7 +34,7 @@ pub struct Scorer {
     uncompensated: f64,
     prev_theta: f64,
     travel: f64,
-    cycles: CycleErrors,
+    cycles: Cycles,
 }
 
 /// Max and rms of one range, accumulated in sample order.
@@ -80,18 +80,10 @@ impl Scorer {
     /// samples carry the true offsets and amplitudes too.
     ///
     /// # Errors
-    /// The spool cannot be created.
+    /// The spools cannot be created.
     pub fn new(has_oracle: bool) -> io::Result<Scorer> {
         let spool = BufWriter::with_capacity(BUF_BYTES, tempfile::tempfile()?);
-        Ok(Scorer {
-            has_oracle,
-            spool,
-            n: 0,
-            uncompensated: 0.0,
-            prev_theta: 0.0,
-            travel: 0.0,
-            cycles: CycleErrors::default(),
-        })
+        Ok(Scorer { has_oracle, spool, n: 0, uncompensated: 0.0, prev_theta: 0.0, travel: 0.0, cycles: Cycles::new()? })
     }
 
     /// One sample (with its true angle) and the calibrator's output for it.
@@ -110,18 +102,15 @@ impl Scorer {
         };
         // Cycles as settle::cycle_starts counts them.
         if self.n == 0 {
-            self.open_cycle();
+            self.cycles.open(0)?;
         } else {
             self.travel += (2.0 * wrap_err_deg(truth, self.prev_theta)).abs();
-            if self.travel >= 360.0 * self.cycles.start.len() as f64 {
-                self.open_cycle();
+            if self.travel >= 360.0 * self.cycles.len() as f64 {
+                self.cycles.open(self.n)?;
             }
         }
         self.prev_theta = truth;
-        let c = &mut self.cycles;
-        let k = c.start.len() - 1;
-        c.max_deg[k] = c.max_deg[k].max(wrap_err_deg(o.theta_deg, truth).abs());
-        c.oracle_max_deg[k] = c.oracle_max_deg[k].max(wrap_err_deg(oracle, truth).abs());
+        self.cycles.visit(wrap_err_deg(o.theta_deg, truth).abs(), wrap_err_deg(oracle, truth).abs());
         for v in [truth, o.theta_deg, oc, oracle] {
             self.spool.write_all(&v.to_le_bytes())?;
         }
@@ -129,39 +118,25 @@ impl Scorer {
         Ok(())
     }
 
-    fn open_cycle(&mut self) {
-        self.cycles.start.push(self.n);
-        self.cycles.max_deg.push(0.0);
-        self.cycles.oracle_max_deg.push(0.0);
-    }
-
     /// The scores, as [`amrcomp_model::eval::errors`] gives them, after the
     /// second pass over the spool. `None` for a run of no sample.
     ///
     /// # Errors
-    /// The spool cannot be read back.
+    /// The spools cannot be read back.
     pub fn finish(self, converged_at: Option<u64>) -> io::Result<Option<Errors>> {
         let n = self.n;
         if n == 0 {
             return Ok(None);
         }
-        let mut cycles = self.cycles;
-        let reference = if self.has_oracle {
-            "oracle"
-        } else {
-            // No oracle: each cycle against the run's own steady state.
-            let half = cycles.start.partition_point(|&s| s < n / 2);
-            let mut tail: Vec<f64> = cycles.max_deg[half..].to_vec();
-            tail.sort_by(f64::total_cmp);
-            let med = tail.get(tail.len() / 2).copied().unwrap_or(0.0);
-            cycles.oracle_max_deg.iter_mut().for_each(|v| *v = med);
-            "steady state"
-        };
-        let settled_cycle = cycles.settled();
-        let settled_at = settled_cycle.map(|c| cycles.start[c]);
+        // Without an oracle, each cycle is scored against the run's own
+        // steady state (the median of the second half's cycles).
+        let reference = if self.has_oracle { "oracle" } else { "steady state" };
+        let settle = self.cycles.finish(n, self.has_oracle)?;
+        let settled_cycle = settle.settled.map(|s| s.0);
+        let settled_at = settle.settled.map(|s| s.1);
         let mut ranges = [
             RangeAcc::new(settled_at, n),
-            RangeAcc::new(cycles.start.get(4).copied(), n),
+            RangeAcc::new(settle.fifth_start, n),
             RangeAcc::new(Some(n / 2), n),
             RangeAcc::new(converged_at.map(|c| c as usize), n),
         ];
