@@ -13,6 +13,8 @@ use std::process::Command;
 mod blocks;
 #[path = "build/cache.rs"]
 mod cache;
+#[path = "build/unity.rs"]
+mod unity;
 
 /// The files of `dir` whose extension is `ext`, sorted (a build that does
 /// not depend on the order the file system lists them in).
@@ -45,7 +47,6 @@ fn main() {
         .unwrap_or_else(|| {
             fail("verilator not found: install the Debian package `verilator` (apt-get install verilator)")
         });
-    let cache = cache::Cache::new(&out, &version);
     let vroot = Command::new(&verilator)
         .arg("--getenv")
         .arg("VERILATOR_ROOT")
@@ -64,11 +65,17 @@ fn main() {
     let configs = files_with_ext(&root.join("configs"), "toml");
     // What every library is built from besides its own inputs: this script
     // (its flags) and the C++ shims.
-    let mut common =
-        cache::read_all(&[root.join("build.rs"), root.join("build/blocks.rs"), root.join("build/cache.rs")]);
+    let mut common = cache::read_all(&[
+        root.join("build.rs"),
+        root.join("build/blocks.rs"),
+        root.join("build/cache.rs"),
+        root.join("build/unity.rs"),
+    ]);
     common.extend(cache::read_all(&files_with_ext(&root.join("csrc"), "cpp")));
     common.extend(cache::read_all(&files_with_ext(&root.join("csrc"), "h")));
     let rtl_text = cache::read_all(&sources);
+    let csrc = root.join("csrc");
+    let mut cache = cache::Cache::new(&out, &version);
 
     let mut build = cc::Build::new();
     build.cpp(true).std("c++17").warnings(false).include(&vinc).include(vinc.join("vltstd"));
@@ -91,8 +98,11 @@ fn main() {
         let header = amrcomp_model::fxp::hdl::header(&cfg);
         let prefix = format!("V{name}");
         let lib = format!("amrcomp_cosim_{name}");
-        cache.link(&lib, &[&common, &rtl_text, header.as_bytes()], &out, || {
-            verilate_config(&verilator, &vinc, &root, &dir, &header, &prefix, &name, &sources, &lib)
+        let key: [&[u8]; 3] = [&common, &rtl_text, header.as_bytes()];
+        let (verilator, vinc, root, sources, name2, header2) =
+            (&verilator, &vinc, &root, &sources, name.clone(), header.clone());
+        cache.link(&lib.clone(), &key, move || {
+            verilate_config(verilator, vinc, root, &dir, &header2, &prefix, &name2, sources, &lib)
         });
         let _ = writeln!(
             bindings,
@@ -108,10 +118,13 @@ fn main() {
         );
         names.push(name);
     }
-    cache.link("amrcomp_verilated", &[&common], &out, || build.opt_level(2).compile("amrcomp_verilated"));
+    cache.link("amrcomp_verilated", &[&common], move || {
+        build.opt_level(2).cargo_metadata(false).compile("amrcomp_verilated")
+    });
     let default_header = amrcomp_model::fxp::hdl::header(&amrcomp_model::fxp::PipelineConfig::default());
-    let ctx = blocks::Ctx { rtl: &rtl, csrc: &root.join("csrc"), out: &out, verilator: &verilator, vinc: &vinc };
-    bindings.push_str(&blocks::build(&ctx, &cache, &[&common, &rtl_text], &default_header));
+    let ctx = blocks::Ctx { rtl: &rtl, csrc: &csrc, out: &out, verilator: &verilator, vinc: &vinc };
+    bindings.push_str(&blocks::build(&ctx, &mut cache, &[&common, &rtl_text], &default_header));
+    cache.finish(&out);
     println!("cargo:rustc-link-lib=stdc++");
     println!("cargo:rustc-link-lib=pthread");
     let table: Vec<String> = names.iter().map(|n| format!("VT_{}", n.to_uppercase())).collect();
@@ -152,11 +165,11 @@ fn verilate_config(
     if !st.success() {
         fail(&format!("verilator failed on configuration {name}"));
     }
-    let cpps = files_with_ext(&obj, "cpp");
+    let mut cpps = files_with_ext(&obj, "cpp");
+    cpps.push(root.join("csrc/shim.cpp"));
     let mut b = cc::Build::new();
-    b.cpp(true).std("c++17").warnings(false).opt_level(3).include(vinc).include(vinc.join("vltstd")).include(&obj);
+    b.cpp(true).std("c++17").warnings(false).include(vinc).include(vinc.join("vltstd")).include(&obj);
     b.define("VM_TRACE", "1").define("VM_TRACE_VCD", "1").flag_if_supported("-faligned-new");
     b.define("AMRCOMP_CFG", name).define("AMRCOMP_TOP", prefix);
-    b.files(&cpps).file(root.join("csrc/shim.cpp"));
-    b.compile(lib);
+    unity::compile(&b, dir, &cpps, 3, lib);
 }

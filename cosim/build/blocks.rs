@@ -312,7 +312,7 @@ pub struct Ctx<'a> {
 
 /// Verilates and compiles every block variant (through `cache`, keyed by
 /// `inputs` and the variant's parameters and shim), returning the bindings.
-pub fn build(ctx: &Ctx, cache: &super::cache::Cache, inputs: &[&[u8]], header: &str) -> String {
+pub fn build<'a>(ctx: &Ctx<'a>, cache: &mut super::cache::Cache<'a>, inputs: &[&[u8]], header: &str) -> String {
     let Ctx { rtl, csrc, out, verilator, vinc } = *ctx;
     let h = header_params(header);
     let mutants = mutants();
@@ -358,7 +358,12 @@ pub fn build(ctx: &Ctx, cache: &super::cache::Cache, inputs: &[&[u8]], header: &
         if let Some((_, text)) = &mutant {
             all.push(text);
         }
-        cache.link(&lib, &all, out, || {
+        let (name, module, params, literals) = (v.name, v.module, v.params.clone(), v.literals.clone());
+        let mutant_path = mutant.as_ref().map(|(p, _)| p.to_path_buf());
+        let (prefix2, shim) = (prefix.clone(), shim.clone());
+        cache.link(&lib.clone(), &all, move || {
+            let (v, prefix, mutant) =
+                (Variant { name, module, params, literals }, prefix2, mutant_path.map(|p| (p, ())));
             let dir = out.join("blocks").join(v.name);
             if dir.exists() {
                 std::fs::remove_dir_all(&dir).unwrap_or_else(|e| fail(&format!("{}: {e}", dir.display())));
@@ -389,15 +394,9 @@ pub fn build(ctx: &Ctx, cache: &super::cache::Cache, inputs: &[&[u8]], header: &
             std::fs::write(&shim_path, &shim).unwrap_or_else(|e| fail(&format!("{}: {e}", shim_path.display())));
             let cpps = files_with_ext(&dir, "cpp");
             let mut b = cc::Build::new();
-            b.cpp(true)
-                .std("c++17")
-                .warnings(false)
-                .opt_level(1)
-                .include(vinc)
-                .include(vinc.join("vltstd"))
-                .include(&dir);
-            b.include(csrc).flag_if_supported("-faligned-new").files(&cpps);
-            b.compile(&lib);
+            b.cpp(true).std("c++17").warnings(false).include(vinc).include(vinc.join("vltstd")).include(&dir);
+            b.include(csrc).flag_if_supported("-faligned-new");
+            super::unity::compile(&b, &dir, &cpps, 1, &lib);
         });
         let _ = writeln!(
             externs,

@@ -16,14 +16,22 @@
 use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
 
-pub struct Cache {
-    dir: PathBuf,
-    tool: String,
+/// A library to link: its name, cache key, and how to build it on a miss.
+struct Job<'a> {
+    lib: String,
+    key: String,
+    build: Box<dyn FnOnce() + Send + 'a>,
 }
 
-impl Cache {
+pub struct Cache<'a> {
+    dir: PathBuf,
+    tool: String,
+    jobs: Vec<Job<'a>>,
+}
+
+impl<'a> Cache<'a> {
     /// The cache beside `out` (`<target>/<profile>/build/<pkg>/out`).
-    pub fn new(out: &Path, verilator_version: &str) -> Cache {
+    pub fn new(out: &Path, verilator_version: &str) -> Cache<'a> {
         let dir = match std::env::var_os("AMRCOMP_COSIM_CACHE") {
             Some(d) => PathBuf::from(d),
             None => out.ancestors().nth(4).unwrap_or(out).join("cosim-cache"),
@@ -33,13 +41,14 @@ impl Cache {
             .iter()
             .map(|k| format!("{k}={}", std::env::var(k).unwrap_or_default()))
             .collect();
-        Cache { dir, tool: format!("{verilator_version}\n{}", env.join("\n")) }
+        Cache { dir, tool: format!("{verilator_version}\n{}", env.join("\n")), jobs: Vec::new() }
     }
 
-    /// Links the static library `lib`, built from `inputs`: from the cache,
-    /// or by `build` (which compiles `out/lib<lib>.a` with the `cc` crate,
-    /// printing its own link lines) and then stored.
-    pub fn link(&self, lib: &str, inputs: &[&[u8]], out: &Path, build: impl FnOnce()) {
+    /// Adds the static library `lib`, built from `inputs`, to link: from
+    /// the cache, or by `build` (which compiles `out/lib<lib>.a` with the
+    /// `cc` crate, `cargo_metadata(false)`), then stored. Nothing is built
+    /// before [`Cache::finish`].
+    pub fn link(&mut self, lib: &str, inputs: &[&[u8]], build: impl FnOnce() + Send + 'a) {
         let mut h = Sha256::new();
         h.update(lib.as_bytes());
         h.update(self.tool.as_bytes());
@@ -48,24 +57,52 @@ impl Cache {
             h.update(i);
         }
         let key: String = h.finalize().iter().take(16).map(|b| format!("{b:02x}")).collect();
-        let file = format!("lib{lib}.a");
-        let entry = self.dir.join(&key);
-        let local = out.join(&file);
-        if entry.join(&file).is_file() {
-            // A library of the same name left in OUT_DIR by an earlier build
-            // would be found first on the search path.
-            let _ = std::fs::remove_file(&local);
-            println!("cargo:rustc-link-search=native={}", entry.display());
-            println!("cargo:rustc-link-lib=static={lib}");
-            return;
-        }
-        build();
-        // A cache that cannot be written costs speed, not correctness.
-        if std::fs::create_dir_all(&entry).is_ok() {
-            let tmp = entry.join(format!("{file}.{}.tmp", std::process::id()));
-            if std::fs::copy(&local, &tmp).is_ok() && std::fs::rename(&tmp, entry.join(&file)).is_err() {
-                let _ = std::fs::remove_file(&tmp);
+        self.jobs.push(Job { lib: lib.to_string(), key, build: Box::new(build) });
+    }
+
+    /// Builds the libraries the cache lacks on `NUM_JOBS` threads (cargo's
+    /// `-j`; each Verilator run and compile is one process at a time, so
+    /// two libraries at once use both cores of a 2-core machine), then
+    /// prints every library's link lines in the order they were added.
+    pub fn finish(self, out: &Path) {
+        let threads = std::env::var("NUM_JOBS").ok().and_then(|n| n.parse().ok()).unwrap_or(1usize).max(1);
+        let mut lines = Vec::new();
+        let mut todo = Vec::new();
+        for j in self.jobs {
+            let file = format!("lib{}.a", j.lib);
+            let entry = self.dir.join(&j.key);
+            if entry.join(&file).is_file() {
+                // A library of the same name left in OUT_DIR by an earlier
+                // build would be found first on the search path.
+                let _ = std::fs::remove_file(out.join(&file));
+                lines.push((j.lib, entry));
+            } else {
+                lines.push((j.lib.clone(), out.to_path_buf()));
+                todo.push((file, entry, j.build));
             }
+        }
+        let queue = std::sync::Mutex::new(todo.into_iter());
+        std::thread::scope(|s| {
+            for _ in 0..threads {
+                s.spawn(|| loop {
+                    let next = queue.lock().unwrap_or_else(|e| e.into_inner()).next();
+                    let Some((file, entry, build)) = next else { break };
+                    build();
+                    // A cache that cannot be written costs speed, not correctness.
+                    if std::fs::create_dir_all(&entry).is_ok() {
+                        let tmp = entry.join(format!("{file}.{}.tmp", std::process::id()));
+                        if std::fs::copy(out.join(&file), &tmp).is_ok()
+                            && std::fs::rename(&tmp, entry.join(&file)).is_err()
+                        {
+                            let _ = std::fs::remove_file(&tmp);
+                        }
+                    }
+                });
+            }
+        });
+        for (lib, dir) in lines {
+            println!("cargo:rustc-link-search=native={}", dir.display());
+            println!("cargo:rustc-link-lib=static={lib}");
         }
     }
 }
