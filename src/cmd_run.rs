@@ -11,6 +11,7 @@ use serde::Serialize;
 
 use crate::out_path::Output;
 use crate::progress::Progress;
+use crate::run_cause::HoldCause;
 use crate::run_score::Scorer;
 use crate::trace_io::TraceReader;
 use crate::{load_pipeline_config, toml_file, InputError};
@@ -50,6 +51,13 @@ struct Summary {
     /// (saturated, or would be): the fixed engine's configured ADC, the
     /// default one (±0.1 V, 16 bits) for the float engine.
     saturated_samples: u64,
+    /// Samples whose compensated radius was below the minimum amplitude
+    /// (status `weak`: not used for estimation or coverage).
+    weak_samples: u64,
+    /// Why the run ends holding its factors (`weak`, `no_coverage`,
+    /// `singular`; src/run_cause.rs), when it does.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    hold_cause: Option<&'static str>,
     updates: u64,
     offset_v: [f64; 2],
     t: [f64; 2],
@@ -100,6 +108,7 @@ impl Engine_ {
 /// Bad trace or config ([`InputError`]), an output that is an input, or a
 /// failed write.
 pub fn run(a: &RunArgs) -> anyhow::Result<()> {
+    let min_amplitude: String;
     let mut engine = match a.engine {
         Engine::Float => {
             let cfg: CalibratorConfig = match &a.config {
@@ -110,12 +119,14 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
                 }
                 None => CalibratorConfig::default(),
             };
+            min_amplitude = format!("min_amplitude_v = {} V", cfg.min_amplitude_v);
             Engine_::Float(Box::new(Calibrator::new(cfg).map_err(|e| InputError(e.to_string()))?))
         }
         Engine::Fixed => {
             let cfg = load_pipeline_config(a.config.as_deref())?;
             let cal = FxCalibrator::new(cfg.clone()).map_err(|e| InputError(e.to_string()))?;
             let adc = cfg.adc();
+            min_amplitude = format!("min_amplitude_lsb = {}", cfg.min_amplitude_lsb);
             Engine_::Fixed(Box::new(cal), Box::new(cfg), adc)
         }
     };
@@ -132,6 +143,7 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         o.write_all(b"theta_deg,vout1ca,vout2ca,status\n").map_err(|e| write_err(o, e))?;
     }
     let mut progress = Progress::new(0, "run");
+    let mut cause = HoldCause::default();
     let (mut samples, mut last, mut saturated) = (0usize, 0u16, 0u64);
     let adc = engine.adc();
     while let Some(s) = rdr.next_sample()? {
@@ -144,6 +156,7 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
             sc.push(&s, &o).context("cannot write the scoring spool")?;
         }
         last = o.status;
+        cause.visit(o.status);
         samples += 1;
         progress.tick(samples as u64);
     }
@@ -173,6 +186,8 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     let s = Summary {
         samples,
         saturated_samples: saturated,
+        weak_samples: cause.weak_samples,
+        hold_cause: cause.cause(last),
         updates,
         offset_v: [f.offset1_v, f.offset2_v],
         t: [f.t, f.t1],
@@ -212,6 +227,9 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         )?;
     }
     writeln!(say, "final status  {} ({})", last, status::describe(last))?;
+    if let Some(c) = cause.describe(last, &min_amplitude) {
+        writeln!(say, "hold cause    {c}")?;
+    }
     match s.converged_at_sample {
         Some(c) => writeln!(say, "converged at  sample {c}")?,
         None => writeln!(say, "converged at  never")?,

@@ -18,6 +18,7 @@ mod hexwords;
 mod out_path;
 mod plots;
 mod progress;
+mod run_cause;
 mod run_cycles;
 mod run_score;
 mod search;

@@ -146,3 +146,40 @@ fn initial_factors_out_of_range_are_refused_naming_the_field() {
         );
     }
 }
+
+/// A sensor of one constant speed, bridge 2 at `a2_v` volts.
+fn constant_sensor(a2_v: f64, speed_hz: f64) -> String {
+    format!(
+        "sample_rate_hz = 1_000_000\nstart_deg = 10.0\nalpha_deg = 0.0\nnoise_rms_v = 20e-6\nseed = 1\n\
+         [bridge1]\noffset_v = 3.0e-3\namplitude_v = 70.0e-3\nharmonics = []\n\
+         [bridge2]\noffset_v = -2.0e-3\namplitude_v = {a2_v}\nharmonics = []\n\
+         [adc]\nbits = 16\nfull_scale_v = 0.1\n\
+         [[rotation]]\nkind = \"constant\"\nspeed_hz = {speed_hz}\nduration_s = 0.05\n"
+    )
+}
+
+#[test]
+fn a_weak_bridge_is_reported_as_the_cause_of_the_hold() {
+    let dir = tempfile::tempdir().unwrap();
+    // (bridge 2 amplitude, speed, the hold cause wanted): a 10:1 ratio
+    // turning full cycles is weak; a stand-still is no coverage; a sound
+    // sensor ends in no hold.
+    for (a2, speed, want) in
+        [(7.0e-3, 1000.0, Some("weak")), (52.5e-3, 0.0, Some("no_coverage")), (52.5e-3, 1000.0, None)]
+    {
+        let s = write(dir.path(), "s.toml", &constant_sensor(a2, speed));
+        let t = dir.path().join("t.csv");
+        let o = amrcomp(&["simulate", "--sensor", s.to_str().unwrap(), "--out", t.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        for engine in ["float", "fixed"] {
+            let o = amrcomp(&["run", "--input", t.to_str().unwrap(), "--engine", engine, "--json"]);
+            assert!(o.status.success(), "{}", stderr(&o));
+            let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+            assert_eq!(v["hold_cause"].as_str(), want, "{engine}, a2 {a2}, speed {speed}: {v}");
+            assert_eq!(v["weak_samples"].as_u64().unwrap() > 0, want == Some("weak"), "{v}");
+        }
+        let o = amrcomp(&["run", "--input", t.to_str().unwrap()]);
+        let text = String::from_utf8_lossy(&o.stdout);
+        assert_eq!(text.contains("hold cause    weak signal"), want == Some("weak"), "{text}");
+    }
+}
