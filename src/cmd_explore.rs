@@ -5,11 +5,11 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use crate::progress::Steps;
 use amrcomp_model::explore::{self, Accuracy, EvalTrace};
 use amrcomp_model::fxp::PipelineConfig;
 use anyhow::Context;
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -300,16 +300,16 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
             Err(e) => rejected.push((p, e)),
         }
     }
-    let bar1 = bar(valid.len(), "points");
+    let bar1 = Steps::new(valid.len(), "points");
     let accs: Vec<Result<Accuracy, String>> = valid
         .par_iter()
         .map(|(_, _, c)| {
             let r = explore::accuracy(c, &prepared).map_err(|e| e.to_string());
-            bar1.inc(1);
+            bar1.inc();
             r
         })
         .collect();
-    bar1.finish_and_clear();
+    bar1.finish();
     let synth_note = if a.no_synth { Some("skipped (--no-synth)".to_string()) } else { cost::unavailable() };
     let fmax_note = if a.fmax { cost::fmax_unavailable() } else { None };
     if synth_note.is_none() {
@@ -322,7 +322,7 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
     for (k, (_, _, c)) in keys.iter().zip(&valid) {
         unique.entry(k.as_str()).or_insert(c);
     }
-    let bar = bar(if synth_note.is_none() { unique.len() } else { 0 }, "synthesised");
+    let bar = Steps::new(if synth_note.is_none() { unique.len() } else { 0 }, "synthesised");
     let costs: BTreeMap<&str, PointCost> = unique
         .par_iter()
         .map(|(&k, &c)| {
@@ -352,11 +352,11 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
                 },
             }
             r.note = (!notes.is_empty()).then(|| notes.join("; "));
-            bar.inc(1);
+            bar.inc();
             (k, r)
         })
         .collect();
-    bar.finish_and_clear();
+    bar.finish();
     let mut rows = Vec::new();
     for (((i, p, c), acc), key) in valid.iter().zip(accs).zip(&keys) {
         let acc = acc.map_err(|e| anyhow::anyhow!("point {i}: {e}"))?;
@@ -388,16 +388,6 @@ struct PointCost {
     fmax_mhz: Option<f64>,
     sta_bound_mhz: Option<f64>,
     note: Option<String>,
-}
-
-/// A progress bar on standard error.
-pub(crate) fn bar(len: usize, what: &str) -> ProgressBar {
-    let b = ProgressBar::new(len as u64);
-    b.set_style(
-        ProgressStyle::with_template(&format!("{{elapsed}} [{{bar:40}}] {{pos}}/{{len}} {what}"))
-            .unwrap_or(ProgressStyle::default_bar()),
-    );
-    b
 }
 
 /// Loads a sweep file and checks every field name in it.

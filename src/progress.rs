@@ -5,6 +5,8 @@
 //! job shows that a long run is alive without filling up with bar frames.
 
 use std::io::IsTerminal;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
@@ -80,6 +82,62 @@ impl Progress {
     }
 
     /// Removes the bar (the plain lines need no end).
+    pub fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+/// The progress of a count of steps done from several threads (the
+/// exploration's points and syntheses): an indicatif bar on a terminal,
+/// otherwise a plain line at most every [`PLAIN_PERIOD`], as [`Progress`].
+pub struct Steps {
+    bar: Option<ProgressBar>,
+    what: &'static str,
+    len: u64,
+    done: AtomicU64,
+    start: Instant,
+    last: Mutex<Instant>,
+    period: Duration,
+}
+
+impl Steps {
+    /// Progress over `len` steps named `what` ("points").
+    pub fn new(len: usize, what: &'static str) -> Steps {
+        let len = len as u64;
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let b = ProgressBar::new(len);
+            let template = format!("{{elapsed}} [{{bar:40}}] {{pos}}/{{len}} {what}");
+            b.set_style(ProgressStyle::with_template(&template).unwrap_or(ProgressStyle::default_bar()));
+            b
+        });
+        let now = Instant::now();
+        Steps { bar, what, len, done: AtomicU64::new(0), start: now, last: Mutex::new(now), period: plain_period() }
+    }
+
+    /// One more step done (nothing to show for a count of none).
+    pub fn inc(&self) {
+        if self.len == 0 {
+            return;
+        }
+        let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Some(b) = &self.bar {
+            b.inc(1);
+            return;
+        }
+        let now = Instant::now();
+        let mut last = self.last.lock().unwrap_or_else(|e| e.into_inner());
+        if now.duration_since(*last) < self.period {
+            return;
+        }
+        *last = now;
+        let secs = now.duration_since(self.start).as_secs_f64();
+        let pct = 100.0 * done as f64 / self.len.max(1) as f64;
+        eprintln!("amrcomp: explore: {done} of {} {} ({pct:.0} %), {secs:.0} s", self.len, self.what);
+    }
+
+    /// Removes the bar.
     pub fn finish(&self) {
         if let Some(b) = &self.bar {
             b.finish_and_clear();

@@ -20,8 +20,14 @@ fn sweep_writes_every_output_and_lists_rejected_points() {
         "[base]\nclocks_per_sample = 1\n[vary]\nest_drop_bits = [2, 4]\nwindow_len = [128, 1024]\n[evaluation]\nsamples = 120000\nstress = false\n",
     );
     let out = dir.path().join("x");
-    let o = amrcomp(&["explore", "--sweep", &s, "--out", out.to_str().unwrap(), "--no-synth"]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // Off a terminal, plain progress lines (every step at a period of 0 s).
+    let o = amrcomp_env(
+        &["explore", "--sweep", &s, "--out", out.to_str().unwrap(), "--no-synth"],
+        ("AMRCOMP_PROGRESS_PERIOD_S", "0"),
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("amrcomp: explore: 1 of 2 points (50 %)") && err.contains("2 of 2 points (100 %)"), "{err}");
     for f in
         ["results.csv", "results.json", "pareto.csv", "pareto.svg", "pareto_asic.csv", "pareto_asic.svg", "report.md"]
     {
