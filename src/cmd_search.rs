@@ -160,15 +160,14 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
             .into_iter()
             .find(|t| t.name == COSIM_TRACE)
             .context("the co-simulation trace is in the stress set")?;
-        let sim = spec.spec.simulate().map_err(anyhow::Error::msg)?;
+        // Streamed from the sensor description: nothing held per sample.
+        let stream = spec.spec.stream().map_err(anyhow::Error::msg)?;
         let adc = found.config.adc();
-        let codes: Vec<(i64, i64)> =
-            sim.trace.vout1.iter().zip(&sim.trace.vout2).map(|(&x, &y)| (adc.code(x), adc.code(y))).collect();
+        let codes = stream.map(|s| Ok((adc.code(s.vout1), adc.code(s.vout2))));
         let vectors = a.out.join("vectors");
-        let (_, updates) =
-            crate::cmd_golden::write_vectors(codes.iter().copied().map(Ok), &found.config, &vectors, &[])?;
-        eprintln!("search: co-simulating {} samples of {COSIM_TRACE} under Verilator", codes.len());
-        let n = tb_run::check(&found.config, &vectors, codes.len(), updates + 1, &a.cache)
+        let (samples, updates) = crate::cmd_golden::write_vectors(codes, &found.config, &vectors, &[])?;
+        eprintln!("search: co-simulating {samples} samples of {COSIM_TRACE} under Verilator");
+        let n = tb_run::check(&found.config, &vectors, samples, updates + 1, &a.cache)
             .with_context(|| format!("co-simulation of the result ({}/config.toml)", a.out.display()))?;
         Ok((n, COSIM_TRACE.to_string()))
     };

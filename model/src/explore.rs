@@ -6,13 +6,21 @@
 //! the model reports), and each trace's settle cycle (the first electrical
 //! cycle from which every cycle's max error stays within 1.25× the
 //! oracle's + 0.0005°, [`crate::settle`]) is reported beside them.
+//!
+//! The traces are not held: each configuration streams each trace from its
+//! sensor description ([`SensorSpec::stream`], the same samples bit for bit
+//! as [`SensorSpec::simulate`]) through the model and scores it in constant
+//! memory ([`crate::settle::SettleTracker`]; the second half starts at a
+//! sample known from the description's length), so a sweep's memory does
+//! not grow with `evaluation.samples`. The price is one simulation per
+//! configuration and trace instead of one per trace.
 
 use serde::Serialize;
 
 use crate::error::ModelError;
 use crate::eval;
 use crate::fxp::PipelineConfig;
-use crate::metrics::wrap_err_deg;
+use crate::metrics::{theta_deg, wrap_err_deg};
 use crate::sensor::SensorSpec;
 
 /// One trace of the evaluation set.
@@ -124,37 +132,38 @@ pub struct Accuracy {
     pub unsettled: usize,
 }
 
-/// Simulated traces of a set, ready to be scored many times.
+/// The sensor descriptions of a set, checked, ready to be streamed and
+/// scored many times.
 pub struct Prepared {
-    traces: Vec<crate::sensor::Simulated>,
-    oracle: Vec<Vec<f64>>,
+    specs: Vec<SensorSpec>,
 }
 
 impl Prepared {
-    /// The simulated traces, in the order of the set.
-    pub fn traces(&self) -> &[crate::sensor::Simulated] {
-        &self.traces
+    /// The sensor descriptions, in the order of the set.
+    pub fn specs(&self) -> &[SensorSpec] {
+        &self.specs
     }
 
     /// The number of traces.
     pub fn len(&self) -> usize {
-        self.traces.len()
+        self.specs.len()
     }
 
     /// Whether the set is empty.
     pub fn is_empty(&self) -> bool {
-        self.traces.is_empty()
+        self.specs.is_empty()
     }
 }
 
-/// Simulates every trace once.
+/// Checks every trace's sensor description.
 ///
 /// # Errors
 /// The first invalid sensor description.
 pub fn prepare(set: &[EvalTrace]) -> Result<Prepared, ModelError> {
-    let traces: Vec<crate::sensor::Simulated> = set.iter().map(|t| t.spec.simulate()).collect::<Result<_, _>>()?;
-    let oracle = traces.iter().map(|s| eval::oracle_theta(&s.trace, &s.truth)).collect();
-    Ok(Prepared { traces, oracle })
+    for t in set {
+        t.spec.validate()?;
+    }
+    Ok(Prepared { specs: set.iter().map(|t| t.spec.clone()).collect() })
 }
 
 /// One trace's share of an [`Accuracy`]: traces can be scored in any order
@@ -211,35 +220,43 @@ impl Partial {
 /// # Panics
 /// `i` out of range.
 pub fn trace_accuracy(cfg: &PipelineConfig, p: &Prepared, i: usize) -> Result<Partial, ModelError> {
-    let (sim, oracle) = (&p.traces[i], &p.oracle[i]);
-    let lsb = cfg.lsb_v();
+    let spec = &p.specs[i];
+    let stream = spec.stream()?;
+    let from = stream.len() / 2;
+    let (lsb, adc) = (cfg.lsb_v(), cfg.adc());
+    let mut cal = crate::fxp::FxCalibrator::new(cfg.clone())?;
+    let mut settle = crate::settle::SettleTracker::default();
     let mut a = Partial::default();
-    let run = eval::run_fixed(&sim.trace, cfg)?;
-    let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
-    let th: Vec<f64> = run.run.outputs.iter().map(|o| o.theta_deg).collect();
-    match crate::settle::cycle_errors(truth, &th, oracle).settled() {
-        Some(c) => a.settle_cycles = c,
+    let mut last = None;
+    for (k, s) in stream.enumerate() {
+        let o = cal.step(adc.code(s.vout1), adc.code(s.vout2));
+        let th = eval::fx_output_volts(cfg, &o).theta_deg;
+        // The oracle: the true offsets and amplitudes of the instant
+        // (eval::oracle_theta, sample by sample).
+        let r = theta_deg((s.vout1 - s.offset1_v) / s.amplitude1_v, (s.vout2 - s.offset2_v) / s.amplitude2_v);
+        settle.push(s.theta_deg, th, r);
+        if k >= from {
+            let e = wrap_err_deg(th, s.theta_deg);
+            a.max_deg = a.max_deg.max(e.abs());
+            a.sq += e * e;
+            let x = wrap_err_deg(th, r);
+            a.excess_max = a.excess_max.max(x.abs());
+            a.excess_sq += x * x;
+            a.n += 1;
+        }
+        last = Some(s);
+    }
+    match settle.settled() {
+        Some((c, _)) => a.settle_cycles = c,
         None => a.unsettled = 1,
     }
-    let from = sim.trace.len() / 2;
-    for ((o, &t), &r) in run.run.outputs.iter().zip(truth).zip(oracle).skip(from) {
-        let e = wrap_err_deg(o.theta_deg, t);
-        a.max_deg = a.max_deg.max(e.abs());
-        a.sq += e * e;
-        let x = wrap_err_deg(o.theta_deg, r);
-        a.excess_max = a.excess_max.max(x.abs());
-        a.excess_sq += x * x;
-        a.n += 1;
-    }
-    let last = sim.trace.len().saturating_sub(1);
-    let f = run.run.factors;
-    let tr = &sim.truth;
-    if !tr.offset1_v.is_empty() {
-        let d1 = (f.offset1_v - tr.offset1_v[last]).abs() / lsb;
-        let d2 = (f.offset2_v - tr.offset2_v[last]).abs() / lsb;
+    if let Some(t) = last {
+        let f = cal.factors().to_volts(cfg);
+        let d1 = (f.offset1_v - t.offset1_v).abs() / lsb;
+        let d2 = (f.offset2_v - t.offset2_v).abs() / lsb;
         let (a1, a2) = f.amplitudes_v();
         a.offset_err_lsb = d1.max(d2);
-        a.gain_err = ((a1 / a2) / (tr.amplitude1_v[last] / tr.amplitude2_v[last]) - 1.0).abs();
+        a.gain_err = ((a1 / a2) / (t.amplitude1_v / t.amplitude2_v) - 1.0).abs();
     }
     Ok(a)
 }

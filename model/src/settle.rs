@@ -110,6 +110,67 @@ impl CycleErrors {
     }
 }
 
+/// [`cycle_errors`] and [`CycleErrors::settled`] one sample at a time, in
+/// constant memory: the cycles are counted as [`cycle_starts`] counts them,
+/// and the settled cycle (the first of the trailing run of cycles within the
+/// default bound) is kept as a candidate that a failing cycle drops and a
+/// passing one with none sets.
+#[derive(Clone, Debug, Default)]
+pub struct SettleTracker {
+    n: usize,
+    travel: f64,
+    prev: f64,
+    /// Cycles opened so far, and the first sample of the open one.
+    cycles: usize,
+    start: usize,
+    max_deg: f64,
+    oracle_max_deg: f64,
+    /// The settled cycle so far and its first sample.
+    candidate: Option<(usize, usize)>,
+}
+
+impl SettleTracker {
+    /// One sample: the true θ, the run's θ and the oracle's θ (degrees).
+    #[inline]
+    pub fn push(&mut self, truth: f64, theta: f64, oracle: f64) {
+        if self.n == 0 {
+            self.cycles = 1;
+        } else {
+            self.travel += (2.0 * wrap_err_deg(truth, self.prev)).abs();
+            if self.travel >= 360.0 * self.cycles as f64 {
+                self.close();
+                self.cycles += 1;
+                self.start = self.n;
+            }
+        }
+        self.prev = truth;
+        self.max_deg = self.max_deg.max(wrap_err_deg(theta, truth).abs());
+        self.oracle_max_deg = self.oracle_max_deg.max(wrap_err_deg(oracle, truth).abs());
+        self.n += 1;
+    }
+
+    /// Scores the open cycle (index `cycles - 1`) and starts the next.
+    fn close(&mut self) {
+        if self.max_deg <= SETTLE_RATIO * self.oracle_max_deg + SETTLE_MARGIN_DEG {
+            self.candidate = self.candidate.or(Some((self.cycles - 1, self.start)));
+        } else {
+            self.candidate = None;
+        }
+        self.max_deg = 0.0;
+        self.oracle_max_deg = 0.0;
+    }
+
+    /// The settled cycle and its first sample, as [`CycleErrors::settled`]
+    /// and [`CycleErrors::settled_at_sample`] give them.
+    pub fn settled(mut self) -> Option<(usize, usize)> {
+        if self.n == 0 {
+            return None;
+        }
+        self.close();
+        self.candidate
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -139,5 +200,46 @@ mod tests {
         // The margin: 1.25 × 0.001 + 0.0005 = 0.00175 passes, 0.0018 fails.
         let edge = CycleErrors { max_deg: vec![0.00175, 0.0018, 0.00175, 0.00175], ..c };
         assert_eq!(edge.settled(), Some(2));
+    }
+
+    #[test]
+    fn the_tracker_settles_where_the_whole_trace_does() {
+        // Uneven cycles (a reversal, a stand-still) and errors that cross
+        // the bound now and then, over several lengths.
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        // Failures at `fail_rate` in the first `until` share of the trace.
+        for len in [0usize, 1, 2, 50, 400, 3000, 7001] {
+            for (fail_rate, until) in [(0.0, 1.0), (0.02, 1.0), (0.3, 1.0), (0.3, 0.3), (0.3, 0.71), (1.0, 0.5)] {
+                let (mut truth, mut theta, mut oracle) = (Vec::new(), Vec::new(), Vec::new());
+                let mut t = 10.0f64;
+                for i in 0..len {
+                    // Steps of exact binary fractions, so the travel lands on 360° · k.
+                    let step = if i % 700 < 100 {
+                        -4.5
+                    } else if i % 700 < 130 {
+                        0.0
+                    } else {
+                        9.0
+                    };
+                    t = (t + step).rem_euclid(180.0);
+                    let o = 0.01 * rnd();
+                    let e = if rnd() < fail_rate && (i as f64) < until * len as f64 { 0.05 } else { o };
+                    truth.push(t);
+                    oracle.push(t + o);
+                    theta.push(t - e);
+                }
+                let c = cycle_errors(&truth, &theta, &oracle);
+                let want = c.settled().zip(c.settled_at_sample());
+                let mut tr = SettleTracker::default();
+                for i in 0..len {
+                    tr.push(truth[i], theta[i], oracle[i]);
+                }
+                assert_eq!(tr.settled(), want, "{len} samples, fail rate {fail_rate} until {until}");
+            }
+        }
     }
 }
