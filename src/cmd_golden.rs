@@ -98,8 +98,8 @@ pub fn golden(a: &GoldenArgs) -> anyhow::Result<()> {
     }
     let cfg = load_pipeline_config(a.config.as_deref())?;
     let inputs: Vec<&Path> = std::iter::once(input.as_path()).chain(a.config.as_deref()).collect();
-    let mut rdr = TraceReader::open(input)?;
     let adc = cfg.adc();
+    let mut rdr = TraceReader::open(input, &adc)?;
     let codes = std::iter::from_fn(move || match rdr.next_sample() {
         Ok(Some(s)) => Some(Ok((adc.code(s.vout1), adc.code(s.vout2)))),
         Ok(None) => None,

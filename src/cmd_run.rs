@@ -12,8 +12,11 @@ use serde::Serialize;
 use crate::out_path::Output;
 use crate::progress::Progress;
 use crate::run_score::Scorer;
-use crate::trace_io::TraceReader;
+use crate::trace_io::{self, TraceReader};
 use crate::{load_pipeline_config, toml_file, InputError};
+use amrcomp::fmt_f64::{push_f64, push_u64};
+use amrcomp::trace_blocks::Blocks;
+use amrcomp::trace_npy;
 
 /// Which implementation computes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -26,7 +29,7 @@ pub enum Engine {
 
 #[derive(Args)]
 pub struct RunArgs {
-    /// Trace CSV: vout1,vout2 in volts, optional theta_deg; `-` for standard input.
+    /// Trace: CSV (vout1,vout2 in volts, optional theta_deg), or NumPy `.npy` (by the extension; docs/io.md); `-` for standard input (CSV).
     #[arg(long)]
     input: PathBuf,
     #[arg(long, value_enum, default_value = "float")]
@@ -38,7 +41,7 @@ pub struct RunArgs {
     /// Print the summary as JSON.
     #[arg(long)]
     json: bool,
-    /// Per-sample CSV: theta_deg,vout1ca,vout2ca,status; `-` for standard output.
+    /// Per-sample output: CSV theta_deg,vout1ca,vout2ca,status, or for a `.npy` path float64 of shape (N, 4), the same columns; `-` for standard output (CSV).
     #[arg(long)]
     out: Option<PathBuf>,
 }
@@ -93,6 +96,13 @@ impl Engine_ {
     }
 }
 
+/// A `.npy` output that cannot be rewound, from an input of unknown length.
+fn npy_needs_count(out: &str) -> InputError {
+    InputError(format!(
+        "{out}: a .npy output that is not a regular file needs the sample count in advance, which a CSV input does not give: write to a regular file, or read a .npy trace"
+    ))
+}
+
 /// Runs the command: one pass over the trace, one sample at a time
 /// (docs/io.md), the scores from [`Scorer`].
 ///
@@ -120,32 +130,69 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         }
     };
     let inputs: Vec<&Path> = std::iter::once(a.input.as_path()).chain(a.config.as_deref()).collect();
+    let npy_out = a.out.as_deref().is_some_and(trace_io::is_npy);
+    if let Some(o) = a.out.as_deref().filter(|_| npy_out && !trace_io::is_npy(&a.input)) {
+        // Refused before opening: opening a FIFO waits for its reader.
+        if std::fs::metadata(o).is_ok_and(|m| !m.is_file()) {
+            return Err(npy_needs_count(&o.display().to_string()).into());
+        }
+    }
     let mut out = a.out.as_deref().map(|p| Output::create(p, &inputs)).transpose()?;
-    let mut rdr = TraceReader::open(&a.input)?;
+    let adc = engine.adc();
+    let rdr = TraceReader::open(&a.input, &adc)?;
     let mut scorer = if rdr.has_theta() {
         Some(Scorer::new(rdr.has_truth()).context("cannot create the scoring spool")?)
     } else {
         None
     };
     let write_err = |o: &Output, e: std::io::Error| anyhow::anyhow!("{}: cannot write: {e}", o.shown());
+    let known_len = rdr.len_hint();
     if let Some(o) = out.as_mut() {
-        o.write_all(b"theta_deg,vout1ca,vout2ca,status\n").map_err(|e| write_err(o, e))?;
+        if npy_out {
+            if known_len.is_none() && !o.can_rewrite_start() {
+                return Err(npy_needs_count(o.shown()).into());
+            }
+            o.write_all(&trace_npy::header(known_len.unwrap_or(0), 4)).map_err(|e| write_err(o, e))?;
+        } else {
+            o.write_all(b"theta_deg,vout1ca,vout2ca,status\n").map_err(|e| write_err(o, e))?;
+        }
     }
-    let mut progress = Progress::new(0, "run");
+    let mut progress = Progress::new(known_len.unwrap_or(0), "run");
     let (mut samples, mut last, mut saturated) = (0usize, 0u16, 0u64);
-    let adc = engine.adc();
-    while let Some(s) = rdr.next_sample()? {
-        saturated += u64::from(adc.is_saturated(s.vout1) || adc.is_saturated(s.vout2));
-        let o = engine.step(s.vout1, s.vout2);
+    // Parsing runs on a thread of its own, a block ahead (trace_blocks.rs).
+    let mut blocks = Blocks::spawn(rdr).context("cannot start the reading thread")?;
+    let mut buf = Vec::with_capacity(trace_io::BLOCK * 80);
+    while let Some(block) = blocks.next_block()? {
+        buf.clear();
+        for s in &block {
+            saturated += u64::from(adc.is_saturated(s.vout1) || adc.is_saturated(s.vout2));
+            let o = engine.step(s.vout1, s.vout2);
+            if out.is_some() {
+                if npy_out {
+                    trace_npy::push_row(&mut buf, &[o.theta_deg, o.vout1ca, o.vout2ca, f64::from(o.status)]);
+                } else {
+                    for v in [o.theta_deg, o.vout1ca, o.vout2ca] {
+                        push_f64(&mut buf, v);
+                        buf.push(b',');
+                    }
+                    push_u64(&mut buf, u64::from(o.status));
+                    buf.push(b'\n');
+                }
+            }
+            if let Some(sc) = scorer.as_mut() {
+                sc.push(s, &o).context("cannot write the scoring spool")?;
+            }
+            last = o.status;
+        }
+        samples += block.len();
         if let Some(w) = out.as_mut() {
-            writeln!(w, "{},{},{},{}", o.theta_deg, o.vout1ca, o.vout2ca, o.status).map_err(|e| write_err(w, e))?;
+            w.write_all(&buf).map_err(|e| write_err(w, e))?;
         }
-        if let Some(sc) = scorer.as_mut() {
-            sc.push(&s, &o).context("cannot write the scoring spool")?;
-        }
-        last = o.status;
-        samples += 1;
         progress.tick(samples as u64);
+        blocks.recycle(block);
+    }
+    if let (Some(o), true, None) = (out.as_mut(), npy_out, known_len) {
+        o.rewrite_start(&trace_npy::header(samples as u64, 4)).map_err(|e| write_err(o, e))?;
     }
     progress.finish();
     let (f, updates, converged_at, raw_factors) = match &engine {

@@ -10,6 +10,8 @@ use std::io::Write;
 
 use crate::out_path::Output;
 use crate::progress::Progress;
+use amrcomp::trace_npy;
+
 use crate::{toml_file, trace_io, InputError};
 
 /// Sensor description: a TOML file (see `examples/sensor.toml`), a paper
@@ -22,7 +24,8 @@ pub struct SimulateArgs {
     /// Start from the paper's case N (1..=5) of Tables II/III instead of a file.
     #[arg(long, conflicts_with = "sensor")]
     paper_case: Option<u32>,
-    /// Output CSV: vout1,vout2,theta_deg and the true parameters of each sample; `-` for standard output.
+    /// Output trace: CSV vout1,vout2,theta_deg and the true parameters of each sample, or for a `.npy` path
+    /// float64 of shape (N, 7), the same columns; `-` for standard output (CSV).
     #[arg(long)]
     out: PathBuf,
     #[arg(long)]
@@ -121,7 +124,13 @@ pub fn simulate(a: &SimulateArgs) -> anyhow::Result<()> {
     let n = stream.len();
     let mut progress = Progress::new(n as u64, "simulate");
     let res = (|| -> anyhow::Result<()> {
-        out.write_all(trace_io::header(true, true).as_bytes())?;
+        let npy = trace_io::is_npy(&a.out);
+        if npy {
+            out.write_all(&trace_npy::header(n as u64, 7))?;
+        } else {
+            out.write_all(trace_io::header(true, true).as_bytes())?;
+        }
+        let mut buf = Vec::with_capacity(trace_io::BLOCK * 160);
         for (i, x) in stream.enumerate() {
             let vals = [x.vout1, x.vout2, x.theta_deg, x.offset1_v, x.offset2_v, x.amplitude1_v, x.amplitude2_v];
             if let Some(k) = vals.iter().position(|v| !v.is_finite()) {
@@ -135,15 +144,24 @@ pub fn simulate(a: &SimulateArgs) -> anyhow::Result<()> {
                 ))
                 .into());
             }
-            let sample = trace_io::Sample {
-                vout1: x.vout1,
-                vout2: x.vout2,
-                theta_deg: Some(x.theta_deg),
-                truth: Some([x.offset1_v, x.offset2_v, x.amplitude1_v, x.amplitude2_v]),
-            };
-            trace_io::write_sample(&mut out, &sample)?;
-            progress.tick(i as u64 + 1);
+            if npy {
+                trace_npy::push_row(&mut buf, &vals);
+            } else {
+                let sample = trace_io::Sample {
+                    vout1: x.vout1,
+                    vout2: x.vout2,
+                    theta_deg: Some(x.theta_deg),
+                    truth: Some([x.offset1_v, x.offset2_v, x.amplitude1_v, x.amplitude2_v]),
+                };
+                trace_io::push_sample(&mut buf, &sample);
+            }
+            if (i + 1) % trace_io::BLOCK == 0 {
+                out.write_all(&buf)?;
+                buf.clear();
+                progress.tick(i as u64 + 1);
+            }
         }
+        out.write_all(&buf)?;
         Ok(())
     })();
     res.map_err(|e| match e.downcast::<std::io::Error>() {

@@ -22,24 +22,13 @@ mod run_score;
 mod search;
 mod tb_run;
 mod toml_file;
-mod trace_io;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-/// An error in what the user gave us: exit code 2.
-#[derive(Debug)]
-pub struct InputError(pub String);
-
-impl std::fmt::Display for InputError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for InputError {}
+pub use amrcomp::{trace_io, InputError};
 
 #[derive(Parser)]
 #[command(name = "amrcomp", version, about = "Online digital compensation of AMR angle sensors")]

@@ -162,6 +162,29 @@ impl Output {
         &self.shown
     }
 
+    /// Whether the output is a regular file (written through a temporary),
+    /// whose first bytes [`Output::rewrite_start`] can rewrite; not so for
+    /// standard output, a FIFO or a device.
+    pub fn can_rewrite_start(&self) -> bool {
+        matches!(self.sink, Some(Sink::Replace { .. }))
+    }
+
+    /// Overwrites the first `bytes.len()` bytes written so far (a header
+    /// whose counts are known only at the end), before the commit.
+    ///
+    /// # Errors
+    /// I/O errors; `Unsupported` when [`Output::can_rewrite_start`] is false.
+    pub fn rewrite_start(&mut self, bytes: &[u8]) -> io::Result<()> {
+        use std::os::unix::fs::FileExt;
+        match self.sink.as_mut().expect("not committed") {
+            Sink::Replace { w, .. } => {
+                w.flush()?;
+                w.get_ref().write_all_at(bytes, 0)
+            }
+            _ => Err(io::Error::new(io::ErrorKind::Unsupported, "not a regular file: its start cannot be rewritten")),
+        }
+    }
+
     /// Flushes and, for a regular file, syncs the temporary and puts it in
     /// place of the target (mode and owner of the old file kept).
     ///

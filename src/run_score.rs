@@ -10,8 +10,11 @@
 //! half) are computed by a second pass over a spool: an unlinked temporary
 //! file (in `$TMPDIR`, gone when the process ends, however it ends) that
 //! holds, per sample, the true θ, the compensated θ, the offset-compensated
-//! θ and the oracle's θ (32 bytes a sample). Each range's rms is summed in
-//! sample order, as the in-memory scoring does.
+//! holds, per sample, the signed error of the compensated θ and the
+//! absolute errors of the offset-compensated θ and of the oracle's θ, each
+//! against the true θ (24 bytes a sample), as the in-memory scoring
+//! computes them. Each range's rms is summed in sample order, as the
+//! in-memory scoring does.
 
 use std::fs::File;
 use std::io::{self, BufReader, BufWriter, Read, Seek, Write};
@@ -25,6 +28,9 @@ use crate::trace_io::Sample;
 
 /// Spool buffer, bytes.
 const BUF_BYTES: usize = 1 << 16;
+
+/// Bytes a sample in the spool: three f64.
+const SPOOL_BYTES: usize = 24;
 
 /// Streams the scoring of one run; see the module doc.
 pub struct Scorer {
@@ -51,17 +57,18 @@ impl RangeAcc {
         from.filter(|&f| f < n).map(|from| RangeAcc { from, comp: 0.0, sq: 0.0, oc: 0.0, oracle: 0.0 })
     }
 
+    /// Sample `i`'s errors: compensated (signed), offset-compensated and
+    /// oracle (absolute).
     #[inline]
-    fn push(&mut self, i: usize, rec: &[f64; 4]) {
+    fn push(&mut self, i: usize, rec: &[f64; 3]) {
         if i < self.from {
             return;
         }
-        let [truth, th, oc, oracle] = *rec;
-        let e = wrap_err_deg(th, truth);
+        let [e, oc, oracle] = *rec;
         self.comp = self.comp.max(e.abs());
         self.sq += e.powi(2);
-        self.oc = self.oc.max(wrap_err_deg(oc, truth).abs());
-        self.oracle = self.oracle.max(wrap_err_deg(oracle, truth).abs());
+        self.oc = self.oc.max(oc);
+        self.oracle = self.oracle.max(oracle);
     }
 
     fn result(&self, n: usize, has_oracle: bool) -> RangeErrors {
@@ -120,11 +127,15 @@ impl Scorer {
         self.prev_theta = truth;
         let c = &mut self.cycles;
         let k = c.start.len() - 1;
-        c.max_deg[k] = c.max_deg[k].max(wrap_err_deg(o.theta_deg, truth).abs());
-        c.oracle_max_deg[k] = c.oracle_max_deg[k].max(wrap_err_deg(oracle, truth).abs());
-        for v in [truth, o.theta_deg, oc, oracle] {
-            self.spool.write_all(&v.to_le_bytes())?;
+        let e = wrap_err_deg(o.theta_deg, truth);
+        let e_oracle = wrap_err_deg(oracle, truth).abs();
+        c.max_deg[k] = c.max_deg[k].max(e.abs());
+        c.oracle_max_deg[k] = c.oracle_max_deg[k].max(e_oracle);
+        let mut rec = [0u8; SPOOL_BYTES];
+        for (k, v) in [e, wrap_err_deg(oc, truth).abs(), e_oracle].into_iter().enumerate() {
+            rec[8 * k..8 * k + 8].copy_from_slice(&v.to_le_bytes());
         }
+        self.spool.write_all(&rec)?;
         self.n += 1;
         Ok(())
     }
@@ -167,13 +178,13 @@ impl Scorer {
         ];
         let first = ranges.iter().flatten().map(|r| r.from).min().unwrap_or(n);
         let mut f = self.spool.into_inner().map_err(|e| e.into_error())?;
-        f.seek(io::SeekFrom::Start(first as u64 * 32))?;
+        f.seek(io::SeekFrom::Start((first * SPOOL_BYTES) as u64))?;
         let mut r = BufReader::with_capacity(BUF_BYTES, f);
-        let mut b = [0u8; 32];
+        let mut b = [0u8; SPOOL_BYTES];
         for i in first..n {
             r.read_exact(&mut b)?;
             let v = |k: usize| f64::from_le_bytes(b[8 * k..8 * k + 8].try_into().expect("8 bytes"));
-            let rec = [v(0), v(1), v(2), v(3)];
+            let rec = [v(0), v(1), v(2)];
             for acc in ranges.iter_mut().flatten() {
                 acc.push(i, &rec);
             }

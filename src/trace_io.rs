@@ -1,17 +1,23 @@
-//! Trace CSV files: header, columns `vout1,vout2` in volts, optional
-//! `theta_deg` (true magnetic angle, degrees, period 180°); other columns
-//! are ignored, except that `amrcomp simulate` also writes the true
+//! Trace files, chosen by the extension: `.npy` is a NumPy array
+//! ([`crate::trace_npy`]), anything else (and `-`, standard input) a CSV
+//! with a header ([`crate::trace_csv`]): columns `vout1,vout2` in volts,
+//! optional `theta_deg` (true magnetic angle, degrees, period 180°); other
+//! columns are ignored, except that `amrcomp simulate` also writes the true
 //! parameters of each sample (`true_offset1_v,true_offset2_v,
 //! true_amplitude1_v,true_amplitude2_v`), which `amrcomp run` uses, when
 //! all four are present, to score the oracle beside the calibrator.
 //!
-//! [`TraceReader`] reads one sample at a time (constant memory); `-` is
-//! standard input.
+//! [`TraceReader`] reads a block of samples at a time (constant memory).
 
 use std::fs::File;
-use std::io::{self, BufReader, Read, Write};
+use std::io::{self, BufReader, Read};
 use std::path::Path;
 
+use amrcomp_model::Adc;
+
+use crate::fmt_f64::push_f64;
+use crate::trace_csv::CsvReader;
+use crate::trace_npy::NpyReader;
 use crate::InputError;
 
 /// Columns of the true parameters: offsets, then amplitudes, bridge 1 first.
@@ -19,6 +25,9 @@ pub const TRUTH_COLUMNS: [&str; 4] = ["true_offset1_v", "true_offset2_v", "true_
 
 /// Read buffer, bytes.
 const BUF_BYTES: usize = 1 << 16;
+
+/// Samples per block.
+pub const BLOCK: usize = 4096;
 
 /// One sample of a trace file.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -31,24 +40,23 @@ pub struct Sample {
     pub truth: Option<[f64; 4]>,
 }
 
-/// A trace file read one sample at a time.
+enum Source {
+    Csv(CsvReader),
+    Npy(NpyReader),
+}
+
+/// A trace file read a block (or a sample) at a time.
 pub struct TraceReader {
-    rdr: csv::Reader<Box<dyn Read>>,
-    shown: String,
-    width: usize,
-    c1: usize,
-    c2: usize,
-    ct: Option<usize>,
-    ctruth: Option<[usize; 4]>,
-    rec: csv::StringRecord,
-    samples: u64,
+    src: Source,
+    buf: Vec<Sample>,
+    pos: usize,
 }
 
 /// Opens `path` for reading, `-` meaning standard input.
 ///
 /// # Errors
 /// [`InputError`] naming the path.
-pub fn open_input(path: &Path) -> Result<Box<dyn Read>, InputError> {
+pub fn open_input(path: &Path) -> Result<Box<dyn Read + Send>, InputError> {
     if path.as_os_str() == "-" {
         return Ok(Box::new(BufReader::with_capacity(BUF_BYTES, io::stdin())));
     }
@@ -56,131 +64,94 @@ pub fn open_input(path: &Path) -> Result<Box<dyn Read>, InputError> {
     Ok(Box::new(BufReader::with_capacity(BUF_BYTES, f)))
 }
 
+/// Whether `path` names a NumPy `.npy` file (by its extension, any case).
+pub fn is_npy(path: &Path) -> bool {
+    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("npy"))
+}
+
 impl TraceReader {
-    /// Opens a trace and checks its header: `vout1` and `vout2` present, no
-    /// column name twice.
+    /// Opens a trace and checks its header (see [`crate::trace_csv`] and
+    /// [`crate::trace_npy`]); `adc` turns a `.npy` file's int16 codes into
+    /// volts.
     ///
     /// # Errors
-    /// [`InputError`] naming the file and line.
-    pub fn open(path: &Path) -> Result<TraceReader, InputError> {
+    /// [`InputError`] naming the file and what is wrong.
+    pub fn open(path: &Path, adc: &Adc) -> Result<TraceReader, InputError> {
         let shown = if path.as_os_str() == "-" { "<stdin>".to_string() } else { path.display().to_string() };
-        let mut rdr = csv::ReaderBuilder::new()
-            .has_headers(true)
-            .flexible(true)
-            .trim(csv::Trim::All)
-            .buffer_capacity(BUF_BYTES)
-            .from_reader(open_input(path)?);
-        let headers = rdr.headers().map_err(|e| InputError(format!("{shown}: line 1: {e}")))?.clone();
-        if headers.is_empty() || headers.iter().all(str::is_empty) {
-            return Err(InputError(format!("{shown}: empty file: expected a header with columns vout1,vout2")));
-        }
-        let joined = || headers.iter().collect::<Vec<_>>().join(",");
-        for (i, h) in headers.iter().enumerate() {
-            if !h.is_empty() && headers.iter().take(i).any(|g| g == h) {
-                return Err(InputError(format!(
-                    "{shown}: line 1: column `{h}` appears more than once (header is `{}`)",
-                    joined()
-                )));
-            }
-        }
-        let col = |name: &str| headers.iter().position(|h| h == name);
-        let need = |name: &str| {
-            col(name).ok_or_else(|| {
-                InputError(format!("{shown}: line 1: missing column `{name}` (header is `{}`)", joined()))
-            })
+        let input = open_input(path)?;
+        let src = if is_npy(path) {
+            Source::Npy(NpyReader::open(input, shown, adc)?)
+        } else {
+            Source::Csv(CsvReader::open(input, shown)?)
         };
-        let (c1, c2) = (need("vout1")?, need("vout2")?);
-        let ct = col("theta_deg");
-        let ctruth = match TRUTH_COLUMNS.map(col) {
-            [Some(a), Some(b), Some(c), Some(d)] => Some([a, b, c, d]),
-            _ => None,
-        };
-        Ok(TraceReader {
-            rdr,
-            shown,
-            width: headers.len(),
-            c1,
-            c2,
-            ct,
-            ctruth,
-            rec: csv::StringRecord::new(),
-            samples: 0,
-        })
+        Ok(TraceReader { src, buf: Vec::with_capacity(BLOCK), pos: 0 })
     }
 
     /// Whether the samples carry the true angle.
     pub fn has_theta(&self) -> bool {
-        self.ct.is_some()
+        match &self.src {
+            Source::Csv(r) => r.has_theta(),
+            Source::Npy(r) => r.has_theta(),
+        }
     }
 
     /// Whether the samples carry the true offsets and amplitudes.
     pub fn has_truth(&self) -> bool {
-        self.ctruth.is_some()
+        match &self.src {
+            Source::Csv(r) => r.has_truth(),
+            Source::Npy(r) => r.has_truth(),
+        }
     }
 
-    /// The next sample; `None` at the end of the file. Blank lines are
-    /// skipped.
+    /// The number of samples, when the file says it in advance (`.npy`).
+    pub fn len_hint(&self) -> Option<u64> {
+        match &self.src {
+            Source::Csv(_) => None,
+            Source::Npy(r) => Some(r.len()),
+        }
+    }
+
+    /// Replaces the content of `out` by the next samples (at most
+    /// [`BLOCK`]); empty at the end of the file.
     ///
     /// # Errors
-    /// [`InputError`] naming the file and line of a malformed row, a row
-    /// with more fields than the header, a field that is not a finite
-    /// number, or a file with no sample at all.
+    /// [`InputError`] naming the file and the line or sample at fault, or
+    /// a file with no sample at all.
+    pub fn read_block(&mut self, out: &mut Vec<Sample>) -> Result<(), InputError> {
+        out.clear();
+        // Samples taken into the one-at-a-time buffer come first.
+        if self.pos < self.buf.len() {
+            out.extend_from_slice(&self.buf[self.pos..]);
+            self.pos = self.buf.len();
+            return Ok(());
+        }
+        match &mut self.src {
+            Source::Csv(r) => r.read_block(out, BLOCK),
+            Source::Npy(r) => r.read_block(out, BLOCK),
+        }
+    }
+
+    /// The next sample; `None` at the end of the file.
+    ///
+    /// # Errors
+    /// As [`TraceReader::read_block`].
     pub fn next_sample(&mut self) -> Result<Option<Sample>, InputError> {
-        let shown = &self.shown;
-        loop {
-            match self.rdr.read_record(&mut self.rec) {
-                Ok(false) => {
-                    if self.samples == 0 {
-                        return Err(InputError(format!("{shown}: no samples after the header")));
-                    }
-                    return Ok(None);
-                }
-                Ok(true) => {}
-                Err(e) => {
-                    let line = e.position().map_or(0, |p| p.line());
-                    return Err(InputError(format!("{shown}: line {line}: {e}")));
-                }
-            }
-            if !self.rec.iter().all(str::is_empty) {
-                break;
+        if self.pos == self.buf.len() {
+            let mut b = std::mem::take(&mut self.buf);
+            b.clear();
+            self.pos = 0;
+            let r = match &mut self.src {
+                Source::Csv(r) => r.read_block(&mut b, BLOCK),
+                Source::Npy(r) => r.read_block(&mut b, BLOCK),
+            };
+            self.buf = b;
+            r?;
+            if self.buf.is_empty() {
+                return Ok(None);
             }
         }
-        let rec = &self.rec;
-        let line = rec.position().map_or(0, |p| p.line());
-        if rec.len() > self.width {
-            return Err(InputError(format!(
-                "{shown}: line {line}: {} fields, the header has {}",
-                rec.len(),
-                self.width
-            )));
-        }
-        let field = |c: usize, name: &str| -> Result<f64, InputError> {
-            let s = rec.get(c).ok_or_else(|| InputError(format!("{shown}: line {line}: missing field `{name}`")))?;
-            let v: f64 = s
-                .parse()
-                .map_err(|_| InputError(format!("{shown}: line {line}: column `{name}`: `{s}` is not a number")))?;
-            if !v.is_finite() {
-                return Err(InputError(format!("{shown}: line {line}: column `{name}`: `{s}` is not a finite number")));
-            }
-            Ok(v)
-        };
-        let vout1 = field(self.c1, "vout1")?;
-        let vout2 = field(self.c2, "vout2")?;
-        let theta_deg = match self.ct {
-            Some(c) => Some(field(c, "theta_deg")?.rem_euclid(180.0)),
-            None => None,
-        };
-        let truth = match self.ctruth {
-            Some(cs) => Some([
-                field(cs[0], TRUTH_COLUMNS[0])?,
-                field(cs[1], TRUTH_COLUMNS[1])?,
-                field(cs[2], TRUTH_COLUMNS[2])?,
-                field(cs[3], TRUTH_COLUMNS[3])?,
-            ]),
-            None => None,
-        };
-        self.samples += 1;
-        Ok(Some(Sample { vout1, vout2, theta_deg, truth }))
+        self.pos += 1;
+        Ok(Some(self.buf[self.pos - 1]))
     }
 }
 
@@ -198,18 +169,21 @@ pub fn header(theta: bool, truth: bool) -> String {
     h
 }
 
-/// Writes one sample as a CSV line, shortest round-trip decimal form, so
-/// reading it back gives the same bits.
-///
-/// # Errors
-/// I/O errors.
-pub fn write_sample(w: &mut dyn Write, s: &Sample) -> io::Result<()> {
-    write!(w, "{},{}", s.vout1, s.vout2)?;
+/// Appends one sample as a CSV line, shortest round-trip decimal form
+/// (as `format!("{}")` writes it), so reading it back gives the same bits.
+pub fn push_sample(line: &mut Vec<u8>, s: &Sample) {
+    push_f64(line, s.vout1);
+    line.push(b',');
+    push_f64(line, s.vout2);
     if let Some(th) = s.theta_deg {
-        write!(w, ",{th}")?;
+        line.push(b',');
+        push_f64(line, th);
     }
     if let Some(t) = s.truth {
-        write!(w, ",{},{},{},{}", t[0], t[1], t[2], t[3])?;
+        for v in t {
+            line.push(b',');
+            push_f64(line, v);
+        }
     }
-    writeln!(w)
+    line.push(b'\n');
 }
