@@ -107,7 +107,7 @@ impl TraceReader {
     pub fn len_hint(&self) -> Option<u64> {
         match &self.src {
             Source::Csv(_) => None,
-            Source::Npy(r) => Some(r.len()),
+            Source::Npy(r) => Some(r.rows()),
         }
     }
 

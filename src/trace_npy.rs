@@ -132,7 +132,7 @@ impl NpyReader {
     }
 
     /// The number of samples the header declares.
-    pub fn len(&self) -> u64 {
+    pub fn rows(&self) -> u64 {
         self.rows
     }
 

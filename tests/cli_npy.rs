@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::Output;
 
 mod common;
-use common::{amrcomp, stderr};
+use common::{amrcomp, stderr, write};
 
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()
@@ -183,7 +183,7 @@ fn malformed_files_are_refused_naming_the_fault() {
     refused(&run(), &["bad.npy", "sample 1", "`vout2`", "NaN is not a finite number"]);
     npy_raw(&p, "{'descr': [('a', '<f8'), ('b', '<f8')], 'fortran_order': False, 'shape': (2,), }", &two);
     refused(&run(), &["bad.npy", "structured"]);
-    std::fs::write(&p, "vout1,vout2\n0.01,0.02\n").unwrap();
+    write(dir.path(), "bad.npy", "vout1,vout2\n0.01,0.02\n");
     refused(&run(), &["bad.npy", "not a readable NumPy .npy file"]);
     std::fs::write(&p, b"\x93NUMPY\x01\x00\x76").unwrap();
     refused(&run(), &["bad.npy", "ends inside the header"]);
