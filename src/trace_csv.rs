@@ -42,6 +42,37 @@ pub fn parse_number(b: &[u8]) -> Option<f64> {
     }
 }
 
+/// Reads the digits of `b` from `i` into `m` (m·10 + d for each), eight at a
+/// time where it can (no chain of one multiply per digit); the index of
+/// the first byte that is not a digit.
+#[inline]
+fn digit_run(b: &[u8], mut i: usize, m: &mut u64) -> usize {
+    while let Some(c) = b.get(i..i + 8) {
+        let w = u64::from_le_bytes(c.try_into().expect("8 bytes"));
+        // Eight ASCII digits: every byte 0x30..=0x39.
+        if (w & 0xf0f0_f0f0_f0f0_f0f0) | ((w.wrapping_add(0x0606_0606_0606_0606) & 0xf0f0_f0f0_f0f0_f0f0) >> 4)
+            != 0x3333_3333_3333_3333
+        {
+            break;
+        }
+        let mut v = w - 0x3030_3030_3030_3030;
+        v = (v * 10) + (v >> 8);
+        v = ((v & 0x00ff_00ff_00ff_00ff).wrapping_mul(6_553_601)) >> 16;
+        v = ((v & 0x0000_ffff_0000_ffff).wrapping_mul(42_949_672_960_001)) >> 32;
+        *m = m.wrapping_mul(100_000_000).wrapping_add(v);
+        i += 8;
+    }
+    while let Some(&c) = b.get(i) {
+        let d = c.wrapping_sub(b'0');
+        if d >= 10 {
+            break;
+        }
+        *m = m.wrapping_mul(10).wrapping_add(u64::from(d));
+        i += 1;
+    }
+    i
+}
+
 /// Powers of ten that f64 holds exactly.
 const POW10: [f64; 23] = [
     1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20,
@@ -60,28 +91,29 @@ fn plain_decimal(b: &[u8]) -> Option<f64> {
         _ => (false, b),
     };
     // At most 19 digits (and a point): m < 10^19 cannot overflow a u64.
-    if digits.len() > 20 {
+    let n = digits.len();
+    if n > 20 {
         return None;
     }
     let mut m: u64 = 0;
-    let mut point_at = None;
-    for (i, &c) in digits.iter().enumerate() {
-        let d = c.wrapping_sub(b'0');
-        if d < 10 {
-            m = m.wrapping_mul(10).wrapping_add(u64::from(d));
-        } else if c == b'.' && point_at.is_none() {
-            point_at = Some(i);
-        } else {
+    let mut i = digit_run(digits, 0, &mut m);
+    let int_digits = i;
+    let frac_digits = if i < n {
+        if digits[i] != b'.' {
             return None;
         }
-    }
-    let n = digits.len();
-    let frac_digits = match point_at {
-        None if n == 0 || n > 19 => return None,
-        None => 0,
-        Some(p) if p == 0 || p == n - 1 => return None,
-        Some(p) => n - 1 - p,
+        let j = digit_run(digits, i + 1, &mut m);
+        if j != n {
+            return None;
+        }
+        i = j;
+        j - int_digits - 1
+    } else {
+        0
     };
+    if int_digits == 0 || (i > int_digits && frac_digits == 0) || int_digits + frac_digits > 19 {
+        return None;
+    }
     if m > 1 << 53 || frac_digits >= POW10.len() {
         return None;
     }
