@@ -1,6 +1,7 @@
 //! Throughput, in samples per second, of reading a trace and of `amrcomp
 //! run` end to end, over a generated file (paper case 5, 20 µV noise, with
-//! θ and the true parameters, as `amrcomp simulate` writes it), as CSV and
+//! θ and the true parameters, as `amrcomp simulate` writes it, so `run`
+//! scores it; and the volts alone, which `run` does not score), as CSV and
 //! as `.npy`; and of the two calibrator cores on the same samples in the
 //! same run, so their ratio is measured (issue 12: `run` on CSV ≥ 5 M
 //! samples/s, `.npy` ≥ 0.7× the f64 core, the fixed-point core ≥ 0.75× the
@@ -40,8 +41,16 @@ fn trace(dir: &Path, n: usize) -> Vec<Sample> {
         let t = s.truth.expect("written above");
         trace_npy::push_row(&mut npy, &[s.vout1, s.vout2, s.theta_deg.expect("written above"), t[0], t[1], t[2], t[3]]);
     }
-    std::fs::File::create(dir.join("t.csv")).and_then(|mut f| f.write_all(&csv)).expect("write t.csv");
-    std::fs::File::create(dir.join("t.npy")).and_then(|mut f| f.write_all(&npy)).expect("write t.npy");
+    // The same volts alone (no θ: `run` scores nothing), as CSV and (N, 2) `.npy`.
+    let mut csv2 = trace_io::header(false, false).into_bytes();
+    let mut npy2 = trace_npy::header(samples.len() as u64, 2);
+    for s in &samples {
+        trace_io::push_sample(&mut csv2, &Sample { theta_deg: None, truth: None, ..*s });
+        trace_npy::push_row(&mut npy2, &[s.vout1, s.vout2]);
+    }
+    for (name, bytes) in [("t.csv", csv), ("t.npy", npy), ("v.csv", csv2), ("v.npy", npy2)] {
+        std::fs::File::create(dir.join(name)).and_then(|mut f| f.write_all(&bytes)).expect("write the trace");
+    }
     samples
 }
 
@@ -105,6 +114,10 @@ fn trace_io(c: &mut Criterion) {
     g.bench_function("run_float_csv", |b| b.iter(|| run(&csv, "float")));
     g.bench_function("run_float_npy", |b| b.iter(|| run(&npy, "float")));
     g.bench_function("run_fixed_npy", |b| b.iter(|| run(&npy, "fixed")));
+    let (csv2, npy2) = (dir.path().join("v.csv"), dir.path().join("v.npy"));
+    g.bench_function("run_float_csv_volts_only", |b| b.iter(|| run(&csv2, "float")));
+    g.bench_function("run_float_npy_volts_only", |b| b.iter(|| run(&npy2, "float")));
+    g.bench_function("run_fixed_npy_volts_only", |b| b.iter(|| run(&npy2, "fixed")));
     g.finish();
 }
 
