@@ -103,7 +103,7 @@ fn npy_needs_count(out: &str) -> InputError {
     ))
 }
 
-/// Runs the command: one pass over the trace, one sample at a time
+/// Runs the command: one pass over the trace, a block of samples at a time
 /// (docs/io.md), the scores from [`Scorer`].
 ///
 /// # Errors
