@@ -9,9 +9,11 @@
 //! scored from a point known only at the end (the settled cycle, the second
 //! half) are computed by a second pass over a spool: an unlinked temporary
 //! file (in `$TMPDIR`, gone when the process ends, however it ends) that
-//! holds, per sample, the true θ, the compensated θ, the offset-compensated
-//! θ and the oracle's θ (32 bytes a sample). Each range's rms is summed in
-//! sample order, as the in-memory scoring does.
+//! holds, per sample, the signed error of the compensated θ and the
+//! absolute errors of the offset-compensated θ and of the oracle's θ, each
+//! against the true θ (24 bytes a sample), as the in-memory scoring
+//! computes them. Each range's rms is summed in sample order, as the
+//! in-memory scoring does.
 
 use std::fs::File;
 use std::io::{self, BufReader, BufWriter, Read, Seek, Write};
@@ -25,6 +27,9 @@ use crate::trace_io::Sample;
 
 /// Spool buffer, bytes.
 const BUF_BYTES: usize = 1 << 16;
+
+/// Bytes a sample in the spool: three f64.
+const SPOOL_BYTES: usize = 24;
 
 /// Streams the scoring of one run; see the module doc.
 pub struct Scorer {
@@ -51,17 +56,18 @@ impl RangeAcc {
         from.filter(|&f| f < n).map(|from| RangeAcc { from, comp: 0.0, sq: 0.0, oc: 0.0, oracle: 0.0 })
     }
 
+    /// Sample `i`'s errors: compensated (signed), offset-compensated and
+    /// oracle (absolute).
     #[inline]
-    fn push(&mut self, i: usize, rec: &[f64; 4]) {
+    fn push(&mut self, i: usize, rec: &[f64; 3]) {
         if i < self.from {
             return;
         }
-        let [truth, th, oc, oracle] = *rec;
-        let e = wrap_err_deg(th, truth);
+        let [e, oc, oracle] = *rec;
         self.comp = self.comp.max(e.abs());
         self.sq += e.powi(2);
-        self.oc = self.oc.max(wrap_err_deg(oc, truth).abs());
-        self.oracle = self.oracle.max(wrap_err_deg(oracle, truth).abs());
+        self.oc = self.oc.max(oc);
+        self.oracle = self.oracle.max(oracle);
     }
 
     fn result(&self, n: usize, has_oracle: bool) -> RangeErrors {
@@ -80,7 +86,7 @@ impl Scorer {
     /// samples carry the true offsets and amplitudes too.
     ///
     /// # Errors
-    /// The spools cannot be created.
+    /// The spool cannot be created.
     pub fn new(has_oracle: bool) -> io::Result<Scorer> {
         let spool = BufWriter::with_capacity(BUF_BYTES, tempfile::tempfile()?);
         Ok(Scorer { has_oracle, spool, n: 0, uncompensated: 0.0, prev_theta: 0.0, travel: 0.0, cycles: Cycles::new()? })
@@ -110,10 +116,14 @@ impl Scorer {
             }
         }
         self.prev_theta = truth;
-        self.cycles.visit(wrap_err_deg(o.theta_deg, truth).abs(), wrap_err_deg(oracle, truth).abs());
-        for v in [truth, o.theta_deg, oc, oracle] {
-            self.spool.write_all(&v.to_le_bytes())?;
+        let e = wrap_err_deg(o.theta_deg, truth);
+        let e_oracle = wrap_err_deg(oracle, truth).abs();
+        self.cycles.visit(e.abs(), e_oracle);
+        let mut rec = [0u8; SPOOL_BYTES];
+        for (k, v) in [e, wrap_err_deg(oc, truth).abs(), e_oracle].into_iter().enumerate() {
+            rec[8 * k..8 * k + 8].copy_from_slice(&v.to_le_bytes());
         }
+        self.spool.write_all(&rec)?;
         self.n += 1;
         Ok(())
     }
@@ -122,7 +132,7 @@ impl Scorer {
     /// second pass over the spool. `None` for a run of no sample.
     ///
     /// # Errors
-    /// The spools cannot be read back.
+    /// The spool cannot be read back.
     pub fn finish(self, converged_at: Option<u64>) -> io::Result<Option<Errors>> {
         let n = self.n;
         if n == 0 {
@@ -142,13 +152,13 @@ impl Scorer {
         ];
         let first = ranges.iter().flatten().map(|r| r.from).min().unwrap_or(n);
         let mut f = self.spool.into_inner().map_err(|e| e.into_error())?;
-        f.seek(io::SeekFrom::Start(first as u64 * 32))?;
+        f.seek(io::SeekFrom::Start((first * SPOOL_BYTES) as u64))?;
         let mut r = BufReader::with_capacity(BUF_BYTES, f);
-        let mut b = [0u8; 32];
+        let mut b = [0u8; SPOOL_BYTES];
         for i in first..n {
             r.read_exact(&mut b)?;
             let v = |k: usize| f64::from_le_bytes(b[8 * k..8 * k + 8].try_into().expect("8 bytes"));
-            let rec = [v(0), v(1), v(2), v(3)];
+            let rec = [v(0), v(1), v(2)];
             for acc in ranges.iter_mut().flatten() {
                 acc.push(i, &rec);
             }
