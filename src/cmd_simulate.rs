@@ -9,6 +9,7 @@ use clap::Args;
 use std::io::Write;
 
 use crate::out_path::Output;
+use crate::out_room;
 use crate::progress::Progress;
 use amrcomp::trace_npy;
 
@@ -119,9 +120,17 @@ pub fn simulate(a: &SimulateArgs) -> anyhow::Result<()> {
     let s = spec(a)?;
     let origin = a.sensor.as_ref().map_or("sensor description".to_string(), |p| p.display().to_string());
     let inputs: Vec<&std::path::Path> = a.sensor.iter().map(PathBuf::as_path).collect();
-    let mut out = Output::create(&a.out, &inputs)?;
     let stream = s.stream().map_err(|e| InputError(e.to_string()))?;
     let n = stream.len();
+    // The smallest the trace can be: exact for .npy, a lower bound for CSV
+    // (src/out_room.rs).
+    let needed = if trace_io::is_npy(&a.out) {
+        trace_npy::header(n as u64, 7).len() as u64 + 56 * n as u64
+    } else {
+        14 * n as u64
+    };
+    out_room::check(&a.out, needed, out_room::free_bytes(&a.out), &format!("a trace of {n} samples"))?;
+    let mut out = Output::create(&a.out, &inputs)?;
     let mut progress = Progress::new(n as u64, "simulate");
     let res = (|| -> anyhow::Result<()> {
         let npy = trace_io::is_npy(&a.out);

@@ -16,6 +16,7 @@ mod estimate;
 mod goals_report;
 mod hexwords;
 mod out_path;
+mod out_room;
 mod plots;
 mod progress;
 mod run_cause;
