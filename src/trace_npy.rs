@@ -235,7 +235,8 @@ impl NpyReader {
 
 /// The header of a float64, little-endian, C-order array of shape
 /// (`rows`, `cols`): always [`HEADER_BYTES`] long, so a header written
-/// before the count is known can be rewritten in place.
+/// before the count is known can be rewritten in place. `rows × cols` must
+/// fit a u64 (a file's element count always does).
 pub fn header(rows: u64, cols: u64) -> Vec<u8> {
     let mut h = Vec::with_capacity(HEADER_BYTES);
     npyz::WriteOptions::new_header_only()
@@ -262,7 +263,9 @@ mod tests {
 
     #[test]
     fn header_has_one_length_for_every_count() {
-        for rows in [0, 1, 9, 10, 12_345, 1 << 40, u64::MAX] {
+        // Up to the largest count whose element count (rows × 8 columns)
+        // fits a u64, beyond any file: npyz multiplies the shape out.
+        for rows in [0, 1, 9, 10, 12_345, 1 << 40, u64::MAX / 8] {
             for cols in [2, 3, 4, 7] {
                 assert_eq!(header(rows, cols).len(), HEADER_BYTES, "{rows} × {cols}");
             }
