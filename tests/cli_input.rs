@@ -4,19 +4,9 @@
 //! wrong kind.
 
 use std::path::Path;
-use std::process::Output;
 
 mod common;
-use common::{amrcomp, stderr, write};
-
-fn refused(o: &Output, words: &[&str]) {
-    let e = stderr(o);
-    assert_eq!(o.status.code(), Some(2), "{e}");
-    for w in words {
-        assert!(e.contains(w), "`{w}` missing in: {e}");
-    }
-    assert!(!e.contains("panicked"), "{e}");
-}
+use common::{amrcomp, refused, stderr, write};
 
 #[test]
 fn repeated_column_is_refused_naming_it() {

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::Output;
 
 mod common;
-use common::{amrcomp, stderr, write};
+use common::{amrcomp, refused, stderr, write};
 
 fn s(p: &Path) -> &str {
     p.to_str().unwrap()
@@ -59,15 +59,6 @@ fn csv_of(path: &Path, header: &str, rows: &[Vec<f64>]) {
 fn ok(o: &Output) -> String {
     assert!(o.status.success(), "{}", stderr(o));
     String::from_utf8(o.stdout.clone()).unwrap()
-}
-
-fn refused(o: &Output, words: &[&str]) {
-    let e = stderr(o);
-    assert_eq!(o.status.code(), Some(2), "{e}");
-    for w in words {
-        assert!(e.contains(w), "`{w}` missing in: {e}");
-    }
-    assert!(!e.contains("panicked"), "{e}");
 }
 
 /// A short simulated trace, as CSV and as `.npy`.

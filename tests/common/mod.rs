@@ -19,3 +19,15 @@ pub fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
     std::fs::write(&p, text).unwrap();
     p
 }
+
+/// Asserts that `o` is a refusal (exit 2, no panic) whose standard error
+/// holds every one of `words`. Not every test file refuses input.
+#[allow(dead_code)]
+pub fn refused(o: &Output, words: &[&str]) {
+    let e = stderr(o);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    for w in words {
+        assert!(e.contains(w), "`{w}` missing in: {e}");
+    }
+    assert!(!e.contains("panicked"), "{e}");
+}
