@@ -164,13 +164,24 @@ fn compare(name: &str, c: &Case) -> Result<(usize, u64, u64), String> {
     Ok((got, model.acquisitions(), model.updates()))
 }
 
+/// `compare` on every configuration built, each on a thread of its own
+/// (each Verilated model owns its context, so they run side by side), the
+/// results in `configs()` order.
+fn compare_all(c: &Case) -> Vec<(&'static str, Result<(usize, u64, u64), String>)> {
+    std::thread::scope(|s| {
+        let runs: Vec<_> = configs().into_iter().map(|name| (name, s.spawn(move || compare(name, c)))).collect();
+        runs.into_iter()
+            .map(|(name, h)| (name, h.join().unwrap_or_else(|_| Err(format!("{name}: panicked")))))
+            .collect()
+    })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
 
     #[test]
     fn rtl_matches_model_on_every_config(c in case()) {
-        for name in configs() {
-            let r = compare(name, &c);
+        for (_, r) in compare_all(&c) {
             prop_assert!(r.is_ok(), "{}", r.unwrap_err());
         }
     }
@@ -197,8 +208,8 @@ fn reacquisition_after_a_step_matches() {
         reset_at: None,
         hold: 0.1,
     };
-    for name in configs() {
-        let (n, acq, _) = compare(name, &c).unwrap_or_else(|e| panic!("{e}"));
+    for (name, r) in compare_all(&c) {
+        let (n, acq, _) = r.unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(n, c.len);
         // The range-end configurations are there for bit-exactness only:
         // their tolerances (e.g. ends_high's reacquire_tol_log2 = 16) are
@@ -308,8 +319,8 @@ fn stand_still_stops_the_ramps() {
         reset_at: None,
         hold: 0.45,
     };
-    for name in configs() {
-        let (n, _, _) = compare(name, &c).unwrap_or_else(|e| panic!("{e}"));
+    for (_, r) in compare_all(&c) {
+        let (n, _, _) = r.unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(n, c.len);
     }
 }
