@@ -101,10 +101,14 @@ fn case() -> impl Strategy<Value = Case> {
         })
 }
 
+/// `compare`'s result: the outputs compared, the model's acquisitions and
+/// factor updates, or the first difference.
+type Compared = Result<(usize, u64, u64), String>;
+
 /// Drives the HDL with back-pressure (pattern from `gaps` and the seed) and
 /// a reset after sample `reset_at`; the model restarts at the same sample.
 /// Returns the outputs compared, the model's acquisitions and factor updates.
-fn compare(name: &str, c: &Case) -> Result<(usize, u64, u64), String> {
+fn compare(name: &str, c: &Case) -> Compared {
     let mut hdl = Hdl::new(name).ok_or("unknown config")?;
     let cfg = hdl.config().clone();
     let input = codes(&cfg, c);
@@ -167,7 +171,7 @@ fn compare(name: &str, c: &Case) -> Result<(usize, u64, u64), String> {
 /// `compare` on every configuration built, each on a thread of its own
 /// (each Verilated model owns its context, so they run side by side), the
 /// results in `configs()` order.
-fn compare_all(c: &Case) -> Vec<(&'static str, Result<(usize, u64, u64), String>)> {
+fn compare_all(c: &Case) -> Vec<(&'static str, Compared)> {
     std::thread::scope(|s| {
         let runs: Vec<_> = configs().into_iter().map(|name| (name, s.spawn(move || compare(name, c)))).collect();
         runs.into_iter()
