@@ -551,13 +551,18 @@ module solver #(
   wire [4:0] jv_d = (jdr > jfl) ? jdr : jfl;
 
   // The offsets' drift detectors (model: drift::Detector::step): state
-  // {k[4:0], run[3:0], sign[1:0]}, sign 01 +, 11 -, 00 none.
-  function automatic [DetectW-1:0] detect(input [DetectW-1:0] d, input [4:0] lev, input pos, input [4:0] noise);
+  // {k[4:0], run[3:0], sign[1:0]}, sign 01 +, 11 -, 00 none; returned with
+  // the alpha-beta shifts of the new k above it, {ab(k), state}, from the
+  // one table lookup the step makes: the new k is 0, DetectK0 (a start) or
+  // the looked-up k + 1, and the first two are constants of the table.
+  localparam [9:0] AbZero = AbTable[0 +: 10];
+  localparam [9:0] AbStart = AbTable[DetectK0*10 +: 10];
+  function automatic [DetectW+9:0] detect(input [DetectW-1:0] d, input [4:0] lev, input pos, input [4:0] noise);
     reg above;
     reg [1:0] sg, sgn;
     reg [3:0] run;
     reg [5:0] k;
-    reg [9:0] ab;
+    reg [9:0] ab, abk;
     begin
       above = ({1'b0, lev} + DetectMargin[5:0] <= {1'b0, noise}) && (lev <= DetectFloor[4:0]);
       sg = pos ? 2'b01 : 2'b11;
@@ -569,15 +574,20 @@ module solver #(
         sgn = 2'b00; run = 4'd0;
       end
       k = 6'd0;
+      ab = AbZero;
+      abk = AbZero;
       if (d[10:6] != 5'd0) begin
         k = {1'b0, d[10:6]} + 6'd1;
         ab = AbTable[k*10 +: 10];
-        if (k > DetectMaxK[5:0] || DriftShift == 0 || (ab[4:0] >= jv && ab[9:5] >= shv)) k = 6'd0;
+        abk = ab;
+        if (k > DetectMaxK[5:0] || DriftShift == 0 || (ab[4:0] >= jv && ab[9:5] >= shv)) begin
+          k = 6'd0; abk = AbZero;
+        end
       end
       if (k == 6'd0 && d[10:6] == 5'd0 && {2'b00, run} >= DetectRun[5:0] && DriftShift != 0) begin
-        k = DetectK0[5:0]; run = 4'd0;
+        k = DetectK0[5:0]; run = 4'd0; abk = AbStart;
       end
-      detect = {k[4:0], run, sgn};
+      detect = {abk, k[4:0], run, sgn};
     end
   endfunction
   wire signed [OffsetW:0] nu1 = $signed(eo1_q) - $signed(b_o1_i);
@@ -603,8 +613,10 @@ module solver #(
   wire [3:0] trm = k_q[3:0] - 4'd2;  // the term entering the first stage
   wire       trm_b = (trm == 4'd1) || (trm == 4'd3);  // a second offset term
   wire       trm_a = (trm == 4'd4) || (trm == 4'd5);  // an amplitude term
-  wire [DetectW-1:0] dn = trk_b2 ? detect(b_det2_i, e2lvl_q, de2_pos, nlvl_q) : detect(b_det1_i, e1lvl_q, de1_pos, nlvl_q);
-  wire [9:0] ab_n = AbTable[dn[10:6]*10 +: 10];
+  // One detector for both bridges: the bridge's inputs are selected first.
+  wire [DetectW+9:0] dnab = detect(trk_b2 ? b_det2_i : b_det1_i, trk_b2 ? e2lvl_q : e1lvl_q, trk_b2 ? de2_pos : de1_pos, nlvl_q);
+  wire [DetectW-1:0] dn = dnab[DetectW-1:0];
+  wire [9:0] ab_n = dnab[DetectW+9:DetectW];  // AbTable[dn's k]
   wire [4:0] ga_n = (ab_n[9:5] < shv) ? ab_n[9:5] : shv, gb_n = (ab_n[4:0] < jv) ? ab_n[4:0] : jv;
   reg  [4:0] ga1_q, gb1_q, ga2_q, gb2_q;
   wire eng1 = det1_o[10:6] != 5'd0;
