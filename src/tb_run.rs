@@ -13,10 +13,6 @@ fn hdl_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("hdl")
 }
 
-/// The C++ optimisation of the testbench build: -O2 for the per-clock code
-/// (Verilator's makefiles default to -Os, 3.3 times slower on this design).
-const CXX_OPT: [&str; 4] = ["-MAKEFLAGS", "OPT_FAST=-O2", "-MAKEFLAGS", "OPT_SLOW=-O1"];
-
 /// Why the check cannot run on this machine, if it cannot.
 pub fn unavailable() -> Option<String> {
     match Command::new(crate::cost::tool("verilator")).arg("--version").output() {
@@ -42,12 +38,13 @@ pub fn check(
 ) -> anyhow::Result<usize> {
     let work = cache.join(crate::cost::key(cfg)?).join("tb");
     let tb = hdl_dir().join("tb/tb_golden.sv");
-    let tb_text = std::fs::read(&tb).with_context(|| format!("{}: cannot read", tb.display()))?;
-    // The testbench and the C++ flags: a binary built otherwise is rebuilt.
-    let stamp = format!("{:x}\n", sha2::Sha256::digest([&tb_text[..], CXX_OPT.join(" ").as_bytes()].concat()));
+    let opts = hdl_dir().join("tb/tb_build.vc");
+    let read = |p: &Path| std::fs::read(p).with_context(|| format!("{}: cannot read", p.display()));
+    // The testbench and the build's options: a binary built otherwise is rebuilt.
+    let stamp = format!("{:x}\n", sha2::Sha256::digest([read(&tb)?, read(&opts)?].concat()));
     let bin = work.join("obj/tbsim");
     if !(bin.exists() && std::fs::read_to_string(work.join("tb.sha256")).is_ok_and(|s| s == stamp)) {
-        build(cfg, &work, &tb)?;
+        build(cfg, &work, &tb, &opts)?;
         std::fs::write(work.join("tb.sha256"), stamp)?;
     }
     let run = Command::new(&bin)
@@ -68,14 +65,15 @@ pub fn check(
     }
 }
 
-/// Verilates the testbench and the RTL for `cfg` into `work/obj/tbsim`.
-fn build(cfg: &PipelineConfig, work: &Path, tb: &Path) -> anyhow::Result<()> {
+/// Verilates the testbench and the RTL for `cfg` into `work/obj/tbsim`, with
+/// the options of `opts` (hdl/tb/tb_build.vc, shared with scripts/tb).
+fn build(cfg: &PipelineConfig, work: &Path, tb: &Path, opts: &Path) -> anyhow::Result<()> {
     std::fs::create_dir_all(work).with_context(|| format!("{}: cannot create", work.display()))?;
     std::fs::write(work.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(cfg))?;
     let rtl = crate::cost::sources()?;
     let build = Command::new(crate::cost::tool("verilator"))
-        .args(["--binary", "-O3", "-Wno-fatal", "-Wno-lint", "-Wno-style", "--top-module", "tb_golden", "-o", "tbsim"])
-        .args(CXX_OPT)
+        .arg("-f")
+        .arg(opts)
         .arg("-j")
         .arg(std::thread::available_parallelism().map_or(1, |n| n.get()).to_string())
         .arg(format!("-I{}", work.display()))
