@@ -2,6 +2,7 @@
 //! NumPy `.npy`, streamed), shared with its benchmarks (`benches/trace_io.rs`).
 //! The commands themselves are in the binary (`src/main.rs`).
 
+pub mod csv_number;
 pub mod fmt_f64;
 pub mod trace_blocks;
 pub mod trace_csv;

@@ -41,7 +41,7 @@ pub struct Sample {
 }
 
 enum Source {
-    Csv(CsvReader),
+    Csv(Box<CsvReader>),
     Npy(NpyReader),
 }
 
@@ -82,9 +82,21 @@ impl TraceReader {
         let src = if is_npy(path) {
             Source::Npy(NpyReader::open(input, shown, adc)?)
         } else {
-            Source::Csv(CsvReader::open(input, shown)?)
+            Source::Csv(Box::new(CsvReader::open(input, shown)?))
         };
         Ok(TraceReader { src, buf: Vec::with_capacity(BLOCK), pos: 0 })
+    }
+
+    /// The CSV reader of a CSV trace none of whose samples was taken yet,
+    /// else the trace as it was.
+    ///
+    /// # Errors
+    /// `self`, when it is not such a trace.
+    pub fn into_csv(self) -> Result<Box<CsvReader>, Box<TraceReader>> {
+        match self.src {
+            Source::Csv(r) if self.buf.is_empty() => Ok(r),
+            src => Err(Box::new(TraceReader { src, ..self })),
+        }
     }
 
     /// Whether the samples carry the true angle.

@@ -206,7 +206,7 @@ impl NpyReader {
                     out.push(Sample {
                         vout1: v[0],
                         vout2: v[1],
-                        theta_deg: (cols >= 3).then(|| v[2].rem_euclid(180.0)),
+                        theta_deg: (cols >= 3).then(|| amrcomp_model::metrics::rem_euclid_180(v[2])),
                         truth: (cols == 7).then(|| [v[3], v[4], v[5], v[6]]),
                     });
                 }
