@@ -109,6 +109,18 @@ fn trace_io(c: &mut Criterion) {
             black_box(acc)
         })
     });
+    g.bench_function("core_fixed_point_block", |b| {
+        let mut out = Vec::with_capacity(trace_io::BLOCK);
+        b.iter(|| {
+            let mut cal = FxCalibrator::new(pc.clone()).expect("default config is valid");
+            let mut acc = 0u64;
+            for block in codes.chunks(trace_io::BLOCK) {
+                cal.step_block(block, &mut out);
+                acc += out.iter().map(|o| u64::from(o.theta)).sum::<u64>();
+            }
+            black_box(acc)
+        })
+    });
     g.bench_function("parse_csv", |b| b.iter(|| black_box(read_all(&csv, &adc))));
     g.bench_function("parse_npy", |b| b.iter(|| black_box(read_all(&npy, &adc))));
     g.bench_function("run_float_csv", |b| b.iter(|| run(&csv, "float")));

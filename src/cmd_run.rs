@@ -3,7 +3,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use amrcomp_model::fxp::{FxCalibrator, PipelineConfig};
+use amrcomp_model::fxp::{FxCalibrator, FxOutput, PipelineConfig};
 use amrcomp_model::{eval, status, Adc, Calibrator, CalibratorConfig};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
@@ -13,7 +13,7 @@ use crate::out_path::Output;
 use crate::progress::Progress;
 use crate::run_cause::HoldCause;
 use crate::run_score::Scorer;
-use crate::trace_io::{self, TraceReader};
+use crate::trace_io::{self, Sample, TraceReader};
 use crate::{load_pipeline_config, toml_file, InputError};
 use amrcomp::fmt_f64::{push_f64, push_u64};
 use amrcomp::trace_blocks::Blocks;
@@ -95,11 +95,25 @@ impl Engine_ {
         }
     }
 
-    #[inline]
-    fn step(&mut self, v1: f64, v2: f64) -> amrcomp_model::Output {
+    /// The outputs of a block of samples, in order, into `out` (cleared
+    /// first); the fixed-point engine through [`FxCalibrator::step_block`]
+    /// (its angles four at a time), `codes` and `fx` its scratch.
+    fn step_block(
+        &mut self,
+        block: &[Sample],
+        out: &mut Vec<amrcomp_model::Output>,
+        codes: &mut Vec<(i64, i64)>,
+        fx: &mut Vec<FxOutput>,
+    ) {
+        out.clear();
         match self {
-            Engine_::Float(c) => c.step(v1, v2),
-            Engine_::Fixed(c, cfg, adc) => eval::fx_output_volts(cfg, &c.step(adc.code(v1), adc.code(v2))),
+            Engine_::Float(c) => out.extend(block.iter().map(|s| c.step(s.vout1, s.vout2))),
+            Engine_::Fixed(c, cfg, adc) => {
+                codes.clear();
+                codes.extend(block.iter().map(|s| (adc.code(s.vout1), adc.code(s.vout2))));
+                c.step_block(codes, fx);
+                out.extend(fx.iter().map(|o| eval::fx_output_volts(cfg, o)));
+            }
         }
     }
 }
@@ -174,11 +188,12 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     // Parsing runs on a thread of its own, a block ahead (trace_blocks.rs).
     let mut blocks = Blocks::spawn(rdr).context("cannot start the reading thread")?;
     let mut buf = Vec::with_capacity(trace_io::BLOCK * 80);
+    let (mut outs, mut codes, mut fx) = (Vec::new(), Vec::new(), Vec::new());
     while let Some(block) = blocks.next_block()? {
         buf.clear();
-        for s in &block {
+        engine.step_block(&block, &mut outs, &mut codes, &mut fx);
+        for (s, &o) in block.iter().zip(&outs) {
             saturated += u64::from(adc.is_saturated(s.vout1) || adc.is_saturated(s.vout2));
-            let o = engine.step(s.vout1, s.vout2);
             if out.is_some() {
                 if npy_out {
                     trace_npy::push_row(&mut buf, &[o.theta_deg, o.vout1ca, o.vout2ca, f64::from(o.status)]);

@@ -118,6 +118,24 @@ proptest! {
         }
     }
 
+    /// `step_block` (four angles in lockstep, on 32-bit words where they
+    /// fit) gives `step`'s outputs bit for bit, whatever the block length,
+    /// for any configuration (32- and 64-bit CORDIC words both drawn) and
+    /// stream (full scale and saturated ones among them).
+    #[test]
+    fn step_block_is_step_bit_for_bit(c in any_config(), kind in 0u8..5, seed: u64, len in 1usize..14) {
+        let (mut one, mut blk) = (FxCalibrator::new(c.clone()).unwrap(), FxCalibrator::new(c.clone()).unwrap());
+        let codes = stream(kind, c.adc_bits, 6000, seed);
+        let mut out = Vec::new();
+        for part in codes.chunks(len) {
+            blk.step_block(part, &mut out);
+            prop_assert_eq!(out.len(), part.len());
+            for (&(x, y), b) in part.iter().zip(&out) {
+                prop_assert_eq!(one.step(x, y), *b);
+            }
+        }
+    }
+
     /// θ of the fixed datapath within the derived bound of the f64 datapath
     /// given the same (exactly representable) factors, for compensated
     /// radii from the minimum amplitude up to full scale; the bound is below
@@ -397,4 +415,27 @@ fn solver_budget_of_the_default() {
     assert_eq!(folded.solver_cycles(), seed);
     assert_eq!(seed, 1889);
     assert!(folded.validate().is_ok() && parallel.validate().is_ok());
+}
+
+/// The lockstep CORDIC ([`CordicTable::vector_lanes`]) gives `vector`'s
+/// angle for inputs at the ends of their range, for every input width and
+/// guard, on both sides of the 32-bit words' bound (comp + guard ≤ 30):
+/// the corners (±full scale on both axes) are where the words grow most.
+#[test]
+fn lockstep_cordic_at_the_range_ends() {
+    for guard in 0..=8u32 {
+        for comp in 8..=32u32 {
+            let t = CordicTable::new(24, 20, guard);
+            let (hi, lo) = ((1i64 << (comp - 1)) - 1, -(1i64 << (comp - 1)));
+            let ends = [hi, lo, 0, 1, -1, hi / 3, lo / 5];
+            for x in ends {
+                let v = ends.map(|y| (x, y));
+                let (a, b) = ([v[0], v[1], v[2], v[3]], [v[4], v[5], v[6], v[0]]);
+                for lanes in [a, b] {
+                    let want = lanes.map(|(x, y)| t.vector(x, y));
+                    assert_eq!(t.vector_lanes(lanes, comp), want, "comp {comp}, guard {guard}, inputs {lanes:?}");
+                }
+            }
+        }
+    }
 }

@@ -2,7 +2,7 @@
 //! crate where its types can be instantiated, exact integer arithmetic
 //! elsewhere. Bounds are those derived in docs/fixed-point.md.
 
-use amrcomp_model::fxp::arith::{round_shift, round_shr, sat_s, sat_u, smax, smin};
+use amrcomp_model::fxp::arith::{round_sat_shr, round_shift, round_shr, sat_s, sat_u, smax, smin, RoundSat64};
 use amrcomp_model::fxp::cordic::CordicTable;
 use amrcomp_model::fxp::divider::{div_round_s, div_round_u, div_u};
 use amrcomp_model::fxp::sqrt::isqrt;
@@ -27,6 +27,18 @@ fn cfg() -> ProptestConfig {
 
 proptest! {
     #![proptest_config(cfg())]
+
+    /// The 64-bit round-and-saturate step is `round_sat_shr` for every
+    /// input below 2^62, every shift and width it accepts; the ends of the
+    /// input range are drawn as often as the rest.
+    #[test]
+    fn round_sat_64_is_round_sat_shr(x in prop_oneof![
+            -(1i64 << 62) + 1..(1i64 << 62),
+            Just((1i64 << 62) - 1), Just(-(1i64 << 62) + 1), -70i64..70],
+        s in 0u32..=62, bits in 1u32..=63) {
+        let r = RoundSat64::new(s, bits).expect("within its range");
+        prop_assert_eq!(i128::from(r.apply(x)), round_sat_shr(i128::from(x), s, bits), "x {} s {} bits {}", x, s, bits);
+    }
 
     #[test]
     fn round_shr_matches_fixed(x in -(1i64 << 60)..(1i64 << 60)) {

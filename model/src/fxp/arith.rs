@@ -83,6 +83,37 @@ pub fn sat_u(x: i128, bits: u32) -> (i128, bool) {
     }
 }
 
+/// [`round_sat_shr`] on 64-bit words, its shift and width fixed
+/// beforehand (a hot loop's constants): `((x + 2^(s−1)) >> s)` clamped to
+/// the signed `bits`-bit range, the same value as `round_sat_shr(x, s,
+/// bits)` for |x| < 2^62 (the sum cannot overflow; `s = 0` adds 0).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RoundSat64 {
+    s: u32,
+    half: i64,
+    lo: i64,
+    hi: i64,
+}
+
+impl RoundSat64 {
+    /// The step for shift `s` and width `bits`, if both suit 64-bit words
+    /// (s ≤ 62, 1 ≤ bits ≤ 63).
+    pub fn new(s: u32, bits: u32) -> Option<RoundSat64> {
+        (s <= 62 && (1..=63).contains(&bits)).then(|| RoundSat64 {
+            s,
+            half: if s == 0 { 0 } else { 1 << (s - 1) },
+            lo: smin(bits) as i64,
+            hi: smax(bits) as i64,
+        })
+    }
+
+    /// `round_sat_shr(x, s, bits)` for |x| < 2^62.
+    #[inline]
+    pub fn apply(&self, x: i64) -> i64 {
+        ((x + self.half) >> self.s).clamp(self.lo, self.hi)
+    }
+}
+
 /// Round first, then saturate: `sat_s(round_shr(x, s), bits)`.
 #[inline]
 pub fn round_sat_shr(x: i128, s: u32, bits: u32) -> i128 {

@@ -50,8 +50,39 @@ impl CordicTable {
     /// θ code of the vector (x, y) (steps 1–4 of the module doc).
     #[inline]
     pub fn vector(&self, x: i64, y: i64) -> u32 {
-        let (x, y, mut z) = if x < 0 { (-x, -y, self.half_turn()) } else { (x, y, 0) };
-        let (mut x, mut y) = (x << self.guard, y << self.guard);
+        self.lanes::<i64, 1>([(x, y)])[0]
+    }
+
+    /// θ codes of N vectors, each exactly as [`CordicTable::vector`] gives
+    /// it: the N iterations run in lockstep, so that the core overlaps the
+    /// N dependency chains (each iteration waits for the sign of the last),
+    /// and on 32-bit words where they provably fit, so that the compiler
+    /// puts four lanes in one SIMD register (`FxCalibrator::step_block`
+    /// uses N = 4).
+    ///
+    /// The 32-bit words hold every value when comp + guard ≤ 30 and
+    /// angle_bits + guard ≤ 29: after the flip, |x|, |y| < 2^(comp−1+g),
+    /// the iterations grow the vector by K < 1.6468 (and each floor shift
+    /// by less than one unit a step), so every x, y (and every sum formed
+    /// on the way) stays below 1.6468·√2·2^(comp−1+g) + 64 < 2^31; z stays
+    /// within half a turn plus Σ atan_i < 2^(angle_bits+g+1). `comp` is
+    /// the bits of the inputs, so the caller states it (`comp_bits`).
+    #[inline]
+    pub fn vector_lanes<const N: usize>(&self, v: [(i64, i64); N], comp_bits: u32) -> [u32; N] {
+        if comp_bits + self.guard <= 30 && self.angle_bits + self.guard <= 29 {
+            self.lanes::<i32, N>(v)
+        } else {
+            self.lanes::<i64, N>(v)
+        }
+    }
+
+    #[inline]
+    fn lanes<W: Word, const N: usize>(&self, v: [(i64, i64); N]) -> [u32; N] {
+        let (mut x, mut y, mut z) = ([W::ZERO; N], [W::ZERO; N], [W::ZERO; N]);
+        for (k, &(vx, vy)) in v.iter().enumerate() {
+            let (vx, vy, vz) = if vx < 0 { (-vx, -vy, self.half_turn()) } else { (vx, vy, 0) };
+            (x[k], y[k], z[k]) = (W::of(vx << self.guard), W::of(vy << self.guard), W::of(vz));
+        }
         let a = &self.atan[..];
         // Branch-free form of step 3: m = 0 when y ≥ 0, −1 when y < 0, and
         // (v ^ m) − m is v or −v. Unrolled so that every shift count is a
@@ -59,16 +90,61 @@ impl CordicTable {
         macro_rules! step {
             ($($i:literal)*) => {$(
                 if $i < a.len() {
-                    let m = y >> 63;
-                    let (dx, dy) = (y >> $i, x >> $i);
-                    x = (x - m) + (dx ^ m);
-                    y = (y + m) - (dy ^ m);
-                    z = (z - m) + (a[$i] ^ m);
+                    let ai = W::of(a[$i]);
+                    for k in 0..N {
+                        let m = y[k] >> W::SIGN;
+                        let (dx, dy) = (y[k] >> $i, x[k] >> $i);
+                        x[k] = (x[k] - m) + (dx ^ m);
+                        y[k] = (y[k] + m) - (dy ^ m);
+                        z[k] = (z[k] - m) + (ai ^ m);
+                    }
                 }
             )*};
         }
         step!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31);
         let _ = (x, y);
-        wrap_u(round_shr(z as i128, self.guard), self.angle_bits) as u32
+        z.map(|z| wrap_u(round_shr(i128::from(z.wide()), self.guard), self.angle_bits) as u32)
+    }
+}
+
+/// A CORDIC register word: i64, or i32 where the values fit.
+trait Word:
+    Copy
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::BitXor<Output = Self>
+    + std::ops::Shr<u32, Output = Self>
+{
+    const ZERO: Self;
+    /// Shift that leaves the sign in every bit.
+    const SIGN: u32;
+    /// The word of a value that fits it.
+    fn of(v: i64) -> Self;
+    fn wide(self) -> i64;
+}
+
+impl Word for i64 {
+    const ZERO: i64 = 0;
+    const SIGN: u32 = 63;
+    #[inline]
+    fn of(v: i64) -> i64 {
+        v
+    }
+    #[inline]
+    fn wide(self) -> i64 {
+        self
+    }
+}
+
+impl Word for i32 {
+    const ZERO: i32 = 0;
+    const SIGN: u32 = 31;
+    #[inline]
+    fn of(v: i64) -> i32 {
+        v as i32
+    }
+    #[inline]
+    fn wide(self) -> i64 {
+        i64::from(self)
     }
 }

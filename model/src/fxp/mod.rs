@@ -42,7 +42,7 @@ pub mod solver;
 pub mod sqrt;
 
 use accumulate::{accumulate, FxSums};
-use arith::{round_sat_shr, round_shr, wrap_s};
+use arith::{round_sat_shr, round_shr, wrap_s, RoundSat64};
 use compensate::{gain_mul, offset_sub};
 pub use config::{Formats, PipelineConfig};
 use cordic::CordicTable;
@@ -85,6 +85,10 @@ pub struct FxCalibrator {
     code_min: i64,
     code_max: i64,
     narrow: bool,
+    /// gain_mul and the points' rounding on 64-bit words, where every
+    /// value fits (`RoundSat64`: inputs below 2^62).
+    gain64: Option<RoundSat64>,
+    point64: Option<RoundSat64>,
     state: FxState,
     regs: SectorRegs<i64>,
     sums: FxSums,
@@ -129,6 +133,10 @@ impl FxCalibrator {
             code_min: -(1i64 << (cfg.adc_bits - 1)),
             code_max: (1i64 << (cfg.adc_bits - 1)) - 1,
             narrow: f.tri_num <= 63,
+            // xc·g < 2^(xc + gain − 1); xca < 2^(comp − 1).
+            gain64: RoundSat64::new(cfg.offset_frac_bits + cfg.gain_frac_bits - cf, f.comp)
+                .filter(|_| f.xc + f.gain <= 62),
+            point64: RoundSat64::new(cfg.est_drop_bits, f.point).filter(|_| f.comp <= 62),
             state: FxState::initial(init),
             regs: SectorRegs::new(cfg.anchor_decimation_log2, cfg.anchor_slots_log2),
             sums: FxSums::default(),
@@ -183,7 +191,43 @@ impl FxCalibrator {
 
     /// Consumes one sample: two ADC codes (values outside the ADC's range
     /// are saturated to it first).
+    #[inline]
     pub fn step(&mut self, x: i64, y: i64) -> FxOutput {
+        let o = self.step_front(x, y);
+        FxOutput { theta: self.cordic.vector(o.xca, o.yca), ..o }
+    }
+
+    /// Consumes the samples of `codes` in order, their outputs into `out`
+    /// (cleared first): each output is [`FxCalibrator::step`]'s, bit for
+    /// bit. The angle is all that is left of a sample once the state has
+    /// taken it, so the CORDICs of four samples run in lockstep
+    /// ([`CordicTable::vector_lanes`]): the same results, about twice as
+    /// fast as one at a time.
+    pub fn step_block(&mut self, codes: &[(i64, i64)], out: &mut Vec<FxOutput>) {
+        const LANES: usize = 4;
+        out.clear();
+        for part in codes.chunks(LANES) {
+            let start = out.len();
+            out.extend(part.iter().map(|&(x, y)| self.step_front(x, y)));
+            match <&mut [FxOutput; LANES]>::try_from(&mut out[start..]) {
+                Ok(o) => {
+                    let t = self.cordic.vector_lanes(o.each_ref().map(|o| (o.xca, o.yca)), self.f.comp);
+                    for (o, t) in o.iter_mut().zip(t) {
+                        o.theta = t;
+                    }
+                }
+                Err(_) => {
+                    for o in &mut out[start..] {
+                        o.theta = self.cordic.vector(o.xca, o.yca);
+                    }
+                }
+            }
+        }
+    }
+
+    /// [`FxCalibrator::step`] up to the angle: every output but `theta` (0).
+    #[inline]
+    fn step_front(&mut self, x: i64, y: i64) -> FxOutput {
         if let Some(tick) = self.seq.begin_sample() {
             let window = self.state;
             if let Some(s) = tick.swap_in {
@@ -231,8 +275,10 @@ impl FxCalibrator {
         let of = self.cfg.offset_frac_bits;
         let xc = offset_sub(x, a.offset1, of);
         let yc = offset_sub(y, a.offset2, of);
-        let xca = gain_mul(xc, a.g1, self.gain_shift, &self.f);
-        let yca = gain_mul(yc, a.g2, self.gain_shift, &self.f);
+        let (xca, yca) = match self.gain64 {
+            Some(r) => (r.apply(xc * a.g1 as i64), r.apply(yc * a.g2 as i64)),
+            None => (gain_mul(xc, a.g1, self.gain_shift, &self.f), gain_mul(yc, a.g2, self.gain_shift, &self.f)),
+        };
         let saturated = x == self.code_min || x == self.code_max || y == self.code_min || y == self.code_max;
         let r2 = xca as i128 * xca as i128 + yca as i128 * yca as i128;
         let flags = if saturated {
@@ -248,14 +294,17 @@ impl FxCalibrator {
             if self.gate.pass((xca, yca), self.min_step) {
                 self.extremes.visit((x, y));
                 let ed = self.cfg.est_drop_bits;
-                let p = (
-                    round_sat_shr(xca as i128, ed, self.f.point) as i64,
-                    round_sat_shr(yca as i128, ed, self.f.point) as i64,
-                );
+                let p = match self.point64 {
+                    Some(r) => (r.apply(xca), r.apply(yca)),
+                    None => (
+                        round_sat_shr(xca as i128, ed, self.f.point) as i64,
+                        round_sat_shr(yca as i128, ed, self.f.point) as i64,
+                    ),
+                };
                 accumulate(&mut self.regs, s, p, &mut self.sums, self.narrow);
             }
             0
         };
-        FxOutput { theta: self.cordic.vector(xca, yca), xca, yca, xc, yc, status: self.seq.end_sample(flags) }
+        FxOutput { theta: 0, xca, yca, xc, yc, status: self.seq.end_sample(flags) }
     }
 }
