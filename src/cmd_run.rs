@@ -13,6 +13,7 @@ use crate::out_path::Output;
 use crate::progress::Progress;
 use crate::run_cause::HoldCause;
 use crate::run_score::Scorer;
+use crate::run_score_thread::ScoreThread;
 use crate::trace_io::{self, Sample, TraceReader};
 use crate::{load_pipeline_config, toml_file, InputError};
 use amrcomp::fmt_f64::{push_f64, push_u64};
@@ -165,7 +166,7 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     let mut out = a.out.as_deref().map(|p| Output::create(p, &inputs)).transpose()?;
     let adc = engine.adc();
     let rdr = TraceReader::open(&a.input, &adc)?;
-    let mut scorer = if rdr.has_theta() {
+    let scorer = if rdr.has_theta() {
         Some(Scorer::new(rdr.has_truth()).context("cannot create the scoring spool")?)
     } else {
         None
@@ -189,6 +190,8 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     let mut blocks = Blocks::spawn(rdr).context("cannot start the reading thread")?;
     let mut buf = Vec::with_capacity(trace_io::BLOCK * 80);
     let (mut outs, mut codes, mut fx) = (Vec::new(), Vec::new(), Vec::new());
+    // Scoring runs on a thread of its own too, a few blocks behind (run_score_thread.rs).
+    let mut scoring = scorer.map(ScoreThread::spawn).transpose().context("cannot start the scoring thread")?;
     while let Some(block) = blocks.next_block()? {
         buf.clear();
         engine.step_block(&block, &mut outs, &mut codes, &mut fx);
@@ -206,9 +209,6 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
                     buf.push(b'\n');
                 }
             }
-            if let Some(sc) = scorer.as_mut() {
-                sc.push(s, &o).context("cannot write the scoring spool")?;
-            }
             last = o.status;
             cause.visit(o.status);
         }
@@ -217,7 +217,17 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
             w.write_all(&buf).map_err(|e| write_err(w, e))?;
         }
         progress.tick(samples as u64);
-        blocks.recycle(block);
+        match scoring.as_mut() {
+            Some(st) => {
+                if let Some((b, o)) =
+                    st.push(block, std::mem::take(&mut outs)).context("cannot write the scoring spool")?
+                {
+                    blocks.recycle(b);
+                    outs = o;
+                }
+            }
+            None => blocks.recycle(block),
+        }
     }
     if let (Some(o), true, None) = (out.as_mut(), npy_out, known_len) {
         o.rewrite_start(&trace_npy::header(samples as u64, 4)).map_err(|e| write_err(o, e))?;
@@ -230,8 +240,11 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
             (raw.to_volts(cfg), c.updates(), c.first_converged(), Some(raw))
         }
     };
-    let error_deg = match scorer {
-        Some(sc) => sc.finish(converged_at).context("cannot read the scoring spool back")?,
+    let error_deg = match scoring {
+        Some(st) => {
+            let sc = st.finish().context("cannot write the scoring spool")?;
+            sc.finish(converged_at).context("cannot read the scoring spool back")?
+        }
         None => None,
     };
     if let Some(w) = out.take() {

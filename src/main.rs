@@ -22,6 +22,7 @@ mod progress;
 mod run_cause;
 mod run_cycles;
 mod run_score;
+mod run_score_thread;
 mod search;
 mod tb_run;
 mod toml_file;
