@@ -186,7 +186,7 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     let mut progress = Progress::new(known_len.unwrap_or(0), "run");
     let mut cause = HoldCause::default();
     let (mut samples, mut last, mut saturated) = (0usize, 0u16, 0u64);
-    // Parsing runs on a thread of its own, a block ahead (trace_blocks.rs).
+    // Reading runs on threads of their own, a few blocks ahead (trace_blocks.rs).
     let mut blocks = Blocks::spawn(rdr).context("cannot start the reading thread")?;
     let mut buf = Vec::with_capacity(trace_io::BLOCK * 80);
     let (mut outs, mut codes, mut fx) = (Vec::new(), Vec::new(), Vec::new());
