@@ -79,10 +79,17 @@ impl Blocks {
                             return;
                         }
                         let mut b = take(&pool);
-                        let r = rdr.read_block(&mut b);
-                        let last = r.is_err() || b.is_empty();
-                        if (r.is_ok() && b.is_empty()) || tx.send((seq, r.map(|()| b))).is_err() || last {
-                            return;
+                        match rdr.read_block(&mut b) {
+                            Ok(()) if b.is_empty() => return,
+                            Ok(()) => {
+                                if tx.send((seq, Ok(b))).is_err() {
+                                    return;
+                                }
+                            }
+                            Err(e) => {
+                                let _ = tx.send((seq, Err(e)));
+                                return;
+                            }
                         }
                     }
                 };
