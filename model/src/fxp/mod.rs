@@ -201,8 +201,10 @@ impl FxCalibrator {
     /// (cleared first): each output is [`FxCalibrator::step`]'s, bit for
     /// bit. The angle is all that is left of a sample once the state has
     /// taken it, so the CORDICs of four samples run in lockstep
-    /// ([`CordicTable::vector_lanes`]): the same results, about twice as
-    /// fast as one at a time.
+    /// ([`CordicTable::vector_lanes`]): the same results; a CORDIC lane
+    /// about three times as fast as one alone, the whole step 1.1–1.25×
+    /// in three criterion runs of four (the fourth a slow minute)
+    /// (docs/io.md, "Measured after the parallel reader").
     pub fn step_block(&mut self, codes: &[(i64, i64)], out: &mut Vec<FxOutput>) {
         const LANES: usize = 4;
         out.clear();
