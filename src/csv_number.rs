@@ -1,9 +1,11 @@
 //! The numbers of a CSV trace's fields, parsed from bytes: the plain
 //! decimals a trace is made of by an exact fast path (eight digits at a
-//! time, Clinger's one division), anything else by `fast-float2`, and a
-//! field `fast-float2` refuses once more by std's parser after a Unicode
-//! trim, so every spelling std accepts gives std's value (both parsers
-//! round correctly) and every spelling it refuses is refused.
+//! time, then Clinger's one division up to 2^53, one 128-bit integer
+//! division and a rounding for 17 to 19 digits), anything else by
+//! `fast-float2`, and a field `fast-float2` refuses once more by std's
+//! parser after a Unicode trim, so every spelling std accepts gives std's
+//! value (all three round correctly) and every spelling it refuses is
+//! refused.
 
 /// A field's number: the plain decimals a trace is made of by
 /// [`plain_decimal`], else `fast-float2` on the ASCII-trimmed bytes, else
@@ -99,11 +101,44 @@ fn plain_decimal(b: &[u8]) -> Option<f64> {
     if int_digits == 0 || (i > int_digits && frac_digits == 0) || int_digits + frac_digits > 19 {
         return None;
     }
-    if m > 1 << 53 || frac_digits >= POW10.len() {
+    let v = if m <= 1 << 53 && frac_digits < POW10.len() {
+        m as f64 / POW10[frac_digits]
+    } else if m > 1 << 53 && frac_digits <= 20 {
+        wide_decimal(m, frac_digits)?
+    } else {
         return None;
-    }
-    let v = m as f64 / POW10[frac_digits];
+    };
     Some(if neg { -v } else { v })
+}
+
+/// m / 10^k correctly rounded (to nearest, ties to even) for
+/// 2^53 < m < 2^64 and k ≤ 20: a 17- to 19-digit decimal, which Clinger's
+/// path cannot take since m is not exact in f64, by integer division.
+/// `None` when the value is 2^54 or more (s below would be negative),
+/// left to the full parser.
+///
+/// With bm and bp the bit lengths of m and p = 10^k (p < 2^67), s =
+/// 54 + bp − bm ≥ 0 puts q = ⌊m·2^s / p⌋ in (2^53, 2^55) and m·2^s
+/// below 2^55·p < 2^122, so the shift cannot overflow. q's bits below the 53
+/// kept (one or two) and the remainder's being non-zero (the sticky bit)
+/// round it; the rounded 53-bit (or 2^53) integer times 2^(drop − s) is
+/// exact in f64 (no value here is near the subnormals: v ≥ 2^53 / 10^20).
+#[inline]
+fn wide_decimal(m: u64, k: usize) -> Option<f64> {
+    let p = 10u128.pow(k as u32);
+    let bm = 64 - m.leading_zeros();
+    let bp = 128 - p.leading_zeros();
+    let s = (54 + bp).checked_sub(bm)?;
+    let n = u128::from(m) << s;
+    let (q, r) = (n / p, n % p);
+    let drop = (128 - q.leading_zeros()) - 53;
+    let mut mant = (q >> drop) as u64;
+    let below = (q & ((1 << drop) - 1)) as u64;
+    let half = 1u64 << (drop - 1);
+    if below > half || (below == half && (r != 0 || mant & 1 == 1)) {
+        mant += 1;
+    }
+    Some(mant as f64 * f64::from_bits(((1023 + i64::from(drop) - i64::from(s)) as u64) << 52))
 }
 
 /// A field that is empty once trimmed (as `csv::Trim::All` trims a `StringRecord`).
@@ -223,5 +258,98 @@ mod tests {
             same_as_std(&format!("{}", (next() as f64) / (next() as f64)));
             same_as_std(&format!("{}", 9007199254740992u64 + (next() % 5)));
         }
+    }
+
+    /// The wide path's territory: 16 to 19 digits, up to 21 after the
+    /// point, random and at the halfway points of f64 values (the
+    /// exact decimal of a midpoint, cut to 19 digits, and the digits
+    /// either side), every one as std parses it.
+    #[test]
+    fn wide_decimals_parse_as_std_does() {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            x ^= x >> 12;
+            x ^= x << 25;
+            x ^= x >> 27;
+            x.wrapping_mul(0x2545_f491_4f6c_dd1d)
+        };
+        for _ in 0..300_000 {
+            let r = next();
+            let digits = 16 + (r % 4) as usize;
+            let frac = ((r >> 8) % 22) as usize;
+            let mut d: String = (0..digits).map(|_| char::from(b'0' + (next() % 10) as u8)).collect();
+            if d.starts_with('0') {
+                d.replace_range(..1, "1");
+            }
+            let s = if frac >= digits {
+                format!("0.{}{d}", "0".repeat(frac - digits))
+            } else {
+                format!("{}.{}", &d[..digits - frac], &d[digits - frac..])
+            };
+            same_as_std(&s);
+            // A midpoint between two neighbouring f64s in [2^-10, 2^10).
+            let v = f64::from_bits(((1013 + next() % 20) << 52) | (next() >> 12));
+            let exact = midpoint_decimal(v);
+            for cut in [17, 18, 19] {
+                if let Some(t) = cut_digits(&exact, cut) {
+                    same_as_std(&t);
+                }
+            }
+        }
+    }
+
+    /// The exact decimal of the midpoint between `v` (positive, normal,
+    /// below 2^10) and the next f64 up.
+    fn midpoint_decimal(v: f64) -> String {
+        // v = mant·2^e; the midpoint is (2·mant + 1)·2^(e − 1), exact in
+        // decimal with −(e − 1) digits after the point.
+        let bits = v.to_bits();
+        let mant = (bits & ((1 << 52) - 1)) | (1 << 52);
+        let e = ((bits >> 52) as i32) - 1075;
+        let num = u128::from(2 * mant + 1);
+        let shift = (1 - e) as u32;
+        // num / 2^shift = num·5^shift / 10^shift.
+        let mut digits = num.to_string();
+        // Multiply the decimal string by 5 `shift` times.
+        for _ in 0..shift {
+            let mut out = Vec::with_capacity(digits.len() + 1);
+            let mut c = 0u32;
+            for b in digits.bytes().rev() {
+                let t = u32::from(b - b'0') * 5 + c;
+                out.push(b'0' + (t % 10) as u8);
+                c = t / 10;
+            }
+            if c > 0 {
+                out.push(b'0' + c as u8);
+            }
+            out.reverse();
+            digits = String::from_utf8(out).expect("ascii");
+        }
+        let shift = shift as usize;
+        if digits.len() <= shift {
+            format!("0.{}{digits}", "0".repeat(shift - digits.len()))
+        } else {
+            format!("{}.{}", &digits[..digits.len() - shift], &digits[digits.len() - shift..])
+        }
+    }
+
+    /// `s` with its significant digits cut to `n` (the cut point's
+    /// neighbours too: the last digit minus one and plus one), if the
+    /// cut keeps at least one digit after the point.
+    fn cut_digits(s: &str, n: usize) -> Option<String> {
+        let first = s.bytes().position(|b| (b'1'..=b'9').contains(&b))?;
+        let mut seen = 0;
+        let mut end = first;
+        for (i, b) in s.bytes().enumerate().skip(first) {
+            if b.is_ascii_digit() {
+                seen += 1;
+            }
+            end = i + 1;
+            if seen == n {
+                break;
+            }
+        }
+        let t = &s[..end];
+        (t.contains('.') && !t.ends_with('.')).then(|| t.to_string())
     }
 }

@@ -3,6 +3,7 @@
 //! The commands themselves are in the binary (`src/main.rs`).
 
 pub mod csv_number;
+pub mod field_cache;
 pub mod fmt_f64;
 pub mod trace_blocks;
 pub mod trace_csv;

@@ -18,6 +18,7 @@ use std::sync::mpsc::{self, Receiver, SyncSender};
 use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 
+use crate::field_cache::ColumnCaches;
 use crate::trace_csv::{no_samples, CsvReader, Piece};
 use crate::trace_io::{Sample, TraceReader, BLOCK};
 use crate::InputError;
@@ -157,13 +158,16 @@ fn spawn_csv(
     let mut threads = Vec::with_capacity(n + 1);
     for i in 0..n {
         let (jobs, tx, pool, parser) = (Arc::clone(&jobs_rx), tx.clone(), Arc::clone(pool), csv.parser());
-        let body = move || loop {
-            let job = jobs.lock().map_or(None, |j| j.recv().ok());
-            let Some((seq, bytes, first)) = job else { return };
-            let mut b = take(&pool);
-            let r = parser.parse(&bytes, first, &mut b).map(|()| b);
-            if tx.send((seq, r)).is_err() {
-                return;
+        let body = move || {
+            let mut cache = Box::<ColumnCaches>::default();
+            loop {
+                let job = jobs.lock().map_or(None, |j| j.recv().ok());
+                let Some((seq, bytes, first)) = job else { return };
+                let mut b = take(&pool);
+                let r = parser.parse(&bytes, first, &mut b, &mut cache).map(|()| b);
+                if tx.send((seq, r)).is_err() {
+                    return;
+                }
             }
         };
         threads.push(std::thread::Builder::new().name(format!("amrcomp-parse-{i}")).spawn(body)?);

@@ -23,6 +23,7 @@ use std::io::{self, Cursor, Read};
 use std::sync::Arc;
 
 use crate::csv_number::{blank, parse_number};
+use crate::field_cache::ColumnCaches;
 use crate::trace_io::{Sample, TRUTH_COLUMNS};
 use crate::InputError;
 
@@ -143,8 +144,9 @@ pub struct CsvReader {
     pending: Vec<Sample>,
     taken: usize,
     samples: u64,
-    /// The csv crate's path's last fields.
-    memo: Memo,
+    /// The fields this thread has parsed (the csv crate's path, the line
+    /// path when it is read here).
+    cache: Box<ColumnCaches>,
 }
 
 fn csv_builder() -> csv::ReaderBuilder {
@@ -229,7 +231,7 @@ impl CsvReader {
         };
         let cols = Arc::new(Columns { width: headers.len(), c1, c2, ct, ctruth });
         let parser = LineParser { cols, shown: shown.into() };
-        Ok(CsvReader { mode, parser, pending: Vec::new(), taken: 0, samples: 0, memo: UNSEEN })
+        Ok(CsvReader { mode, parser, pending: Vec::new(), taken: 0, samples: 0, cache: Box::default() })
     }
 
     /// Whether the samples carry the true angle.
@@ -302,7 +304,7 @@ impl CsvReader {
                             continue;
                         }
                         let line = *base + rec.position().map_or(0, csv::Position::line);
-                        out.push(self.parser.cols.sample(&mut self.memo, shown, line, rec.len(), |c| rec.get(c))?);
+                        out.push(self.parser.cols.sample(&mut self.cache, shown, line, rec.len(), |c| rec.get(c))?);
                     }
                     return Ok(if out.is_empty() { Piece::End } else { Piece::Samples(out) });
                 }
@@ -331,7 +333,7 @@ impl CsvReader {
                 Piece::Lines(bytes, first) => {
                     self.pending.clear();
                     self.taken = 0;
-                    self.parser.parse(&bytes, first, &mut self.pending)?;
+                    self.parser.parse(&bytes, first, &mut self.pending, &mut self.cache)?;
                 }
                 Piece::Samples(s) => out.extend_from_slice(&s),
                 Piece::End => break,
@@ -353,9 +355,14 @@ impl LineParser {
     /// [`InputError`] naming the file and line of a row with more fields
     /// than the header, a missing field, or a field that is not a finite
     /// number.
-    pub fn parse(&self, bytes: &[u8], first: u64, out: &mut Vec<Sample>) -> Result<(), InputError> {
+    pub fn parse(
+        &self,
+        bytes: &[u8],
+        first: u64,
+        out: &mut Vec<Sample>,
+        cache: &mut ColumnCaches,
+    ) -> Result<(), InputError> {
         let mut bounds: Vec<(usize, usize)> = Vec::with_capacity(self.cols.width + 1);
-        let mut memo = UNSEEN;
         let mut line_no = first;
         let mut start = 0;
         while start < bytes.len() {
@@ -364,17 +371,13 @@ impl LineParser {
             if let [rest @ .., b'\r'] = line {
                 line = rest;
             }
-            bounds.clear();
-            let mut s = 0;
-            for i in memchr::memchr_iter(b',', line) {
-                bounds.push((s, i));
-                s = i + 1;
-            }
-            bounds.push((s, line.len()));
+            split_commas(line, &mut bounds);
             if !bounds.iter().all(|&(a, b)| blank(&line[a..b])) {
-                out.push(self.cols.sample(&mut memo, &self.shown, line_no, bounds.len(), |c| {
-                    bounds.get(c).map(|&(a, b)| &line[a..b])
-                })?);
+                out.push(
+                    self.cols.sample(cache, &self.shown, line_no, bounds.len(), |c| {
+                        bounds.get(c).map(|&(a, b)| &line[a..b])
+                    })?,
+                );
             }
             start = end + 1;
             line_no += 1;
@@ -383,36 +386,36 @@ impl LineParser {
     }
 }
 
-/// The last field read in one of a sample's columns and its value: a
-/// column that repeats (the true parameters of a simulated trace, a sensor
-/// at rest) is compared, not parsed again. Fields up to 16 bytes.
-#[derive(Clone, Copy)]
-struct Seen {
-    len: u8,
-    bytes: [u8; 16],
-    value: f64,
-}
-
-/// One [`Seen`] per column of a sample: vout1, vout2, θ, the true four.
-type Memo = [Seen; 7];
-
-/// Nothing seen: no field has `len` 255.
-const UNSEEN: Memo = [Seen { len: u8::MAX, bytes: [0; 16], value: 0.0 }; 7];
-
-impl Seen {
-    #[inline]
-    fn get(&self, b: &[u8]) -> Option<f64> {
-        (b.len() == usize::from(self.len) && self.bytes[..b.len()] == *b).then_some(self.value)
+/// The fields of `line`, as (start, end) pairs, into `bounds` (cleared):
+/// eight bytes at a time, a comma found by an exact zero-byte test of the
+/// word XOR `,,,,,,,,` (no borrow from one byte to the next, so a `-`
+/// after a comma is not taken for one); a line is short, and a
+/// `memchr_iter` per line cost more in its setting up than in its search.
+#[inline]
+fn split_commas(line: &[u8], bounds: &mut Vec<(usize, usize)>) {
+    const LOW7: u64 = 0x7f7f_7f7f_7f7f_7f7f;
+    bounds.clear();
+    let mut s = 0;
+    let mut i = 0;
+    while let Some(c) = line.get(i..i + 8) {
+        let x = u64::from_le_bytes(c.try_into().expect("8 bytes")) ^ 0x2c2c_2c2c_2c2c_2c2c;
+        // A byte's top bit is set exactly where x's byte is zero.
+        let mut m = !(((x & LOW7) + LOW7) | x) & !LOW7;
+        while m != 0 {
+            let j = i + (m.trailing_zeros() / 8) as usize;
+            bounds.push((s, j));
+            s = j + 1;
+            m &= m - 1;
+        }
+        i += 8;
     }
-
-    #[inline]
-    fn set(&mut self, b: &[u8], v: f64) {
-        if let Some(dst) = self.bytes.get_mut(..b.len()) {
-            dst.copy_from_slice(b);
-            self.len = b.len() as u8;
-            self.value = v;
+    for (j, &b) in line.iter().enumerate().skip(i) {
+        if b == b',' {
+            bounds.push((s, j));
+            s = j + 1;
         }
     }
+    bounds.push((s, line.len()));
 }
 
 impl Columns {
@@ -420,7 +423,7 @@ impl Columns {
     #[inline]
     fn sample<'a>(
         &self,
-        memo: &mut Memo,
+        cache: &mut ColumnCaches,
         shown: &str,
         line: u64,
         n: usize,
@@ -431,14 +434,8 @@ impl Columns {
         }
         let mut field = |slot: usize, c: usize, name: &str| -> Result<f64, InputError> {
             let b = get(c).ok_or_else(|| InputError(format!("{shown}: line {line}: missing field `{name}`")))?;
-            if let Some(v) = memo[slot].get(b) {
-                return Ok(v);
-            }
-            match parse_number(b) {
-                Some(v) if v.is_finite() => {
-                    memo[slot].set(b, v);
-                    Ok(v)
-                }
+            match cache.get_or_parse(slot, b, parse_number) {
+                Some(v) if v.is_finite() => Ok(v),
                 r => {
                     let s = String::from_utf8_lossy(b);
                     let s = s.trim();
