@@ -106,6 +106,16 @@ proptest! {
     /// No panic, no overflow (checked arithmetic in this profile), every
     /// accumulator within its derived width after every sample, every factor
     /// register within its format.
+    /// The model's angle-error bound is this file's budget formula, on
+    /// any configuration, at its nominal amplitude.
+    #[test]
+    fn angle_error_bound_is_the_budget_any_config(c in any_config()) {
+        let lsb_deg = 180.0 / (1u64 << c.angle_bits) as f64;
+        let ours = theta_bound_lsb(&c, f64::from(c.initial_amplitude_lsb));
+        let model = c.angle_error_bound_deg() / lsb_deg;
+        prop_assert!((model - ours).abs() <= 1e-9 * ours, "model {model} LSB, the budget {ours} LSB");
+    }
+
     #[test]
     fn any_stream_any_config_stays_in_range(c in any_config(), kind in 0u8..5, seed: u64) {
         let mut cal = FxCalibrator::new(c.clone()).unwrap();
@@ -209,6 +219,22 @@ proptest! {
 /// between three corners (never a full cycle, so the window runs its full
 /// `window_len · max_window_ticks` samples), and every sum stays inside
 /// its derived width; all-maximum codes are saturated and add nothing.
+/// `PipelineConfig::angle_error_bound_deg` is the sum of the error
+/// budget's rows (docs/fixed-point.md, "Error budget"): 1.02 θ LSB at the
+/// nominal amplitude r = 22 282, 1.71 at the minimum 3 277 (the table's
+/// rows rounded to 0.01 each), and on any configuration the number this
+/// file's own formula gives (the proptest above); a term changed or
+/// dropped, even the smallest (0.04 LSB), fails one of them.
+#[test]
+fn angle_error_bound_is_the_budget() {
+    let lsb_deg = 180.0 / f64::from(1u32 << 20);
+    for (r, want) in [(22_282, 1.02), (3_277, 1.71)] {
+        let c = PipelineConfig { initial_amplitude_lsb: r, ..PipelineConfig::default() };
+        let got = c.angle_error_bound_deg() / lsb_deg;
+        assert!((got - want).abs() < 0.015, "r = {r}: {got} LSB, the table {want}");
+    }
+}
+
 #[test]
 fn accumulators_hold_whole_windows_of_extreme_input() {
     let c = PipelineConfig { window_len: 512, max_window_ticks: 256, ..PipelineConfig::default() };
