@@ -228,17 +228,21 @@ mod tests {
         assert_eq!(key(ours), key(std), "`{s}`: ours {ours:?}, std {std:?}");
     }
 
+    /// A xorshift64* stream from `x`, its output multiplied by `mul`.
+    fn xorshift(mut x: u64, mul: u64) -> impl FnMut() -> u64 {
+        move || {
+            x ^= x >> 12;
+            x ^= x << 25;
+            x ^= x >> 27;
+            x.wrapping_mul(mul)
+        }
+    }
+
     /// Random decimals of every length around the fast path's limits (2^53,
     /// 22 digits after the point), and the shortest forms of random values.
     #[test]
     fn random_decimals_parse_as_std_does() {
-        let mut x = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            x ^= x >> 12;
-            x ^= x << 25;
-            x ^= x >> 27;
-            x.wrapping_mul(0x9e37_79b9_7f4a_7c15)
-        };
+        let mut next = xorshift(0x2545_f491_4f6c_dd1d, 0x9e37_79b9_7f4a_7c15);
         for _ in 0..200_000 {
             let r = next();
             let int_len = (r % 6) as usize;
@@ -261,18 +265,13 @@ mod tests {
     }
 
     /// The wide path's territory: 16 to 19 digits, up to 21 after the
-    /// point, random and at the halfway points of f64 values (the
-    /// exact decimal of a midpoint, cut to 19 digits, and the digits
-    /// either side), every one as std parses it.
+    /// point, random, and the exact decimal of the midpoint between two
+    /// neighbouring f64s cut to 17, 18 and 19 significant digits (just
+    /// below a tie, where a dropped sticky bit rounds the wrong way),
+    /// every one as std parses it.
     #[test]
     fn wide_decimals_parse_as_std_does() {
-        let mut x = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            x ^= x >> 12;
-            x ^= x << 25;
-            x ^= x >> 27;
-            x.wrapping_mul(0x2545_f491_4f6c_dd1d)
-        };
+        let mut next = xorshift(0x9e37_79b9_7f4a_7c15, 0x2545_f491_4f6c_dd1d);
         for _ in 0..300_000 {
             let r = next();
             let digits = 16 + (r % 4) as usize;
@@ -333,9 +332,8 @@ mod tests {
         }
     }
 
-    /// `s` with its significant digits cut to `n` (the cut point's
-    /// neighbours too: the last digit minus one and plus one), if the
-    /// cut keeps at least one digit after the point.
+    /// `s` with its significant digits cut to `n`, if the cut keeps at
+    /// least one digit after the point.
     fn cut_digits(s: &str, n: usize) -> Option<String> {
         let first = s.bytes().position(|b| (b'1'..=b'9').contains(&b))?;
         let mut seen = 0;
