@@ -159,7 +159,7 @@ fn spawn_csv(
     for i in 0..n {
         let (jobs, tx, pool, parser) = (Arc::clone(&jobs_rx), tx.clone(), Arc::clone(pool), csv.parser());
         let body = move || {
-            let mut cache = Box::<ColumnCaches>::default();
+            let mut cache = ColumnCaches::default();
             loop {
                 let job = jobs.lock().map_or(None, |j| j.recv().ok());
                 let Some((seq, bytes, first)) = job else { return };

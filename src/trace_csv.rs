@@ -146,7 +146,7 @@ pub struct CsvReader {
     samples: u64,
     /// The fields this thread has parsed (the csv crate's path, the line
     /// path when it is read here).
-    cache: Box<ColumnCaches>,
+    cache: ColumnCaches,
 }
 
 fn csv_builder() -> csv::ReaderBuilder {
@@ -231,7 +231,7 @@ impl CsvReader {
         };
         let cols = Arc::new(Columns { width: headers.len(), c1, c2, ct, ctruth });
         let parser = LineParser { cols, shown: shown.into() };
-        Ok(CsvReader { mode, parser, pending: Vec::new(), taken: 0, samples: 0, cache: Box::default() })
+        Ok(CsvReader { mode, parser, pending: Vec::new(), taken: 0, samples: 0, cache: ColumnCaches::default() })
     }
 
     /// Whether the samples carry the true angle.
