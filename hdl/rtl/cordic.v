@@ -50,8 +50,9 @@ module cordic #(
   wire neg = x_i[InW-1];
   wire signed [XyW-1:0] x_ext = {{(XyW - InW){x_i[InW-1]}}, x_i};
   wire signed [XyW-1:0] y_ext = {{(XyW - InW){y_i[InW-1]}}, y_i};
-  wire signed [XyW-1:0] x0 = (neg ? -x_ext : x_ext) <<< Guard;
-  wire signed [XyW-1:0] y0 = (neg ? -y_ext : y_ext) <<< Guard;
+  // -v as (v ^ s) + s: one incrementer, not a negation and a multiplexer.
+  wire signed [XyW-1:0] x0 = ((x_ext ^ {XyW{neg}}) + {{(XyW - 1){1'b0}}, neg}) <<< Guard;
+  wire signed [XyW-1:0] y0 = ((y_ext ^ {XyW{neg}}) + {{(XyW - 1){1'b0}}, neg}) <<< Guard;
   wire signed [ZW-1:0] z0 = neg ? ({{(ZW - 1){1'b0}}, 1'b1} <<< (AngleW + Guard - 1)) : {ZW{1'b0}};
 
   // Step 3: PerClock iterations from index idx (those past Iter skipped),
@@ -62,6 +63,17 @@ module cordic #(
   // Each of x, y, z adds or subtracts on one adder with a carry-in (a - b =
   // a + ~b + 1; bit 0 of {a, 1} + {b ^ c, c} carries c), not an adder, a
   // subtractor and a multiplexer.
+  // atan_k: the table's entries selected by a compare each (a ROM of the
+  // index). A variable part select of the packed table, Atan[k*ZW +: ZW],
+  // is built as a shifter over all Iter*ZW bits: 623 multiplexers, 417
+  // LUT4 more in synth_ice40 for the folded default.
+  function automatic [ZW-1:0] atan_of(input [IdxW-1:0] k);
+    integer i;
+    begin
+      atan_of = {ZW{1'b0}};
+      for (i = 0; i < Iter; i = i + 1) if (k == i[IdxW-1:0]) atan_of = Atan[i*ZW +: ZW];
+    end
+  endfunction
   function automatic [SW-1:0] iterate(input [SW-1:0] xyz, input [IdxW-1:0] idx);
     reg signed [XyW-1:0] x, y, dx, dy;
     reg signed [ZW-1:0] z;
@@ -80,7 +92,7 @@ module cordic #(
         if (k < Iter[IdxW-1:0]) begin
           x_cin = {x, 1'b1} + {dx ^ {XyW{m}}, m};                    // m ? x - dx : x + dx
           y_cin = {y, 1'b1} + {dy ^ {XyW{!m}}, !m};                  // m ? y + dy : y - dy
-          z_cin = {z, 1'b1} + {Atan[k*ZW +: ZW] ^ {ZW{m}}, m};       // m ? z - atan : z + atan
+          z_cin = {z, 1'b1} + {atan_of(k) ^ {ZW{m}}, m};       // m ? z - atan : z + atan
           x = x_cin[XyW:1];
           y = y_cin[XyW:1];
           z = z_cin[ZW:1];
@@ -121,28 +133,34 @@ module cordic #(
       assign xyz_d = iterate(xyz0, {IdxW{1'b0}});
       assign stage_done = start_i;
     end else begin : g_pipe
-      // Stage s (0..Stages-1) runs iterations s*PerClock..; pipe_q[s] holds
-      // stage s's result for stage s + 1, vld_q[s] its valid bit.
-      reg [SW-1:0] pipe_q [0:Stages-2];
-      reg          vld_q  [0:Stages-2];
-      integer s;
-      always @(posedge clk_i or negedge rst_ni) begin
-        if (!rst_ni) begin
-          for (s = 0; s < Stages - 1; s = s + 1) begin
-            pipe_q[s] <= {SW{1'b0}};
-            vld_q[s] <= 1'b0;
-          end
-        end else if (en_i) begin
-          pipe_q[0] <= iterate(xyz0, {IdxW{1'b0}});
-          vld_q[0] <= start_i;
-          for (s = 1; s < Stages - 1; s = s + 1) begin
-            pipe_q[s] <= iterate(pipe_q[s-1], s[IdxW-1:0] * PerClock[IdxW-1:0]);
-            vld_q[s] <= vld_q[s-1];
+      // Stage s (0..Stages-1) runs iterations s*PerClock..; stage s < Stages - 1
+      // has a register for stage s + 1: chain[(s+1)*SW +: SW] and vld[s+1]
+      // (a generate loop: a procedural loop over an array of registers
+      // cannot be unrolled by Verilator once iterate's table lookup is in it).
+      wire [Stages*SW-1:0] chain;
+      wire [Stages-1:0]    vld;
+      assign chain[0 +: SW] = xyz0;
+      assign vld[0] = start_i;
+      genvar s;
+      for (s = 0; s < Stages - 1; s = s + 1) begin : g_stage
+        localparam integer FirstI = s * PerClock;
+        localparam [IdxW-1:0] First = FirstI[IdxW-1:0];
+        reg [SW-1:0] q;
+        reg          v;
+        always @(posedge clk_i or negedge rst_ni) begin
+          if (!rst_ni) begin
+            q <= {SW{1'b0}};
+            v <= 1'b0;
+          end else if (en_i) begin
+            q <= iterate(chain[s*SW +: SW], First);
+            v <= vld[s];
           end
         end
+        assign chain[(s+1)*SW +: SW] = q;
+        assign vld[s+1] = v;
       end
-      assign xyz_d = iterate(pipe_q[Stages-2], LastIdx);
-      assign stage_done = vld_q[Stages-2];
+      assign xyz_d = iterate(chain[(Stages-1)*SW +: SW], LastIdx);
+      assign stage_done = vld[Stages-1];
     end
   endgenerate
   wire signed [ZW-1:0] z_d = xyz_d[ZW-1:0];

@@ -557,6 +557,15 @@ module solver #(
   // the looked-up k + 1, and the first two are constants of the table.
   localparam [9:0] AbZero = AbTable[0 +: 10];
   localparam [9:0] AbStart = AbTable[DetectK0*10 +: 10];
+  // AbTable's entry k, by a compare each (a ROM of k): a variable part
+  // select, AbTable[k*10 +: 10], is built as a shifter over the whole table.
+  function automatic [9:0] ab_of(input [5:0] k);
+    integer i;
+    begin
+      ab_of = AbZero;
+      for (i = 0; i < DetectMaxK + 2; i = i + 1) if (k == i[5:0]) ab_of = AbTable[i*10 +: 10];
+    end
+  endfunction
   function automatic [DetectW+9:0] detect(input [DetectW-1:0] d, input [4:0] lev, input pos, input [4:0] noise);
     reg above;
     reg [1:0] sg, sgn;
@@ -578,7 +587,7 @@ module solver #(
       abk = AbZero;
       if (d[10:6] != 5'd0) begin
         k = {1'b0, d[10:6]} + 6'd1;
-        ab = AbTable[k*10 +: 10];
+        ab = ab_of(k);
         abk = ab;
         if (k > DetectMaxK[5:0] || DriftShift == 0 || (ab[4:0] >= jv && ab[9:5] >= shv)) begin
           k = 6'd0; abk = AbZero;
@@ -753,13 +762,28 @@ module solver #(
     endcase
   end
 
-  // Starts the divider on the class's operands (dcls) for a rounded
-  // quotient of dc_qb bits; the FSM waits and resumes at ret.
-  task automatic divide(input [4:0] ret);
-    begin
+  // The operand registers follow the class of the state (dcls) in every
+  // clock but the division's (S_WAIT, where they hold, as the divider needs
+  // den and the rounding qbits until done_o): a call leaves its operands
+  // there at its edge. They have no input from the FSM's case, which gave
+  // each of them one multiplexer input a call site (the same value
+  // fourteen times: 6 193 of the solver's 11 872 multiplexer bit-inputs).
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      dv_hov <= 1'b0; dv_hi <= '0; dv_lo <= '0; dv_den <= '0;
+      dv_qbits <= {{(DivBitsW - 1){1'b0}}, 1'b1}; rq_bits <= 7'd1;
+    end else if (st_q != S_WAIT) begin
       {dv_hov, dv_hi, dv_lo} <= dc_split;
       dv_den <= dc_den;
-      dv_qbits <= dc_qb[DivBitsW-1:0] + 1'b1; rq_bits <= dc_qb; dv_start <= 1'b1;
+      dv_qbits <= dc_qb[DivBitsW-1:0] + 1'b1; rq_bits <= dc_qb;
+    end
+  end
+
+  // Starts the divider on the operands above (the class's, dcls) for a
+  // rounded quotient of dc_qb bits; the FSM waits and resumes at ret.
+  task automatic divide(input [4:0] ret);
+    begin
+      dv_start <= 1'b1;
       ret_q <= ret; st_q <= S_WAIT;
     end
   endtask
@@ -792,7 +816,7 @@ module solver #(
       cu2_q <= '0; cv2_q <= '0; pp_q <= '0; ya_q <= '0; yb_q <= '0;
       d2a_q <= '0; d2b_q <= '0; lim_q <= '0; dab_q <= '0; nr_q <= '0;
       drun_q <= 1'b0; nrun_q <= 1'b0; dlvl_q <= '0; nlvl_q <= '0; use_q <= '0;
-      dv_start <= 1'b0; dv_hov <= 1'b0; dv_hi <= '0; dv_lo <= '0; dv_den <= '0; dv_qbits <= {{(DivBitsW - 1){1'b0}}, 1'b1}; rq_bits <= 7'd1; rq <= '0; rq_fail <= 1'b0;
+      dv_start <= 1'b0; rq <= '0; rq_fail <= 1'b0;
       sq_start <= 1'b0;
     end else begin
       done_o <= 1'b0;
