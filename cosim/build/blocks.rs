@@ -58,6 +58,9 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path) -> Vec<Variant> {
             .into_iter()
             .map(|n| (n, p(n)))
             .collect();
+    let no_den = |ps: &[(&'static str, i64)]| -> Vec<(&'static str, i64)> {
+        ps.iter().copied().filter(|(n, _)| !n.ends_with("DenW")).collect()
+    };
     vec![
         v("divider_small", "divider", vec![("DenW", 5), ("QuotW", 6)]),
         v("divider_cfg", "divider", vec![("DenW", p("DivDenW")), ("QuotW", p("DivQW"))]),
@@ -94,14 +97,14 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path) -> Vec<Variant> {
         ),
         v("sector_sel_small", "sector_sel", vec![("InW", 5)]),
         v("sector_sel_cfg", "sector_sel", vec![("InW", p("CompW"))]),
-        v("coverage_cfg", "coverage", vec![("CountW", p("CountW"))]),
+        v("coverage_cfg", "coverage", vec![]),
         // sequencer: short ticks and windows (closing by coverage and at the
         // last tick), the same with Coarse, the configured lengths, and the
         // longest window (255 ticks) on 2-sample ticks; the status bits from
         // the header.
-        seq(h, "seq_small", 3, 3, 4, 0),
-        seq(h, "seq_coarse", 3, 3, 4, 1),
-        seq(h, "seq_cfg", p("CountW"), p("WindowLen"), p("MaxWindowTicks"), p("Coarse")),
+        seq(h, "seq_small", 2, 3, 4, 0),
+        seq(h, "seq_coarse", 2, 3, 4, 1),
+        seq(h, "seq_cfg", p("PosW"), p("WindowLen"), p("MaxWindowTicks"), p("Coarse")),
         seq(h, "seq_long", 2, 2, 255, 0),
         // factor_regs at 3-bit offsets with ramps of up to 8 LSB a tick (the
         // saturation reached often), and at the configured widths.
@@ -168,8 +171,9 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path) -> Vec<Variant> {
         // accumulate_fold at small points on a narrow multiplier (every
         // wide operand split), and at the configured widths; accumulate (the
         // parallel schedule's: every term in the sample's clock) at the same.
-        v("acc_fold_small", "accumulate_fold", [acc_small.clone(), vec![("MulW", 7)]].concat()),
-        v("acc_fold_cfg", "accumulate_fold", [acc_cfg.clone(), vec![("MulW", p("FoldMulW"))]].concat()),
+        // (accumulate_fold has no den widths: its sums are words of SumW bits.)
+        v("acc_fold_small", "accumulate_fold", [no_den(&acc_small), vec![("MulW", 7)]].concat()),
+        v("acc_fold_cfg", "accumulate_fold", [no_den(&acc_cfg), vec![("MulW", p("FoldMulW"))]].concat()),
         v("acc_par_small", "accumulate", acc_small),
         v("acc_par_cfg", "accumulate", acc_cfg),
         cordic(h, "cordic_comb", 0, 1, p("CordicIter")),
@@ -212,10 +216,10 @@ fn solver(h: &BTreeMap<String, i64>, rtl: &Path, name: &'static str, folded: i64
 }
 
 /// A sequencer with the header's status word and bit positions.
-fn seq(h: &BTreeMap<String, i64>, name: &'static str, count_w: i64, len: i64, max_ticks: i64, coarse: i64) -> Variant {
+fn seq(h: &BTreeMap<String, i64>, name: &'static str, pos_w: i64, len: i64, max_ticks: i64, coarse: i64) -> Variant {
     let p = |n: &str| *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n}")));
     let mut params = vec![
-        ("CountW", count_w),
+        ("PosW", pos_w),
         ("WindowLen", len),
         ("MaxWindowTicks", max_ticks),
         ("StatusW", p("StatusW")),
@@ -271,8 +275,15 @@ fn ports(src: &str, module: &str) -> Vec<String> {
     let text: String = src.lines().map(|l| l.split("//").next().unwrap_or("")).collect::<Vec<_>>().join("\n");
     let start = text.find(&format!("module {module}")).unwrap_or_else(|| fail(&format!("no module {module}")));
     let body = &text[start..];
-    // The port list: after the parameter list's ") (" up to the first ");".
-    let open = body.find(") (").unwrap_or_else(|| fail(&format!("{module}: no port list"))) + 3;
+    // The port list: after the parameter list's ") (", or right after the
+    // name for a module without parameters, up to the first ");".
+    let name_end = format!("module {module}").len();
+    let after = &body[name_end..];
+    let open = if after.trim_start().starts_with('(') {
+        name_end + (after.len() - after.trim_start().len()) + 1
+    } else {
+        body.find(") (").unwrap_or_else(|| fail(&format!("{module}: no port list"))) + 3
+    };
     let close = open + body[open..].find(");").unwrap_or_else(|| fail(&format!("{module}: port list not closed")));
     body[open..close]
         .split(',')

@@ -7,12 +7,14 @@
 //! parallel one, every term in the sample's clock).
 //!
 //! The test plays the top's part: it drives a sample's step (`en_i` for one
-//! clock, with clear/empty/move/use and the point) and checks the sums
-//! after every edge. For `accumulate_fold` it is also the shared
-//! multiplier (`p_i` in clock t + 1 is `mul_a_o * mul_b_o` of clock t); the
-//! sums are unchanged (but for the step's clear) up to edge
-//! FOLD_SUM_EDGES − FOLD_STEP_EDGES after the step, the model's from that
-//! edge on. `accumulate`'s are the model's from the step's own edge on.
+//! clock, with clear/empty/move/use and the point). `accumulate`'s sums are
+//! its outputs, checked after every edge: the model's from the step's own
+//! edge on. `accumulate_fold` keeps its sums in a memory and hands a closed
+//! window's over on its copy port after the clear: after every clear (and
+//! one more at the end of the stream) the seven words, each once, the last
+//! with `cp_last_o`, within ten clocks, must be the model's sums before the
+//! clear; the test is also its shared multiplier (`p_i` in clock t + 1 is
+//! `mul_a_o * mul_b_o` of clock t).
 //! Steps come FOLD_MIN_CLOCKS to FOLD_MIN_CLOCKS + 8 clocks apart (the
 //! folded top's shortest sample period and more; the parallel module gets
 //! the same streams). Run at small points (on a narrow multiplier for the
@@ -23,7 +25,7 @@
 use amrcomp_cosim::block::Block;
 use amrcomp_model::fxp::accumulate::{accumulate, FxSums};
 use amrcomp_model::fxp::arith::wrap_s;
-use amrcomp_model::fxp::config::{FOLD_MIN_CLOCKS, FOLD_STEP_EDGES, FOLD_SUM_EDGES};
+use amrcomp_model::fxp::config::FOLD_MIN_CLOCKS;
 use amrcomp_model::online::accumulate::SectorRegs;
 use proptest::prelude::*;
 
@@ -55,6 +57,20 @@ fn coord((c, raw): (u8, i64), bits: u32) -> i64 {
         3 => 1,
         4 => -1,
         _ => wrap_s(i128::from(raw), bits) as i64,
+    }
+}
+
+/// The copy port's word `idx` in the model's sums: 0 tri_num1, 1 tri_num2,
+/// 2 tri_den, 3 pair_num7, 4 pair_num8, 5 pair_den7, 6 pair_den8.
+fn copy_word(s: &FxSums, idx: u128) -> i128 {
+    match idx {
+        0 => s.tri_num1,
+        1 => s.tri_num2,
+        2 => s.tri_den,
+        3 => s.pair_num7,
+        4 => s.pair_num8,
+        5 => s.pair_den7,
+        _ => s.pair_den8,
     }
 }
 
@@ -101,9 +117,13 @@ fn run(name: &str, folded: bool, steps: &[Step]) -> Result<(), TestCaseError> {
     let mut regs = SectorRegs::<i64>::new(b.param("AnchorDecim") as u32, b.param("AnchorSlots") as u32);
     let mut sums = FxSums::default();
     let mut prod = folded.then_some(0i128);
-    let land = if folded { FOLD_SUM_EDGES - FOLD_STEP_EDGES } else { 0 };
+    // The copy port's words, SumW bits, sign-extended.
+    let sum_w = if folded { b.param("AccTriNumW").max(b.param("AccPairNumW")) as u32 } else { 0 };
+    // Folded, a last clear hands the last window over.
+    let last = Step { clear: true, empty: false, mv: false, use_: false, ..steps[steps.len() - 1] };
+    let all: Vec<Step> = if folded { steps.iter().copied().chain([last]).collect() } else { steps.to_vec() };
     b.reset();
-    for (k, st) in steps.iter().enumerate() {
+    for (k, st) in all.iter().enumerate() {
         b.set("en_i", 1, 1);
         b.set("clear_i", i128::from(st.clear), 1);
         b.set("empty_i", i128::from(st.empty), 1);
@@ -126,22 +146,55 @@ fn run(name: &str, folded: bool, steps: &[Step]) -> Result<(), TestCaseError> {
         if st.empty {
             regs.clear();
         }
+        let closed = sums;
         if st.clear {
             sums = FxSums::default();
         }
-        let before = model_sums(&sums);
         if st.use_ {
             accumulate(&mut regs, st.s, p, &mut sums, false);
         }
         let after = model_sums(&sums);
         // After edge e of the step (e = 0: the step's own edge).
+        let mut seen = [false; 7];
         for e in 0..FOLD_MIN_CLOCKS + st.gap {
             if e > 0 {
                 clock(&mut b, &mut prod);
             }
-            let want = if e < land { before } else { after };
-            prop_assert_eq!(rtl_sums(&b), want, "{}: step {} ({:?}, p {:?}), edge {} after it", name, k, st, p, e);
+            if !folded {
+                prop_assert_eq!(rtl_sums(&b), after, "{}: step {} ({:?}, p {:?}), edge {} after it", name, k, st, p, e);
+            } else if b.get("cp_vld_o") == 1 {
+                let idx = b.get("cp_idx_o");
+                prop_assert!(
+                    st.clear && e <= 10 && idx < 7 && !seen[idx as usize],
+                    "{}: step {}: word {} at edge {}",
+                    name,
+                    k,
+                    idx,
+                    e
+                );
+                seen[idx as usize] = true;
+                let got = b.get_signed("cp_data_o", sum_w);
+                prop_assert_eq!(
+                    got,
+                    copy_word(&closed, idx),
+                    "{}: step {} ({:?}): word {} at edge {}",
+                    name,
+                    k,
+                    st,
+                    idx,
+                    e
+                );
+                prop_assert_eq!(
+                    b.get("cp_last_o") == 1,
+                    seen.iter().all(|&v| v),
+                    "{}: step {}: cp_last_o at edge {}",
+                    name,
+                    k,
+                    e
+                );
+            }
         }
+        prop_assert!(!folded || seen.iter().all(|&v| v) == st.clear, "{}: step {}: words {:?}", name, k, seen);
     }
     Ok(())
 }

@@ -378,6 +378,34 @@ fn run(blk: &mut Block, cs: &Case) -> Result<Outcome, TestCaseError> {
     blk.clock();
     blk.set("start_i", 0, 1);
     let mut clocks = 1;
+    if blk.param("Folded") == 1 {
+        // The sums on the copy port as accumulate_fold hands them over after
+        // the window's clear: the seven words in its order, a clock each,
+        // the last with sum_last_i, after an idle clock or two.
+        let sw = blk.param("SumW") as u32;
+        let words = [
+            (6u8, s.pair_den8),
+            (5, s.pair_den7),
+            (2, s.tri_den),
+            (3, s.pair_num7),
+            (4, s.pair_num8),
+            (0, s.tri_num1),
+            (1, s.tri_num2),
+        ];
+        blk.clock();
+        clocks += 1;
+        for (k, &(idx, v)) in words.iter().enumerate() {
+            blk.set("sum_vld_i", 1, 1);
+            blk.set("sum_last_i", i128::from(k == words.len() - 1), 1);
+            blk.set("sum_idx_i", i128::from(idx), 3);
+            blk.set("sum_data_i", v, sw);
+            blk.clock();
+            clocks += 1;
+            prop_assert_eq!(blk.get("done_o"), 0, "solver: done_o before the sums are in");
+        }
+        blk.set("sum_vld_i", 0, 1);
+        blk.set("sum_last_i", 0, 1);
+    }
     while blk.get("done_o") == 0 {
         prop_assert!(clocks < 20_000, "solver: no done_o after {} clocks", clocks);
         blk.clock();

@@ -8,8 +8,9 @@
 // anchors b = reg[s+1][j], c = reg[s+2][j]. The anchors are a memory with one
 // synchronous read port (block RAM) read at the next two edges; the terms
 // follow in twenty passes of the MulW x MulW multiplier (operands mul_a_o,
-// mul_b_o in clock t; their product p_i in clock t+1), and the sums take them
-// at edge 24 after the step (FoldSums - FoldStep). With e1 = bx-px,
+// mul_b_o in clock t; their product p_i in clock t+1), and each of the seven
+// sums takes its term at the first pass it is ready, the last at edge 24
+// after the step (FoldSums - FoldStep). With e1 = bx-px,
 // s1 = bx+px, e2 = by-py, s2 = by+py, f = cx-px, u = cx+px, g = cy-py,
 // v = cy+py (exact algebra, the same integers as the model):
 //   ta = e1*s1 + e2*s2, tb = f*u + g*v, den = 2(g*e1 - e2*f),
@@ -18,15 +19,31 @@
 //   d7 = -e2*s2, d8 = e1*s1.
 // Operands wider than MulW - 1 bits (ta, tb, pp -+ pq) are split into a
 // signed high part and an unsigned low part of LowW = MulW - 1 bits.
+//
+// The sums are words of a memory (block RAM, one read and one write port,
+// SumW bits each, sign-extended), each read one pass before its term is
+// added on one shared adder and written back:
+//   word 6 pair_den8 += |d8| at pass 5, 5 pair_den7 += |q7| at 6,
+//   2 tri_den += 2|den/2| at 13, 3 pair_num7 += pnum (sign of d7) at 17,
+//   4 pair_num8 at 18 (sign of d8), 0 tri_num1 += num1 at 21 and
+//   1 tri_num2 += num2 at 24 (both with den's sign).
+// A clear marks the seven words fresh: a fresh word is read from word 7,
+// never written, so 0 (the memory's initial value). The closed window's
+// words stay in the memory until the new window first writes them, and
+// the copy port hands them over (to the solver) in the clocks after the
+// clear: the words are read at clocks 1, 2, 3, 6, 7, 8, 9 after the clear's
+// edge, in the order 6, 5, 2, 3, 4, 0, 1 (each before its first write,
+// and apart from the reads of the clear's own sample at passes 4 and 5),
+// and cp_data_o holds word cp_idx_o in the clock after its read, with
+// cp_vld_o; cp_last_o marks the last (clock 10). A word the closed window
+// never wrote reads 0.
 `default_nettype none
 module accumulate_fold #(
   parameter integer PointW = 19,
   parameter integer AnchorDecim = 3,
   parameter integer AnchorSlots = 2,   // log2 of the slots a sector
   parameter integer AccTriNumW = 73,    // triple numerator sums
-  parameter integer AccTriDenW = 56,    // triple denominator sum
   parameter integer AccPairNumW = 89,    // pair numerator sums
-  parameter integer AccPairDenW = 53,    // pair denominator sums
   parameter integer MulW = 25    // the shared multiplier's operands (>= PointW + 2)
 ) (
   input  wire                    clk_i,
@@ -44,13 +61,11 @@ module accumulate_fold #(
   output reg  signed [MulW-1:0]  mul_a_o,
   output reg  signed [MulW-1:0]  mul_b_o,
   input  wire signed [2*MulW-1:0] p_i,
-  output reg  signed [AccTriNumW-1:0]   tri_num1_o,
-  output reg  signed [AccTriNumW-1:0]   tri_num2_o,
-  output reg         [AccTriDenW-1:0]   tri_den_o,
-  output reg  signed [AccPairNumW-1:0]   pair_num7_o,
-  output reg         [AccPairDenW-1:0]   pair_den7_o,
-  output reg  signed [AccPairNumW-1:0]   pair_num8_o,
-  output reg         [AccPairDenW-1:0]   pair_den8_o
+  // The closed window's sums, one word a clock after a clear (above).
+  output reg                     cp_vld_o,
+  output reg                     cp_last_o,
+  output reg         [2:0]       cp_idx_o,
+  output wire [((AccPairNumW > AccTriNumW) ? AccPairNumW : AccTriNumW)-1:0] cp_data_o
 );
   localparam integer Slots = 1 << AnchorSlots;
   localparam integer Anchors = 4 * Slots;
@@ -194,8 +209,8 @@ module accumulate_fold #(
   wire signed [PassW-1:0] acc_d = acc_cin[PassW:1];
 
   // Sign folding and accumulation (terms fit their sums by construction):
-  // each sum adds its term or subtracts it, on one adder with a carry-in
-  // (sum_add), never a negation and an adder.
+  // the word read one pass before (0 if fresh) plus the term or minus it,
+  // on one adder with a carry-in (sum_add), never a negation and an adder.
   localparam integer SumW = (AccPairNumW > AccTriNumW) ? AccPairNumW : AccTriNumW;  // >= the den sums
   function automatic [SumW:0] sum_add(input [SumW-1:0] s, input [SumW-1:0] x, input neg);
     sum_add = {s, 1'b1} + {x ^ {SumW{neg}}, neg};
@@ -212,27 +227,82 @@ module accumulate_fold #(
   wire signed [TermW-1:0] t_d8 = {{(TermW - SqW){d8_q[SqW-1]}}, d8_q};
   wire den_neg = den_q[TriDenW-1];
   wire d7_neg = !q7_q[SqW-1] && (q7_q != {SqW{1'b0}});  // d7 = -q7 < 0
-  // tri_den += 2|den/2|, pair_den7 += |q7|, pair_den8 += |d8|.
-  wire [SumW:0] sum1 = sum_add({{(SumW - AccTriNumW){1'b0}}, tri_num1_o}, sx_sum(t_n1), den_neg);
-  wire [SumW:0] sum2 = sum_add({{(SumW - AccTriNumW){1'b0}}, tri_num2_o}, sx_sum(t_n2), den_neg);
-  wire [SumW:0] sumd = sum_add({{(SumW - AccTriDenW){1'b0}}, tri_den_o}, sx_sum(t_den) << 1, den_neg);
-  wire [SumW:0] sum7 = sum_add({{(SumW - AccPairNumW){1'b0}}, pair_num7_o}, sx_sum(t_pn), d7_neg);
-  wire [SumW:0] sum8 = sum_add({{(SumW - AccPairNumW){1'b0}}, pair_num8_o}, sx_sum(t_pn), d8_q[SqW-1]);
-  wire [SumW:0] sumd7 = sum_add({{(SumW - AccPairDenW){1'b0}}, pair_den7_o}, sx_sum(t_q7), q7_q[SqW-1]);
-  wire [SumW:0] sumd8 = sum_add({{(SumW - AccPairDenW){1'b0}}, pair_den8_o}, sx_sum(t_d8), d8_q[SqW-1]);
+  localparam [2:0] W_N1 = 3'd0, W_N2 = 3'd1, W_D = 3'd2, W_N7 = 3'd3, W_N8 = 3'd4, W_D7 = 3'd5, W_D8 = 3'd6,
+                   W_ZERO = 3'd7;
+  // The word a pass reads (for its add at the next pass) and the add at this
+  // pass: word, term, sign, and whether the sample adds it (pair or triple).
+  reg        add_now, add_pair_w;
+  reg  [2:0] rd_w, add_w;
+  reg  [SumW-1:0] term;
+  reg        tneg;
+  always @(*) begin
+    rd_w = W_ZERO;  // nothing to read: word 7
+    case (t_q)
+      5'd4:  rd_w = W_D8;
+      5'd5:  rd_w = W_D7;
+      5'd12: rd_w = W_D;
+      5'd16: rd_w = W_N7;
+      5'd17: rd_w = W_N8;
+      5'd20: rd_w = W_N1;
+      5'd23: rd_w = W_N2;
+      default: ;
+    endcase
+    add_now = 1'b1; add_w = W_D8; add_pair_w = 1'b1; term = sx_sum(t_d8); tneg = d8_q[SqW-1];
+    case (t_q)
+      5'd5:  ;
+      5'd6:  begin add_w = W_D7; term = sx_sum(t_q7); tneg = q7_q[SqW-1]; end
+      5'd13: begin add_w = W_D; add_pair_w = 1'b0; term = sx_sum(t_den) << 1; tneg = den_neg; end
+      5'd17: begin add_w = W_N7; term = sx_sum(t_pn); tneg = d7_neg; end
+      5'd18: begin add_w = W_N8; term = sx_sum(t_pn); tneg = d8_q[SqW-1]; end
+      5'd21: begin add_w = W_N1; add_pair_w = 1'b0; term = sx_sum(t_n1); tneg = den_neg; end
+      5'd24: begin add_w = W_N2; add_pair_w = 1'b0; term = sx_sum(t_n2); tneg = den_neg; end
+      default: add_now = 1'b0;
+    endcase
+  end
+  wire add_en = add_now && (add_pair_w ? do_pair_q : do_tri_q);
+
+  // The copy port's clock counter (1..10 after a clear, else 0), its reads.
+  reg  [3:0] cp_q;
+  reg        cp_rd;
+  reg  [2:0] cp_w;
+  always @(*) begin
+    cp_rd = 1'b1; cp_w = W_ZERO;
+    case (cp_q)
+      4'd1: cp_w = W_D8;
+      4'd2: cp_w = W_D7;
+      4'd3: cp_w = W_D;
+      4'd6: cp_w = W_N7;
+      4'd7: cp_w = W_N8;
+      4'd8: cp_w = W_N1;
+      4'd9: cp_w = W_N2;
+      default: cp_rd = 1'b0;
+    endcase
+  end
+
+  // The sum memory (no reset; word 7 is never written and starts at 0, as
+  // every word does), fresh_q the open window's words not yet written,
+  // old_q the closed window's (read by the copy port).
+  reg [SumW-1:0] smem [0:7];
+  integer wi;
+  initial for (wi = 0; wi < 8; wi = wi + 1) smem[wi] = {SumW{1'b0}};
+  reg  [SumW-1:0] srd_q;
+  reg  [6:0] fresh_q, old_q;
+  wire [7:0] fresh8 = {1'b1, fresh_q}, old8 = {1'b1, old_q};  // word 7 reads as fresh
+  wire [2:0] sra = cp_rd ? (old8[cp_w] ? W_ZERO : cp_w) : (fresh8[rd_w] ? W_ZERO : rd_w);
+  wire [SumW:0] sum_cin = sum_add(srd_q, term, tneg);
+  always @(posedge clk_i) begin
+    if (add_en) smem[add_w] <= sum_cin[SumW:1];
+    srd_q <= smem[sra];
+  end
+  assign cp_data_o = srd_q;
   wire last = (t_q == LastPass);
-  wire add_tri = last && do_tri_q;
-  wire add_pair = last && do_pair_q;
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      tri_num1_o <= {AccTriNumW{1'b0}};
-      tri_num2_o <= {AccTriNumW{1'b0}};
-      tri_den_o <= {AccTriDenW{1'b0}};
-      pair_num7_o <= {AccPairNumW{1'b0}};
-      pair_den7_o <= {AccPairDenW{1'b0}};
-      pair_num8_o <= {AccPairNumW{1'b0}};
-      pair_den8_o <= {AccPairDenW{1'b0}};
+      fresh_q <= 7'h7f;
+      old_q <= 7'h7f;
+      cp_q <= 4'd0;
+      {cp_vld_o, cp_last_o, cp_idx_o} <= 5'd0;
       t_q <= 5'd0;
       i1_q <= {IdxW{1'b0}};
       i2_q <= {IdxW{1'b0}};
@@ -248,15 +318,16 @@ module accumulate_fold #(
     end else begin
       acc_q <= acc_d;
       t_q <= (en_i && use_i) ? 5'd1 : ((t_q == 5'd0 || last) ? 5'd0 : t_q + 5'd1);
+      // A write clears its word's fresh bit; a clear (at the step, before
+      // the sample's own writes) makes every word fresh and starts the copy.
+      if (add_en) fresh_q <= fresh_q & ~(7'd1 << add_w);
+      cp_q <= (cp_q == 4'd0 || cp_q == 4'd10) ? 4'd0 : cp_q + 4'd1;
+      {cp_vld_o, cp_last_o, cp_idx_o} <= {cp_rd, cp_q == 4'd9, cp_w};
       if (en_i) begin
         if (clear_i) begin
-          tri_num1_o <= {AccTriNumW{1'b0}};
-          tri_num2_o <= {AccTriNumW{1'b0}};
-          tri_den_o <= {AccTriDenW{1'b0}};
-          pair_num7_o <= {AccPairNumW{1'b0}};
-          pair_den7_o <= {AccPairDenW{1'b0}};
-          pair_num8_o <= {AccPairNumW{1'b0}};
-          pair_den8_o <= {AccPairDenW{1'b0}};
+          old_q <= fresh_q;
+          fresh_q <= 7'h7f;
+          cp_q <= 4'd1;
         end
         i1_q <= i1;
         i2_q <= i2;
@@ -275,17 +346,6 @@ module accumulate_fold #(
       if (t_q == 5'd12) den_q <= acc_q[TriDenW-1:0];
       if (t_q == 5'd16) pn_q <= acc_q[PairNumW-1:0];
       if (t_q == 5'd20) n1_q <= acc_q[TriNumW-1:0];
-      if (add_tri) begin
-        tri_num1_o <= sum1[AccTriNumW:1];
-        tri_num2_o <= sum2[AccTriNumW:1];
-        tri_den_o <= sumd[AccTriDenW:1];
-      end
-      if (add_pair) begin
-        pair_num7_o <= sum7[AccPairNumW:1];
-        pair_den7_o <= sumd7[AccPairDenW:1];
-        pair_num8_o <= sum8[AccPairNumW:1];
-        pair_den8_o <= sumd8[AccPairDenW:1];
-      end
     end
   end
 endmodule

@@ -91,7 +91,7 @@ module amrcomp_top (
   wire sol_done /*verilator public_flat_rd*/;
   wire sol_update, sol_reject, sol_nocov, sol_conv;
   wire [1:0] sol_next;
-  sequencer #(.CountW(CountW), .WindowLen(WindowLen), .MaxWindowTicks(MaxWindowTicks), .StatusW(StatusW), .Coarse(Coarse[0]),
+  sequencer #(.PosW(PosW), .WindowLen(WindowLen), .MaxWindowTicks(MaxWindowTicks), .StatusW(StatusW), .Coarse(Coarse[0]),
               .BitConverged(StatusBitConverged), .BitUpdated(StatusBitUpdated), .BitHold(StatusBitHold),
               .BitNoCoverage(StatusBitNoCoverage), .BitSingular(StatusBitSingular), .BitInitial(StatusBitInitial),
               .BitAcquiring(StatusBitAcquiring), .BitCoarse(StatusBitCoarse)) u_seq (
@@ -242,7 +242,7 @@ module amrcomp_top (
 
   wire [1:0] sec;
   sector_sel #(.InW(CompW)) u_sec (.x_i(xca), .y_i(yca), .s_o(sec));
-  coverage #(.CountW(CountW)) u_cov (
+  coverage u_cov (
     .clk_i, .rst_ni, .en_i(step), .restart_i(c_clear), .visit_i(usable), .s_i(sec), .full_cycle_o(covered)
   );
 
@@ -269,6 +269,11 @@ module amrcomp_top (
   round_sat_shr #(.InW(CompW), .Shift(EstDrop), .OutW(PointW)) u_px (.x_i(xca), .y_o(px));
   round_sat_shr #(.InW(CompW), .Shift(EstDrop), .OutW(PointW)) u_py (.x_i(yca), .y_o(py));
 
+  // The sums: the parallel accumulate's registers, or (folded) the words of
+  // accumulate_fold's copy port after a clear.
+  wire cp_vld, cp_last;
+  wire [2:0] cp_idx;
+  wire [SumW-1:0] cp_data;
   wire signed [AccTriNumW-1:0] s_n1, s_n2;
   wire [AccTriDenW-1:0] s_d;
   wire signed [AccPairNumW-1:0] s_n7, s_n8;
@@ -283,15 +288,16 @@ module amrcomp_top (
         .pair_num8_o(s_n8), .pair_den8_o(s_d8)
       );
       assign {acc_ma, acc_mb} = {(2 * FoldMulW){1'b0}};
+      assign {cp_vld, cp_last, cp_idx, cp_data} = {(5 + SumW){1'b0}};
     end else begin : g_acc_fold
       accumulate_fold #(.PointW(PointW), .AnchorDecim(AnchorDecim), .AnchorSlots(AnchorSlots), .AccTriNumW(AccTriNumW),
-                        .AccTriDenW(AccTriDenW), .AccPairNumW(AccPairNumW), .AccPairDenW(AccPairDenW), .MulW(FoldMulW)) u_acc (
+                        .AccPairNumW(AccPairNumW), .MulW(FoldMulW)) u_acc (
         .clk_i, .rst_ni, .en_i(step), .clear_i(c_clear), .empty_i(c_restart), .use_i(feed),
         .move_i(c_swap && !c_restart), .dx_i(c_dx), .dy_i(c_dy), .s_i(sec), .px_i(px),
         .py_i(py), .mul_a_o(acc_ma), .mul_b_o(acc_mb), .p_i(mp),
-        .tri_num1_o(s_n1), .tri_num2_o(s_n2), .tri_den_o(s_d), .pair_num7_o(s_n7), .pair_den7_o(s_d7),
-        .pair_num8_o(s_n8), .pair_den8_o(s_d8)
+        .cp_vld_o(cp_vld), .cp_last_o(cp_last), .cp_idx_o(cp_idx), .cp_data_o(cp_data)
       );
+      assign {s_n1, s_n2, s_d, s_n7, s_n8, s_d7, s_d8} = '0;
     end
   endgenerate
 
@@ -313,12 +319,13 @@ module amrcomp_top (
     .TFrac(TFrac), .RFrac(RFrac), .DivFrac(DivFrac), .AxisFrac(AxisFrac), .ShiftOffset(ShiftOffset), .ShiftA2(ShiftA2), .SmoothShift(SmoothShift),
     .DriftShift(DriftShift), .RefineTol(RefineTol), .ReacqTol(ReacqTol), .ConvTol(ConvTol), .SeedRhoFrac(SeedRhoFrac), .QRhoW(QRhoW),
     .DriftOW(DriftOW), .DriftAW(DriftAW), .NoiseSumW(NoiseSumW), .NoiseCountW(NoiseCountW), .PointW(PointW), .GainShift(GainShift),
-    .EstDrop(EstDrop), .RampFrac(RampFrac), .DetectW(DetectW), .DetectMargin(DetectMargin), .DetectFloor(DetectFloor),
-    .DetectRun(DetectRun), .DetectK0(DetectK0), .DetectMaxK(DetectMaxK), .AbTable(AbTable), .Folded(Folded)
+.EstDrop(EstDrop), .RampFrac(RampFrac), .DetectW(DetectW), .DetectMargin(DetectMargin), .DetectFloor(DetectFloor),
+    .DetectRun(DetectRun), .DetectK0(DetectK0), .DetectMaxK(DetectMaxK), .AbTable(AbTable), .Folded(Folded), .SumW(SumW)
   ) u_solver (
     .clk_i, .rst_ni, .start_i(handover), .covered_i(covered), .gear_i(gear),
     .tri_num1_i(s_n1), .tri_num2_i(s_n2), .tri_den_i(s_d), .pair_num7_i(s_n7), .pair_den7_i(s_d7),
     .pair_num8_i(s_n8), .pair_den8_i(s_d8),
+    .sum_vld_i(cp_vld), .sum_last_i(cp_last), .sum_idx_i(cp_idx), .sum_data_i(cp_data),
     .ex1_i(ex1), .ey1_i(ey1), .ex2_i(ex2), .ey2_i(ey2), .ex3_i(ex3), .ey3_i(ey3), .ex4_i(ex4), .ey4_i(ey4),
     .evld_i(evld), .nsum_i(nsum), .ncnt_i(ncnt),
     .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1), .w_a1_i(q_a1), .w_a2_i(q_a2), .w_r_i(q_r),

@@ -9,8 +9,9 @@ module sector_sel #(
   input  wire signed [InW-1:0] y_i,
   output reg         [1:0]   s_o
 );
-  wire [InW:0] ax = x_i[InW-1] ? -{x_i[InW-1], x_i} : {x_i[InW-1], x_i};
-  wire [InW:0] ay = y_i[InW-1] ? -{y_i[InW-1], y_i} : {y_i[InW-1], y_i};
+  // |v| = (v ^ s) + s, s its sign: one incrementer, no negation and multiplexer.
+  wire [InW:0] ax = ({x_i[InW-1], x_i} ^ {(InW + 1){x_i[InW-1]}}) + {{InW{1'b0}}, x_i[InW-1]};
+  wire [InW:0] ay = ({y_i[InW-1], y_i} ^ {(InW + 1){y_i[InW-1]}}) + {{InW{1'b0}}, y_i[InW-1]};
   // x > 0 as the sign and a zero test (a compare with 0 is a subtractor in Yosys).
   wire xpos = !x_i[InW-1] && x_i != '0, ypos = !y_i[InW-1] && y_i != '0;
   always @(*) begin

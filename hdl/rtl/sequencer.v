@@ -12,7 +12,7 @@
 // status_o is this sample's status before its own SATURATED/WEAK flags.
 `default_nettype none
 module sequencer #(
-  parameter integer CountW = 17,         // counter width
+  parameter integer PosW = 10,           // position in the tick, 1..WindowLen
   parameter integer WindowLen = 512,
   parameter integer MaxWindowTicks = 32,
   parameter integer StatusW = 10,        // status width
@@ -44,14 +44,14 @@ module sequencer #(
 );
   localparam [1:0] G_SEED = 2'd0, G_TRACK = 2'd2;  // and 1: refine
 
-  reg [CountW-1:0] pos_q;
+  reg [PosW-1:0] pos_q;
   reg [8:0]    ticks_q;
   reg [StatusW-1:0] state_q;
   reg [1:0]    gear_q;
   reg          pend_q, pend_upd_q, pend_rej_q, pend_nocov_q, pend_conv_q;
   reg [1:0]    pend_next_q;
 
-  wire boundary = en_i && (pos_q == WindowLen[CountW-1:0]);
+  wire boundary = en_i && (pos_q == WindowLen[PosW-1:0]);
   wire [8:0] ticks_n = ticks_q + 9'd1;
   assign tick_o = boundary;
   assign win_ticks_o = ticks_n;
@@ -93,7 +93,7 @@ module sequencer #(
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      pos_q <= {CountW{1'b0}};
+      pos_q <= {PosW{1'b0}};
       ticks_q <= 9'd0;
       state_q <= ResetState;
       gear_q <= G_SEED;
@@ -105,7 +105,7 @@ module sequencer #(
       pend_next_q <= G_SEED;
     end else begin
       if (en_i) begin
-        pos_q <= boundary ? {{(CountW - 1){1'b0}}, 1'b1} : pos_q + 1'b1;
+        pos_q <= boundary ? {{(PosW - 1){1'b0}}, 1'b1} : pos_q + 1'b1;
         ticks_q <= clear_o ? 9'd0 : (boundary ? ticks_n : ticks_q);
         state_q <= state_d;
         gear_q <= gear_d;

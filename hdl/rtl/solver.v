@@ -38,7 +38,8 @@ module solver #(
   parameter integer RampFrac = 16, parameter integer DetectW = 11,
   parameter integer DetectMargin = 2, parameter integer DetectFloor = 12, parameter integer DetectRun = 3,
   parameter integer DetectK0 = 3, parameter integer DetectMaxK = 31,
-  parameter integer Folded = 0,  // 1: the serial multiplier (the folded schedule)
+  parameter integer Folded = 0,  // 1: the serial multiplier and the sums' copy port (the folded schedule)
+  parameter integer SumW = 89,  // the copy port's words: the wider numerator sums'
   // The alpha-beta shifts {a, b} after k windows, k = 0..MAXK+1, 10 bits each
   // at [k*10 +: 10] (generated: amrcomp_cfg.vh's ab_shifts, packed by the top).
   parameter [(DetectMaxK+2)*10-1:0] AbTable = {((DetectMaxK + 2) * 10){1'b0}}
@@ -55,6 +56,13 @@ module solver #(
   input  wire        [AccPairDenW-1:0] pair_den7_i,
   input  wire signed [AccPairNumW-1:0] pair_num8_i,
   input  wire        [AccPairDenW-1:0] pair_den8_i,
+  // Folded: the sums arrive instead on accumulate_fold's copy port after
+  // start_i, one word a clock (sum_idx_i: 0 N1, 1 N2, 2 den, 3 num7, 4 num8,
+  // 5 den7, 6 den8; sum_last_i with the last), and the inputs above are unused.
+  input  wire                  sum_vld_i,
+  input  wire                  sum_last_i,
+  input  wire        [2:0]     sum_idx_i,
+  input  wire        [SumW-1:0] sum_data_i,
   // The window's extreme samples (x_max, y_max, x_min, y_min) and noise sums.
   input  wire signed [AdcBits-1:0]  ex1_i, input wire signed [AdcBits-1:0] ey1_i,
   input  wire signed [AdcBits-1:0]  ex2_i, input wire signed [AdcBits-1:0] ey2_i,
@@ -100,7 +108,7 @@ module solver #(
                    S_EST = 5'd6, S_SEED = 5'd7, S_LVL0 = 5'd8, S_LVL = 5'd9, S_USE = 5'd10, S_R = 5'd11,
                    S_Q1 = 5'd12, S_R1 = 5'd13, S_G1 = 5'd14, S_Q2 = 5'd15, S_R2 = 5'd16, S_G2 = 5'd17,
                    S_FIN = 5'd18, S_WAIT = 5'd19, S_DLT = 5'd20, S_RP1 = 5'd21, S_RP2 = 5'd22,
-                   S_TRK = 5'd23, S_RND = 5'd24;
+                   S_TRK = 5'd23, S_RND = 5'd24, S_COPY = 5'd25;
   localparam integer LvlOffW = ((2 * OffsetW + 2) > (RW + 2 * OffsetFrac + 1)) ? (2 * OffsetW + 2) : (RW + 2 * OffsetFrac + 1);  // offset level test
   // The noise level's bound: the count times W.r, scaled by 2^(2 + 2*CompFrac - 1 - RFrac),
   // below 2^(NoiseCountW + RW + 1 + 2*CompFrac - RFrac).
@@ -109,8 +117,8 @@ module solver #(
   reg [4:0] st_q, ret_q;
   reg [5:0] k_q;      // seed step, level n
   // Latched inputs.
-  reg        [AccTriNumW-1:0] an1_q, an2_q;  // |N1|, |N2| of the triple sums
-  reg                  n1neg_q, n2neg_q, sbad_q;  // their signs; sums unusable
+  reg signed [AccTriNumW-1:0] tn1_q, tn2_q;  // N1, N2: the triple sums
+  reg                  sbad_q;  // the sums are unusable
   reg        [AccTriDenW-1:0] d_q;
   reg signed [AccPairNumW-1:0] n7_q, n8_q;
   reg        [AccPairDenW-1:0] d7_q, d8_q;
@@ -165,6 +173,7 @@ module solver #(
     end
   endgenerate
 
+  wire sum_zero = (sum_data_i == {SumW{1'b0}});
   // The shared multiplier: one product a clock (Folded = 0), or serial,
   // one bit of mb a clock (mul_serial), the FSM stalled until its product
   // is ready (MulBW + 1 clocks more a product).
@@ -221,7 +230,7 @@ module solver #(
   reg  [DivQW:0] rq;
   reg         rq_fail;
   // The centre +-q (S_CU: N1's sign, S_CV: N2's), as (q ^ s) + s.
-  wire        rq_cneg = (st_q == S_CU) ? n1neg_q : n2neg_q;
+  wire        rq_cneg = (st_q == S_CU) ? tn1_q[AccTriNumW-1] : tn2_q[AccTriNumW-1];
   wire signed [QCentreW:0] rq_c = ({1'b0, rq[QCentreW-1:0]} ^ {(QCentreW + 1){rq_cneg}}) + {{QCentreW{1'b0}}, rq_cneg};
 
   // Rounding and saturation (model: arith::round_shr, sat) are round_sat_shr
@@ -717,7 +726,9 @@ module solver #(
       default:       dcls = (k_q == 6'd23) ? D_RHO : (k_q == 6'd31) ? D_OFF1 : (k_q == 6'd38) ? D_OFF2 : D_SA;
     endcase
   end
-  wire [AccTriNumW-1:0]  an_t = (st_q == S_CU) ? an2_q : an1_q;
+  // |N1| (S_CHECK's call) or |N2| (S_CU's): N selected first, one (x ^ s) + s.
+  wire [AccTriNumW-1:0]  n_t = (st_q == S_CU) ? tn2_q : tn1_q;
+  wire [AccTriNumW-1:0]  an_t = (n_t ^ {AccTriNumW{n_t[AccTriNumW-1]}}) + {{(AccTriNumW - 1){1'b0}}, n_t[AccTriNumW-1]};
   wire [AccPairNumW-1:0] n78_t = (st_q == S_S1) ? n8_q : n7_q;
   wire [AccPairDenW-1:0] d78_t = (st_q == S_S1) ? d8_q : d7_q;
   wire [RW-1:0]          a12_t = (st_q == S_G1) ? a2_o : a1_o;
@@ -805,7 +816,7 @@ module solver #(
       tr_q <= '0; tb_q <= '0; tacc1_q <= 1'b0; tz_q <= 1'b0; ga1_q <= '0; gb1_q <= '0; ga2_q <= '0; gb2_q <= '0;
       n_q <= '0;
       e1run_q <= 1'b0; e2run_q <= 1'b0; e1lvl_q <= '0; e2lvl_q <= '0;
-      an1_q <= '0; an2_q <= '0; n1neg_q <= 1'b0; n2neg_q <= 1'b0; sbad_q <= 1'b0; d_q <= '0; n7_q <= '0; n8_q <= '0; d7_q <= '0; d8_q <= '0;
+      tn1_q <= '0; tn2_q <= '0; sbad_q <= 1'b0; d_q <= '0; n7_q <= '0; n8_q <= '0; d7_q <= '0; d8_q <= '0;
       evld_q <= '0; nsum_q <= '0; ncnt_q <= '0;
       wo1_q <= '0; wo2_q <= '0; wt_q <= '0; wt1_q <= '0;
       wa1_q <= '0; wa2_q <= '0; wr_q <= '0;
@@ -824,13 +835,15 @@ module solver #(
       sq_start <= 1'b0;
       if (!stall) case (st_q)
         S_IDLE: if (start_i) begin
-          an1_q <= (tri_num1_i ^ {AccTriNumW{tri_num1_i[AccTriNumW-1]}}) + {{(AccTriNumW - 1){1'b0}}, tri_num1_i[AccTriNumW-1]};
-          an2_q <= (tri_num2_i ^ {AccTriNumW{tri_num2_i[AccTriNumW-1]}}) + {{(AccTriNumW - 1){1'b0}}, tri_num2_i[AccTriNumW-1]};
-          n1neg_q <= tri_num1_i[AccTriNumW-1]; n2neg_q <= tri_num2_i[AccTriNumW-1];
-          // The estimator's sums are unusable (tested here, off S_CHECK's path).
-          sbad_q <= tri_den_i == '0 || pair_den7_i == '0 || pair_den8_i == '0 || pair_num7_i[AccPairNumW-1] || pair_num7_i == '0 || pair_num8_i[AccPairNumW-1] || pair_num8_i == '0;
-          d_q <= tri_den_i;
-          n7_q <= pair_num7_i; n8_q <= pair_num8_i; d7_q <= pair_den7_i; d8_q <= pair_den8_i;
+          if (Folded == 0) begin
+            tn1_q <= tri_num1_i; tn2_q <= tri_num2_i;
+            // The estimator's sums are unusable (tested here, off S_CHECK's path).
+            sbad_q <= tri_den_i == '0 || pair_den7_i == '0 || pair_den8_i == '0 || pair_num7_i[AccPairNumW-1] || pair_num7_i == '0 || pair_num8_i[AccPairNumW-1] || pair_num8_i == '0;
+            d_q <= tri_den_i;
+            n7_q <= pair_num7_i; n8_q <= pair_num8_i; d7_q <= pair_den7_i; d8_q <= pair_den8_i;
+          end else begin
+            sbad_q <= 1'b0;
+          end
           // The seed's base terms from the extremes (used only by gear Seed;
           // the extremes themselves are not kept: step 40's 2*ey1 - sy and
           // 2*ey3 - sy are as + ad and as - ad).
@@ -848,7 +861,26 @@ module solver #(
           wa1_q <= w_a1_i; wa2_q <= w_a2_i; wr_q <= w_r_i;
           n_q <= n_i;
           gear_q <= gear_i; cov_q <= covered_i; fail_q <= 1'b0;
-          st_q <= S_CHECK;
+          st_q <= (Folded == 0) ? S_CHECK : S_COPY;
+        end
+        // Folded: the sums from the copy port, one word a clock, the same
+        // tests as S_IDLE's on each (a zero denominator, a pair numerator
+        // <= 0).
+        S_COPY: begin
+          if (sum_vld_i) begin
+            case (sum_idx_i)
+              3'd0: tn1_q <= sum_data_i[AccTriNumW-1:0];
+              3'd1: tn2_q <= sum_data_i[AccTriNumW-1:0];
+              3'd2: d_q <= sum_data_i[AccTriDenW-1:0];
+              3'd3: n7_q <= sum_data_i[AccPairNumW-1:0];
+              3'd4: n8_q <= sum_data_i[AccPairNumW-1:0];
+              3'd5: d7_q <= sum_data_i[AccPairDenW-1:0];
+              default: d8_q <= sum_data_i[AccPairDenW-1:0];
+            endcase
+            if ((sum_idx_i >= 3'd2) && (sum_zero || ((sum_idx_i == 3'd3 || sum_idx_i == 3'd4) && sum_data_i[SumW-1])))
+              sbad_q <= 1'b1;
+          end
+          if (sum_last_i) st_q <= S_CHECK;
         end
         S_WAIT: if (dv_done) st_q <= S_RND;
         S_RND: begin

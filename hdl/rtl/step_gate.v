@@ -20,11 +20,17 @@ module step_gate #(
   reg                vld_q;
   wire signed [InW:0] dx = $signed({x_i[InW-1], x_i}) - $signed({lx_q[InW-1], lx_q});
   wire signed [InW:0] dy = $signed({y_i[InW-1], y_i}) - $signed({ly_q[InW-1], ly_q});
-  // |d| = (d ^ s) + s, s its sign: one incrementer, no negation and multiplexer.
-  wire [InW:0] adx = (dx ^ {(InW + 1){dx[InW]}}) + {{InW{1'b0}}, dx[InW]};
-  wire [InW:0] ady = (dy ^ {(InW + 1){dy[InW]}}) + {{InW{1'b0}}, dy[InW]};
-  wire [InW+1:0] l1 = {1'b0, adx} + {1'b0, ady};
-  assign pass_o = usable_i && (forget_i || !vld_q || l1 >= {1'b0, MinStep});
+  // |dx| + |dy| = (dx ^ sx) + (dy ^ sy) + sx + sy, s the signs: one adder
+  // takes sy as its carry-in (bit 0 of {a, 1} + {b, c} carries c), and sx
+  // moves to the compare: l1 = l1c + sx >= MinStep iff l1c >= MinStep, or
+  // sx and l1c = MinStep - 1 (no incrementers for the absolute values).
+  wire [InW:0] xdx = dx ^ {(InW + 1){dx[InW]}};
+  wire [InW:0] xdy = dy ^ {(InW + 1){dy[InW]}};
+  wire [InW+2:0] l1_cin = {1'b0, xdx, 1'b1} + {1'b0, xdy, dy[InW]};
+  wire [InW+1:0] l1c = l1_cin[InW+2:1];
+  localparam [InW+1:0] StepM1 = {1'b0, MinStep} - 1'b1;  // unused when MinStep is 0
+  wire far = (l1c >= {1'b0, MinStep}) || (dx[InW] && l1c == StepM1);
+  assign pass_o = usable_i && (forget_i || !vld_q || far);
 
   // The last point that fed the estimator: replaced by one that passes,
   // forgotten at forget_i.

@@ -222,6 +222,14 @@ pub const FOLD_SUM_EDGES: u32 = FOLD_STEP_EDGES + 24;
 /// or at least this.
 pub const FOLD_MIN_CLOCKS: u32 = FOLD_SUM_EDGES + 1;
 
+/// Folded: the clocks from the solver's start (the edge that takes the
+/// sample closing the window) to its first step past the window's sums,
+/// which `accumulate_fold`'s copy port hands over after the clear at that
+/// sample's step: [`FOLD_STEP_EDGES`] to the step, then ten clocks (the
+/// seven words read at clocks 1–3 and 6–9 after it, each arriving a clock
+/// after its read).
+pub const FOLD_COPY_CLOCKS: u32 = FOLD_STEP_EDGES + 10;
+
 /// The longest schedule, clocks a sample (the sample counter's range).
 pub const FOLD_MAX_CLOCKS: u32 = 64;
 
@@ -472,7 +480,8 @@ impl PipelineConfig {
     /// more in the RTL fails it). Folded, the solver's multiplier is serial
     /// (one bit of its second operand a clock): each of the 11 products of
     /// the estimator path and the 40 of the seed path takes `MulBW + 1`
-    /// clocks more.
+    /// clocks more, and the solver first waits for the window's sums on
+    /// `accumulate_fold`'s copy port: [`FOLD_COPY_CLOCKS`] more on every path.
     pub fn solver_cycles(&self) -> u64 {
         let f = self.formats();
         let div = |q: u32| q as u64 + 5;
@@ -481,7 +490,8 @@ impl PipelineConfig {
         let ramps = if self.drift_shift > 0 { 2 * div(f.drift_o) } else { 0 };
         let sums = 2 * div(f.q_centre) + 2 * div(f.q_axis) + 57 + ramps + 11 * mul;
         let seed = div(f.q_rho) + 2 * div(f.offset) + div(f.r) + 131 + 40 * mul;
-        sums.max(seed) + tail
+        let copy = if self.folded() { u64::from(FOLD_COPY_CLOCKS) } else { 0 };
+        sums.max(seed) + tail + copy
     }
 
     /// The bound on the angle error the datapath adds to the f64 reference

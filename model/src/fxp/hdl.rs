@@ -131,6 +131,12 @@ pub fn header(cfg: &PipelineConfig) -> String {
     p(&mut s, "AccTriDenW", f.acc_tri_den as i64, "triple denominator sum");
     p(&mut s, "AccPairNumW", f.acc_pair_num as i64, "pair numerator sums, signed");
     p(&mut s, "AccPairDenW", f.acc_pair_den as i64, "pair denominator sums");
+    p(
+        &mut s,
+        "SumW",
+        f.acc_pair_num.max(f.acc_tri_num) as i64,
+        "folded: the sums' memory words and copy port, sign-extended",
+    );
     p(&mut s, "QCentreW", f.q_centre as i64, "centre quotient magnitude");
     p(&mut s, "QAxisW", f.q_axis as i64, "semi-axis quotient");
     p(&mut s, "QRatioW", f.q_ratio as i64, "A^2/R quotient");
@@ -146,8 +152,8 @@ pub fn header(cfg: &PipelineConfig) -> String {
     );
     p(&mut s, "ShiftOffset", f.shift_offset as i64, "solver: centre*t -> offset");
     p(&mut s, "ShiftA2", f.shift_a2 as i64, "solver: s*t^2 -> A^2");
-    let n = f.max_window_samples;
-    p(&mut s, "CountW", (bit_len(n as u128) + 2) as i64, "window sample and coverage counters");
+    // The sequencer's position in the tick, 1..=window_len: every bit used.
+    p(&mut s, "PosW", bit_len(u128::from(cfg.window_len)) as i64, "the sequencer's sample position in its tick");
     let sw = solver_widths(cfg);
     p(&mut s, "DivNumW", sw.div_num as i64, "shared divider numerator");
     p(&mut s, "DivDenW", sw.div_den as i64, "shared divider denominator");
