@@ -429,7 +429,8 @@ fn folded_cordic_fits_the_interval() {
 /// docs/fixed-point.md and docs/hdl.md quote): 511 clocks at one sample a
 /// clock (the estimator path, measured on the RTL by `cosim`'s `tight`);
 /// folded, each of the seed path's 40 products and the estimator path's 11
-/// takes `MulBW + 1` = 36 clocks more on the serial multiplier.
+/// takes `MulBW + 1` = 36 clocks more on the serial multiplier, and the
+/// solver first waits 15 clocks for the sums on the copy port.
 #[test]
 fn solver_budget_of_the_default() {
     let folded = PipelineConfig::default();
@@ -438,8 +439,8 @@ fn solver_budget_of_the_default() {
     assert_eq!(parallel.solver_cycles(), 511);
     let (sums, seed) = (511 + 11 * 36u64, 449 + 40 * 36u64);
     assert!(seed > sums, "the seed path is the longer when folded");
-    assert_eq!(folded.solver_cycles(), seed);
-    assert_eq!(seed, 1889);
+    assert_eq!(folded.solver_cycles(), seed + u64::from(amrcomp_model::fxp::config::FOLD_COPY_CLOCKS));
+    assert_eq!(folded.solver_cycles(), 1904);
     assert!(folded.validate().is_ok() && parallel.validate().is_ok());
 }
 
