@@ -319,7 +319,7 @@ module amrcomp_top (
     .TFrac(TFrac), .RFrac(RFrac), .DivFrac(DivFrac), .AxisFrac(AxisFrac), .ShiftOffset(ShiftOffset), .ShiftA2(ShiftA2), .SmoothShift(SmoothShift),
     .DriftShift(DriftShift), .RefineTol(RefineTol), .ReacqTol(ReacqTol), .ConvTol(ConvTol), .SeedRhoFrac(SeedRhoFrac), .QRhoW(QRhoW),
     .DriftOW(DriftOW), .DriftAW(DriftAW), .NoiseSumW(NoiseSumW), .NoiseCountW(NoiseCountW), .PointW(PointW), .GainShift(GainShift),
-.EstDrop(EstDrop), .RampFrac(RampFrac), .DetectW(DetectW), .DetectMargin(DetectMargin), .DetectFloor(DetectFloor),
+    .EstDrop(EstDrop), .RampFrac(RampFrac), .DetectW(DetectW), .DetectMargin(DetectMargin), .DetectFloor(DetectFloor),
     .DetectRun(DetectRun), .DetectK0(DetectK0), .DetectMaxK(DetectMaxK), .AbTable(AbTable), .Folded(Folded), .SumW(SumW)
   ) u_solver (
     .clk_i, .rst_ni, .start_i(handover), .covered_i(covered), .gear_i(gear),

@@ -777,8 +777,8 @@ module solver #(
   // clock but the division's (S_WAIT, where they hold, as the divider needs
   // den and the rounding qbits until done_o): a call leaves its operands
   // there at its edge. They have no input from the FSM's case, which gave
-  // each of them one multiplexer input a call site (the same value
-  // fourteen times: 6 193 of the solver's 11 872 multiplexer bit-inputs).
+  // each of them one multiplexer input a call site (the same value at
+  // every one; ABC had merged most of them: this form saves 26 LUT4).
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       dv_hov <= 1'b0; dv_hi <= '0; dv_lo <= '0; dv_den <= '0;
