@@ -116,12 +116,12 @@ module solver #(
 
   reg [4:0] st_q, ret_q;
   reg [5:0] k_q;      // seed step, level n
-  // Latched inputs.
-  reg signed [AccTriNumW-1:0] tn1_q, tn2_q;  // N1, N2: the triple sums
+  // Latched inputs. The sums are latched at start_i (Folded = 0, g_sums_q)
+  // or written by the copy port into the register file (Folded, words 0..6
+  // by sum_idx_i) and read from it the clock before each of the estimator's
+  // four divisions (g_rf_sums); N1's and N2's signs are kept here in both.
+  reg                  tn1s_q, tn2s_q;
   reg                  sbad_q;  // the sums are unusable
-  reg        [AccTriDenW-1:0] d_q;
-  reg signed [AccPairNumW-1:0] n7_q, n8_q;
-  reg        [AccPairDenW-1:0] d7_q, d8_q;
   reg        [3:0]     evld_q;
   reg        [NoiseSumW-1:0] nsum_q;
   reg        [NoiseCountW-1:0] ncnt_q;
@@ -230,7 +230,7 @@ module solver #(
   reg  [DivQW:0] rq;
   reg         rq_fail;
   // The centre +-q (S_CU: N1's sign, S_CV: N2's), as (q ^ s) + s.
-  wire        rq_cneg = (st_q == S_CU) ? tn1_q[AccTriNumW-1] : tn2_q[AccTriNumW-1];
+  wire        rq_cneg = (st_q == S_CU) ? tn1s_q : tn2s_q;
   wire signed [QCentreW:0] rq_c = ({1'b0, rq[QCentreW-1:0]} ^ {(QCentreW + 1){rq_cneg}}) + {{QCentreW{1'b0}}, rq_cneg};
 
   // Rounding and saturation (model: arith::round_shr, sat) are round_sat_shr
@@ -292,7 +292,12 @@ module solver #(
   reg        rf_wr, acc_ld, alu_neg, rf_wr_q, acc_ld_q, alu_neg_q;
   reg  [1:0] c_sel, sh_sel, c_sel_q, sh_sel_q;
   reg        x_sel, x_sel_q;
-  wire signed [SeedNW-1:0] rda, rdb;
+  // The register file's words: RfW bits, the seed's SeedNW and, folded, the
+  // copy port's SumW; the seed reads their low SeedNW bits.
+  localparam integer RfW = (Folded != 0 && SumW > SeedNW) ? SumW : SeedNW;
+  wire        [RfW-1:0] rfa, rfb;
+  wire signed [SeedNW-1:0] rda = rfa[SeedNW-1:0];
+  wire signed [SeedNW-1:0] rdb = rfb[SeedNW-1:0];
   always @(*) begin
     rf_ra = R_TMP; rf_rb = R_DL; rf_wa = R_TMP; rf_wr = 1'b0; acc_ld = 1'b0;
     c_sel = C_ZERO; x_sel = X_MP; sh_sel = SH_0; alu_neg = 1'b0;
@@ -363,9 +368,31 @@ module solver #(
   wire signed [SeedNW-1:0] alu_x0 = (x_sel_q == X_RDB) ? rdb : mpn;
   wire signed [SeedNW-1:0] alu_x = (sh_sel_q == SH_1) ? (alu_x0 <<< 1) : (sh_sel_q == SH_RHO) ? (alu_x0 <<< SeedRhoFrac) : alu_x0;
   wire signed [SeedNW-1:0] alu = alu_c + (alu_x ^ {SeedNW{alu_neg_q}}) + {{(SeedNW - 1){1'b0}}, alu_neg_q};
-  regfile #(.Width(SeedNW), .AddrW(4)) u_rf (
-    .clk_i, .we_i(rf_step && ph_q && rf_wr_q), .wa_i(rf_wa_q), .wd_i(alu),
-    .re_i(rf_step && !ph_q), .ra_i(rf_ra), .rb_i(rf_rb), .rda_o(rda), .rdb_o(rdb)
+  // Folded, the estimator's sums share the file with the seed (a solve uses
+  // one or the other): the copy port writes words 0..6 in S_COPY, and the
+  // numerator (port a) and denominator (port b) of each estimator division
+  // are read the clock before it: N1 and den with the copy's last word (its
+  // write is N2's, word 1), then in S_RND before S_CU (N2, den), S_CV (num7,
+  // den7) and S_S1 (num8, den8).
+  wire           sm_we, sm_re;
+  wire [3:0]     sm_ra, sm_rb;
+  wire [RfW-1:0] rf_wd;
+  generate
+    if (Folded != 0) begin : g_rf_sums
+      wire sm_last = (st_q == S_COPY) && sum_last_i;
+      assign sm_we = (st_q == S_COPY) && sum_vld_i;
+      assign sm_re = sm_last || ((st_q == S_RND) && (ret_q == S_CU || ret_q == S_CV || ret_q == S_S1));
+      assign sm_ra = sm_last ? 4'd0 : (ret_q == S_CU) ? 4'd1 : (ret_q == S_CV) ? 4'd3 : 4'd4;
+      assign sm_rb = (sm_last || ret_q == S_CU) ? 4'd2 : (ret_q == S_CV) ? 4'd5 : 4'd6;
+      assign rf_wd = sm_we ? {{(RfW - SumW){1'b0}}, sum_data_i} : {{(RfW - SeedNW){alu[SeedNW-1]}}, alu};
+    end else begin : g_rf_seed
+      assign {sm_we, sm_re, sm_ra, sm_rb} = 10'd0;
+      assign rf_wd = alu;
+    end
+  endgenerate
+  regfile #(.Width(RfW), .AddrW(4)) u_rf (
+    .clk_i, .we_i((rf_step && ph_q && rf_wr_q) || sm_we), .wa_i(sm_we ? {1'b0, sum_idx_i} : rf_wa_q), .wd_i(rf_wd),
+    .re_i((rf_step && !ph_q) || sm_re), .ra_i(sm_re ? sm_ra : rf_ra), .rb_i(sm_re ? sm_rb : rf_rb), .rda_o(rfa), .rdb_o(rfb)
   );
 
   // The seed's product operands (execute phase) by step: a register-file
@@ -727,10 +754,37 @@ module solver #(
     endcase
   end
   // |N1| (S_CHECK's call) or |N2| (S_CU's): N selected first, one (x ^ s) + s.
-  wire [AccTriNumW-1:0]  n_t = (st_q == S_CU) ? tn2_q : tn1_q;
+  // Folded, the sums are the register file's words read for this state.
+  wire [AccTriNumW-1:0]  n_t;
+  wire [AccTriDenW-1:0]  dt_t;
+  wire [AccPairNumW-1:0] n78_t;
+  wire [AccPairDenW-1:0] d78_t;
+  generate
+    if (Folded != 0) begin : g_sums_rf
+      assign n_t = rfa[AccTriNumW-1:0];
+      assign n78_t = rfa[AccPairNumW-1:0];
+      assign dt_t = rfb[AccTriDenW-1:0];
+      assign d78_t = rfb[AccPairDenW-1:0];
+    end else begin : g_sums_q
+      reg signed [AccTriNumW-1:0] tn1_q, tn2_q;  // N1, N2: the triple sums
+      reg        [AccTriDenW-1:0] d_q;
+      reg signed [AccPairNumW-1:0] n7_q, n8_q;
+      reg        [AccPairDenW-1:0] d7_q, d8_q;
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          {tn1_q, tn2_q, d_q, n7_q, n8_q, d7_q, d8_q} <= '0;
+        end else if (st_q == S_IDLE && start_i) begin
+          {tn1_q, tn2_q, d_q} <= {tri_num1_i, tri_num2_i, tri_den_i};
+          {n7_q, n8_q, d7_q, d8_q} <= {pair_num7_i, pair_num8_i, pair_den7_i, pair_den8_i};
+        end
+      end
+      assign n_t = (st_q == S_CU) ? tn2_q : tn1_q;
+      assign n78_t = (st_q == S_S1) ? n8_q : n7_q;
+      assign dt_t = d_q;
+      assign d78_t = (st_q == S_S1) ? d8_q : d7_q;
+    end
+  endgenerate
   wire [AccTriNumW-1:0]  an_t = (n_t ^ {AccTriNumW{n_t[AccTriNumW-1]}}) + {{(AccTriNumW - 1){1'b0}}, n_t[AccTriNumW-1]};
-  wire [AccPairNumW-1:0] n78_t = (st_q == S_S1) ? n8_q : n7_q;
-  wire [AccPairDenW-1:0] d78_t = (st_q == S_S1) ? d8_q : d7_q;
   wire [RW-1:0]          a12_t = (st_q == S_G1) ? a2_o : a1_o;
   reg  [DivDenW+DivQW:0] dc_split;  // {ovf, hi, lo} of the class's numerator
   reg  [6:0]             dc_qb;     // the rounded quotient's bits
@@ -739,7 +793,7 @@ module solver #(
     case (dcls)
       D_CEN: begin
         dc_split = dsplit({{(DivNumW - AccTriNumW){1'b0}}, an_t} << (DivFrac + 1), QCentreW[6:0] + 7'd1);
-        dc_qb = QCentreW[6:0]; dc_den = {{(DivDenW - AccTriDenW){1'b0}}, d_q};
+        dc_qb = QCentreW[6:0]; dc_den = {{(DivDenW - AccTriDenW){1'b0}}, dt_t};
       end
       D_AXIS: begin
         dc_split = dsplit({{(DivNumW - AccPairNumW){1'b0}}, n78_t} << (AxisFrac + 1), QAxisW[6:0] + 7'd1);
@@ -816,7 +870,7 @@ module solver #(
       tr_q <= '0; tb_q <= '0; tacc1_q <= 1'b0; tz_q <= 1'b0; ga1_q <= '0; gb1_q <= '0; ga2_q <= '0; gb2_q <= '0;
       n_q <= '0;
       e1run_q <= 1'b0; e2run_q <= 1'b0; e1lvl_q <= '0; e2lvl_q <= '0;
-      tn1_q <= '0; tn2_q <= '0; sbad_q <= 1'b0; d_q <= '0; n7_q <= '0; n8_q <= '0; d7_q <= '0; d8_q <= '0;
+      tn1s_q <= 1'b0; tn2s_q <= 1'b0; sbad_q <= 1'b0;
       evld_q <= '0; nsum_q <= '0; ncnt_q <= '0;
       wo1_q <= '0; wo2_q <= '0; wt_q <= '0; wt1_q <= '0;
       wa1_q <= '0; wa2_q <= '0; wr_q <= '0;
@@ -836,11 +890,9 @@ module solver #(
       if (!stall) case (st_q)
         S_IDLE: if (start_i) begin
           if (Folded == 0) begin
-            tn1_q <= tri_num1_i; tn2_q <= tri_num2_i;
+            tn1s_q <= tri_num1_i[AccTriNumW-1]; tn2s_q <= tri_num2_i[AccTriNumW-1];
             // The estimator's sums are unusable (tested here, off S_CHECK's path).
             sbad_q <= tri_den_i == '0 || pair_den7_i == '0 || pair_den8_i == '0 || pair_num7_i[AccPairNumW-1] || pair_num7_i == '0 || pair_num8_i[AccPairNumW-1] || pair_num8_i == '0;
-            d_q <= tri_den_i;
-            n7_q <= pair_num7_i; n8_q <= pair_num8_i; d7_q <= pair_den7_i; d8_q <= pair_den8_i;
           end else begin
             sbad_q <= 1'b0;
           end
@@ -863,20 +915,13 @@ module solver #(
           gear_q <= gear_i; cov_q <= covered_i; fail_q <= 1'b0;
           st_q <= (Folded == 0) ? S_CHECK : S_COPY;
         end
-        // Folded: the sums from the copy port, one word a clock, the same
-        // tests as S_IDLE's on each (a zero denominator, a pair numerator
-        // <= 0).
+        // Folded: the sums from the copy port, one word a clock, into the
+        // register file (g_rf_sums); here the same tests as S_IDLE's on each
+        // (a zero denominator, a pair numerator <= 0) and N1's and N2's signs.
         S_COPY: begin
           if (sum_vld_i) begin
-            case (sum_idx_i)
-              3'd0: tn1_q <= sum_data_i[AccTriNumW-1:0];
-              3'd1: tn2_q <= sum_data_i[AccTriNumW-1:0];
-              3'd2: d_q <= sum_data_i[AccTriDenW-1:0];
-              3'd3: n7_q <= sum_data_i[AccPairNumW-1:0];
-              3'd4: n8_q <= sum_data_i[AccPairNumW-1:0];
-              3'd5: d7_q <= sum_data_i[AccPairDenW-1:0];
-              default: d8_q <= sum_data_i[AccPairDenW-1:0];
-            endcase
+            if (sum_idx_i == 3'd0) tn1s_q <= sum_data_i[AccTriNumW-1];
+            if (sum_idx_i == 3'd1) tn2s_q <= sum_data_i[AccTriNumW-1];
             if ((sum_idx_i >= 3'd2) && (sum_zero || ((sum_idx_i == 3'd3 || sum_idx_i == 3'd4) && sum_data_i[SumW-1])))
               sbad_q <= 1'b1;
           end
