@@ -80,10 +80,20 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path) -> Vec<Variant> {
             "round_sat_shr",
             vec![("InW", p("MulPW")), ("Shift", p("ShiftA2")), ("OutW", p("RW")), ("OutSigned", 0)],
         ),
-        // The solver's register file at 2-bit addresses and 5-bit words, and
-        // at its own (SeedNW bits, 16 words, as solver.v instantiates it).
-        v("regfile_small", "regfile", vec![("Width", 5), ("AddrW", 2)]),
-        v("regfile_cfg", "regfile", vec![("Width", p("SeedNW")), ("AddrW", 4)]),
+        // The solver's register file at 2-bit addresses and 5-bit words (port
+        // b 3 bits), and at its own as solver.v instantiates it folded: words
+        // of the seed's SeedNW or the sums' SumW bits, whichever is wider,
+        // port b as wide as the seed's words or the denominator sums, 16 words.
+        v("regfile_small", "regfile", vec![("Width", 5), ("WidthB", 3), ("AddrW", 2)]),
+        v(
+            "regfile_cfg",
+            "regfile",
+            vec![
+                ("Width", p("SeedNW").max(p("SumW"))),
+                ("WidthB", p("SeedNW").max(p("AccTriDenW")).max(p("AccPairDenW"))),
+                ("AddrW", 4),
+            ],
+        ),
         v("gain_mul_small", "gain_mul", vec![("InW", 5), ("GainW", 4), ("Shift", 3), ("OutW", 4)]),
         v(
             "gain_mul_cfg",

@@ -1,9 +1,12 @@
 //! Block test of `regfile`, the solver's scratch register file (one write
 //! port, two synchronous read ports whose outputs hold between reads),
-//! against a plain memory: at 2-bit addresses and 5-bit words, and at the
-//! solver's own (SeedNW-bit words, 16 of them). As the solver does, no edge
-//! both reads and writes (the memories carry `no_rw_check`), and a word is
-//! read only once written (there is no reset).
+//! against a plain memory: at 2-bit addresses and 5-bit words (port b's 3),
+//! and at the solver's own (folded: 16 words of the wider of the seed's and
+//! the sums' widths, port b the seed's or the denominators'). As the solver
+//! does, no edge reads a word it writes (the memories carry `no_rw_check`;
+//! an edge may write one word and read others), and a word is read only
+//! once written (there is no reset). Port b returns a word's low `WidthB`
+//! bits.
 
 use amrcomp_cosim::block::Block;
 use proptest::prelude::*;
@@ -14,15 +17,15 @@ type RegDraw = (u8, u8, (u8, u8, u8), u128);
 
 fn run(name: &str, steps: &[RegDraw]) -> Result<(), TestCaseError> {
     let mut b = Block::new(name);
-    let (w, aw) = (b.param("Width") as u32, b.param("AddrW") as u32);
+    let (w, wb, aw) = (b.param("Width") as u32, b.param("WidthB") as u32, b.param("AddrW") as u32);
     let mut mem: Vec<Option<u128>> = vec![None; 1 << aw];
     let (mut ra_want, mut rb_want) = (None, None);
     for (k, &(wr, rd, (wa, ra, rb), raw)) in steps.iter().enumerate() {
         let addr = |a: u8| usize::from(a) % mem.len();
         let (wa, ra, rb) = (addr(wa), addr(ra), addr(rb));
-        // A read only of written words; never a read and a write at one edge.
+        // A read only of written words; never a read of the word written at that edge.
         let re = rd % 3 == 0 && mem[ra].is_some() && mem[rb].is_some();
-        let we = !re && wr % 2 == 0;
+        let we = wr % 2 == 0 && !(re && (wa == ra || wa == rb));
         let wd = raw >> (128 - w);
         for (port, v, bits) in [
             ("we_i", u128::from(we), 1),
@@ -39,7 +42,7 @@ fn run(name: &str, steps: &[RegDraw]) -> Result<(), TestCaseError> {
             mem[wa] = Some(wd);
         }
         if re {
-            (ra_want, rb_want) = (mem[ra], mem[rb]);
+            (ra_want, rb_want) = (mem[ra], mem[rb].map(|v| v & ((1u128 << wb) - 1)));
         }
         // The outputs hold between reads.
         if let Some(v) = ra_want {

@@ -1,17 +1,21 @@
 // regfile: the solver's scratch register file, 2^AddrW words of Width bits,
 // one write port and two synchronous read ports (block RAM: on the iCE40 each
-// read port is a bank of SB_RAM40_4K, both banks written alike).
+// read port is a bank of SB_RAM40_4K, both banks written alike). Port b's
+// bank keeps the low WidthB bits of each word (WidthB <= Width): the bits its
+// reader takes.
 //
 // Write: we_i at an edge stores wd_i at wa_i. Read: re_i at an edge loads
 // mem[ra_i] into rda_o and mem[rb_i] into rdb_o; without re_i the outputs
-// hold. The solver never reads and writes at the same edge (it reads in a
-// step's read phase and writes in its execute phase), so the memories carry
-// no_rw_check: Yosys adds no read-during-write bypass (169 LUT4 and 169
-// flip-flops at the default widths without it). No reset: a word is read
-// only after the solve that reads it has written it.
+// hold. The solver never reads a word at the edge that writes it (the seed
+// reads in a step's read phase and writes in its execute phase; the copy of
+// the sums reads words 0 and 2 at the edge that writes word 1), so the
+// memories carry no_rw_check: Yosys adds no read-during-write bypass (169
+// LUT4 and 169 flip-flops at the default widths without it). No reset: a
+// word is read only after the solve that reads it has written it.
 `default_nettype none
 module regfile #(
   parameter integer Width = 81,
+  parameter integer WidthB = Width,
   parameter integer AddrW = 4
 ) (
   input  wire             clk_i,
@@ -22,16 +26,16 @@ module regfile #(
   input  wire [AddrW-1:0] ra_i,
   input  wire [AddrW-1:0] rb_i,
   output reg  [Width-1:0] rda_o,
-  output reg  [Width-1:0] rdb_o
+  output reg  [WidthB-1:0] rdb_o
 );
   localparam integer Words = 1 << AddrW;
   (* ram_style = "block", no_rw_check *) reg [Width-1:0] mem_a [0:Words-1];
-  (* ram_style = "block", no_rw_check *) reg [Width-1:0] mem_b [0:Words-1];
+  (* ram_style = "block", no_rw_check *) reg [WidthB-1:0] mem_b [0:Words-1];
 
   always @(posedge clk_i) begin
     if (we_i) begin
       mem_a[wa_i] <= wd_i;
-      mem_b[wa_i] <= wd_i;
+      mem_b[wa_i] <= wd_i[WidthB-1:0];
     end
     if (re_i) begin
       rda_o <= mem_a[ra_i];

@@ -293,9 +293,13 @@ module solver #(
   reg  [1:0] c_sel, sh_sel, c_sel_q, sh_sel_q;
   reg        x_sel, x_sel_q;
   // The register file's words: RfW bits, the seed's SeedNW and, folded, the
-  // copy port's SumW; the seed reads their low SeedNW bits.
+  // copy port's SumW; the seed reads their low SeedNW bits. Port b reads the
+  // seed's words and the denominator sums: RfBW bits.
   localparam integer RfW = (Folded != 0 && SumW > SeedNW) ? SumW : SeedNW;
-  wire        [RfW-1:0] rfa, rfb;
+  localparam integer DenSW = (AccTriDenW > AccPairDenW) ? AccTriDenW : AccPairDenW;
+  localparam integer RfBW = (Folded != 0 && DenSW > SeedNW) ? DenSW : SeedNW;
+  wire        [RfW-1:0] rfa;
+  wire        [RfBW-1:0] rfb;
   wire signed [SeedNW-1:0] rda = rfa[SeedNW-1:0];
   wire signed [SeedNW-1:0] rdb = rfb[SeedNW-1:0];
   always @(*) begin
@@ -390,7 +394,7 @@ module solver #(
       assign rf_wd = alu;
     end
   endgenerate
-  regfile #(.Width(RfW), .AddrW(4)) u_rf (
+  regfile #(.Width(RfW), .WidthB(RfBW), .AddrW(4)) u_rf (
     .clk_i, .we_i((rf_step && ph_q && rf_wr_q) || sm_we), .wa_i(sm_we ? {1'b0, sum_idx_i} : rf_wa_q), .wd_i(rf_wd),
     .re_i((rf_step && !ph_q) || sm_re), .ra_i(sm_re ? sm_ra : rf_ra), .rb_i(sm_re ? sm_rb : rf_rb), .rda_o(rfa), .rdb_o(rfb)
   );
