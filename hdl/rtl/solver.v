@@ -512,7 +512,18 @@ module solver #(
   wire [3:0] tshift_w = bitlen8({1'b0, b_trk_i} + 9'd1);
   wire [3:0] tshift = (tshift_w > SmoothShift[3:0]) ? SmoothShift[3:0] : tshift_w;
   wire [3:0] mshift_w = bitlen8({1'b0, b_trk_i});
-  wire [3:0] mshift = (mshift_w > SmoothShift[3:0]) ? SmoothShift[3:0] : mshift_w;
+  // The tracking's shifts are below bounds the configuration gives (shv_d,
+  // jv_d below: shv <= ShvMax, jv <= JvMax; the gains a <= shv, b <= jv), so
+  // they are kept and shifted by on the bits of their bounds: the
+  // round-shift's s <= JvMax + 1, the ramps' n << s with s <= JvMax, the
+  // mean's mshift <= SmoothShift.
+  localparam integer ShvMax = (SmoothShift > 1) ? SmoothShift : 1;
+  localparam integer JvMax = (DriftShift > ShvMax + 2) ? DriftShift : ShvMax + 2;
+  localparam integer ShvW = $clog2(ShvMax + 1);
+  localparam integer JvW = $clog2(JvMax + 1);
+  localparam integer TrkSW = $clog2(JvMax + 2);
+  localparam integer MsW = (SmoothShift > 0) ? $clog2(SmoothShift + 1) : 1;
+  wire [MsW-1:0] mshift = (mshift_w > SmoothShift[3:0]) ? SmoothShift[3:0] : mshift_w;
   wire use_whole = (gear_q == G_SEED) || ((gear_q == G_REFINE) && (dlvl_q < RefineTol[4:0]) && ({1'b0, dlvl_q} > {1'b0, b_lvl_i} + 6'd1));
   wire use_reacq = (gear_q == G_TRACK) && (dlvl_q < ReacqTol[4:0]);
   // The tracking arithmetic (model: solver step 4, drift::Detector): one
@@ -528,12 +539,12 @@ module solver #(
   // Round half up, then drop s bits, s a variable (model: arith::round_shr),
   // on the TrkDiffW bits of a difference: ((x >>> (s - 1)) + 1) >>> 1, the
   // same integer as (x + 2^(s-1)) >>> s, with one variable shift.
-  function automatic signed [TrkDiffW-1:0] rsn(input signed [TrkDiffW-1:0] x, input [5:0] s);
+  function automatic signed [TrkDiffW-1:0] rsn(input signed [TrkDiffW-1:0] x, input [TrkSW-1:0] s);
     reg signed [TrkDiffW:0] y;
     begin
-      y = $signed({x[TrkDiffW-1], x}) >>> (s - 6'd1);
+      y = $signed({x[TrkDiffW-1], x}) >>> (s - 1'b1);
       y = y + $signed({{TrkDiffW{1'b0}}, 1'b1});
-      rsn = (s == 6'd0) ? x : y[TrkDiffW:1];
+      rsn = (s == '0) ? x : y[TrkDiffW:1];
     end
   endfunction
   // Saturate to a signed register of `bits` bits (zero without a drift loop).
@@ -566,7 +577,8 @@ module solver #(
   wire        [RW-1:0]      tsat_r;
   // The window's shifts, registered in S_CHECK from the latched n and
   // tracked count (off the tracking update's critical path).
-  reg [4:0] shv, jv;
+  reg [ShvW-1:0] shv;
+  reg [JvW-1:0]  jv;
 
   // The per-tick shifts of a window of n ticks (model: drift::Shifts):
   // l = round(log2 n), sh = max(1, tshift - l), j = max(DriftShift - l, max(1, SmoothShift - l) + 2).
@@ -585,10 +597,10 @@ module solver #(
     end
   endfunction
   wire [4:0] ll = {1'b0, rlog2(n_q)};
-  wire [4:0] shv_d = ({1'b0, tshift} > ll + 5'd1) ? {1'b0, tshift} - ll : 5'd1;
+  wire [ShvW-1:0] shv_d = ({1'b0, tshift} > ll + 5'd1) ? {1'b0, tshift} - ll : 5'd1;
   wire [4:0] jfl = ((SmoothShift[4:0] > ll + 5'd1) ? SmoothShift[4:0] - ll : 5'd1) + 5'd2;
   wire [4:0] jdr = (DriftShift[4:0] > ll) ? DriftShift[4:0] - ll : 5'd0;
-  wire [4:0] jv_d = (jdr > jfl) ? jdr : jfl;
+  wire [JvW-1:0] jv_d = (jdr > jfl) ? jdr : jfl;
 
   // The offsets' drift detectors (model: drift::Detector::step): state
   // {k[4:0], run[3:0], sign[1:0]}, sign 01 +, 11 -, 00 none; returned with
@@ -666,8 +678,10 @@ module solver #(
   wire [DetectW+9:0] dnab = detect(trk_b2 ? b_det2_i : b_det1_i, trk_b2 ? e2lvl_q : e1lvl_q, trk_b2 ? de2_pos : de1_pos, nlvl_q);
   wire [DetectW-1:0] dn = dnab[DetectW-1:0];
   wire [9:0] ab_n = dnab[DetectW+9:DetectW];  // AbTable[dn's k]
-  wire [4:0] ga_n = (ab_n[9:5] < shv) ? ab_n[9:5] : shv, gb_n = (ab_n[4:0] < jv) ? ab_n[4:0] : jv;
-  reg  [4:0] ga1_q, gb1_q, ga2_q, gb2_q;
+  wire [ShvW-1:0] ga_n = (ab_n[9:5] < shv) ? ab_n[9:5] : shv;
+  wire [JvW-1:0]  gb_n = (ab_n[4:0] < jv) ? ab_n[4:0] : jv;
+  reg  [ShvW-1:0] ga1_q, ga2_q;
+  reg  [JvW-1:0]  gb1_q, gb2_q;
   wire eng1 = det1_o[10:6] != 5'd0;
   wire eng2 = det2_o[10:6] != 5'd0;
   wire                 eng_t = trk_b2 ? eng2 : eng1;
@@ -676,8 +690,8 @@ module solver #(
   wire        [RW-1:0] ea_t = trk_b2 ? ea2_q : ea1_q;
   wire signed [RW+1:0] da_t = $signed({2'b00, ea_t}) - $signed({2'b00, trk_b2 ? b_a2_i : b_a1_i});
   wire signed [TrkDiffW-1:0] tx_t = trm_a ? {{(TrkDiffW - RW - 2){da_t[RW+1]}}, da_t} : {{(TrkDiffW - OffsetW - 1){nu_t[OffsetW]}}, nu_t};
-  wire [5:0] ts_t = trm_b ? {1'b0, trk_b2 ? gb2_q : gb1_q} + 6'd1
-                  : (!trm_a && eng_t) ? {1'b0, trk_b2 ? ga2_q : ga1_q} : {1'b0, shv};
+  wire [TrkSW-1:0] ts_t = trm_b ? {1'b0, trk_b2 ? gb2_q : gb1_q} + 1'b1
+                        : (!trm_a && eng_t) ? (trk_b2 ? ga2_q : ga1_q) : shv;
   wire signed [TrkW-1:0] v_t = trk_b2 ? $signed(v4_o) : $signed(v3_o);
   wire signed [TrkW-1:0] dv_t = (DriftShift == 0) ? $signed({TrkW{1'b0}})
                             : (v_t + ($signed({{(TrkW - 1){1'b0}}, 1'b1}) <<< (DriftShift - 1))) >>> DriftShift;
@@ -693,10 +707,10 @@ module solver #(
   // The ramp divisions: |num| * 2^RampFrac / (n * 2^s), num = nu engaged, e slow;
   // S_RP1 ends bridge 1's and S_RP2 bridge 2's.
   wire signed [OffsetW:0] rn1 = eng1 ? nu1 : de1, rn2 = eng2 ? nu2 : de2;
-  wire [4:0] rs1 = eng1 ? gb1_q : jv, rs2 = eng2 ? gb2_q : jv;
+  wire [JvW-1:0] rs1 = eng1 ? gb1_q : jv, rs2 = eng2 ? gb2_q : jv;
   // The ramps' denominator n * 2^s (S_DLT: bridge 1's s, S_RP1: bridge 2's) on
   // one shifter of the 9 + 31 bits it can reach.
-  wire [4:0]  rs_t = (st_q == S_RP1) ? rs2 : rs1;
+  wire [JvW-1:0] rs_t = (st_q == S_RP1) ? rs2 : rs1;
   wire [39:0] rden = {31'b0, n_q} << rs_t;
   // |num| of the ramp being started (S_DLT: bridge 1's, S_RP1: bridge 2's), one (x ^ s) + s.
   wire signed [OffsetW:0] rn_t = (st_q == S_RP1) ? rn2 : rn1;
@@ -866,7 +880,7 @@ module solver #(
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      st_q <= S_IDLE; ret_q <= S_IDLE; k_q <= 6'd0; shv <= 5'd0; jv <= 5'd0;
+      st_q <= S_IDLE; ret_q <= S_IDLE; k_q <= 6'd0; shv <= '0; jv <= '0;
       done_o <= 1'b0; update_o <= 1'b0; reject_o <= 1'b0; nocov_o <= 1'b0; next_o <= G_SEED; conv_o <= 1'b0;
       o1_o <= '0; o2_o <= '0; g1_o <= '0; g2_o <= '0; t_o <= '0; t1_o <= '0; a1_o <= '0; a2_o <= '0; r_o <= '0;
       v1_o <= '0; v2_o <= '0; v3_o <= '0; v4_o <= '0; lvl_o <= '0; trk_o <= '0; mlv_o <= '0;
