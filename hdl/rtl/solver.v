@@ -137,6 +137,9 @@ module solver #(
   reg signed [OffsetW-1:0] eo1_q, eo2_q;
   reg        [RW-1:0]  ea1_q, ea2_q;
   reg signed [SeedXW-1:0]  sx_q, sy_q, p_q, q_q, ad_q, as_q, bd_q, bs_q;
+  // The extremes' pair sums, each used twice (as = (ey1 + ey3) - sy, bs = (ex2 + ex4) - sx).
+  wire signed [SeedXW-1:0] ex13 = $signed(ex1_i) + $signed(ex3_i), ey24 = $signed(ey2_i) + $signed(ey4_i);
+  wire signed [SeedXW-1:0] ey13 = $signed(ey1_i) + $signed(ey3_i), ex24 = $signed(ex2_i) + $signed(ex4_i);
   // The seed's products and sums live in the register file (regfile, block
   // RAM) and in one accumulator, acc_q (also the estimate's scratch product).
   reg signed [SeedNW-1:0] acc_q;
@@ -917,14 +920,14 @@ module solver #(
           // The seed's base terms from the extremes (used only by gear Seed;
           // the extremes themselves are not kept: step 40's 2*ey1 - sy and
           // 2*ey3 - sy are as + ad and as - ad).
-          sx_q <= $signed(ex1_i) + $signed(ex3_i);
-          sy_q <= $signed(ey2_i) + $signed(ey4_i);
+          sx_q <= ex13;
+          sy_q <= ey24;
           p_q <= $signed(ex1_i) - $signed(ex3_i);
           q_q <= $signed(ey2_i) - $signed(ey4_i);
           ad_q <= $signed(ey1_i) - $signed(ey3_i);
-          as_q <= $signed(ey1_i) + $signed(ey3_i) - $signed(ey2_i) - $signed(ey4_i);
+          as_q <= ey13 - ey24;
           bd_q <= $signed(ex2_i) - $signed(ex4_i);
-          bs_q <= $signed(ex2_i) + $signed(ex4_i) - $signed(ex1_i) - $signed(ex3_i);
+          bs_q <= ex24 - ex13;
           evld_q <= evld_i;
           nsum_q <= nsum_i; ncnt_q <= ncnt_i;
           wo1_q <= w_o1_i; wo2_q <= w_o2_i; wt_q <= w_t_i; wt1_q <= w_t1_i;
