@@ -40,6 +40,7 @@ pub mod levels;
 pub mod noise;
 pub mod solver;
 pub mod sqrt;
+pub mod ucode;
 
 use accumulate::{accumulate, FxSums};
 use arith::{round_sat_shr, round_shr, wrap_s, RoundSat64};

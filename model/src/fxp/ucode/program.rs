@@ -1,0 +1,148 @@
+//! The solver's program ([`crate::fxp::solver::solve`] and the anchor move
+//! of the swap, as the RTL's solver computes them), written for one
+//! configuration's widths.
+
+use super::asm::{Asm, Label, V};
+use super::machine::{Cond, Instr};
+use super::ports::{inp, kind, out};
+use super::small::k1;
+use super::track;
+use crate::fxp::config::PipelineConfig;
+use crate::fxp::hdl::solver_widths;
+
+/// Limbs of a signed value of magnitude below `2^bits`.
+pub fn lim(bits: u32) -> u8 {
+    (bits + 1).div_ceil(16) as u8
+}
+
+/// A program and its worst-case clocks (the longest path through it).
+pub struct Program {
+    pub code: Vec<Instr>,
+    pub worst_clocks: u64,
+    /// Limbs of a wide value.
+    pub limbs: u8,
+    /// Registers the program uses.
+    pub registers: usize,
+}
+
+/// The inputs every path reads.
+pub struct Inputs {
+    pub gear: V,
+    /// W: o1, o2, t, t1, A1², A2², mean(R).
+    pub w: [V; 7],
+}
+
+fn out_kind(m: &mut Asm, k: i128) {
+    m.scope(|m| {
+        let v = k1(m, k as i64);
+        m.output(out::KIND, v);
+    });
+    m.emit(Instr::Halt);
+}
+
+/// The program of `cfg`.
+pub fn solver_program(cfg: &PipelineConfig) -> Program {
+    let f = cfg.formats();
+    let sw = solver_widths(cfg);
+    let widest = sw.mul_p.max(sw.div_num).max(sw.seed_n + cfg.offset_frac_bits) + 4;
+    let l = widest.div_ceil(16) as u8;
+    let mut m = Asm::new(l);
+    let (mut nocov, mut singular) = (m.label(), m.label());
+    let cov = m.alloc(1);
+    m.input(cov, inp::COV);
+    m.tst(cov);
+    m.br(Cond::Zero, &mut nocov);
+    let gear = m.alloc(1);
+    m.input(gear, inp::GEAR);
+    let wl = [lim(f.offset), lim(f.offset), lim(f.t), lim(f.t), lim(f.r), lim(f.r), lim(f.r)];
+    let w = wl.map(|n| m.alloc(n));
+    for (i, &v) in w.iter().enumerate() {
+        m.input(v, inp::W + i as u8);
+    }
+    let est = [m.wide(), m.wide(), m.wide(), m.wide()];
+    let (mut by_sums, mut have) = (m.label(), m.label());
+    m.tst(gear);
+    m.br(Cond::NotZero, &mut by_sums);
+    super::seed::seed(&mut m, est, cfg, &f, &mut singular);
+    m.br(Cond::Always, &mut have);
+    m.place(by_sums);
+    estimate(&mut m, est, &w, cfg, &f, &mut singular);
+    m.place(have);
+    let ins = Inputs { gear, w };
+    track::rest(&mut m, &ins, est, cfg, &f, &mut singular);
+    m.place(nocov);
+    out_kind(&mut m, kind::NO_COVERAGE);
+    m.place(singular);
+    out_kind(&mut m, kind::SINGULAR);
+    let (worst, registers) = (m.worst_halt, m.peak);
+    Program { code: m.prog, worst_clocks: worst, limbs: l, registers }
+}
+
+/// Step 2 from the sums (model: `solver::estimate`).
+fn estimate(m: &mut Asm, est: [V; 4], w: &[V; 7], cfg: &PipelineConfig, f: &crate::fxp::Formats, bad: &mut Label) {
+    m.scope(|m| {
+        let widths = [
+            f.acc_tri_num,
+            f.acc_tri_num,
+            f.acc_tri_den,
+            f.acc_pair_num,
+            f.acc_pair_num,
+            f.acc_pair_den,
+            f.acc_pair_den,
+        ];
+        let s: Vec<V> = widths
+            .iter()
+            .enumerate()
+            .map(|(i, &b)| {
+                let v = m.alloc(lim(b + 1));
+                m.input(v, inp::SUM + i as u8);
+                v
+            })
+            .collect();
+        let (n1, n2, den, num7, num8, den7, den8) = (s[0], s[1], s[2], s[3], s[4], s[5], s[6]);
+        for v in [den, den7, den8, num7, num8] {
+            m.tst(v);
+            m.br(Cond::Le, bad);
+        }
+        let l = m.l;
+        let (cu, cv) = (m.alloc(lim(f.q_centre + 1)), m.alloc(lim(f.q_centre + 1)));
+        let (s1, s2) = (m.alloc(lim(f.q_axis + 1)), m.alloc(lim(f.q_axis + 1)));
+        m.scope(|m| {
+            let t = m.alloc(l);
+            let fl = [m.alloc(1), m.alloc(1), m.alloc(1), m.alloc(1)];
+            m.shl(t, n1, cfg.div_frac_bits);
+            m.div_round_s(cu, fl[0], t, den, f.q_centre);
+            m.shl(t, n2, cfg.div_frac_bits);
+            m.div_round_s(cv, fl[1], t, den, f.q_centre);
+            m.shl(t, num7, cfg.axis_frac_bits);
+            m.div_round_u(s1, fl[2], t, den7, f.q_axis);
+            m.shl(t, num8, cfg.axis_frac_bits);
+            m.div_round_u(s2, fl[3], t, den8, f.q_axis);
+            m.or(fl[0], fl[0], fl[1]);
+            m.or(fl[0], fl[0], fl[2]);
+            m.or(fl[0], fl[0], fl[3]);
+        });
+        m.br(Cond::NotZero, bad);
+        m.tst(s1);
+        m.br(Cond::Zero, bad);
+        m.tst(s2);
+        m.br(Cond::Zero, bad);
+        let (wo, wt, wt1) = ([w[0], w[1]], w[2], w[3]);
+        // o = sat(W.o + round_shift(c·t, shift_offset), offset); A² = sat_u(round_shift(s·t², shift_a2), r).
+        m.scope(|m| {
+            let (p, q) = (m.alloc(l), m.alloc(l));
+            for (i, (c, t)) in [(cu, wt), (cv, wt1)].into_iter().enumerate() {
+                m.mul(p, c, lim(f.q_centre + 1), t, lim(f.t));
+                m.round_shift(q, p, f.shift_offset);
+                m.add(q, q, wo[i]);
+                m.sat_s(est[i], q, f.offset);
+            }
+            for (i, (sq, t)) in [(s1, wt), (s2, wt1)].into_iter().enumerate() {
+                m.mul(p, sq, lim(f.q_axis + 1), t, lim(f.t));
+                m.mul(q, p, lim(f.q_axis + f.t + 1), t, lim(f.t));
+                m.round_shift(p, q, f.shift_a2);
+                m.sat_u(est[2 + i], p, f.r);
+            }
+        });
+    });
+}
