@@ -5,7 +5,7 @@
 //! at a label the longest of the paths that meet there, a loop its count
 //! times its body.
 
-use super::machine::{Cond, Instr, DIV_EXTRA, RF_WORDS, SQRT_EXTRA};
+use super::machine::{clocks, Cond, Instr, RF_WORDS};
 
 /// A value: `n` limbs at `R[at..]`, two's complement, read sign-extended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -26,33 +26,6 @@ impl V {
 pub struct Label {
     from: Vec<usize>,
     worst: Option<u64>,
-}
-
-/// Clocks of an instruction (the machine's counts).
-pub fn clocks(i: &Instr) -> u64 {
-    match *i {
-        Instr::Add { n, .. }
-        | Instr::Sub { n, .. }
-        | Instr::And { n, .. }
-        | Instr::Or { n, .. }
-        | Instr::Tst { n, .. }
-        | Instr::Shr { n, .. }
-        | Instr::Shl { n, .. }
-        | Instr::Shrv { n, .. }
-        | Instr::Shlv { n, .. }
-        | Instr::Addb { n, .. }
-        | Instr::Mac { n, .. }
-        | Instr::In { n, .. }
-        | Instr::Out { n, .. }
-        | Instr::Ldx { n, .. }
-        | Instr::Ldy { n, .. }
-        | Instr::Rdq { n, .. } => n as u64 + 1,
-        Instr::Ldm { .. } | Instr::Ldi { .. } | Instr::Br { .. } => 2,
-        Instr::Ldt { .. } => 3,
-        Instr::Div { k } => k as u64 + DIV_EXTRA,
-        Instr::Sqrt { k } => k as u64 + SQRT_EXTRA,
-        Instr::Halt => 1,
-    }
 }
 
 /// The program being written.
@@ -280,48 +253,12 @@ impl Asm {
 
     /// `d = sat_s(a, bits)`.
     pub fn sat_s(&mut self, d: V, a: V, bits: u32) {
-        let l = self.l;
-        self.scope(|m| {
-            let u = m.alloc(l);
-            let (mut ok, mut lo, mut end) = (m.label(), m.label(), m.label());
-            m.shr(u, a, bits - 1);
-            m.br(Cond::Zero, &mut ok);
-            let one = m.one;
-            let v = m.alloc(l);
-            m.add(v, u, one);
-            m.br(Cond::Zero, &mut ok);
-            m.tst(u);
-            m.br(Cond::Neg, &mut lo);
-            m.ldi(d, (1i128 << (bits - 1)) - 1);
-            m.br(Cond::Always, &mut end);
-            m.place(lo);
-            m.ldi(d, -(1i128 << (bits - 1)));
-            m.br(Cond::Always, &mut end);
-            m.place(ok);
-            m.mov(d, a);
-            m.place(end);
-        });
+        self.emit(Instr::Sat { d: d.at, n: d.n, a: a.at, na: a.n, w: bits as u8, signed: true });
     }
 
     /// `d = sat_u(a, bits)` (negative to 0).
     pub fn sat_u(&mut self, d: V, a: V, bits: u32) {
-        let l = self.l;
-        self.scope(|m| {
-            let u = m.alloc(l);
-            let (mut ok, mut lo, mut end) = (m.label(), m.label(), m.label());
-            m.shr(u, a, bits);
-            m.br(Cond::Zero, &mut ok);
-            m.br(Cond::Neg, &mut lo);
-            m.ldi(d, (1i128 << bits) - 1);
-            m.br(Cond::Always, &mut end);
-            m.place(lo);
-            let z = m.zero;
-            m.mov(d, z);
-            m.br(Cond::Always, &mut end);
-            m.place(ok);
-            m.mov(d, a);
-            m.place(end);
-        });
+        self.emit(Instr::Sat { d: d.at, n: d.n, a: a.at, na: a.n, w: bits as u8, signed: false });
     }
 
     /// `d = |a|`; `sg` (1 limb) toggled when `a < 0`.
@@ -338,93 +275,44 @@ impl Asm {
         self.place(pos);
     }
 
-    /// `d = a · b`, signed, with `a` of at most `la` limbs and `b` of `lb`
-    /// as magnitudes (each magnitude below 2^(16·limbs − 1)); `d` gets
-    /// `la + lb` limbs.
+    /// `d = a · b`, signed, `a` of `la` limbs and `b` of `lb` (their
+    /// magnitudes below 2^(16·limbs − 1)); the product is written in
+    /// `la + lb` limbs and sign-extended to `d`'s.
     pub fn mul(&mut self, d: V, a: V, la: u8, b: V, lb: u8) {
         assert!(d.n >= la + lb);
-        self.scope(|m| {
-            let sg = m.alloc(1);
-            let z = m.zero;
-            m.mov(sg, z);
-            let (ma, mb) = (m.alloc(la), m.alloc(lb));
-            m.abs_into(ma, a, Some(sg));
-            m.abs_into(mb, b, Some(sg));
-            let p = m.alloc(la + lb);
-            m.mov(p, z);
-            for j in 0..lb {
-                m.emit(Instr::Ldm { b: mb.at + j });
-                m.emit(Instr::Mac { d: p.at + j, a: ma.at, na: la, n: la + 1 });
-            }
-            let mut pos = m.label();
-            m.mov(d, p);
-            m.tst(sg);
-            m.br(Cond::Zero, &mut pos);
-            m.sub(d, z, p);
-            m.place(pos);
-        });
+        let n = la + lb;
+        self.emit(Instr::Mul { d: d.at, n, a: a.at, na: a.n.min(la), b: b.at, nb: b.n.min(lb) });
+        if d.n > n {
+            let t = V { at: d.at, n };
+            self.scope(|m| {
+                let u = m.alloc(d.n);
+                m.mov(u, t);
+                m.mov(d, u);
+            });
+        }
     }
 
-    /// `q = div_u(num, den, k)`: `num` and `den` non-negative; jumps to
-    /// `fail` on a failure.
-    pub fn div_u(&mut self, q: V, num: V, den: V, k: u32, fail: &mut Label) {
-        self.emit(Instr::Ldx { a: num.at, n: num.n });
-        self.emit(Instr::Ldy { a: den.at, n: den.n });
-        self.emit(Instr::Div { k: k as u8 });
-        self.br(Cond::Fail, fail);
-        self.emit(Instr::Rdq { d: q.at, n: q.n });
+    /// `q = div_round_u(num, den, k).q` (all ones on a failure); jumps to
+    /// `fail` on a failure when given.
+    pub fn div_round_u(&mut self, q: V, num: V, den: V, k: u32, fail: Option<&mut Label>) {
+        self.emit(Instr::Divr { d: q.at, n: q.n, a: num.at, na: num.n, b: den.at, nb: den.n, k: k as u8, signed: false });
+        if let Some(l) = fail {
+            self.br(Cond::Fail, l);
+        }
     }
 
-    /// `q = div_round_u(num, den, k).q` (model: all ones on a failure),
-    /// `f` (1 limb) = 1 on a failure, else 0.
-    pub fn div_round_u(&mut self, q: V, f: V, num: V, den: V, k: u32) {
-        self.scope(|m| {
-            let (mut bad, mut end) = (m.label(), m.label());
-            let n2 = m.alloc((num.n + 1).min(8));
-            m.shl(n2, num, 1);
-            // The quotient of k + 1 bits, plus one, halved; too wide when
-            // the half has a bit at k or above.
-            let t = m.alloc((k + 2).div_ceil(16) as u8 + 1);
-            m.div_u(t, n2, den, k + 1, &mut bad);
-            let one = m.one;
-            m.add(t, t, one);
-            m.shr(q, t, 1);
-            let u = m.alloc(t.n);
-            m.shr(u, t, k + 1);
-            m.br(Cond::NotZero, &mut bad);
-            let z = m.zero;
-            m.mov(f, z);
-            m.br(Cond::Always, &mut end);
-            m.place(bad);
-            m.ldi(q, (1i128 << k) - 1);
-            m.mov(f, one);
-            m.place(end);
-        });
-    }
-
-    /// `(q, f)` of `div_round_s(num, den, k)`: the magnitude rounded, the
-    /// sign restored.
-    pub fn div_round_s(&mut self, q: V, f: V, num: V, den: V, k: u32) {
-        self.scope(|m| {
-            let a = m.alloc(num.n);
-            let sg = m.alloc(1);
-            let z = m.zero;
-            m.mov(sg, z);
-            m.abs_into(a, num, Some(sg));
-            m.div_round_u(q, f, a, den, k);
-            let mut pos = m.label();
-            m.tst(sg);
-            m.br(Cond::Zero, &mut pos);
-            m.sub(q, z, q);
-            m.place(pos);
-        });
+    /// `q = div_round_s(num, den, k).0`: the magnitude rounded, the sign
+    /// restored; jumps to `fail` on a failure when given.
+    pub fn div_round_s(&mut self, q: V, num: V, den: V, k: u32, fail: Option<&mut Label>) {
+        self.emit(Instr::Divr { d: q.at, n: q.n, a: num.at, na: num.n, b: den.at, nb: den.n, k: k as u8, signed: true });
+        if let Some(l) = fail {
+            self.br(Cond::Fail, l);
+        }
     }
 
     /// `d = isqrt(x, k)`.
     pub fn isqrt(&mut self, d: V, x: V, k: u32) {
-        self.emit(Instr::Ldx { a: x.at, n: x.n });
-        self.emit(Instr::Sqrt { k: k as u8 });
-        self.emit(Instr::Rdq { d: d.at, n: d.n });
+        self.emit(Instr::Sqrt { d: d.at, n: d.n, a: x.at, na: x.n, k: k as u8 });
     }
 
     /// Jumps to `l` when `a ≤ b` (signed; `n` limbs hold the difference).

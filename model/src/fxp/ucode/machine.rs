@@ -8,23 +8,61 @@
 //! 0xffff, from bit 15 of its last limb), so every operand is read
 //! sign-extended to the limbs of the result.
 //!
-//! Clocks: a vector instruction of `n` limbs takes `n + 1` (one for the
-//! first read of the synchronous register file); a scalar one 2; a taken
-//! or untaken branch 2; `Div k` takes `k + DIV_EXTRA`, `Sqrt k` takes
-//! `k + SQRT_EXTRA`. These counts are the machine's definition, and the
-//! RTL's clock counter is checked against them.
+//! Four instructions are sequences the RTL runs itself, so that the
+//! program stays small enough for block RAM: `Mul` (a product, limb rows
+//! on one 16 × 16 multiplier), `Divr` (a rounded division on the shared
+//! divider, signed or not, with its failure flag), `Sqrt` (the shared
+//! square root) and `Sat` (a saturation, a test pass and a write pass).
+//!
+//! Clocks ([`clocks`]): a vector instruction of `n` limbs takes `n + 1`
+//! (one for the first read of the synchronous register file); a scalar
+//! one and a branch 2; the sequences as listed there. These counts are the
+//! machine's definition, and the RTL's clock counter is checked against
+//! them.
 
 use std::cell::RefCell;
 
-use crate::fxp::divider::div_u;
+use crate::fxp::arith::{sat_s, sat_u};
+use crate::fxp::divider::div_round_u;
 use crate::fxp::sqrt::isqrt;
 
 /// Limbs a register file holds.
 pub const RF_WORDS: usize = 256;
-/// Clocks of a division beyond its quotient bits.
+/// Clocks of a rounded division beyond its operands' and result's limbs
+/// and its `k + 1` quotient steps.
 pub const DIV_EXTRA: u64 = 4;
-/// Clocks of a square root beyond its result bits.
-pub const SQRT_EXTRA: u64 = 3;
+/// Clocks of a square root beyond its operand's and result's limbs and
+/// its `k` steps.
+pub const SQRT_EXTRA: u64 = 2;
+
+/// Clocks of an instruction.
+pub fn clocks(i: &Instr) -> u64 {
+    match *i {
+        Instr::Add { n, .. }
+        | Instr::Sub { n, .. }
+        | Instr::And { n, .. }
+        | Instr::Or { n, .. }
+        | Instr::Tst { n, .. }
+        | Instr::Shr { n, .. }
+        | Instr::Shl { n, .. }
+        | Instr::Shrv { n, .. }
+        | Instr::Shlv { n, .. }
+        | Instr::Addb { n, .. }
+        | Instr::In { n, .. }
+        | Instr::Out { n, .. } => n as u64 + 1,
+        Instr::Ldi { .. } | Instr::Br { .. } => 2,
+        Instr::Ldt { .. } => 3,
+        // Row j of n − j limbs after its multiplier limb's read, for j < n.
+        Instr::Mul { n, .. } => {
+            let n = n as u64;
+            n * (n + 1) / 2 + 2 * n
+        }
+        Instr::Divr { n, na, nb, k, .. } => na as u64 + nb as u64 + n as u64 + k as u64 + 1 + DIV_EXTRA,
+        Instr::Sqrt { n, na, k, .. } => na as u64 + n as u64 + k as u64 + SQRT_EXTRA,
+        Instr::Sat { n, na, .. } => na as u64 + n as u64 + 2,
+        Instr::Halt => 1,
+    }
+}
 
 /// Branch conditions on the flags of the last flag-setting instruction
 /// (`N`: bit 15 of its last limb; `Z`: every limb it produced was 0) and
@@ -67,11 +105,9 @@ pub enum Instr {
     Shlv { d: u8, a: u8, na: u8, n: u8, b: u8 },
     /// `d = a + 2^k`; flags.
     Addb { d: u8, a: u8, na: u8, n: u8, k: u8 },
-    /// `M = R[b]`: the multiplier's limb.
-    Ldm { b: u8 },
-    /// `d = d + a·M` over `n` limbs, `a` and `M` unsigned (a's limbs past
-    /// `na` read 0 when it is non-negative, as the fill gives).
-    Mac { d: u8, a: u8, na: u8, n: u8 },
+    /// `d = a · b` modulo 2^(16n), both read sign-extended to `n` limbs (so
+    /// the signed product when it fits): rows `j < n` of `a · b[j]`.
+    Mul { d: u8, n: u8, a: u8, na: u8, b: u8, nb: u8 },
     /// `R[d] = imm`.
     Ldi { d: u8, imm: u16 },
     /// `d = input port p`, sign-extended to `n` limbs.
@@ -80,20 +116,24 @@ pub enum Instr {
     Out { p: u8, a: u8, n: u8 },
     /// `R[d] = R[a + R[b]]` (R[b]'s low 8 bits): a table read.
     Ldt { d: u8, a: u8, b: u8 },
-    /// The divider's (and square root's) operand `X = a`, `n` limbs, unsigned.
-    Ldx { a: u8, n: u8 },
-    /// The divider's denominator `Y = a`, `n` limbs, unsigned.
-    Ldy { a: u8, n: u8 },
-    /// `Q = ⌊X / Y⌋` in `k` steps ([`div_u`]); `F` its failure.
-    Div { k: u8 },
-    /// `Q = ⌊√X⌋`, `k` result bits ([`isqrt`]); `F` cleared.
-    Sqrt { k: u8 },
-    /// `d = Q`, `n` limbs.
-    Rdq { d: u8, n: u8 },
+    /// `d = div_round_u(a, b, k)` ([`div_round_u`]: `a` non-negative) or,
+    /// `signed`, `div_round_s(a, b, k)`; `F` = the division failed (then
+    /// the quotient is all ones, its sign restored).
+    Divr { d: u8, n: u8, a: u8, na: u8, b: u8, nb: u8, k: u8, signed: bool },
+    /// `d = ⌊√a⌋`, `k` result bits ([`isqrt`]: bits of `a` above `2k` ignored).
+    Sqrt { d: u8, n: u8, a: u8, na: u8, k: u8 },
+    /// `d = sat_s(a, w)` or, not `signed`, `sat_u(a, w)` ([`crate::fxp::arith`]).
+    Sat { d: u8, n: u8, a: u8, na: u8, w: u8, signed: bool },
     /// Jump to `to` when `c` holds.
     Br { c: Cond, to: u16 },
     /// The end of the program.
     Halt,
+}
+
+/// True when the limb ranges `(at, n)` do not overlap.
+fn disjoint(x: (u8, u8), y: (u8, u8)) -> bool {
+    let (a, b) = (x.0 as usize, y.0 as usize);
+    a + x.1 as usize <= b || b + y.1 as usize <= a
 }
 
 /// A run of the machine: registers, flags, ports, clocks.
@@ -103,10 +143,6 @@ pub struct Machine<'a> {
     neg: bool,
     zero: bool,
     fail: bool,
-    m: u16,
-    x: u128,
-    y: u128,
-    q: u128,
     /// Input ports, as signed values.
     pub inputs: Vec<i128>,
     /// Output ports: limbs written, by port.
@@ -130,10 +166,6 @@ impl<'a> Machine<'a> {
             neg: false,
             zero: false,
             fail: false,
-            m: 0,
-            x: 0,
-            y: 0,
-            q: 0,
             inputs,
             outputs: vec![Vec::new(); ports_out],
             clocks: 0,
@@ -171,9 +203,24 @@ impl<'a> Machine<'a> {
         self.zero = limbs.iter().all(|&l| l == 0);
     }
 
-    /// The unsigned value of `n` limbs at `a`.
-    fn wide(&self, a: u8, n: u8) -> u128 {
-        (0..n).rev().fold(0u128, |v, i| (v << 16) | self.rd(a, n, i as i32) as u128)
+    /// The signed value of the `na`-limb value at `a`, read as `n` limbs
+    /// (sign-extended; at most 128 bits kept).
+    fn value(&self, a: u8, na: u8, n: u8) -> i128 {
+        let n = n.min(8);
+        let raw = (0..n).rev().fold(0u128, |v, i| (v << 16) | self.rd(a, na, i as i32) as u128) as i128;
+        self.reads.borrow_mut().clear();
+        if n >= 8 {
+            raw
+        } else {
+            crate::fxp::arith::wrap_s(raw, 16 * n as u32)
+        }
+    }
+
+    /// Writes `n` limbs of `v` at `d` (limbs past 128 bits: its sign).
+    fn put(&mut self, d: u8, n: u8, v: i128) {
+        for i in 0..n {
+            self.wr(d, i, (v >> (16 * i as u32).min(127)) as u16);
+        }
     }
 
     /// Limb `i`'s reads must not see a limb this instruction wrote before
@@ -206,7 +253,6 @@ impl<'a> Machine<'a> {
             }
         }
         self.flags(&limbs);
-        self.clocks += n as u64 + 1;
     }
 
     /// `d = a ± b` over `n` limbs, the fields `(d, a, na, b, nb, n)`.
@@ -232,6 +278,7 @@ impl<'a> Machine<'a> {
             let at = pc;
             pc += 1;
             self.exec(ins, &mut pc);
+            self.clocks += clocks(&ins);
             if let (Some(w), Some(b)) = (self.watch.clone(), before) {
                 if w.clone().any(|i| b[i] != self.r[i]) {
                     let v: Vec<String> = w.clone().rev().map(|i| format!("{:04x}", self.r[i])).collect();
@@ -271,65 +318,44 @@ impl<'a> Machine<'a> {
                         s as u16
                     })
                 }
-                Instr::Ldm { b } => {
-                    self.m = self.r[b as usize];
-                    self.clocks += 2;
-                }
-                Instr::Mac { d, a, na, n } => {
-                    let mut c = 0u64;
-                    let mut written = Vec::new();
-                    self.reads.borrow_mut().clear();
-                    for i in 0..n {
-                        let t = self.rd(d, n, i as i32) as u64 + self.rd(a, na, i as i32) as u64 * self.m as u64 + c;
-                        self.check_reads(&written, "Mac");
-                        self.wr(d, i, t as u16);
-                        written.push((d as usize + i as usize) % RF_WORDS);
-                        c = t >> 16;
-                    }
-                    self.clocks += n as u64 + 1;
-                }
                 Instr::Ldi { d, imm } => {
                     self.r[d as usize] = imm;
-                    self.clocks += 2;
                 }
                 Instr::In { d, p, n } => {
                     let v = self.inputs[p as usize];
                     for i in 0..n {
                         self.wr(d, i, (v >> (16 * i as u32).min(127)) as u16);
                     }
-                    self.clocks += n as u64 + 1;
                 }
                 Instr::Out { p, a, n } => {
                     self.outputs[p as usize] = (0..n).map(|i| self.rd(a, n, i as i32)).collect();
-                    self.clocks += n as u64 + 1;
                 }
                 Instr::Ldt { d, a, b } => {
                     let v = self.r[(a as usize + (self.r[b as usize] & 0xff) as usize) % RF_WORDS];
                     self.r[d as usize] = v;
-                    self.clocks += 3;
                 }
-                Instr::Ldx { a, n } => {
-                    self.x = self.wide(a, n);
-                    self.clocks += n as u64 + 1;
+                Instr::Mul { d, n, a, na, b, nb } => {
+                    assert!(disjoint((d, n), (a, na)) && disjoint((d, n), (b, nb)), "ucode: Mul writes an operand");
+                    let p = self.value(a, na, n).wrapping_mul(self.value(b, nb, n));
+                    self.put(d, n, p);
                 }
-                Instr::Ldy { a, n } => {
-                    self.y = self.wide(a, n);
-                    self.clocks += n as u64 + 1;
+                Instr::Divr { d, n, a, na, b, nb, k, signed } => {
+                    let x = self.value(a, na, na);
+                    let y = self.value(b, nb, nb) as u128;
+                    let o = div_round_u(if signed { x.unsigned_abs() } else { x as u128 }, y, k as u32);
+                    let q = o.q as i128;
+                    self.fail = o.failed();
+                    self.put(d, n, if signed && x < 0 { -q } else { q });
                 }
-                Instr::Div { k } => {
-                    let o = div_u(self.x, self.y, k as u32);
-                    (self.q, self.fail) = (o.q, o.failed());
-                    self.clocks += k as u64 + DIV_EXTRA;
+                Instr::Sqrt { d, n, a, na, k } => {
+                    let x = self.value(a, na, na) as u128;
+                    self.put(d, n, isqrt(x, k as u32) as i128);
                 }
-                Instr::Sqrt { k } => {
-                    (self.q, self.fail) = (isqrt(self.x, k as u32), false);
-                    self.clocks += k as u64 + SQRT_EXTRA;
-                }
-                Instr::Rdq { d, n } => {
-                    for i in 0..n {
-                        self.wr(d, i, self.q.checked_shr(16 * i as u32).unwrap_or(0) as u16);
-                    }
-                    self.clocks += n as u64 + 1;
+                Instr::Sat { d, n, a, na, w, signed } => {
+                    assert!(d == a || disjoint((d, n), (a, na)), "ucode: Sat overlaps its operand");
+                    let x = self.value(a, na, na);
+                    let v = if signed { sat_s(x, w as u32).0 } else { sat_u(x, w as u32).0 };
+                    self.put(d, n, v);
                 }
                 Instr::Br { c, to } => {
                     let take = match c {
@@ -345,7 +371,6 @@ impl<'a> Machine<'a> {
                     if take {
                         *pc = to as usize;
                     }
-                    self.clocks += 2;
                 }
                 Instr::Halt => {}
             }

@@ -109,20 +109,15 @@ fn estimate(m: &mut Asm, est: [V; 4], w: &[V; 7], cfg: &PipelineConfig, f: &crat
         let (s1, s2) = (m.alloc(lim(f.q_axis + 1)), m.alloc(lim(f.q_axis + 1)));
         m.scope(|m| {
             let t = m.alloc(l);
-            let fl = [m.alloc(1), m.alloc(1), m.alloc(1), m.alloc(1)];
             m.shl(t, n1, cfg.div_frac_bits);
-            m.div_round_s(cu, fl[0], t, den, f.q_centre);
+            m.div_round_s(cu, t, den, f.q_centre, Some(&mut *bad));
             m.shl(t, n2, cfg.div_frac_bits);
-            m.div_round_s(cv, fl[1], t, den, f.q_centre);
+            m.div_round_s(cv, t, den, f.q_centre, Some(&mut *bad));
             m.shl(t, num7, cfg.axis_frac_bits);
-            m.div_round_u(s1, fl[2], t, den7, f.q_axis);
+            m.div_round_u(s1, t, den7, f.q_axis, Some(&mut *bad));
             m.shl(t, num8, cfg.axis_frac_bits);
-            m.div_round_u(s2, fl[3], t, den8, f.q_axis);
-            m.or(fl[0], fl[0], fl[1]);
-            m.or(fl[0], fl[0], fl[2]);
-            m.or(fl[0], fl[0], fl[3]);
+            m.div_round_u(s2, t, den8, f.q_axis, Some(&mut *bad));
         });
-        m.br(Cond::NotZero, bad);
         m.tst(s1);
         m.br(Cond::Zero, bad);
         m.tst(s2);

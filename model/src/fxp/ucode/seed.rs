@@ -111,12 +111,10 @@ pub fn seed(m: &mut Asm, est: [V; 4], cfg: &PipelineConfig, f: &Formats, bad: &m
         m.br(Cond::Le, bad);
         let rho = m.alloc(lim(f.q_rho));
         m.scope(|m| {
-            let (t, fl) = (m.alloc(l), m.alloc(1));
+            let t = m.alloc(l);
             m.shl(t, num, rh);
-            m.div_round_u(rho, fl, t, den, f.q_rho);
-            m.tst(fl);
+            m.div_round_u(rho, t, den, f.q_rho, Some(&mut *bad));
         });
-        m.br(Cond::NotZero, bad);
         m.tst(rho);
         m.br(Cond::Zero, bad);
         let br = f.q_rho;
@@ -125,8 +123,6 @@ pub fn seed(m: &mut Asm, est: [V; 4], cfg: &PipelineConfig, f: &Formats, bad: &m
         let (o1, o2) = (m.alloc(lim(f.offset + 1)), m.alloc(lim(f.offset + 1)));
         m.scope(|m| {
             let (t, u, s, n) = (m.alloc(l), m.alloc(l), m.alloc(l), m.alloc(l));
-            let fl = m.alloc(1);
-            let fl2 = m.alloc(1);
             mulb(m, t, q, b1, as_, b2);
             mulb(m, u, t, b1 + b2, rho, br);
             mulb(m, t, bd, b1, bs, b2);
@@ -138,7 +134,7 @@ pub fn seed(m: &mut Asm, est: [V; 4], cfg: &PipelineConfig, f: &Formats, bad: &m
             m.add(n, s, t);
             m.shl(t, n, of);
             m.shl(u, dl, rh + 1);
-            m.div_round_s(o1, fl, t, u, f.offset);
+            m.div_round_s(o1, t, u, f.offset, Some(&mut *bad));
             // n2
             mulb(m, t, p, b1, bs, b2);
             m.shl(s, t, rh);
@@ -152,10 +148,8 @@ pub fn seed(m: &mut Asm, est: [V; 4], cfg: &PipelineConfig, f: &Formats, bad: &m
             m.shl(t, n, of);
             mulb(m, u, rho, br, dl, bdl);
             m.add(u, u, u);
-            m.div_round_s(o2, fl2, t, u, f.offset);
-            m.or(fl, fl, fl2);
+            m.div_round_s(o2, t, u, f.offset, Some(&mut *bad));
         });
-        m.br(Cond::NotZero, bad);
         m.sat_s(est[0], o1, f.offset);
         m.sat_s(est[1], o2, f.offset);
         // cu = 2·o1 − sx·2^OF, cv = 2·o2 − sy·2^OF; a1 = 2y1 − sy, a3 = 2y3 − sy;
@@ -194,12 +188,10 @@ pub fn seed(m: &mut Asm, est: [V; 4], cfg: &PipelineConfig, f: &Formats, bad: &m
         m.tst(est[2]);
         m.br(Cond::Zero, bad);
         m.scope(|m| {
-            let (t, fl) = (m.alloc(l), m.alloc(1));
+            let t = m.alloc(l);
             m.shl(t, est[2], rh);
-            m.div_round_u(est[3], fl, t, rho, f.r);
-            m.tst(fl);
+            m.div_round_u(est[3], t, rho, f.r, Some(&mut *bad));
         });
-        m.br(Cond::NotZero, bad);
         m.tst(est[3]);
         m.br(Cond::Zero, bad);
     });

@@ -12,18 +12,34 @@ use crate::fxp::config::{Formats, PipelineConfig};
 use crate::online::drift::{ab_shifts, FLOOR, K0, MARGIN, MAX_K, MAX_RUN, RAMP_FRAC, RUN};
 use crate::online::gears::MAX_LEVEL;
 
-/// `cnt` = the number of `n` in 1..=31 for which `test` passes after
-/// `step` ran `n` times (the level of a monotone test).
-fn scan(m: &mut Asm, cnt: V, step: impl Fn(&mut Asm), test: impl Fn(&mut Asm, &mut Label)) {
+/// `lvl` = the largest `n` in 1..=31 for which `probe(n)` passes, else 0
+/// (model: `levels::level`): each test is monotone in `n`, so a binary
+/// search of five probes finds it (`probe` jumps to its label on a fail).
+fn scan(m: &mut Asm, lvl: V, probe: impl Fn(&mut Asm, V, &mut Label)) {
     let z = m.zero;
-    m.mov(cnt, z);
-    m.repeat(MAX_LEVEL as u16, |m| {
-        step(m);
-        let mut no = m.label();
-        test(m, &mut no);
-        let one = m.one;
-        m.add(cnt, cnt, one);
-        m.place(no);
+    m.mov(lvl, z);
+    m.scope(|m| {
+        let cand = m.alloc(1);
+        for step in [16, 8, 4, 2, 1] {
+            addk(m, cand, lvl, step);
+            let mut no = m.label();
+            probe(m, cand, &mut no);
+            m.mov(lvl, cand);
+            m.place(no);
+        }
+    });
+}
+
+/// `d = base >> (n·mul + add)`, the shift in a register.
+fn shr_by(m: &mut Asm, d: V, base: V, n: V, mul: u32, add: u32) {
+    m.scope(|m| {
+        let s = m.alloc(1);
+        m.mov(s, n);
+        if mul == 2 {
+            m.add(s, s, s);
+        }
+        addk(m, s, s, add as i64);
+        m.emit(Instr::Shrv { d: d.at, a: base.at, na: base.n, n: d.n, b: s.at });
     });
 }
 
@@ -51,11 +67,14 @@ fn offset_level(m: &mut Asm, lvl: V, e: V, w: V, r: V, cfg: &PipelineConfig, f: 
     m.scope(|m| {
         let d2 = m.alloc(2 * lim(f.offset + 1));
         dev_sq(m, d2, e, w, f);
-        let bound = m.alloc(lb.max(d2.n));
-        m.shl(bound, r, 2 * cfg.offset_frac_bits);
-        m.shr(bound, bound, cfg.r_frac_bits);
+        let (base, bound) = (m.alloc(lb.max(d2.n)), m.alloc(lb.max(d2.n)));
+        m.shl(base, r, 2 * cfg.offset_frac_bits);
         let n = bound.n;
-        scan(m, lvl, |m| m.shr(bound, bound, 2), |m, no| br_gt(m, d2, bound, n, no));
+        let rf = cfg.r_frac_bits;
+        scan(m, lvl, |m, k, no| {
+            shr_by(m, bound, base, k, 2, rf);
+            br_gt(m, d2, bound, n, no);
+        });
     });
 }
 
@@ -113,25 +132,19 @@ pub fn rest(m: &mut Asm, ins: &Inputs, est: [V; 4], cfg: &PipelineConfig, f: &Fo
             });
         }
         let lb = lim(f.r + 2 * of + 1).max(d2[0].n);
-        let bound = m.alloc(lb);
-        m.shl(bound, wr, 2 * of);
-        m.shr(bound, bound, cfg.r_frac_bits);
-        let ab = m.alloc(lim(f.r + 1));
-        m.add(ab, wr, wr);
-        scan(
-            m,
-            dev,
-            |m| {
-                m.shr(bound, bound, 2);
-                m.shr(ab, ab, 1);
-            },
-            |m, no| {
-                br_gt(m, d2[0], bound, lb, no);
-                br_gt(m, d2[1], bound, lb, no);
-                br_gt(m, da[0], ab, ab.n, no);
-                br_gt(m, da[1], ab, ab.n, no);
-            },
-        );
+        let (base, bound) = (m.alloc(lb), m.alloc(lb));
+        m.shl(base, wr, 2 * of);
+        let (a2, ab) = (m.alloc(lim(f.r + 1)), m.alloc(lim(f.r + 1)));
+        m.add(a2, wr, wr);
+        let rf = cfg.r_frac_bits;
+        scan(m, dev, |m, k, no| {
+            shr_by(m, bound, base, k, 2, rf);
+            br_gt(m, d2[0], bound, lb, no);
+            br_gt(m, d2[1], bound, lb, no);
+            shr_by(m, ab, a2, k, 1, 0);
+            br_gt(m, da[0], ab, ab.n, no);
+            br_gt(m, da[1], ab, ab.n, no);
+        });
     });
     // The use of the window (gears::use_of): 0 whole, 1 track, else re-acquire.
     let gp = cfg.gear_params();
@@ -208,11 +221,14 @@ fn noise_level(m: &mut Asm, lvl: V, wr: V, cfg: &PipelineConfig, f: &Formats) {
         m.tst(cnt);
         m.br(Cond::Zero, &mut none);
         let w = lim(f.noise_count + f.r + 3 + 2 * cfg.comp_frac_bits).max(sum.n).max(cnt.n + lim(f.r));
-        let (p, bound) = (m.alloc(w), m.alloc(w));
+        let (p, base, bound) = (m.alloc(w), m.alloc(w), m.alloc(w));
         m.mul(p, cnt, lim(f.noise_count + 1), wr, lim(f.r));
-        m.shl(bound, p, 2 + 2 * cfg.comp_frac_bits);
-        m.shr(bound, bound, cfg.r_frac_bits);
-        scan(m, lvl, |m| m.shr(bound, bound, 1), |m, no| br_gt(m, sum, bound, w, no));
+        m.shl(base, p, 2 + 2 * cfg.comp_frac_bits);
+        let rf = cfg.r_frac_bits;
+        scan(m, lvl, |m, k, no| {
+            shr_by(m, bound, base, k, 1, rf);
+            br_gt(m, sum, bound, w, no);
+        });
         m.br(Cond::Always, &mut end);
         m.place(none);
         m.ldi(lvl, MAX_LEVEL as i128);
@@ -474,15 +490,10 @@ fn detector_step(m: &mut Asm, d: &DetIn, sign: V, run: V, k: V, has_j: bool) {
 #[allow(clippy::too_many_arguments)]
 fn ramp(m: &mut Asm, v: V, r: V, num: V, n: V, s: V, den_bits: u32, f: &Formats) {
     m.scope(|m| {
-        let (a, den, q, fl) = (
-            m.alloc(lim(f.offset + 2 + RAMP_FRAC).max(r.n) + 1),
-            m.alloc(lim(den_bits)),
-            m.alloc(lim(f.drift_o + 1)),
-            m.alloc(1),
-        );
+        let (a, den, q) = (m.alloc(lim(f.offset + 2 + RAMP_FRAC).max(r.n) + 1), m.alloc(lim(den_bits)), m.alloc(lim(f.drift_o + 1)));
         m.shl(a, num, RAMP_FRAC);
         m.emit(Instr::Shlv { d: den.at, a: n.at, na: n.n, n: den.n, b: s.at });
-        m.div_round_s(q, fl, a, den, f.drift_o);
+        m.div_round_s(q, a, den, f.drift_o, None);
         m.add(a, r, q);
         m.sat_s(v, a, f.drift_o);
     });
@@ -525,19 +536,15 @@ fn tail(m: &mut Asm, ins: &Inputs, t: &Tail, cfg: &PipelineConfig, f: &Formats, 
     let g = [m.alloc(lim(f.q_gain + 1)), m.alloc(lim(f.q_gain + 1))];
     for i in 0..2 {
         m.scope(|m| {
-            let (num, q, fl) = (m.alloc(l), m.alloc(lim(f.q_ratio + 1)), m.alloc(1));
+            let (num, q) = (m.alloc(l), m.alloc(lim(f.q_ratio + 1)));
             m.shl(num, a[i], 2 * tf);
-            m.div_round_u(q, fl, num, r, f.q_ratio);
-            m.tst(fl);
-            m.br(Cond::NotZero, bad);
+            m.div_round_u(q, num, r, f.q_ratio, Some(&mut *bad));
             m.isqrt(tt[i], q, f.sqrt);
             m.tst(tt[i]);
             m.br(Cond::Zero, bad);
             let c = m.alloc(lim(tf + cfg.gain_frac_bits + 1));
             m.ldi(c, 1i128 << (tf + cfg.gain_frac_bits));
-            m.div_round_u(g[i], fl, c, tt[i], f.q_gain);
-            m.tst(fl);
-            m.br(Cond::NotZero, bad);
+            m.div_round_u(g[i], c, tt[i], f.q_gain, Some(&mut *bad));
         });
     }
     // mean_level, tracked, CONVERGED.
