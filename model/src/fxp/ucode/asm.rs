@@ -283,12 +283,7 @@ impl Asm {
         let n = la + lb;
         self.emit(Instr::Mul { d: d.at, n, a: a.at, na: a.n.min(la), b: b.at, nb: b.n.min(lb) });
         if d.n > n {
-            let t = V { at: d.at, n };
-            self.scope(|m| {
-                let u = m.alloc(d.n);
-                m.mov(u, t);
-                m.mov(d, u);
-            });
+            self.emit(Instr::Ext { d: d.at, na: n, n: d.n });
         }
     }
 

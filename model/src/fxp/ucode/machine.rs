@@ -51,6 +51,7 @@ pub fn clocks(i: &Instr) -> u64 {
         | Instr::In { n, .. }
         | Instr::Out { n, .. } => n as u64 + 1,
         Instr::Ldi { .. } | Instr::Br { .. } => 2,
+        Instr::Ext { na, n, .. } => n as u64 - na as u64 + 2,
         Instr::Ldt { .. } => 3,
         // Row j of n − j limbs after its multiplier limb's read, for j < n.
         Instr::Mul { n, .. } => {
@@ -108,6 +109,9 @@ pub enum Instr {
     /// `d = a · b` modulo 2^(16n), both read sign-extended to `n` limbs (so
     /// the signed product when it fits): rows `j < n` of `a · b[j]`.
     Mul { d: u8, n: u8, a: u8, na: u8, b: u8, nb: u8 },
+    /// Limbs `na..n` at `d` = the sign of limb `na − 1`: a value widened in
+    /// place.
+    Ext { d: u8, na: u8, n: u8 },
     /// `R[d] = imm`.
     Ldi { d: u8, imm: u16 },
     /// `d = input port p`, sign-extended to `n` limbs.
@@ -338,6 +342,12 @@ impl<'a> Machine<'a> {
                     assert!(disjoint((d, n), (a, na)) && disjoint((d, n), (b, nb)), "ucode: Mul writes an operand");
                     let p = self.value(a, na, n).wrapping_mul(self.value(b, nb, n));
                     self.put(d, n, p);
+                }
+                Instr::Ext { d, na, n } => {
+                    let s = if self.r[(d as usize + na as usize - 1) % RF_WORDS] & 0x8000 != 0 { 0xffff } else { 0 };
+                    for i in na..n {
+                        self.wr(d, i, s);
+                    }
                 }
                 Instr::Divr { d, n, a, na, b, nb, k, signed } => {
                     let x = self.value(a, na, na);

@@ -19,14 +19,16 @@ fn scan(m: &mut Asm, lvl: V, probe: impl Fn(&mut Asm, V, &mut Label)) {
     let z = m.zero;
     m.mov(lvl, z);
     m.scope(|m| {
-        let cand = m.alloc(1);
-        for step in [16, 8, 4, 2, 1] {
-            addk(m, cand, lvl, step);
+        let (cand, step) = (m.alloc(1), m.alloc(1));
+        m.ldi(step, 16);
+        m.repeat(5, |m| {
+            m.add(cand, lvl, step);
             let mut no = m.label();
             probe(m, cand, &mut no);
             m.mov(lvl, cand);
             m.place(no);
-        }
+            m.shr(step, step, 1);
+        });
     });
 }
 
