@@ -40,7 +40,7 @@ fn header_params(text: &str) -> BTreeMap<String, i64> {
         .collect()
 }
 
-fn variants(h: &BTreeMap<String, i64>, rtl: &Path) -> Vec<Variant> {
+fn variants(h: &BTreeMap<String, i64>, rtl: &Path, header: &str) -> Vec<Variant> {
     let p = |n: &str| *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n}")));
     let v = |name, module, params: Vec<(&'static str, i64)>| Variant { name, module, params, literals: vec![] };
     // The accumulators' points, anchors and sums: small, and the header's.
@@ -194,7 +194,32 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path) -> Vec<Variant> {
         // folded schedule) and on the parallel one.
         solver(h, rtl, "solver_fold", 1),
         solver(h, rtl, "solver_par", 0),
+        // The solver machine with the default configuration's program (the
+        // header's ROM literal and register sizes).
+        Variant {
+            name: "ucode_cpu_cfg",
+            module: "ucode_cpu",
+            params: vec![
+                ("Depth", p("UcodeDepth")),
+                ("PcW", p("UcodePcW")),
+                ("XL", p("UcodeXL")),
+                ("YL", p("UcodeYL")),
+                ("QW", p("UcodeQW")),
+                ("SqrtW", p("SqrtW")),
+            ],
+            literals: vec![("Rom", rom_literal(header))],
+        },
     ]
+}
+
+/// The header's ROM literal (`UcodeRom`).
+fn rom_literal(header: &str) -> String {
+    header
+        .lines()
+        .find_map(|l| l.strip_prefix("localparam [UcodeDepth*48-1:0] UcodeRom = "))
+        .and_then(|v| v.strip_suffix(';'))
+        .unwrap_or_else(|| fail("header: no UcodeRom"))
+        .to_string()
 }
 
 /// The solver at the default configuration's widths: every integer
@@ -340,7 +365,7 @@ pub fn build<'a>(ctx: &Ctx<'a>, cache: &mut super::cache::Cache<'a>, inputs: &[&
     let mut bindings =
         String::from("/// The block variants this crate was built with.\npub static BLOCKS: &[BlockVt] = &[\n");
     let mut externs = String::new();
-    for v in variants(&h, rtl) {
+    for v in variants(&h, rtl, header) {
         let file = rtl.join(format!("{}.v", v.module));
         let src = std::fs::read_to_string(&file).unwrap_or_else(|e| fail(&format!("{}: {e}", file.display())));
         let names = ports(&src, v.module);

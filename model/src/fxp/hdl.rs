@@ -217,6 +217,7 @@ pub fn header(cfg: &PipelineConfig) -> String {
     let _ = writeln!(s, "  end");
     let _ = writeln!(s, "endfunction");
     drift_rules(&mut s);
+    super::ucode::rom::header(&mut s, cfg);
     s
 }
 

@@ -35,7 +35,11 @@ pub const DIV_EXTRA: u64 = 4;
 /// its `k` steps.
 pub const SQRT_EXTRA: u64 = 2;
 
-/// Clocks of an instruction.
+/// Clocks of an instruction, as `hdl/rtl/ucode_cpu.v` takes them (the next
+/// word is fetched in an instruction's last clock, so a fetch costs none):
+/// a vector instruction reads limb `i` in clock `i` and writes it in `i + 1`;
+/// `Shrv`/`Shlv` read their shift first; `Divr` loads its operands, runs
+/// 16 steps a numerator limb and one more, rounds, and writes its limbs.
 pub fn clocks(i: &Instr) -> u64 {
     match *i {
         Instr::Add { n, .. }
@@ -45,23 +49,74 @@ pub fn clocks(i: &Instr) -> u64 {
         | Instr::Tst { n, .. }
         | Instr::Shr { n, .. }
         | Instr::Shl { n, .. }
-        | Instr::Shrv { n, .. }
-        | Instr::Shlv { n, .. }
         | Instr::Addb { n, .. }
-        | Instr::In { n, .. }
         | Instr::Out { n, .. } => n as u64 + 1,
-        Instr::Ldi { .. } | Instr::Br { .. } => 2,
-        Instr::Ext { na, n, .. } => n as u64 - na as u64 + 2,
+        Instr::Shrv { n, .. } | Instr::Shlv { n, .. } => n as u64 + 2,
+        Instr::In { n, .. } => n as u64,
+        Instr::Ldi { .. } | Instr::Br { .. } | Instr::Halt => 1,
         Instr::Ldt { .. } => 3,
+        Instr::Ext { na, n, .. } => n as u64 - na as u64 + 1,
         // Row j of n − j limbs after its multiplier limb's read, for j < n.
         Instr::Mul { n, .. } => {
             let n = n as u64;
             n * (n + 1) / 2 + 2 * n
         }
-        Instr::Divr { n, na, nb, k, .. } => na as u64 + nb as u64 + n as u64 + k as u64 + 1 + DIV_EXTRA,
+        Instr::Divr { n, na, nb, .. } => (na as u64 + 1).max(nb as u64) + 16 * na as u64 + n as u64 + DIV_EXTRA,
         Instr::Sqrt { n, na, k, .. } => na as u64 + n as u64 + k as u64 + SQRT_EXTRA,
         Instr::Sat { n, na, .. } => na as u64 + n as u64 + 2,
-        Instr::Halt => 1,
+    }
+}
+
+/// The 48-bit word of an instruction (`hdl/rtl/ucode_cpu.v`'s fields): op
+/// [4:0], d [12:5], a [20:13], b [28:21], na [32:29], nb [36:33], n
+/// [40:37], k [47:41]; an immediate at [44:29], a branch's target at
+/// [40:29] and its condition in d; a port in b.
+pub fn encode(i: &Instr) -> u64 {
+    let f = |op: u64, d: u8, a: u8, b: u8, na: u8, nb: u8, n: u8, k: u8| {
+        assert!(na < 16 && nb < 16 && n < 16 && k < 128, "ucode: a field out of range in {i:?}");
+        op | (d as u64) << 5
+            | (a as u64) << 13
+            | (b as u64) << 21
+            | (na as u64) << 29
+            | (nb as u64) << 33
+            | (n as u64) << 37
+            | (k as u64) << 41
+    };
+    match *i {
+        Instr::Halt => 0,
+        Instr::Add { d, a, na, b, nb, n } => f(1, d, a, b, na, nb, n, 0),
+        Instr::Sub { d, a, na, b, nb, n } => f(2, d, a, b, na, nb, n, 0),
+        Instr::And { d, a, na, b, nb, n } => f(3, d, a, b, na, nb, n, 0),
+        Instr::Or { d, a, na, b, nb, n } => f(4, d, a, b, na, nb, n, 0),
+        Instr::Tst { a, na, n } => f(5, 0, a, 0, na, 0, n, 0),
+        Instr::Shr { d, a, na, n, k } => f(6, d, a, 0, na, 0, n, k),
+        Instr::Shl { d, a, na, n, k } => f(7, d, a, 0, na, 0, n, k),
+        Instr::Shrv { d, a, na, n, b } => f(8, d, a, b, na, 0, n, 0),
+        Instr::Shlv { d, a, na, n, b } => f(9, d, a, b, na, 0, n, 0),
+        Instr::Addb { d, a, na, n, k } => f(10, d, a, 0, na, 0, n, k),
+        Instr::Mul { d, n, a, na, b, nb } => f(11, d, a, b, na, nb, n, 0),
+        Instr::Ext { d, na, n } => f(12, d, 0, 0, na, 0, n, 0),
+        Instr::Ldi { d, imm } => 13 | (d as u64) << 5 | (imm as u64) << 29,
+        Instr::In { d, p, n } => f(14, d, 0, p, 0, 0, n, 0),
+        Instr::Out { p, a, n } => f(15, 0, a, p, 0, 0, n, 0),
+        Instr::Ldt { d, a, b } => f(16, d, a, b, 0, 0, 0, 0),
+        Instr::Divr { d, n, a, na, b, nb, k, signed } => f(if signed { 18 } else { 17 }, d, a, b, na, nb, n, k),
+        Instr::Sqrt { d, n, a, na, k } => f(19, d, a, 0, na, 0, n, k),
+        Instr::Sat { d, n, a, na, w, signed } => f(if signed { 20 } else { 21 }, d, a, 0, na, 0, n, w),
+        Instr::Br { c, to } => {
+            assert!(to < 1 << 12, "ucode: a branch target beyond 12 bits");
+            let c = match c {
+                Cond::Always => 0,
+                Cond::Neg => 1,
+                Cond::NotNeg => 2,
+                Cond::Zero => 3,
+                Cond::NotZero => 4,
+                Cond::Le => 5,
+                Cond::Gt => 6,
+                Cond::Fail => 7,
+            };
+            22 | c << 5 | (to as u64) << 29
+        }
     }
 }
 

@@ -12,6 +12,7 @@ pub mod asm;
 pub mod machine;
 pub mod ports;
 pub mod program;
+pub mod rom;
 mod seed;
 mod small;
 mod track;

@@ -492,7 +492,8 @@ fn detector_step(m: &mut Asm, d: &DetIn, sign: V, run: V, k: V, has_j: bool) {
 #[allow(clippy::too_many_arguments)]
 fn ramp(m: &mut Asm, v: V, r: V, num: V, n: V, s: V, den_bits: u32, f: &Formats) {
     m.scope(|m| {
-        let (a, den, q) = (m.alloc(lim(f.offset + 2 + RAMP_FRAC).max(r.n) + 1), m.alloc(lim(den_bits)), m.alloc(lim(f.drift_o + 1)));
+        let (a, den, q) =
+            (m.alloc(lim(f.offset + 2 + RAMP_FRAC).max(r.n) + 1), m.alloc(lim(den_bits)), m.alloc(lim(f.drift_o + 1)));
         m.shl(a, num, RAMP_FRAC);
         m.emit(Instr::Shlv { d: den.at, a: n.at, na: n.n, n: den.n, b: s.at });
         m.div_round_s(q, a, den, f.drift_o, None);
