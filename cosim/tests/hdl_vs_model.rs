@@ -404,11 +404,23 @@ fn solver_clock_count_is_the_formula() {
         }
         assert!(took.len() >= 8, "{name}: {} solves", took.len());
         let longest = *took.iter().max().unwrap();
-        assert_eq!(
-            longest,
-            want,
-            "{name}: the longest of {} solves took {longest} clocks, solver_cycles() says {want}",
-            took.len()
-        );
+        if cfg.folded() {
+            // The machine's clocks depend on the path and the data; the
+            // bound is the program's longest path (block_ucode checks every
+            // solve's clocks against the machine's own count).
+            assert!(
+                longest <= want,
+                "{name}: the longest of {} solves took {longest} clocks, solver_cycles() bounds it at {want}",
+                took.len()
+            );
+            eprintln!("{name}: the longest of {} solves took {longest} clocks (bound {want})", took.len());
+        } else {
+            assert_eq!(
+                longest,
+                want,
+                "{name}: the longest of {} solves took {longest} clocks, solver_cycles() says {want}",
+                took.len()
+            );
+        }
     }
 }

@@ -311,33 +311,60 @@ module amrcomp_top (
   endfunction
   localparam [(DetectMaxK+2)*10-1:0] AbTable = ab_table(0);
 
-  solver #(
-    .OffsetW(OffsetW), .GainW(GainW), .TW(TW), .RW(RW), .AccTriNumW(AccTriNumW), .AccTriDenW(AccTriDenW), .AccPairNumW(AccPairNumW),
-    .AccPairDenW(AccPairDenW), .QCentreW(QCentreW), .QAxisW(QAxisW), .QRatioW(QRatioW), .QGainW(QGainW), .SqrtW(SqrtW),
-    .DivNumW(DivNumW), .DivDenW(DivDenW), .DivQW(DivQW), .MulAW(MulAW), .MulBW(MulBW), .MulPW(MulPW), .SeedXW(SeedXW),
-    .SeedMW(SeedMW), .SeedNW(SeedNW), .SeedEW(SeedEW), .AdcBits(AdcBits), .CompFrac(CompFrac), .OffsetFrac(OffsetFrac), .GainFrac(GainFrac),
-    .TFrac(TFrac), .RFrac(RFrac), .DivFrac(DivFrac), .AxisFrac(AxisFrac), .ShiftOffset(ShiftOffset), .ShiftA2(ShiftA2), .SmoothShift(SmoothShift),
-    .DriftShift(DriftShift), .RefineTol(RefineTol), .ReacqTol(ReacqTol), .ConvTol(ConvTol), .SeedRhoFrac(SeedRhoFrac), .QRhoW(QRhoW),
-    .DriftOW(DriftOW), .DriftAW(DriftAW), .NoiseSumW(NoiseSumW), .NoiseCountW(NoiseCountW), .PointW(PointW), .GainShift(GainShift),
-    .EstDrop(EstDrop), .RampFrac(RampFrac), .DetectW(DetectW), .DetectMargin(DetectMargin), .DetectFloor(DetectFloor),
-    .DetectRun(DetectRun), .DetectK0(DetectK0), .DetectMaxK(DetectMaxK), .AbTable(AbTable), .Folded(Folded), .SumW(SumW)
-  ) u_solver (
-    .clk_i, .rst_ni, .start_i(handover), .covered_i(covered), .gear_i(gear),
-    .tri_num1_i(s_n1), .tri_num2_i(s_n2), .tri_den_i(s_d), .pair_num7_i(s_n7), .pair_den7_i(s_d7),
-    .pair_num8_i(s_n8), .pair_den8_i(s_d8),
-    .sum_vld_i(cp_vld), .sum_last_i(cp_last), .sum_idx_i(cp_idx), .sum_data_i(cp_data),
-    .ex1_i(ex1), .ey1_i(ey1), .ex2_i(ex2), .ey2_i(ey2), .ex3_i(ex3), .ey3_i(ey3), .ex4_i(ex4), .ey4_i(ey4),
-    .evld_i(evld), .nsum_i(nsum), .ncnt_i(ncnt),
-    .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1), .w_a1_i(q_a1), .w_a2_i(q_a2), .w_r_i(q_r),
-    .b_o1_i(q_o1), .b_o2_i(q_o2), .b_a1_i(q_a1), .b_a2_i(q_a2), .b_v1_i(q_v1), .b_v2_i(q_v2), .b_v3_i(q_v3),
-    .b_v4_i(q_v4), .b_lvl_i(q_lvl), .b_trk_i(q_trk), .b_mlv_i(q_mlv), .b_g1_i(q_g1), .b_g2_i(q_g2),
-    .b_det1_i(q_det1), .b_det2_i(q_det2), .n_i(win_ticks),
-    .done_o(sol_done), .update_o(sol_update), .reject_o(sol_reject), .nocov_o(sol_nocov), .next_o(sol_next),
-    .conv_o(sol_conv),
-    .o1_o(n_o1), .o2_o(n_o2), .g1_o(n_g1), .g2_o(n_g2), .t_o(n_t), .t1_o(n_t1), .a1_o(n_a1), .a2_o(n_a2),
-    .r_o(n_r), .v1_o(n_v1), .v2_o(n_v2), .v3_o(n_v3), .v4_o(n_v4), .lvl_o(n_lvl), .trk_o(n_trk), .mlv_o(n_mlv),
-    .det1_o(n_det1), .det2_o(n_det2), .dx_o(n_dx), .dy_o(n_dy)
-  );
+  // Folded, the solver is the machine that runs the configuration's program
+  // (solver_ucode: fxp::ucode); at one sample a clock the FSM (solver).
+  generate
+    if (Folded != 0) begin : g_solver_ucode
+      solver_ucode #(
+        .OffsetW(OffsetW), .GainW(GainW), .TW(TW), .RW(RW), .AdcBits(AdcBits), .SumW(SumW), .NoiseSumW(NoiseSumW),
+        .NoiseCountW(NoiseCountW), .DriftOW(DriftOW), .DriftAW(DriftAW), .PointW(PointW), .DetectW(DetectW),
+        .SqrtW(SqrtW), .Depth(UcodeDepth), .PcW(UcodePcW), .XL(UcodeXL), .YL(UcodeYL), .QW(UcodeQW), .Rom(UcodeRom)
+      ) u_solver (
+        .clk_i, .rst_ni, .start_i(handover), .covered_i(covered), .gear_i(gear),
+        .sum_vld_i(cp_vld), .sum_last_i(cp_last), .sum_idx_i(cp_idx), .sum_data_i(cp_data),
+        .ex1_i(ex1), .ey1_i(ey1), .ex2_i(ex2), .ey2_i(ey2), .ex3_i(ex3), .ey3_i(ey3), .ex4_i(ex4), .ey4_i(ey4),
+        .evld_i(evld), .nsum_i(nsum), .ncnt_i(ncnt),
+        .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1), .w_a1_i(q_a1), .w_a2_i(q_a2), .w_r_i(q_r),
+        .b_o1_i(q_o1), .b_o2_i(q_o2), .b_a1_i(q_a1), .b_a2_i(q_a2), .b_v1_i(q_v1), .b_v2_i(q_v2), .b_v3_i(q_v3),
+        .b_v4_i(q_v4), .b_lvl_i(q_lvl), .b_trk_i(q_trk), .b_mlv_i(q_mlv), .b_g1_i(q_g1), .b_g2_i(q_g2),
+        .b_det1_i(q_det1), .b_det2_i(q_det2), .n_i(win_ticks),
+        .done_o(sol_done), .update_o(sol_update), .reject_o(sol_reject), .nocov_o(sol_nocov), .next_o(sol_next),
+        .conv_o(sol_conv),
+        .o1_o(n_o1), .o2_o(n_o2), .g1_o(n_g1), .g2_o(n_g2), .t_o(n_t), .t1_o(n_t1), .a1_o(n_a1), .a2_o(n_a2),
+        .r_o(n_r), .v1_o(n_v1), .v2_o(n_v2), .v3_o(n_v3), .v4_o(n_v4), .lvl_o(n_lvl), .trk_o(n_trk), .mlv_o(n_mlv),
+        .det1_o(n_det1), .det2_o(n_det2), .dx_o(n_dx), .dy_o(n_dy)
+      );
+      wire unused_sums = ^{s_n1, s_n2, s_d, s_n7, s_n8, s_d7, s_d8};
+    end else begin : g_solver
+    solver #(
+      .OffsetW(OffsetW), .GainW(GainW), .TW(TW), .RW(RW), .AccTriNumW(AccTriNumW), .AccTriDenW(AccTriDenW), .AccPairNumW(AccPairNumW),
+      .AccPairDenW(AccPairDenW), .QCentreW(QCentreW), .QAxisW(QAxisW), .QRatioW(QRatioW), .QGainW(QGainW), .SqrtW(SqrtW),
+      .DivNumW(DivNumW), .DivDenW(DivDenW), .DivQW(DivQW), .MulAW(MulAW), .MulBW(MulBW), .MulPW(MulPW), .SeedXW(SeedXW),
+      .SeedMW(SeedMW), .SeedNW(SeedNW), .SeedEW(SeedEW), .AdcBits(AdcBits), .CompFrac(CompFrac), .OffsetFrac(OffsetFrac), .GainFrac(GainFrac),
+      .TFrac(TFrac), .RFrac(RFrac), .DivFrac(DivFrac), .AxisFrac(AxisFrac), .ShiftOffset(ShiftOffset), .ShiftA2(ShiftA2), .SmoothShift(SmoothShift),
+      .DriftShift(DriftShift), .RefineTol(RefineTol), .ReacqTol(ReacqTol), .ConvTol(ConvTol), .SeedRhoFrac(SeedRhoFrac), .QRhoW(QRhoW),
+      .DriftOW(DriftOW), .DriftAW(DriftAW), .NoiseSumW(NoiseSumW), .NoiseCountW(NoiseCountW), .PointW(PointW), .GainShift(GainShift),
+      .EstDrop(EstDrop), .RampFrac(RampFrac), .DetectW(DetectW), .DetectMargin(DetectMargin), .DetectFloor(DetectFloor),
+      .DetectRun(DetectRun), .DetectK0(DetectK0), .DetectMaxK(DetectMaxK), .AbTable(AbTable), .Folded(Folded), .SumW(SumW)
+    ) u_solver (
+      .clk_i, .rst_ni, .start_i(handover), .covered_i(covered), .gear_i(gear),
+      .tri_num1_i(s_n1), .tri_num2_i(s_n2), .tri_den_i(s_d), .pair_num7_i(s_n7), .pair_den7_i(s_d7),
+      .pair_num8_i(s_n8), .pair_den8_i(s_d8),
+      .sum_vld_i(cp_vld), .sum_last_i(cp_last), .sum_idx_i(cp_idx), .sum_data_i(cp_data),
+      .ex1_i(ex1), .ey1_i(ey1), .ex2_i(ex2), .ey2_i(ey2), .ex3_i(ex3), .ey3_i(ey3), .ex4_i(ex4), .ey4_i(ey4),
+      .evld_i(evld), .nsum_i(nsum), .ncnt_i(ncnt),
+      .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1), .w_a1_i(q_a1), .w_a2_i(q_a2), .w_r_i(q_r),
+      .b_o1_i(q_o1), .b_o2_i(q_o2), .b_a1_i(q_a1), .b_a2_i(q_a2), .b_v1_i(q_v1), .b_v2_i(q_v2), .b_v3_i(q_v3),
+      .b_v4_i(q_v4), .b_lvl_i(q_lvl), .b_trk_i(q_trk), .b_mlv_i(q_mlv), .b_g1_i(q_g1), .b_g2_i(q_g2),
+      .b_det1_i(q_det1), .b_det2_i(q_det2), .n_i(win_ticks),
+      .done_o(sol_done), .update_o(sol_update), .reject_o(sol_reject), .nocov_o(sol_nocov), .next_o(sol_next),
+      .conv_o(sol_conv),
+      .o1_o(n_o1), .o2_o(n_o2), .g1_o(n_g1), .g2_o(n_g2), .t_o(n_t), .t1_o(n_t1), .a1_o(n_a1), .a2_o(n_a2),
+      .r_o(n_r), .v1_o(n_v1), .v2_o(n_v2), .v3_o(n_v3), .v4_o(n_v4), .lvl_o(n_lvl), .trk_o(n_trk), .mlv_o(n_mlv),
+      .det1_o(n_det1), .det2_o(n_det2), .dx_o(n_dx), .dy_o(n_dy)
+    );
+    end
+  endgenerate
 
   // The generated atan table, packed for the cordic's parameter.
   function automatic [CordicIter*CordicZW-1:0] atan_table(input integer unused);

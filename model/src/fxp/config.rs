@@ -477,21 +477,28 @@ impl PipelineConfig {
     /// an execute clock, and the bookkeeping); both then
     /// 2 A²/R and 2 gain divisions and 2 roots. `cosim/configs/tight.toml`
     /// runs the RTL with a tick one clock longer than this count (one clock
-    /// more in the RTL fails it). Folded, the solver's multiplier is serial
-    /// (one bit of its second operand a clock): each of the 11 products of
-    /// the estimator path and the 40 of the seed path takes `MulBW + 1`
-    /// clocks more, and the solver first waits for the window's sums on
-    /// `accumulate_fold`'s copy port: [`FOLD_COPY_CLOCKS`] more on every path.
+    /// more in the RTL fails it). Folded: [`PipelineConfig::ucode_solver_cycles`].
     pub fn solver_cycles(&self) -> u64 {
+        if self.folded() {
+            return self.ucode_solver_cycles();
+        }
         let f = self.formats();
         let div = |q: u32| q as u64 + 5;
-        let mul = if self.folded() { super::hdl::solver_widths(self).mul_b as u64 + 1 } else { 0 };
         let tail = 2 * div(f.q_ratio) + 2 * div(f.q_gain) + 2 * (f.sqrt as u64 + 2);
         let ramps = if self.drift_shift > 0 { 2 * div(f.drift_o) } else { 0 };
-        let sums = 2 * div(f.q_centre) + 2 * div(f.q_axis) + 57 + ramps + 11 * mul;
-        let seed = div(f.q_rho) + 2 * div(f.offset) + div(f.r) + 131 + 40 * mul;
-        let copy = if self.folded() { u64::from(FOLD_COPY_CLOCKS) } else { 0 };
-        sums.max(seed) + tail + copy
+        let sums = 2 * div(f.q_centre) + 2 * div(f.q_axis) + 57 + ramps;
+        let seed = div(f.q_rho) + 2 * div(f.offset) + div(f.r) + 131;
+        sums.max(seed) + tail
+    }
+
+    /// The folded schedule's solver (`hdl/rtl/solver_ucode.v`, the machine
+    /// of [`super::ucode`] running this configuration's program): at most
+    /// [`FOLD_COPY_CLOCKS`] until the copy port's last word, one clock to
+    /// start the machine and one to take its first word, the program's
+    /// worst case (the longest path of its clocks, [`super::ucode::program::Program`]),
+    /// and the done register.
+    pub fn ucode_solver_cycles(&self) -> u64 {
+        u64::from(FOLD_COPY_CLOCKS) + 3 + super::ucode::program::solver_program(self).worst_clocks
     }
 
     /// The bound on the angle error the datapath adds to the f64 reference

@@ -1,0 +1,200 @@
+// solver_ucode: the folded schedule's solver (model: fxp::solver::solve and
+// the swap's anchor move), as the program fxp::ucode::program writes for the
+// configuration, run by ucode_cpu. The ports are solver.v's (Folded = 1): at
+// start_i it takes the window (coverage, gear, ticks, extremes, noise sums)
+// and W, and then the sums from accumulate_fold's copy port; the machine
+// starts with the last word, reads every input through its input ports
+// (fxp::ucode::ports::inp, one 16-bit limb a clock, each value sign-extended)
+// and B from the factor registers (constant through a solve), and writes
+// the new state through its output ports (fxp::ucode::ports::out) into the
+// output registers; done_o pulses with update_o, reject_o (nocov_o) or
+// neither (re-acquisition) from the ending kind.
+`default_nettype none
+module solver_ucode #(
+  parameter integer OffsetW = 24, parameter integer GainW = 22, parameter integer TW = 22, parameter integer RW = 34,
+  parameter integer AdcBits = 16, parameter integer SumW = 89,
+  parameter integer NoiseSumW = 64, parameter integer NoiseCountW = 15,
+  parameter integer DriftOW = 41, parameter integer DriftAW = 52, parameter integer PointW = 19,
+  parameter integer DetectW = 11, parameter integer SqrtW = 21,
+  parameter integer Depth = 1024, parameter integer PcW = 10, parameter integer XL = 7,
+  parameter integer YL = 7, parameter integer QW = 42,
+  parameter [Depth*48-1:0] Rom = {Depth{48'd0}}
+) (
+  input  wire                  clk_i,
+  input  wire                  rst_ni,
+  input  wire                  start_i,
+  input  wire                  covered_i,
+  input  wire [1:0]            gear_i,
+  input  wire                  sum_vld_i,
+  input  wire                  sum_last_i,
+  input  wire        [2:0]     sum_idx_i,
+  input  wire        [SumW-1:0] sum_data_i,
+  input  wire signed [AdcBits-1:0]  ex1_i, input wire signed [AdcBits-1:0] ey1_i,
+  input  wire signed [AdcBits-1:0]  ex2_i, input wire signed [AdcBits-1:0] ey2_i,
+  input  wire signed [AdcBits-1:0]  ex3_i, input wire signed [AdcBits-1:0] ey3_i,
+  input  wire signed [AdcBits-1:0]  ex4_i, input wire signed [AdcBits-1:0] ey4_i,
+  input  wire        [3:0]     evld_i,
+  input  wire        [NoiseSumW-1:0] nsum_i,
+  input  wire        [NoiseCountW-1:0] ncnt_i,
+  input  wire signed [OffsetW-1:0] w_o1_i, input wire signed [OffsetW-1:0] w_o2_i,
+  input  wire        [TW-1:0]  w_t_i,  input wire        [TW-1:0]  w_t1_i,
+  input  wire        [RW-1:0]  w_a1_i, input wire        [RW-1:0]  w_a2_i, input wire [RW-1:0] w_r_i,
+  input  wire signed [OffsetW-1:0] b_o1_i, input wire signed [OffsetW-1:0] b_o2_i,
+  input  wire        [RW-1:0]  b_a1_i, input wire        [RW-1:0]  b_a2_i,
+  input  wire signed [DriftOW-1:0] b_v1_i, input wire signed [DriftOW-1:0] b_v2_i,
+  input  wire signed [DriftAW-1:0] b_v3_i, input wire signed [DriftAW-1:0] b_v4_i,
+  input  wire        [4:0]     b_lvl_i, input wire [7:0] b_trk_i, input wire [7:0] b_mlv_i,
+  input  wire        [GainW-1:0]  b_g1_i, input wire        [GainW-1:0]  b_g2_i,
+  input  wire        [DetectW-1:0] b_det1_i, input wire     [DetectW-1:0] b_det2_i,
+  input  wire        [8:0]     n_i,
+  output reg                   done_o,
+  output wire                  update_o,
+  output wire                  reject_o,
+  output wire                  nocov_o,
+  output wire        [1:0]     next_o,
+  output wire                  conv_o,
+  output wire signed [OffsetW-1:0] o1_o, output wire signed [OffsetW-1:0] o2_o,
+  output wire        [GainW-1:0]  g1_o, output wire        [GainW-1:0]  g2_o,
+  output wire        [TW-1:0]  t_o,  output wire        [TW-1:0]  t1_o,
+  output wire        [RW-1:0]  a1_o, output wire        [RW-1:0]  a2_o, output wire [RW-1:0] r_o,
+  output wire signed [DriftOW-1:0] v1_o, output wire signed [DriftOW-1:0] v2_o,
+  output wire signed [DriftAW-1:0] v3_o, output wire signed [DriftAW-1:0] v4_o,
+  output wire        [4:0]     lvl_o, output wire [7:0] trk_o, output wire [7:0] mlv_o,
+  output wire        [DetectW-1:0] det1_o, output wire     [DetectW-1:0] det2_o,
+  output wire signed [PointW-1:0]  dx_o, output wire signed [PointW-1:0] dy_o
+);
+  // ---- the window and W, latched at start_i; the sums from the copy port ----
+  reg                   cov_q;
+  reg        [1:0]      gear_q;
+  reg        [8:0]      n_q;
+  reg        [3:0]      evld_q;
+  reg signed [AdcBits-1:0] ex_q [0:7];
+  reg        [NoiseSumW-1:0] nsum_q;
+  reg        [NoiseCountW-1:0] ncnt_q;
+  reg signed [OffsetW-1:0] wo1_q, wo2_q;
+  reg        [TW-1:0]   wt_q, wt1_q;
+  reg        [RW-1:0]   wa1_q, wa2_q, wr_q;
+  reg        [SumW-1:0] sum_q [0:6];
+  reg                   go_q, wait_q;  // start the machine; a start waits for the sums
+  integer e;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      {cov_q, gear_q, n_q, evld_q, nsum_q, ncnt_q, go_q, wait_q} <= '0;
+      {wo1_q, wo2_q, wt_q, wt1_q, wa1_q, wa2_q, wr_q} <= '0;
+      for (e = 0; e < 8; e = e + 1) ex_q[e] <= '0;
+      for (e = 0; e < 7; e = e + 1) sum_q[e] <= '0;
+    end else begin
+      // The copy port also runs after a clear without a solve (a restart):
+      // only a start's sums start the machine.
+      go_q <= wait_q && sum_vld_i && sum_last_i;
+      if (go_q) wait_q <= 1'b0;
+      if (start_i) begin
+        wait_q <= 1'b1;
+        {cov_q, gear_q, n_q, evld_q, nsum_q, ncnt_q} <= {covered_i, gear_i, n_i, evld_i, nsum_i, ncnt_i};
+        {ex_q[0], ex_q[1], ex_q[2], ex_q[3]} <= {ex1_i, ey1_i, ex2_i, ey2_i};
+        {ex_q[4], ex_q[5], ex_q[6], ex_q[7]} <= {ex3_i, ey3_i, ex4_i, ey4_i};
+        {wo1_q, wo2_q, wt_q, wt1_q, wa1_q, wa2_q, wr_q} <= {w_o1_i, w_o2_i, w_t_i, w_t1_i, w_a1_i, w_a2_i, w_r_i};
+      end
+      // The copy port's order is N1, N2, den, num7, num8, den7, den8 by index.
+      if (sum_vld_i) sum_q[sum_idx_i] <= sum_data_i;
+    end
+  end
+
+  // ---- the machine ----
+  wire [7:0]  in_port, out_port;
+  wire [3:0]  in_limb, out_limb;
+  wire [15:0] out_data;
+  wire        out_we, cpu_done;
+  reg  [15:0] in_data;
+  ucode_cpu #(.Depth(Depth), .PcW(PcW), .Rom(Rom), .XL(XL), .YL(YL), .QW(QW), .SqrtW(SqrtW)) u_cpu (
+    .clk_i, .rst_ni, .start_i(go_q), .done_o(cpu_done), .in_port_o(in_port), .in_limb_o(in_limb),
+    .in_data_i(in_data), .out_we_o(out_we), .out_port_o(out_port), .out_limb_o(out_limb), .out_data_o(out_data)
+  );
+
+  // ---- input ports: each value sign-extended (unsigned ones with a 0) to
+  // 128 bits, limb in_limb of it ----
+  function automatic [127:0] sx(input [127:0] v, input integer w, input integer signed_);
+    integer b;
+    begin
+      sx = v;
+      for (b = 0; b < 128; b = b + 1) if (b >= w) sx[b] = (signed_ != 0) ? v[w-1] : 1'b0;
+    end
+  endfunction
+  reg [127:0] pv;
+  always @(*) begin
+    case (in_port)
+      8'd0: pv = {127'd0, cov_q};
+      8'd1: pv = {126'd0, gear_q};
+      8'd2: pv = {119'd0, n_q};
+      8'd3: pv = {124'd0, evld_q};
+      8'd4, 8'd5, 8'd6, 8'd7, 8'd8, 8'd9, 8'd10: pv = sx({{(128 - SumW){1'b0}}, sum_q[in_port[2:0] - 3'd4]}, SumW, 1);
+      8'd11, 8'd12, 8'd13, 8'd14, 8'd15, 8'd16, 8'd17, 8'd18:
+        pv = sx({{(128 - AdcBits){1'b0}}, ex_q[in_port[2:0] - 3'd3]}, AdcBits, 1);
+      8'd19: pv = sx({{(128 - NoiseSumW){1'b0}}, nsum_q}, NoiseSumW, 0);
+      8'd20: pv = sx({{(128 - NoiseCountW){1'b0}}, ncnt_q}, NoiseCountW, 0);
+      8'd21: pv = sx({{(128 - OffsetW){1'b0}}, wo1_q}, OffsetW, 1);
+      8'd22: pv = sx({{(128 - OffsetW){1'b0}}, wo2_q}, OffsetW, 1);
+      8'd23: pv = sx({{(128 - TW){1'b0}}, wt_q}, TW, 0);
+      8'd24: pv = sx({{(128 - TW){1'b0}}, wt1_q}, TW, 0);
+      8'd25: pv = sx({{(128 - RW){1'b0}}, wa1_q}, RW, 0);
+      8'd26: pv = sx({{(128 - RW){1'b0}}, wa2_q}, RW, 0);
+      8'd27: pv = sx({{(128 - RW){1'b0}}, wr_q}, RW, 0);
+      8'd28: pv = sx({{(128 - OffsetW){1'b0}}, b_o1_i}, OffsetW, 1);
+      8'd29: pv = sx({{(128 - OffsetW){1'b0}}, b_o2_i}, OffsetW, 1);
+      8'd30: pv = sx({{(128 - RW){1'b0}}, b_a1_i}, RW, 0);
+      8'd31: pv = sx({{(128 - RW){1'b0}}, b_a2_i}, RW, 0);
+      8'd32: pv = sx({{(128 - DriftOW){1'b0}}, b_v1_i}, DriftOW, 1);
+      8'd33: pv = sx({{(128 - DriftOW){1'b0}}, b_v2_i}, DriftOW, 1);
+      8'd34: pv = sx({{(128 - DriftAW){1'b0}}, b_v3_i}, DriftAW, 1);
+      8'd35: pv = sx({{(128 - DriftAW){1'b0}}, b_v4_i}, DriftAW, 1);
+      8'd36: pv = {123'd0, b_lvl_i};
+      8'd37: pv = {120'd0, b_trk_i};
+      8'd38: pv = {120'd0, b_mlv_i};
+      8'd39: pv = sx({{(128 - GainW){1'b0}}, b_g1_i}, GainW, 0);
+      8'd40: pv = sx({{(128 - GainW){1'b0}}, b_g2_i}, GainW, 0);
+      // The detectors: {k [10:6], run [5:2], sign [1:0]}, the sign two's complement.
+      8'd41: pv = sx({126'd0, b_det1_i[1:0]}, 2, 1);
+      8'd42: pv = {124'd0, b_det1_i[5:2]};
+      8'd43: pv = {123'd0, b_det1_i[10:6]};
+      8'd44: pv = sx({126'd0, b_det2_i[1:0]}, 2, 1);
+      8'd45: pv = {124'd0, b_det2_i[5:2]};
+      8'd46: pv = {123'd0, b_det2_i[10:6]};
+      default: pv = 128'd0;
+    endcase
+    in_data = in_limb[3] ? {16{pv[127]}} : pv[in_limb[2:0]*16 +: 16];
+  end
+
+  // ---- output ports into the registers ----
+  reg [1:0] kind_q, next_q;
+  reg       conv_q;
+  reg [127:0] oreg [0:26];
+  wire        unused_limb = out_limb[3];
+  integer r;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      {kind_q, next_q, conv_q, done_o} <= '0;
+      for (r = 0; r < 27; r = r + 1) oreg[r] <= '0;
+    end else begin
+      done_o <= cpu_done;
+      // (No output port has more than eight limbs.)
+      if (out_we && out_port < 8'd27) oreg[out_port[4:0]][out_limb[2:0]*16 +: 16] <= out_data;
+      if (out_we && out_port == 8'd0) kind_q <= out_data[1:0];
+      if (out_we && out_port == 8'd1) next_q <= out_data[1:0];
+      if (out_we && out_port == 8'd2) conv_q <= out_data[0];
+    end
+  end
+  assign update_o = (kind_q == 2'd2);
+  assign reject_o = !kind_q[1];
+  assign nocov_o = (kind_q == 2'd0);
+  assign next_o = next_q;
+  assign conv_o = conv_q;
+  assign {o1_o, o2_o} = {oreg[3][OffsetW-1:0], oreg[4][OffsetW-1:0]};
+  assign {g1_o, g2_o, t_o, t1_o} = {oreg[5][GainW-1:0], oreg[6][GainW-1:0], oreg[7][TW-1:0], oreg[8][TW-1:0]};
+  assign {a1_o, a2_o, r_o} = {oreg[9][RW-1:0], oreg[10][RW-1:0], oreg[11][RW-1:0]};
+  assign {v1_o, v2_o, v3_o, v4_o} = {oreg[12][DriftOW-1:0], oreg[13][DriftOW-1:0], oreg[14][DriftAW-1:0], oreg[15][DriftAW-1:0]};
+  assign {lvl_o, trk_o, mlv_o} = {oreg[16][4:0], oreg[17][7:0], oreg[18][7:0]};
+  assign det1_o = {oreg[21][4:0], oreg[20][3:0], oreg[19][1:0]};
+  assign det2_o = {oreg[24][4:0], oreg[23][3:0], oreg[22][1:0]};
+  assign {dx_o, dy_o} = {oreg[25][PointW-1:0], oreg[26][PointW-1:0]};
+endmodule
+`default_nettype wire
