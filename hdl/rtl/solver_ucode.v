@@ -127,9 +127,21 @@ module solver_ucode #(
       8'd1: pv = {126'd0, gear_q};
       8'd2: pv = {119'd0, n_q};
       8'd3: pv = {124'd0, evld_q};
-      8'd4, 8'd5, 8'd6, 8'd7, 8'd8, 8'd9, 8'd10: pv = sx({{(128 - SumW){1'b0}}, sum_q[in_port[2:0] - 3'd4]}, SumW, 1);
-      8'd11, 8'd12, 8'd13, 8'd14, 8'd15, 8'd16, 8'd17, 8'd18:
-        pv = sx({{(128 - AdcBits){1'b0}}, ex_q[in_port[2:0] - 3'd3]}, AdcBits, 1);
+      8'd4: pv = sx({{(128 - SumW){1'b0}}, sum_q[0]}, SumW, 1);
+      8'd5: pv = sx({{(128 - SumW){1'b0}}, sum_q[1]}, SumW, 1);
+      8'd6: pv = sx({{(128 - SumW){1'b0}}, sum_q[2]}, SumW, 1);
+      8'd7: pv = sx({{(128 - SumW){1'b0}}, sum_q[3]}, SumW, 1);
+      8'd8: pv = sx({{(128 - SumW){1'b0}}, sum_q[4]}, SumW, 1);
+      8'd9: pv = sx({{(128 - SumW){1'b0}}, sum_q[5]}, SumW, 1);
+      8'd10: pv = sx({{(128 - SumW){1'b0}}, sum_q[6]}, SumW, 1);
+      8'd11: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[0]}, AdcBits, 1);
+      8'd12: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[1]}, AdcBits, 1);
+      8'd13: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[2]}, AdcBits, 1);
+      8'd14: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[3]}, AdcBits, 1);
+      8'd15: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[4]}, AdcBits, 1);
+      8'd16: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[5]}, AdcBits, 1);
+      8'd17: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[6]}, AdcBits, 1);
+      8'd18: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[7]}, AdcBits, 1);
       8'd19: pv = sx({{(128 - NoiseSumW){1'b0}}, nsum_q}, NoiseSumW, 0);
       8'd20: pv = sx({{(128 - NoiseCountW){1'b0}}, ncnt_q}, NoiseCountW, 0);
       8'd21: pv = sx({{(128 - OffsetW){1'b0}}, wo1_q}, OffsetW, 1);
@@ -164,20 +176,30 @@ module solver_ucode #(
     in_data = in_limb[3] ? {16{pv[127]}} : pv[in_limb[2:0]*16 +: 16];
   end
 
-  // ---- output ports into the registers ----
+  // ---- output ports into the registers: port p's limb l at bits [16l +: 16]
+  // of oreg[p] (the bits no output takes are left to synthesis to drop) ----
   reg [1:0] kind_q, next_q;
   reg       conv_q;
-  reg [127:0] oreg [0:26];
-  wire        unused_limb = out_limb[3];
-  integer r;
+  wire      unused_limb = out_limb[3];
+  wire [127:0] oreg [0:26];
+  genvar gp, gl;
+  generate
+    for (gp = 0; gp < 27; gp = gp + 1) begin : g_out
+      for (gl = 0; gl < 8; gl = gl + 1) begin : g_limb
+        reg [15:0] r_q;
+        always @(posedge clk_i or negedge rst_ni) begin
+          if (!rst_ni) r_q <= 16'd0;
+          else if (out_we && out_port == gp && out_limb[2:0] == gl) r_q <= out_data;
+        end
+        assign oreg[gp][gl*16 +: 16] = r_q;
+      end
+    end
+  endgenerate
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       {kind_q, next_q, conv_q, done_o} <= '0;
-      for (r = 0; r < 27; r = r + 1) oreg[r] <= '0;
     end else begin
       done_o <= cpu_done;
-      // (No output port has more than eight limbs.)
-      if (out_we && out_port < 8'd27) oreg[out_port[4:0]][out_limb[2:0]*16 +: 16] <= out_data;
       if (out_we && out_port == 8'd0) kind_q <= out_data[1:0];
       if (out_we && out_port == 8'd1) next_q <= out_data[1:0];
       if (out_we && out_port == 8'd2) conv_q <= out_data[0];
