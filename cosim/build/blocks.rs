@@ -194,6 +194,14 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path, header: &str) -> Vec<Variant>
         // folded schedule) and on the parallel one.
         solver(h, rtl, "solver_fold", 1),
         solver(h, rtl, "solver_par", 0),
+        // The machine's divider at two-limb registers and a byte of quotient,
+        // and at the default program's register sizes.
+        v("ucode_div_small", "ucode_div", vec![("XW", 32), ("YW", 32), ("QW", 8), ("SW", 8)]),
+        v(
+            "ucode_div_cfg",
+            "ucode_div",
+            vec![("XW", 16 * p("UcodeXL")), ("YW", 16 * p("UcodeYL")), ("QW", p("UcodeQW")), ("SW", 8)],
+        ),
         // The solver machine with the default configuration's program (the
         // header's ROM literal and register sizes).
         Variant {
