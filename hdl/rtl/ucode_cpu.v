@@ -131,17 +131,22 @@ module ucode_cpu #(
   wire [32:0] mt = {17'd0, (j_q == 4'd0) ? 16'd0 : db} + {1'b0, prod} + {16'd0, mcarry_q};
   wire [7:0]  row_n = {4'd0, fn} - {4'd0, j_q};  // limbs of this row
 
-  // ---- SAT: bits at or above p in limb i ----
+  // ---- SAT: the bits of limb i at or above bit p of the value: d = p - 16i,
+  // all of them for d <= 0, none for d >= 16, else those from bit d up ----
   function automatic [15:0] above(input [7:0] i, input [7:0] p);
-    integer b;
+    reg signed [12:0] d;
     begin
-      for (b = 0; b < 16; b = b + 1) above[b] = ({i, 4'd0} + b[11:0]) >= {4'd0, p};
+      d = $signed({5'd0, p}) - $signed({1'b0, i, 4'd0});
+      if (d <= 0) above = 16'hffff;
+      else if (d >= 16) above = 16'h0000;
+      else above = 16'hffff << d[3:0];
     end
   endfunction
   reg sat_z_q, sat_o_q, sat_s_q;  // the bits above all 0, all 1; the sign
   wire sgn_op = (op == O_SATS);
   wire [7:0] satp = sgn_op ? {1'b0, fk} - 8'd1 : {1'b0, fk};
-  wire [15:0] hi_m = above(pi[7:0], satp);
+  wire        sat_p2 = (c_q >= {4'd0, fna} + 8'd2);  // pass 2 (the write)
+  wire [15:0] hi_m = above(sat_p2 ? c_q - {4'd0, fna} - 8'd2 : pi[7:0], satp);
 
   // ---- the divider and the square root ----
   localparam integer XW = 16 * XL, YW = 16 * YL;
@@ -165,6 +170,12 @@ module ucode_cpu #(
   // The divider's phases: load until L = max(na + 1, nb), go at L + 1.
   wire [7:0] dl = ({4'd0, fna} + 8'd1 > {4'd0, fnb}) ? {4'd0, fna} + 8'd1 : {4'd0, fnb};
   reg        last;  // this clock ends the instruction
+  // The reads through limb_at: one per port, its index, count and base by
+  // the instruction (one address adder and compare per port).
+  reg              ua, ub;
+  reg signed [9:0] ia, ib;
+  reg  [3:0]       ca, cb;
+  reg  [7:0]       bb;
   reg [PcW-1:0] pc_d;
   reg        take;
   assign fetch = run_q ? (last && op != O_HALT) : start_i;
@@ -177,6 +188,7 @@ module ucode_cpu #(
     {ka_d, ra} = {2'd0, 8'd0};
     {kb_d, rb} = {2'd0, 8'd0};
     {dv_clr, dv_set, dv_xin, dv_yin, dv_go, dv_qout, sq_go} = 7'd0;
+    {ua, ub, ia, ib, ca, cb, bb} = {2'b00, 10'sd0, 10'sd0, fna, fnb, fb};
     last = 1'b0;
     take = 1'b0;
     case (cond)
@@ -194,15 +206,13 @@ module ucode_cpu #(
       // Reads of limb li (c < n + skip), processing of limb pi (pi >= 0).
       if (varsh && c_q == 8'd0) rb = fb;
       if (li >= 0 && li < $signed({6'd0, fn})) begin
+        {ua, ub} = 2'b11;
         if (right) begin
-          {ka_d, ra} = limb_at(fa, li + shq, fna);
-          {kb_d, rb} = limb_at(fa, li + shq + 10'sd1, fna);
+          {ia, ib, bb, cb} = {li + shq, li + shq + 10'sd1, fa, fna};
         end else if (left) begin
-          {ka_d, ra} = limb_at(fa, li - shq, fna);
-          {kb_d, rb} = limb_at(fa, li - shq - 10'sd1, fna);
+          {ia, ib, bb, cb} = {li - shq, li - shq - 10'sd1, fa, fna};
         end else begin
-          {ka_d, ra} = limb_at(fa, li, fna);
-          {kb_d, rb} = limb_at(fb, li, fnb);
+          {ia, ib} = {li, li};
         end
       end
       if (pi >= 0) begin
@@ -223,7 +233,7 @@ module ucode_cpu #(
           last = (c_q == {4'd0, fn} - 8'd1);
         end
         O_OUT: begin
-          if (c_q < {4'd0, fn}) {ka_d, ra} = limb_at(fa, $signed({2'b00, c_q}), fn);
+          if (c_q < {4'd0, fn}) {ua, ia, ca} = {1'b1, $signed({2'b00, c_q}), fn};
           last = (c_q == {4'd0, fn});
         end
         O_LDT: begin
@@ -241,9 +251,9 @@ module ucode_cpu #(
         O_MUL: begin
           // c = 0: read b's limb j; c = 1 .. row_n: read a's limb c - 1 and
           // D's limb j + c - 1; c = 2 .. row_n + 1: process limb c - 2.
-          if (c_q == 8'd0) {kb_d, rb} = limb_at(fb, $signed({6'd0, j_q}), fnb);
+          if (c_q == 8'd0) {ub, ib} = {1'b1, $signed({6'd0, j_q})};
           else if (c_q <= row_n) begin
-            {ka_d, ra} = limb_at(fa, $signed({2'b00, c_q}) - 10'sd1, fna);
+            {ua, ia} = {1'b1, $signed({2'b00, c_q}) - 10'sd1};
             rb = fd + {4'd0, j_q} + c_q - 8'd1;
           end
           if (c_q >= 8'd2) {we, wa, wd} = {1'b1, fd + {4'd0, j_q} + c_q - 8'd2, mt[15:0]};
@@ -282,9 +292,9 @@ module ucode_cpu #(
         O_SATS, O_SATU: begin
           // Pass 1: a's limbs at c = 0 .. na - 1, tested at 1 .. na; pass 2:
           // read at na + 1 .. na + n, written at na + 2 .. na + n + 1.
-          if (c_q < {4'd0, fna}) {ka_d, ra} = limb_at(fa, $signed({2'b00, c_q}), fna);
+          if (c_q < {4'd0, fna}) {ua, ia} = {1'b1, $signed({2'b00, c_q})};
           if (c_q >= {4'd0, fna} + 8'd1 && c_q <= {4'd0, fna} + {4'd0, fn})
-            {ka_d, ra} = limb_at(fa, $signed({2'b00, c_q}) - $signed({6'd0, fna}) - 10'sd1, fna);
+            {ua, ia} = {1'b1, $signed({2'b00, c_q}) - $signed({6'd0, fna}) - 10'sd1};
           if (c_q >= {4'd0, fna} + 8'd2) begin
             we = 1'b1;
             wa = fd + c_q - {4'd0, fna} - 8'd2;
@@ -295,12 +305,13 @@ module ucode_cpu #(
         default: last = 1'b1;
       endcase
     end
+    if (ua) {ka_d, ra} = limb_at(fa, ia, ca);
+    if (ub) {kb_d, rb} = limb_at(bb, ib, cb);
   end
 
   // The saturation's write of limb i (pass 2): the value, or its rail.
   reg  [7:0]  qi_q;  // a result limb (DIV, SQRT)
-  wire [7:0]  si = c_q - {4'd0, fna} - 8'd2;
-  wire [15:0] hi_w = above(si, satp);
+  wire [15:0] hi_w = hi_m;
   wire        s_fits = sgn_op ? (sat_s_q ? sat_o_q : sat_z_q) : (!sat_s_q && sat_z_q);
   wire [15:0] sat_w = s_fits ? da : sgn_op ? (sat_s_q ? hi_w : ~hi_w) : (sat_s_q ? 16'd0 : ~hi_w);
 

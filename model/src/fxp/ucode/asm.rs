@@ -15,6 +15,12 @@ pub struct V {
 }
 
 impl V {
+    /// The value's low limbs that hold `bits` bits of magnitude (a value
+    /// known to fit them, read sign-extended as before).
+    pub fn bits(self, bits: u32) -> V {
+        V { at: self.at, n: self.n.min((bits + 1).div_ceil(16) as u8) }
+    }
+
     /// Limb `i` alone (a 1-limb value).
     pub fn limb(self, i: u8) -> V {
         V { at: self.at + i, n: 1 }

@@ -109,14 +109,15 @@ fn estimate(m: &mut Asm, est: [V; 4], w: &[V; 7], cfg: &PipelineConfig, f: &crat
         let (s1, s2) = (m.alloc(lim(f.q_axis + 1)), m.alloc(lim(f.q_axis + 1)));
         m.scope(|m| {
             let t = m.alloc(l);
+            let (tb, pb) = (f.acc_tri_num + cfg.div_frac_bits, f.acc_pair_num + cfg.axis_frac_bits);
             m.shl(t, n1, cfg.div_frac_bits);
-            m.div_round_s(cu, t, den, f.q_centre, Some(&mut *bad));
+            m.div_round_s(cu, t.bits(tb), den, f.q_centre, Some(&mut *bad));
             m.shl(t, n2, cfg.div_frac_bits);
-            m.div_round_s(cv, t, den, f.q_centre, Some(&mut *bad));
+            m.div_round_s(cv, t.bits(tb), den, f.q_centre, Some(&mut *bad));
             m.shl(t, num7, cfg.axis_frac_bits);
-            m.div_round_u(s1, t, den7, f.q_axis, Some(&mut *bad));
+            m.div_round_u(s1, t.bits(pb), den7, f.q_axis, Some(&mut *bad));
             m.shl(t, num8, cfg.axis_frac_bits);
-            m.div_round_u(s2, t, den8, f.q_axis, Some(&mut *bad));
+            m.div_round_u(s2, t.bits(pb), den8, f.q_axis, Some(&mut *bad));
         });
         m.tst(s1);
         m.br(Cond::Zero, bad);

@@ -112,8 +112,9 @@ pub fn seed(m: &mut Asm, est: [V; 4], cfg: &PipelineConfig, f: &Formats, bad: &m
         let rho = m.alloc(lim(f.q_rho));
         m.scope(|m| {
             let t = m.alloc(l);
+            let mb = 4 * a + 10;
             m.shl(t, num, rh);
-            m.div_round_u(rho, t, den, f.q_rho, Some(&mut *bad));
+            m.div_round_u(rho, t.bits(mb + rh), den.bits(mb), f.q_rho, Some(&mut *bad));
         });
         m.tst(rho);
         m.br(Cond::Zero, bad);
@@ -132,9 +133,10 @@ pub fn seed(m: &mut Asm, est: [V; 4], cfg: &PipelineConfig, f: &Formats, bad: &m
             mulb(m, u, sx, b1, dl, bdl);
             m.shl(s, u, rh);
             m.add(n, s, t);
+            let nb = crate::fxp::hdl::solver_widths(cfg).seed_n + of;
             m.shl(t, n, of);
             m.shl(u, dl, rh + 1);
-            m.div_round_s(o1, t, u, f.offset, Some(&mut *bad));
+            m.div_round_s(o1, t.bits(nb), u.bits(bdl + rh + 1), f.offset, Some(&mut *bad));
             // n2
             mulb(m, t, p, b1, bs, b2);
             m.shl(s, t, rh);
@@ -148,7 +150,7 @@ pub fn seed(m: &mut Asm, est: [V; 4], cfg: &PipelineConfig, f: &Formats, bad: &m
             m.shl(t, n, of);
             mulb(m, u, rho, br, dl, bdl);
             m.add(u, u, u);
-            m.div_round_s(o2, t, u, f.offset, Some(&mut *bad));
+            m.div_round_s(o2, t.bits(nb), u.bits(br + bdl + 1), f.offset, Some(&mut *bad));
         });
         m.sat_s(est[0], o1, f.offset);
         m.sat_s(est[1], o2, f.offset);
@@ -190,7 +192,7 @@ pub fn seed(m: &mut Asm, est: [V; 4], cfg: &PipelineConfig, f: &Formats, bad: &m
         m.scope(|m| {
             let t = m.alloc(l);
             m.shl(t, est[2], rh);
-            m.div_round_u(est[3], t, rho, f.r, Some(&mut *bad));
+            m.div_round_u(est[3], t.bits(f.r + rh), rho, f.r, Some(&mut *bad));
         });
         m.tst(est[3]);
         m.br(Cond::Zero, bad);

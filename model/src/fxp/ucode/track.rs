@@ -541,7 +541,7 @@ fn tail(m: &mut Asm, ins: &Inputs, t: &Tail, cfg: &PipelineConfig, f: &Formats, 
         m.scope(|m| {
             let (num, q) = (m.alloc(l), m.alloc(lim(f.q_ratio + 1)));
             m.shl(num, a[i], 2 * tf);
-            m.div_round_u(q, num, r, f.q_ratio, Some(&mut *bad));
+            m.div_round_u(q, num.bits(f.r + 2 * tf), r, f.q_ratio, Some(&mut *bad));
             m.isqrt(tt[i], q, f.sqrt);
             m.tst(tt[i]);
             m.br(Cond::Zero, bad);
