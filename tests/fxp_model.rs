@@ -428,19 +428,20 @@ fn folded_cordic_fits_the_interval() {
 /// The solver's clock budget of the default on both schedules (the numbers
 /// docs/fixed-point.md and docs/hdl.md quote): 511 clocks at one sample a
 /// clock (the estimator path, measured on the RTL by `cosim`'s `tight`);
-/// folded, each of the seed path's 40 products and the estimator path's 11
-/// takes `MulBW + 1` = 36 clocks more on the serial multiplier, and the
-/// solver first waits 15 clocks for the sums on the copy port.
+/// folded, the machine's program (`fxp::ucode`): its worst-case path, 4 872
+/// clocks, after at most 15 clocks of waiting for the sums on the copy port
+/// and 3 of starting and ending.
 #[test]
 fn solver_budget_of_the_default() {
     let folded = PipelineConfig::default();
     let parallel = PipelineConfig { clocks_per_sample: 1, ..PipelineConfig::default() };
     assert_eq!(folded.clocks_per_sample, 32);
     assert_eq!(parallel.solver_cycles(), 511);
-    let (sums, seed) = (511 + 11 * 36u64, 449 + 40 * 36u64);
-    assert!(seed > sums, "the seed path is the longer when folded");
-    assert_eq!(folded.solver_cycles(), seed + u64::from(amrcomp_model::fxp::config::FOLD_COPY_CLOCKS));
-    assert_eq!(folded.solver_cycles(), 1904);
+    let prog = amrcomp_model::fxp::ucode::program::solver_program(&folded);
+    assert_eq!(prog.worst_clocks, 4872);
+    assert_eq!(folded.solver_cycles(), 4872 + 3 + u64::from(amrcomp_model::fxp::config::FOLD_COPY_CLOCKS));
+    assert_eq!(folded.solver_cycles(), 4890);
+    assert!(folded.solver_cycles() < u64::from(folded.window_len * folded.clocks_per_sample));
     assert!(folded.validate().is_ok() && parallel.validate().is_ok());
 }
 
