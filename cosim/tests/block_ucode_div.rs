@@ -10,10 +10,23 @@ use amrcomp_cosim::block::Block;
 use amrcomp_model::fxp::divider::div_round_u;
 use proptest::prelude::*;
 
+/// One division's operands: the numerator of `na` limbs, the denominator
+/// of `nb`, the quotient's `k`, signedness and the result's `n` limbs.
+struct Div {
+    num: i128,
+    na: u32,
+    den: u128,
+    nb: u32,
+    k: u32,
+    signed: bool,
+    n: u32,
+}
+
 /// One division: the numerator's `na` limbs (least significant first, its
 /// sign first read from the top limb), the denominator's `nb` (most
 /// significant first), `16·na + 1` steps, then `n` result limbs.
-fn divide(blk: &mut Block, num: i128, na: u32, den: u128, nb: u32, k: u32, signed: bool, n: u32) -> (i128, bool) {
+fn divide(blk: &mut Block, d: &Div) -> (i128, bool) {
+    let Div { num, na, den, nb, k, signed, n } = *d;
     let limb = |v: i128, i: u32| (v >> (16 * i).min(127)) & 0xffff;
     blk.set("clr_i", 1, 1);
     blk.clock();
@@ -75,7 +88,7 @@ fn ucode_div_small_exhaustive() {
                     continue;
                 }
                 for na in [1, 2] {
-                    let got = divide(&mut blk, num, na, den, 1, k, signed, 1);
+                    let got = divide(&mut blk, &Div { num, na, den, nb: 1, k, signed, n: 1 });
                     assert_eq!(got, want(num, den, k, signed), "{num} / {den}, k {k}, signed {signed}, {na} limbs");
                     n += 1;
                 }
@@ -101,10 +114,10 @@ proptest! {
         let na = (bits + 1).div_ceil(16);
         let nb = ((128 - den.leading_zeros()) + 1).div_ceil(16).max(1);
         let n = (k + 2).div_ceil(16);
-        let got = divide(&mut blk, num, na, den, nb, k, signed, n);
+        let got = divide(&mut blk, &Div { num, na, den, nb, k, signed, n });
         prop_assert_eq!(got, want(num, den, k, signed), "{} / {}, k {}, signed {}", num, den, k, signed);
         // Back to back on the same block.
-        let got2 = divide(&mut blk, num >> 3, na, den | 1, nb, k, signed, n);
+        let got2 = divide(&mut blk, &Div { num: num >> 3, na, den: den | 1, nb, k, signed, n });
         prop_assert_eq!(got2, want(num >> 3, den | 1, k, signed));
     }
 }
