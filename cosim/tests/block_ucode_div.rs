@@ -4,7 +4,9 @@
 //! two-limb registers, and random at the default program's register sizes,
 //! with every quotient width k the register holds, numerators of any limb
 //! count (so quotients much narrower and much wider than k), zero and tiny
-//! denominators, starts back to back.
+//! denominators, and numerators at the rounding's boundaries (2·num within
+//! one of an odd multiple of den, any quotient below 2^k: where a flipped
+//! low numerator bit changes the result), starts back to back.
 
 use amrcomp_cosim::block::Block;
 use amrcomp_model::fxp::divider::div_round_u;
@@ -102,16 +104,26 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
     #[test]
     fn ucode_div_cfg_follows_the_model(bits in 1u32..120, raw in any::<u128>(), dbits in 0u32..70, draw in any::<u128>(),
-                                        kk in any::<u8>(), signed in any::<bool>(), neg in any::<bool>()) {
+                                        kk in any::<u8>(), signed in any::<bool>(), neg in any::<bool>(),
+                                        edge in 0u8..6, qraw in any::<u64>()) {
         let mut blk = Block::new("ucode_div_cfg");
         blk.reset();
         let (xw, yw, qw) = (blk.param("XW") as u32, blk.param("YW") as u32, blk.param("QW") as u32);
         let bits = bits.min(xw - 1);
-        let mag = (raw >> (128 - bits)) as i128;
-        let num = if signed && neg { -mag } else { mag };
         let den = if dbits == 0 { 0 } else { draw >> (128 - dbits.min(yw - 1)) };
         let k = u32::from(kk) % qw;
-        let na = (bits + 1).div_ceil(16);
+        let mut mag = (raw >> (128 - bits)) as i128;
+        if edge >= 3 && den > 0 {
+            // 2·mag = (2q + 1)·den − 1, + 0 or + 1: the rounding's boundary.
+            let q = i128::from(qraw) & ((1i128 << k) - 1);
+            let b = ((2 * q + 1) * den as i128 - 1) / 2 + i128::from(edge - 3);
+            if b > 0 && b < (1i128 << (xw - 2)) {
+                mag = b;
+            }
+        }
+        let bits = 128 - mag.leading_zeros();
+        let num = if signed && neg { -mag } else { mag };
+        let na = (bits + 1).div_ceil(16).max(1);
         let nb = ((128 - den.leading_zeros()) + 1).div_ceil(16).max(1);
         let n = (k + 2).div_ceil(16);
         let got = divide(&mut blk, &Div { num, na, den, nb, k, signed, n });
