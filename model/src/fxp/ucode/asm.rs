@@ -296,34 +296,17 @@ impl Asm {
     /// `q = div_round_u(num, den, k).q` (all ones on a failure); jumps to
     /// `fail` on a failure when given.
     pub fn div_round_u(&mut self, q: V, num: V, den: V, k: u32, fail: Option<&mut Label>) {
-        self.emit(Instr::Divr {
-            d: q.at,
-            n: q.n,
-            a: num.at,
-            na: num.n,
-            b: den.at,
-            nb: den.n,
-            k: k as u8,
-            signed: false,
-        });
-        if let Some(l) = fail {
-            self.br(Cond::Fail, l);
-        }
+        self.divr(q, num, den, k, false, fail);
     }
 
     /// `q = div_round_s(num, den, k).0`: the magnitude rounded, the sign
     /// restored; jumps to `fail` on a failure when given.
     pub fn div_round_s(&mut self, q: V, num: V, den: V, k: u32, fail: Option<&mut Label>) {
-        self.emit(Instr::Divr {
-            d: q.at,
-            n: q.n,
-            a: num.at,
-            na: num.n,
-            b: den.at,
-            nb: den.n,
-            k: k as u8,
-            signed: true,
-        });
+        self.divr(q, num, den, k, true, fail);
+    }
+
+    fn divr(&mut self, q: V, num: V, den: V, k: u32, signed: bool, fail: Option<&mut Label>) {
+        self.emit(Instr::Divr { d: q.at, n: q.n, a: num.at, na: num.n, b: den.at, nb: den.n, k: k as u8, signed });
         if let Some(l) = fail {
             self.br(Cond::Fail, l);
         }
