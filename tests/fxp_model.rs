@@ -429,8 +429,26 @@ fn folded_cordic_fits_the_interval() {
 /// docs/fixed-point.md and docs/hdl.md quote): 511 clocks at one sample a
 /// clock (the estimator path, measured on the RTL by `cosim`'s `tight`);
 /// folded, the machine's program (`fxp::ucode`): its worst-case path, 4 872
-/// clocks, after at most 15 clocks of waiting for the sums on the copy port
-/// and 3 of starting and ending.
+/// clocks, after 5 edges to the clear's step, at most 46 of loading the
+/// sums' 34 limbs and 3 of starting and ending.
+/// The loader's worst case, by hand at 32 clocks a sample: it reads from
+/// clock 2 after the clear's step, not at the clear's sample's passes 4, 5,
+/// 12, 16, 17, 20, 23, nor at the next sample's (clocks 36, 37, 44, ...), and
+/// the last limb is written at the edge after its read.
+#[test]
+fn fold_load_edges_by_hand() {
+    let cfg = PipelineConfig::default();
+    assert_eq!(cfg.clocks_per_sample, 32);
+    // 1 limb: read in clock 2. 3: clocks 2, 3, 6. 34: the free clocks 2-3,
+    // 6-11, 13-15, 18-19, 21-22, 24-35, 38-43 (33 of them) and 45.
+    for (limbs, edges) in [(0, 2), (1, 3), (3, 7), (34, 46)] {
+        assert_eq!(cfg.fold_load_edges(limbs), edges, "{limbs} limbs");
+    }
+    // At 64 clocks a sample no second sample falls inside 34 reads.
+    let slow = PipelineConfig { clocks_per_sample: 64, ..PipelineConfig::default() };
+    assert_eq!(slow.fold_load_edges(34), 43);
+}
+
 #[test]
 fn solver_budget_of_the_default() {
     let folded = PipelineConfig::default();
@@ -439,8 +457,10 @@ fn solver_budget_of_the_default() {
     assert_eq!(parallel.solver_cycles(), 511);
     let prog = amrcomp_model::fxp::ucode::program::solver_program(&folded);
     assert_eq!(prog.worst_clocks, 4872);
-    assert_eq!(folded.solver_cycles(), 4872 + 3 + u64::from(amrcomp_model::fxp::config::FOLD_COPY_CLOCKS));
-    assert_eq!(folded.solver_cycles(), 4890);
+    let limbs: u32 = prog.preloads.iter().map(|&(_, v)| u32::from(v.n)).sum();
+    assert_eq!(limbs, 34);
+    assert_eq!(folded.solver_cycles(), 5 + folded.fold_load_edges(limbs) + 3 + 4872);
+    assert_eq!(folded.solver_cycles(), 4926);
     assert!(folded.solver_cycles() < u64::from(folded.window_len * folded.clocks_per_sample));
     assert!(folded.validate().is_ok() && parallel.validate().is_ok());
 }

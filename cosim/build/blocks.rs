@@ -81,19 +81,10 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path, header: &str) -> Vec<Variant>
             vec![("InW", p("MulPW")), ("Shift", p("ShiftA2")), ("OutW", p("RW")), ("OutSigned", 0)],
         ),
         // The solver's register file at 2-bit addresses and 5-bit words (port
-        // b 3 bits), and at its own as solver.v instantiates it folded: words
-        // of the seed's SeedNW or the sums' SumW bits, whichever is wider,
-        // port b as wide as the seed's words or the denominator sums, 16 words.
+        // b 3 bits), and as solver.v instantiates it: 16 words of the seed's
+        // SeedNW bits.
         v("regfile_small", "regfile", vec![("Width", 5), ("WidthB", 3), ("AddrW", 2)]),
-        v(
-            "regfile_cfg",
-            "regfile",
-            vec![
-                ("Width", p("SeedNW").max(p("SumW"))),
-                ("WidthB", p("SeedNW").max(p("AccTriDenW")).max(p("AccPairDenW"))),
-                ("AddrW", 4),
-            ],
-        ),
+        v("regfile_cfg", "regfile", vec![("Width", p("SeedNW")), ("WidthB", p("SeedNW")), ("AddrW", 4)]),
         v("gain_mul_small", "gain_mul", vec![("InW", 5), ("GainW", 4), ("Shift", 3), ("OutW", 4)]),
         v(
             "gain_mul_cfg",
@@ -190,10 +181,8 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path, header: &str) -> Vec<Variant>
         cordic(h, "cordic_fold", 1, 1, p("CordicPerClock")),
         cordic(h, "cordic_fold3", 1, 1, 3),
         cordic(h, "cordic_pipe", 0, 5, (p("CordicIter") + 4) / 5),
-        // the solver at the configured widths, on the serial multiplier (the
-        // folded schedule) and on the parallel one.
-        solver(h, rtl, "solver_fold", 1),
-        solver(h, rtl, "solver_par", 0),
+        // the solver FSM (the parallel schedule's) at the configured widths.
+        solver(h, rtl, "solver_par"),
         // The machine's divider at two-limb registers and a byte of quotient,
         // and at the default program's register sizes.
         v("ucode_div_small", "ucode_div", vec![("XW", 32), ("YW", 32), ("QW", 8), ("SW", 8)]),
@@ -231,21 +220,16 @@ fn rom_literal(header: &str) -> String {
 }
 
 /// The solver at the default configuration's widths: every integer
-/// parameter of its declaration from the header, but `Folded` (the
-/// multiplier: 1 serial, 0 parallel); the alpha-beta table from the model
-/// (`online::drift::ab_shifts`), packed as the top packs it.
-fn solver(h: &BTreeMap<String, i64>, rtl: &Path, name: &'static str, folded: i64) -> Variant {
+/// parameter of its declaration from the header; the alpha-beta table from
+/// the model (`online::drift::ab_shifts`), packed as the top packs it.
+fn solver(h: &BTreeMap<String, i64>, rtl: &Path, name: &'static str) -> Variant {
     let file = rtl.join("solver.v");
     let src = std::fs::read_to_string(&file).unwrap_or_else(|e| fail(&format!("{}: {e}", file.display())));
     let decl = src.split("module solver").nth(1).and_then(|m| m.split(") (").next()).unwrap_or("");
     let mut params = vec![];
     for item in decl.split("parameter integer ").skip(1) {
         let n = item.split(|c: char| !(c.is_alphanumeric() || c == '_')).next().unwrap_or("");
-        let v = if n == "Folded" {
-            folded
-        } else {
-            *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n} (solver)")))
-        };
+        let v = *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n} (solver)")));
         params.push((&*Box::leak(n.to_string().into_boxed_str()), v));
     }
     let max_k = amrcomp_model::online::drift::MAX_K;

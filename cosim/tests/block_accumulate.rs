@@ -9,12 +9,15 @@
 //! The test plays the top's part: it drives a sample's step (`en_i` for one
 //! clock, with clear/empty/move/use and the point). `accumulate`'s sums are
 //! its outputs, checked after every edge: the model's from the step's own
-//! edge on. `accumulate_fold` keeps its sums in a memory and hands a closed
-//! window's over on its copy port after the clear: after every clear (and
-//! one more at the end of the stream) the seven words, each once, the last
-//! with `cp_last_o`, within ten clocks, must be the model's sums before the
-//! clear; the test is also its shared multiplier (`p_i` in clock t + 1 is
-//! `mul_a_o * mul_b_o` of clock t).
+//! edge on. `accumulate_fold` keeps its sums in a two-bank memory and lets
+//! the solver's loader read the closed window's: the test plays the loader,
+//! reading words 0..6 round and round in every clock with `cp_free_o`
+//! (the step's own clock included), and each word read must be the model's
+//! sum of the window closed at the last clear (0 before the first), while
+//! the open window's accumulation goes on beside the reads; `cp_new_o` must
+//! be high exactly in the clock after a clear's step. The test is also its
+//! shared multiplier (`p_i` in clock t + 1 is `mul_a_o * mul_b_o` of clock
+//! t).
 //! Steps come FOLD_MIN_CLOCKS to FOLD_MIN_CLOCKS + 8 clocks apart (the
 //! folded top's shortest sample period and more; the parallel module gets
 //! the same streams). Run at small points (on a narrow multiplier for the
@@ -94,19 +97,41 @@ fn rtl_sums(b: &Block) -> [i128; 7] {
     out
 }
 
+/// The loader the test plays: the next word to read and the closed
+/// window's sums.
+struct Loader {
+    next: u128,
+    closed: FxSums,
+}
+
 /// One clock; for the folded module with the multiplier's product of the
-/// last clock on `p_i` (`prod` is `None` for the parallel one).
-fn clock(b: &mut Block, prod: &mut Option<i128>) {
+/// last clock on `p_i` (`prod` is `None` for the parallel one) and, with a
+/// loader, a read of the closed bank when the port is free (its word
+/// checked after the edge).
+fn clock(b: &mut Block, prod: &mut Option<i128>, ld: &mut Option<Loader>) -> Result<(), TestCaseError> {
     let Some(prod) = prod else {
         b.clock();
-        return;
+        return Ok(());
     };
     let mw = b.param("MulW") as u32;
     b.set("p_i", *prod, 2 * mw);
     b.eval();
     let (a, m) = (b.get_signed("mul_a_o", mw), b.get_signed("mul_b_o", mw));
+    let read = ld.as_mut().filter(|_| b.get("cp_free_o") == 1).map(|l| {
+        let w = l.next;
+        l.next = (w + 1) % 7;
+        (w, copy_word(&l.closed, w))
+    });
+    b.set("cp_rd_i", i128::from(read.is_some()), 1);
+    b.set("cp_w_i", read.map_or(0, |r| r.0 as i128), 3);
     b.clock();
     *prod = a * m;
+    // The word read in that clock, after its edge.
+    if let Some((w, want)) = read {
+        let sw = b.param("AccTriNumW").max(b.param("AccPairNumW")) as u32;
+        prop_assert_eq!(b.get_signed("cp_data_o", sw), want, "cp_data_o: word {}", w);
+    }
+    Ok(())
 }
 
 /// A stream of steps through block variant `name` (`folded`: an
@@ -117,8 +142,7 @@ fn run(name: &str, folded: bool, steps: &[Step]) -> Result<(), TestCaseError> {
     let mut regs = SectorRegs::<i64>::new(b.param("AnchorDecim") as u32, b.param("AnchorSlots") as u32);
     let mut sums = FxSums::default();
     let mut prod = folded.then_some(0i128);
-    // The copy port's words, SumW bits, sign-extended.
-    let sum_w = if folded { b.param("AccTriNumW").max(b.param("AccPairNumW")) as u32 } else { 0 };
+    let mut ld = folded.then(|| Loader { next: 0, closed: FxSums::default() });
     // Folded, a last clear hands the last window over.
     let last = Step { clear: true, empty: false, mv: false, use_: false, ..steps[steps.len() - 1] };
     let all: Vec<Step> = if folded { steps.iter().copied().chain([last]).collect() } else { steps.to_vec() };
@@ -136,7 +160,7 @@ fn run(name: &str, folded: bool, steps: &[Step]) -> Result<(), TestCaseError> {
         b.set("s_i", i128::from(st.s), 2);
         b.set("px_i", i128::from(p.0), pw);
         b.set("py_i", i128::from(p.1), pw);
-        clock(&mut b, &mut prod);
+        clock(&mut b, &mut prod, &mut ld).map_err(|e| ctx(e, name, k))?;
         b.set("en_i", 0, 1);
         // The model, in the top's order: the move, the empty, the clear, the sample.
         if st.mv {
@@ -146,8 +170,10 @@ fn run(name: &str, folded: bool, steps: &[Step]) -> Result<(), TestCaseError> {
         if st.empty {
             regs.clear();
         }
-        let closed = sums;
         if st.clear {
+            if let Some(l) = ld.as_mut() {
+                l.closed = sums;
+            }
             sums = FxSums::default();
         }
         if st.use_ {
@@ -155,48 +181,30 @@ fn run(name: &str, folded: bool, steps: &[Step]) -> Result<(), TestCaseError> {
         }
         let after = model_sums(&sums);
         // After edge e of the step (e = 0: the step's own edge).
-        let mut seen = [false; 7];
         for e in 0..FOLD_MIN_CLOCKS + st.gap {
             if e > 0 {
-                clock(&mut b, &mut prod);
+                clock(&mut b, &mut prod, &mut ld).map_err(|e| ctx(e, name, k))?;
             }
             if !folded {
                 prop_assert_eq!(rtl_sums(&b), after, "{}: step {} ({:?}, p {:?}), edge {} after it", name, k, st, p, e);
-            } else if b.get("cp_vld_o") == 1 {
-                let idx = b.get("cp_idx_o");
-                prop_assert!(
-                    st.clear && e <= 10 && idx < 7 && !seen[idx as usize],
-                    "{}: step {}: word {} at edge {}",
-                    name,
-                    k,
-                    idx,
-                    e
-                );
-                seen[idx as usize] = true;
-                let got = b.get_signed("cp_data_o", sum_w);
+            } else {
                 prop_assert_eq!(
-                    got,
-                    copy_word(&closed, idx),
-                    "{}: step {} ({:?}): word {} at edge {}",
-                    name,
-                    k,
-                    st,
-                    idx,
-                    e
-                );
-                prop_assert_eq!(
-                    b.get("cp_last_o") == 1,
-                    seen.iter().all(|&v| v),
-                    "{}: step {}: cp_last_o at edge {}",
+                    b.get("cp_new_o") == 1,
+                    st.clear && e == 0,
+                    "{}: step {}: cp_new_o at edge {}",
                     name,
                     k,
                     e
                 );
             }
         }
-        prop_assert!(!folded || seen.iter().all(|&v| v) == st.clear, "{}: step {}: words {:?}", name, k, seen);
     }
     Ok(())
+}
+
+/// A failure inside `clock`, with the block and the step.
+fn ctx(e: TestCaseError, name: &str, k: usize) -> TestCaseError {
+    TestCaseError::fail(format!("{name}: step {k}: {e}"))
 }
 
 fn steps(n: usize) -> impl Strategy<Value = Vec<Step>> {

@@ -1,7 +1,6 @@
-//! Block test of `solver` (the solver FSM on the divider, the square root
-//! and the multiplier) against its model twin, `fxp::solver::solve`, at the
-//! default configuration's widths, on the serial multiplier (the folded
-//! schedule) and on the parallel one.
+//! Block test of `solver` (the solver FSM of the parallel schedule, on the
+//! divider, the square root and the multiplier) against its model twin,
+//! `fxp::solver::solve`, at the default configuration's widths.
 //!
 //! The test plays the top's part: it presents a window (the seven sums, the
 //! four extreme samples, the noise sums, coverage, gear, ticks), the state
@@ -119,34 +118,6 @@ fn run(blk: &mut Block, cs: &Case) -> Result<Outcome, TestCaseError> {
     blk.clock();
     blk.set("start_i", 0, 1);
     let mut clocks = 1;
-    if blk.param("Folded") == 1 {
-        // The sums on the copy port as accumulate_fold hands them over after
-        // the window's clear: the seven words in its order, a clock each,
-        // the last with sum_last_i, after an idle clock or two.
-        let sw = blk.param("SumW") as u32;
-        let words = [
-            (6u8, s.pair_den8),
-            (5, s.pair_den7),
-            (2, s.tri_den),
-            (3, s.pair_num7),
-            (4, s.pair_num8),
-            (0, s.tri_num1),
-            (1, s.tri_num2),
-        ];
-        blk.clock();
-        clocks += 1;
-        for (k, &(idx, v)) in words.iter().enumerate() {
-            blk.set("sum_vld_i", 1, 1);
-            blk.set("sum_last_i", i128::from(k == words.len() - 1), 1);
-            blk.set("sum_idx_i", i128::from(idx), 3);
-            blk.set("sum_data_i", v, sw);
-            blk.clock();
-            clocks += 1;
-            prop_assert_eq!(blk.get("done_o"), 0, "solver: done_o before the sums are in");
-        }
-        blk.set("sum_vld_i", 0, 1);
-        blk.set("sum_last_i", 0, 1);
-    }
     while blk.get("done_o") == 0 {
         prop_assert!(clocks < 20_000, "solver: no done_o after {} clocks", clocks);
         blk.clock();
@@ -270,10 +241,6 @@ fn stream(name: &str, draws: &[Draw]) -> Result<[u32; 6], TestCaseError> {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 6, ..ProptestConfig::default() })]
     #[test]
-    fn solver_folded_follows_the_model(draws in prop::collection::vec(draw(), 150..200)) {
-        stream("solver_fold", &draws)?;
-    }
-    #[test]
     fn solver_parallel_follows_the_model(draws in prop::collection::vec(draw(), 150..200)) {
         stream("solver_par", &draws)?;
     }
@@ -288,7 +255,7 @@ fn solver_draws_reach_every_outcome() {
     let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32]);
     let mut runner = TestRunner::new_with_rng(Config::default(), rng);
     let draws: Vec<Draw> = (0..600).map(|_| draw().new_tree(&mut runner).expect("draw").current()).collect();
-    let seen = stream("solver_fold", &draws).expect("the solver follows the model");
+    let seen = stream("solver_par", &draws).expect("the solver follows the model");
     eprintln!("solver outcomes (reject, re-acquire, whole, track, converged, engaged): {seen:?}");
     assert!(seen.iter().all(|&n| n > 0), "an outcome never drawn: {seen:?}");
 }

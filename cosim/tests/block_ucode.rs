@@ -2,12 +2,15 @@
 //! `fxp::ucode::machine::Machine`, running the default configuration's
 //! program (the header's ROM) on the solver block test's draws: every
 //! output port's limbs, the clock count from start to done, and the
-//! machine's own clock count equal, draw by draw, starts back to back.
+//! machine's own clock count equal, draw by draw, starts back to back. The
+//! test is the loader: before each start it writes the program's preloaded
+//! registers (the window sums) through the load port, a limb a clock.
 
 mod solver_draws;
 
 use amrcomp_cosim::block::Block;
 use amrcomp_model::fxp::solver::FxWindow;
+use amrcomp_model::fxp::ucode::asm::V;
 use amrcomp_model::fxp::ucode::machine::Machine;
 use amrcomp_model::fxp::ucode::ports::out;
 use amrcomp_model::fxp::ucode::{inputs, program::solver_program};
@@ -17,8 +20,17 @@ use solver_draws::{draw, make, Draw};
 
 /// Runs one solve on the block; returns the limbs written to each output
 /// port and the clocks from the start edge to done_o.
-fn run_rtl(blk: &mut Block, ins: &[i128]) -> Result<(Vec<Vec<u16>>, u64), TestCaseError> {
+fn run_rtl(blk: &mut Block, ins: &[i128], loads: &[(u8, V)]) -> Result<(Vec<Vec<u16>>, u64), TestCaseError> {
     let mut outs = vec![Vec::new(); out::COUNT];
+    for &(port, v) in loads {
+        for i in 0..v.n {
+            blk.set("ld_we_i", 1, 1);
+            blk.set("ld_wa_i", i128::from(v.at + i), 8);
+            blk.set("ld_wd_i", (ins[port as usize] >> (16 * u32::from(i)).min(127)) & 0xffff, 16);
+            blk.clock();
+        }
+    }
+    blk.set("ld_we_i", 0, 1);
     blk.set("start_i", 1, 1);
     blk.clock();
     blk.set("start_i", 0, 1);
@@ -68,8 +80,9 @@ fn stream(draws: &[Draw]) -> Result<u64, TestCaseError> {
             FxWindow { sums: &cs.sums, extremes: &cs.ext, noise: &cs.noise, covered: cs.covered, ticks: cs.ticks };
         let ins = inputs(&win, &cs.w, &cs.b, cs.gear);
         let mut m = Machine::new(&prog.code, ins.clone(), out::COUNT);
+        m.preload(&prog.preloads);
         m.run(1_000_000);
-        let (outs, clocks) = run_rtl(&mut blk, &ins)?;
+        let (outs, clocks) = run_rtl(&mut blk, &ins, &prog.preloads)?;
         for (k, want) in m.outputs.iter().enumerate() {
             prop_assert_eq!(&outs[k], want, "ucode_cpu: output port {} at draw {}: {:?}", k, i, d);
         }

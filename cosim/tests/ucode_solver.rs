@@ -109,6 +109,49 @@ fn ucode_follows_the_model_on_every_config() {
     }
 }
 
+/// A configuration whose products' operands round up to more limbs than
+/// its widest value (so the program is written with wider values; before
+/// that, `validate()` panicked on it): the program still follows the model.
+#[test]
+fn ucode_follows_the_model_where_products_widen_the_values() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let cfg = PipelineConfig {
+        adc_bits: 10,
+        offset_frac_bits: 5,
+        comp_frac_bits: 4,
+        gain_frac_bits: 13,
+        t_frac_bits: 15,
+        r_frac_bits: 5,
+        est_drop_bits: 3,
+        div_frac_bits: 20,
+        axis_frac_bits: 8,
+        cordic_iterations: 28,
+        cordic_guard_bits: 2,
+        angle_bits: 20,
+        window_len: 1092,
+        max_window_ticks: 9,
+        smoothing_shift: 6,
+        drift_shift: 8,
+        refine_tol_log2: 4,
+        reacquire_tol_log2: 8,
+        conv_tol_log2: 21,
+        anchor_decimation_log2: 5,
+        anchor_slots_log2: 0,
+        min_amplitude_lsb: 64,
+        initial_amplitude_lsb: 341,
+        ..PipelineConfig::default()
+    };
+    cfg.validate().expect("a valid configuration");
+    let prog = solver_program(&cfg);
+    assert!(prog.widened > 0, "the configuration no longer widens: {} limbs", prog.limbs);
+    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[13; 32]);
+    let mut runner = TestRunner::new_with_rng(Config::default(), rng);
+    let draws: Vec<Draw> = (0..300).map(|_| draw().new_tree(&mut runner).expect("draw").current()).collect();
+    let (seen, _) = check(&draws, &cfg, &corpus_of(&cfg)).expect("the widened program follows the model");
+    eprintln!("widened by {}: {} limbs; outcomes {seen:?}", prog.widened, prog.limbs);
+}
+
 /// The draws reach every outcome, and the program's clocks stay within its
 /// worst case (printed with the longest run seen).
 #[test]

@@ -27,16 +27,16 @@
 //   2 tri_den += 2|den/2| at 13, 3 pair_num7 += pnum (sign of d7) at 17,
 //   4 pair_num8 at 18 (sign of d8), 0 tri_num1 += num1 at 21 and
 //   1 tri_num2 += num2 at 24 (both with den's sign).
-// A clear marks the seven words fresh: a fresh word is read from word 7,
-// never written, so 0 (the memory's initial value). The closed window's
-// words stay in the memory until the new window first writes them, and
-// the copy port hands them over (to the solver) in the clocks after the
-// clear: the words are read at clocks 1, 2, 3, 6, 7, 8, 9 after the clear's
-// edge, in the order 6, 5, 2, 3, 4, 0, 1 (each before its first write,
-// and apart from the reads of the clear's own sample at passes 4 and 5),
-// and cp_data_o holds word cp_idx_o in the clock after its read, with
-// cp_vld_o; cp_last_o marks the last (clock 10). A word the closed window
-// never wrote reads 0.
+// The memory holds two banks of eight words, the open window's and the
+// closed one's; a clear (at the step, before the sample's own writes)
+// swaps them and marks the new open bank's seven words fresh: a fresh word
+// is read from word 7, never written, so 0 (the memory's initial value).
+// The closed window's words stay in their bank until the next clear, and
+// the copy port reads them for the solver's loader: cp_new_o is high in
+// the clock after a clear's step; in any clock with cp_free_o (no pass
+// reads the memory) cp_rd_i reads word cp_w_i of the closed bank, which
+// cp_data_o holds in the next clock. A word the closed window never wrote
+// reads 0.
 `default_nettype none
 module accumulate_fold #(
   parameter integer PointW = 19,
@@ -61,10 +61,11 @@ module accumulate_fold #(
   output reg  signed [MulW-1:0]  mul_a_o,
   output reg  signed [MulW-1:0]  mul_b_o,
   input  wire signed [2*MulW-1:0] p_i,
-  // The closed window's sums, one word a clock after a clear (above).
-  output reg                     cp_vld_o,
-  output reg                     cp_last_o,
-  output reg         [2:0]       cp_idx_o,
+  // The closed window's sums (above).
+  output reg                     cp_new_o,
+  output wire                    cp_free_o,
+  input  wire                    cp_rd_i,
+  input  wire        [2:0]       cp_w_i,
   output wire [((AccPairNumW > AccTriNumW) ? AccPairNumW : AccTriNumW)-1:0] cp_data_o
 );
   localparam integer Slots = 1 << AnchorSlots;
@@ -261,37 +262,21 @@ module accumulate_fold #(
   end
   wire add_en = add_now && (add_pair_w ? do_pair_q : do_tri_q);
 
-  // The copy port's clock counter (1..10 after a clear, else 0), its reads.
-  reg  [3:0] cp_q;
-  reg        cp_rd;
-  reg  [2:0] cp_w;
-  always @(*) begin
-    cp_rd = 1'b1; cp_w = W_ZERO;
-    case (cp_q)
-      4'd1: cp_w = W_D8;
-      4'd2: cp_w = W_D7;
-      4'd3: cp_w = W_D;
-      4'd6: cp_w = W_N7;
-      4'd7: cp_w = W_N8;
-      4'd8: cp_w = W_N1;
-      4'd9: cp_w = W_N2;
-      default: cp_rd = 1'b0;
-    endcase
-  end
-
-  // The sum memory (no reset; word 7 is never written and starts at 0, as
-  // every word does), fresh_q the open window's words not yet written,
-  // old_q the closed window's (read by the copy port).
-  reg [SumW-1:0] smem [0:7];
+  // The sum memory (no reset; word 7 of each bank is never written and
+  // starts at 0, as every word does): bank_q the open window's, fresh_q its
+  // words not yet written, old_q the closed window's (read by the copy port).
+  reg [SumW-1:0] smem [0:15];
   integer wi;
-  initial for (wi = 0; wi < 8; wi = wi + 1) smem[wi] = {SumW{1'b0}};
+  initial for (wi = 0; wi < 16; wi = wi + 1) smem[wi] = {SumW{1'b0}};
   reg  [SumW-1:0] srd_q;
   reg  [6:0] fresh_q, old_q;
+  reg        bank_q;
   wire [7:0] fresh8 = {1'b1, fresh_q}, old8 = {1'b1, old_q};  // word 7 reads as fresh
-  wire [2:0] sra = cp_rd ? (old8[cp_w] ? W_ZERO : cp_w) : (fresh8[rd_w] ? W_ZERO : rd_w);
+  assign cp_free_o = (rd_w == W_ZERO);
+  wire [3:0] sra = cp_rd_i ? {!bank_q, old8[cp_w_i] ? W_ZERO : cp_w_i} : {bank_q, fresh8[rd_w] ? W_ZERO : rd_w};
   wire [SumW:0] sum_cin = sum_add(srd_q, term, tneg);
   always @(posedge clk_i) begin
-    if (add_en) smem[add_w] <= sum_cin[SumW:1];
+    if (add_en) smem[{bank_q, add_w}] <= sum_cin[SumW:1];
     srd_q <= smem[sra];
   end
   assign cp_data_o = srd_q;
@@ -301,8 +286,8 @@ module accumulate_fold #(
     if (!rst_ni) begin
       fresh_q <= 7'h7f;
       old_q <= 7'h7f;
-      cp_q <= 4'd0;
-      {cp_vld_o, cp_last_o, cp_idx_o} <= 5'd0;
+      bank_q <= 1'b0;
+      cp_new_o <= 1'b0;
       t_q <= 5'd0;
       i1_q <= {IdxW{1'b0}};
       i2_q <= {IdxW{1'b0}};
@@ -321,13 +306,12 @@ module accumulate_fold #(
       // A write clears its word's fresh bit; a clear (at the step, before
       // the sample's own writes) makes every word fresh and starts the copy.
       if (add_en) fresh_q <= fresh_q & ~(7'd1 << add_w);
-      cp_q <= (cp_q == 4'd0 || cp_q == 4'd10) ? 4'd0 : cp_q + 4'd1;
-      {cp_vld_o, cp_last_o, cp_idx_o} <= {cp_rd, cp_q == 4'd9, cp_w};
+      cp_new_o <= en_i && clear_i;
       if (en_i) begin
         if (clear_i) begin
           old_q <= fresh_q;
           fresh_q <= 7'h7f;
-          cp_q <= 4'd1;
+          bank_q <= !bank_q;
         end
         i1_q <= i1;
         i2_q <= i2;

@@ -269,10 +269,10 @@ module amrcomp_top (
   round_sat_shr #(.InW(CompW), .Shift(EstDrop), .OutW(PointW)) u_px (.x_i(xca), .y_o(px));
   round_sat_shr #(.InW(CompW), .Shift(EstDrop), .OutW(PointW)) u_py (.x_i(yca), .y_o(py));
 
-  // The sums: the parallel accumulate's registers, or (folded) the words of
-  // accumulate_fold's copy port after a clear.
-  wire cp_vld, cp_last;
-  wire [2:0] cp_idx;
+  // The sums: the parallel accumulate's registers, or (folded) the words
+  // of accumulate_fold's closed bank, read by the solver's loader.
+  wire cp_new, cp_free, cp_rd;
+  wire [2:0] cp_w;
   wire [SumW-1:0] cp_data;
   wire signed [AccTriNumW-1:0] s_n1, s_n2;
   wire [AccTriDenW-1:0] s_d;
@@ -288,14 +288,15 @@ module amrcomp_top (
         .pair_num8_o(s_n8), .pair_den8_o(s_d8)
       );
       assign {acc_ma, acc_mb} = {(2 * FoldMulW){1'b0}};
-      assign {cp_vld, cp_last, cp_idx, cp_data} = {(5 + SumW){1'b0}};
+      assign {cp_new, cp_free, cp_data} = {(2 + SumW){1'b0}};
+      wire unused_cp_rd = ^{cp_rd, cp_w};
     end else begin : g_acc_fold
       accumulate_fold #(.PointW(PointW), .AnchorDecim(AnchorDecim), .AnchorSlots(AnchorSlots), .AccTriNumW(AccTriNumW),
                         .AccPairNumW(AccPairNumW), .MulW(FoldMulW)) u_acc (
         .clk_i, .rst_ni, .en_i(step), .clear_i(c_clear), .empty_i(c_restart), .use_i(feed),
         .move_i(c_swap && !c_restart), .dx_i(c_dx), .dy_i(c_dy), .s_i(sec), .px_i(px),
         .py_i(py), .mul_a_o(acc_ma), .mul_b_o(acc_mb), .p_i(mp),
-        .cp_vld_o(cp_vld), .cp_last_o(cp_last), .cp_idx_o(cp_idx), .cp_data_o(cp_data)
+        .cp_new_o(cp_new), .cp_free_o(cp_free), .cp_rd_i(cp_rd), .cp_w_i(cp_w), .cp_data_o(cp_data)
       );
       assign {s_n1, s_n2, s_d, s_n7, s_n8, s_d7, s_d8} = '0;
     end
@@ -318,10 +319,11 @@ module amrcomp_top (
       solver_ucode #(
         .OffsetW(OffsetW), .GainW(GainW), .TW(TW), .RW(RW), .AdcBits(AdcBits), .SumW(SumW), .NoiseSumW(NoiseSumW),
         .NoiseCountW(NoiseCountW), .DriftOW(DriftOW), .DriftAW(DriftAW), .PointW(PointW), .DetectW(DetectW),
-        .SqrtW(SqrtW), .Depth(UcodeDepth), .PcW(UcodePcW), .XL(UcodeXL), .YL(UcodeYL), .QW(UcodeQW), .Rom(UcodeRom)
+        .SqrtW(SqrtW), .Depth(UcodeDepth), .PcW(UcodePcW), .XL(UcodeXL), .YL(UcodeYL), .QW(UcodeQW), .Rom(UcodeRom),
+        .SumAt(UcodeSumAt), .SumN(UcodeSumN)
       ) u_solver (
         .clk_i, .rst_ni, .start_i(handover), .covered_i(covered), .gear_i(gear),
-        .sum_vld_i(cp_vld), .sum_last_i(cp_last), .sum_idx_i(cp_idx), .sum_data_i(cp_data),
+        .sum_new_i(cp_new), .sum_free_i(cp_free), .sum_rd_o(cp_rd), .sum_w_o(cp_w), .sum_data_i(cp_data),
         .ex1_i(ex1), .ey1_i(ey1), .ex2_i(ex2), .ey2_i(ey2), .ex3_i(ex3), .ey3_i(ey3), .ex4_i(ex4), .ey4_i(ey4),
         .evld_i(evld), .nsum_i(nsum), .ncnt_i(ncnt),
         .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1), .w_a1_i(q_a1), .w_a2_i(q_a2), .w_r_i(q_r),
@@ -336,6 +338,8 @@ module amrcomp_top (
       );
       wire unused_sums = ^{s_n1, s_n2, s_d, s_n7, s_n8, s_d7, s_d8};
     end else begin : g_solver
+    assign {cp_rd, cp_w} = 4'd0;
+    wire unused_cp = ^{cp_new, cp_free, cp_data};
     solver #(
       .OffsetW(OffsetW), .GainW(GainW), .TW(TW), .RW(RW), .AccTriNumW(AccTriNumW), .AccTriDenW(AccTriDenW), .AccPairNumW(AccPairNumW),
       .AccPairDenW(AccPairDenW), .QCentreW(QCentreW), .QAxisW(QAxisW), .QRatioW(QRatioW), .QGainW(QGainW), .SqrtW(SqrtW),
@@ -345,12 +349,11 @@ module amrcomp_top (
       .DriftShift(DriftShift), .RefineTol(RefineTol), .ReacqTol(ReacqTol), .ConvTol(ConvTol), .SeedRhoFrac(SeedRhoFrac), .QRhoW(QRhoW),
       .DriftOW(DriftOW), .DriftAW(DriftAW), .NoiseSumW(NoiseSumW), .NoiseCountW(NoiseCountW), .PointW(PointW), .GainShift(GainShift),
       .EstDrop(EstDrop), .RampFrac(RampFrac), .DetectW(DetectW), .DetectMargin(DetectMargin), .DetectFloor(DetectFloor),
-      .DetectRun(DetectRun), .DetectK0(DetectK0), .DetectMaxK(DetectMaxK), .AbTable(AbTable), .Folded(Folded), .SumW(SumW)
+      .DetectRun(DetectRun), .DetectK0(DetectK0), .DetectMaxK(DetectMaxK), .AbTable(AbTable)
     ) u_solver (
       .clk_i, .rst_ni, .start_i(handover), .covered_i(covered), .gear_i(gear),
       .tri_num1_i(s_n1), .tri_num2_i(s_n2), .tri_den_i(s_d), .pair_num7_i(s_n7), .pair_den7_i(s_d7),
       .pair_num8_i(s_n8), .pair_den8_i(s_d8),
-      .sum_vld_i(cp_vld), .sum_last_i(cp_last), .sum_idx_i(cp_idx), .sum_data_i(cp_data),
       .ex1_i(ex1), .ey1_i(ey1), .ex2_i(ex2), .ey2_i(ey2), .ex3_i(ex3), .ey3_i(ey3), .ex4_i(ex4), .ey4_i(ey4),
       .evld_i(evld), .nsum_i(nsum), .ncnt_i(ncnt),
       .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1), .w_a1_i(q_a1), .w_a2_i(q_a2), .w_r_i(q_r),

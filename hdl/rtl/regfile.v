@@ -1,17 +1,18 @@
-// regfile: the solver's scratch register file, 2^AddrW words of Width bits,
-// one write port and two synchronous read ports (block RAM: on the iCE40 each
-// read port is a bank of SB_RAM40_4K, both banks written alike). Port b's
-// bank keeps the low WidthB bits of each word (WidthB <= Width): the bits its
-// reader takes.
+// regfile: a register file of 2^AddrW words of Width bits, one write port
+// and two synchronous read ports (block RAM: on the iCE40 each read port is
+// a bank of SB_RAM40_4K, both banks written alike): the solver FSM's scratch
+// words (solver.v) and the solver machine's registers (ucode_cpu.v). Port
+// b's bank keeps the low WidthB bits of each word (WidthB <= Width): the
+// bits its reader takes.
 //
 // Write: we_i at an edge stores wd_i at wa_i. Read: re_i at an edge loads
 // mem[ra_i] into rda_o and mem[rb_i] into rdb_o; without re_i the outputs
-// hold. The solver never reads a word at the edge that writes it (the seed
-// reads in a step's read phase and writes in its execute phase; the copy of
-// the sums reads words 0 and 2 at the edge that writes word 1), so the
-// memories carry no_rw_check: Yosys adds no read-during-write bypass (169
-// LUT4 and 169 flip-flops at the default widths without it). No reset: a
-// word is read only after the solve that reads it has written it.
+// hold. No user reads a word at the edge that writes it (the FSM's seed
+// reads in a step's read phase and writes in its execute phase; the
+// machine's reads never see a limb its instruction wrote, which
+// fxp::ucode::machine asserts), so the memories carry no_rw_check: Yosys
+// adds no read-during-write bypass (169 LUT4 and 169 flip-flops at the FSM's
+// widths without it). No reset: a word is read only after it is written.
 `default_nettype none
 module regfile #(
   parameter integer Width = 81,

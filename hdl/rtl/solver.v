@@ -38,8 +38,6 @@ module solver #(
   parameter integer RampFrac = 16, parameter integer DetectW = 11,
   parameter integer DetectMargin = 2, parameter integer DetectFloor = 12, parameter integer DetectRun = 3,
   parameter integer DetectK0 = 3, parameter integer DetectMaxK = 31,
-  parameter integer Folded = 0,  // 1: the serial multiplier and the sums' copy port (the folded schedule)
-  parameter integer SumW = 89,  // the copy port's words: the wider numerator sums'
   // The alpha-beta shifts {a, b} after k windows, k = 0..MAXK+1, 10 bits each
   // at [k*10 +: 10] (generated: amrcomp_cfg.vh's ab_shifts, packed by the top).
   parameter [(DetectMaxK+2)*10-1:0] AbTable = {((DetectMaxK + 2) * 10){1'b0}}
@@ -56,13 +54,6 @@ module solver #(
   input  wire        [AccPairDenW-1:0] pair_den7_i,
   input  wire signed [AccPairNumW-1:0] pair_num8_i,
   input  wire        [AccPairDenW-1:0] pair_den8_i,
-  // Folded: the sums arrive instead on accumulate_fold's copy port after
-  // start_i, one word a clock (sum_idx_i: 0 N1, 1 N2, 2 den, 3 num7, 4 num8,
-  // 5 den7, 6 den8; sum_last_i with the last), and the inputs above are unused.
-  input  wire                  sum_vld_i,
-  input  wire                  sum_last_i,
-  input  wire        [2:0]     sum_idx_i,
-  input  wire        [SumW-1:0] sum_data_i,
   // The window's extreme samples (x_max, y_max, x_min, y_min) and noise sums.
   input  wire signed [AdcBits-1:0]  ex1_i, input wire signed [AdcBits-1:0] ey1_i,
   input  wire signed [AdcBits-1:0]  ex2_i, input wire signed [AdcBits-1:0] ey2_i,
@@ -108,7 +99,7 @@ module solver #(
                    S_EST = 5'd6, S_SEED = 5'd7, S_LVL0 = 5'd8, S_LVL = 5'd9, S_USE = 5'd10, S_R = 5'd11,
                    S_Q1 = 5'd12, S_R1 = 5'd13, S_G1 = 5'd14, S_Q2 = 5'd15, S_R2 = 5'd16, S_G2 = 5'd17,
                    S_FIN = 5'd18, S_WAIT = 5'd19, S_DLT = 5'd20, S_RP1 = 5'd21, S_RP2 = 5'd22,
-                   S_TRK = 5'd23, S_RND = 5'd24, S_COPY = 5'd25;
+                   S_TRK = 5'd23, S_RND = 5'd24;
   localparam integer LvlOffW = ((2 * OffsetW + 2) > (RW + 2 * OffsetFrac + 1)) ? (2 * OffsetW + 2) : (RW + 2 * OffsetFrac + 1);  // offset level test
   // The noise level's bound: the count times W.r, scaled by 2^(2 + 2*CompFrac - 1 - RFrac),
   // below 2^(NoiseCountW + RW + 1 + 2*CompFrac - RFrac).
@@ -116,10 +107,7 @@ module solver #(
 
   reg [4:0] st_q, ret_q;
   reg [5:0] k_q;      // seed step, level n
-  // Latched inputs. The sums are latched at start_i (Folded = 0, g_sums_q)
-  // or written by the copy port into the register file (Folded, words 0..6
-  // by sum_idx_i) and read from it the clock before each of the estimator's
-  // four divisions (g_rf_sums); N1's and N2's signs are kept here in both.
+  // Latched inputs, the sums among them (N1's and N2's signs apart).
   reg                  tn1s_q, tn2s_q;
   reg                  sbad_q;  // the sums are unusable
   reg        [3:0]     evld_q;
@@ -176,27 +164,10 @@ module solver #(
     end
   endgenerate
 
-  wire sum_zero = (sum_data_i == {SumW{1'b0}});
-  // The shared multiplier: one product a clock (Folded = 0), or serial,
-  // one bit of mb a clock (mul_serial), the FSM stalled until its product
-  // is ready (MulBW + 1 clocks more a product).
-  reg                   mul_use;  // this state and step form a product
+  // The shared multiplier: one product a clock.
   reg  signed [MulAW-1:0] ma;
   reg  signed [MulBW-1:0] mb;
-  wire signed [MulPW-1:0] mp;
-  wire                  stall;
-  generate
-    if (Folded == 0) begin : g_mul
-      assign mp = ma * mb;
-      assign stall = 1'b0;
-    end else begin : g_mul_serial
-      wire rdy;
-      mul_serial #(.OpAW(MulAW), .OpBW(MulBW), .ProdW(MulPW)) u_mul (
-        .clk_i, .rst_ni, .req_i(mul_use), .a_i(ma), .b_i(mb), .p_o(mp), .rdy_o(rdy)
-      );
-      assign stall = mul_use && !rdy;
-    end
-  endgenerate
+  wire signed [MulPW-1:0] mp = ma * mb;
   wire signed [SeedNW-1:0] mpn = mp[SeedNW-1:0];
 
   // The shared divider and square root. Both take their operands at the
@@ -295,16 +266,8 @@ module solver #(
   reg        rf_wr, acc_ld, alu_neg, rf_wr_q, acc_ld_q, alu_neg_q;
   reg  [1:0] c_sel, sh_sel, c_sel_q, sh_sel_q;
   reg        x_sel, x_sel_q;
-  // The register file's words: RfW bits, the seed's SeedNW and, folded, the
-  // copy port's SumW; the seed reads their low SeedNW bits. Port b reads the
-  // seed's words and the denominator sums: RfBW bits.
-  localparam integer RfW = (Folded != 0 && SumW > SeedNW) ? SumW : SeedNW;
-  localparam integer DenSW = (AccTriDenW > AccPairDenW) ? AccTriDenW : AccPairDenW;
-  localparam integer RfBW = (Folded != 0 && DenSW > SeedNW) ? DenSW : SeedNW;
-  wire        [RfW-1:0] rfa;
-  wire        [RfBW-1:0] rfb;
-  wire signed [SeedNW-1:0] rda = rfa[SeedNW-1:0];
-  wire signed [SeedNW-1:0] rdb = rfb[SeedNW-1:0];
+  // The register file's words: the seed's SeedNW bits.
+  wire signed [SeedNW-1:0] rda, rdb;
   always @(*) begin
     rf_ra = R_TMP; rf_rb = R_DL; rf_wa = R_TMP; rf_wr = 1'b0; acc_ld = 1'b0;
     c_sel = C_ZERO; x_sel = X_MP; sh_sel = SH_0; alu_neg = 1'b0;
@@ -363,7 +326,7 @@ module solver #(
       default: ;
     endcase
   end
-  wire rf_step = (st_q == S_SEED) && !stall;
+  wire rf_step = (st_q == S_SEED);
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       {rf_wa_q, rf_wr_q, acc_ld_q, alu_neg_q, c_sel_q, x_sel_q, sh_sel_q} <= '0;
@@ -375,31 +338,9 @@ module solver #(
   wire signed [SeedNW-1:0] alu_x0 = (x_sel_q == X_RDB) ? rdb : mpn;
   wire signed [SeedNW-1:0] alu_x = (sh_sel_q == SH_1) ? (alu_x0 <<< 1) : (sh_sel_q == SH_RHO) ? (alu_x0 <<< SeedRhoFrac) : alu_x0;
   wire signed [SeedNW-1:0] alu = alu_c + (alu_x ^ {SeedNW{alu_neg_q}}) + {{(SeedNW - 1){1'b0}}, alu_neg_q};
-  // Folded, the estimator's sums share the file with the seed (a solve uses
-  // one or the other): the copy port writes words 0..6 in S_COPY, and the
-  // numerator (port a) and denominator (port b) of each estimator division
-  // are read the clock before it: N1 and den with the copy's last word (its
-  // write is N2's, word 1), then in S_RND before S_CU (N2, den), S_CV (num7,
-  // den7) and S_S1 (num8, den8).
-  wire           sm_we, sm_re;
-  wire [3:0]     sm_ra, sm_rb;
-  wire [RfW-1:0] rf_wd;
-  generate
-    if (Folded != 0) begin : g_rf_sums
-      wire sm_last = (st_q == S_COPY) && sum_last_i;
-      assign sm_we = (st_q == S_COPY) && sum_vld_i;
-      assign sm_re = sm_last || ((st_q == S_RND) && (ret_q == S_CU || ret_q == S_CV || ret_q == S_S1));
-      assign sm_ra = sm_last ? 4'd0 : (ret_q == S_CU) ? 4'd1 : (ret_q == S_CV) ? 4'd3 : 4'd4;
-      assign sm_rb = (sm_last || ret_q == S_CU) ? 4'd2 : (ret_q == S_CV) ? 4'd5 : 4'd6;
-      assign rf_wd = sm_we ? {{(RfW - SumW){1'b0}}, sum_data_i} : {{(RfW - SeedNW){alu[SeedNW-1]}}, alu};
-    end else begin : g_rf_seed
-      assign {sm_we, sm_re, sm_ra, sm_rb} = 10'd0;
-      assign rf_wd = alu;
-    end
-  endgenerate
-  regfile #(.Width(RfW), .WidthB(RfBW), .AddrW(4)) u_rf (
-    .clk_i, .we_i((rf_step && ph_q && rf_wr_q) || sm_we), .wa_i(sm_we ? {1'b0, sum_idx_i} : rf_wa_q), .wd_i(rf_wd),
-    .re_i((rf_step && !ph_q) || sm_re), .ra_i(sm_re ? sm_ra : rf_ra), .rb_i(sm_re ? sm_rb : rf_rb), .rda_o(rfa), .rdb_o(rfb)
+  regfile #(.Width(SeedNW), .AddrW(4)) u_rf (
+    .clk_i, .we_i(rf_step && ph_q && rf_wr_q), .wa_i(rf_wa_q), .wd_i(alu),
+    .re_i(rf_step && !ph_q), .ra_i(rf_ra), .rb_i(rf_rb), .rda_o(rda), .rdb_o(rdb)
   );
 
   // The seed's product operands (execute phase) by step: a register-file
@@ -408,48 +349,47 @@ module solver #(
   localparam integer SeedOpW = (SeedEW > SeedXW) ? SeedEW : SeedXW;
   localparam [1:0] A_NAR = 2'd0, A_RDA = 2'd1, A_RDB = 2'd2;
   localparam [1:0] B_NAR = 2'd0, B_RDB = 2'd1, B_RHO = 2'd2;
-  reg                     sd_mul;
   reg  [1:0]              sd_as, sd_bs;
   reg  signed [SeedOpW-1:0] sd_an, sd_bn;
   always @(*) begin
-    sd_mul = 1'b0; sd_as = A_NAR; sd_bs = B_NAR;
+    sd_as = A_NAR; sd_bs = B_NAR;
     sd_an = {SeedOpW{1'b0}}; sd_bn = {SeedOpW{1'b0}};
     case (k_q)
-      6'd0: begin sd_mul = 1'b1; sd_an = p_q; sd_bn = q_q; end
-      6'd1: begin sd_mul = 1'b1; sd_an = ad_q; sd_bn = bd_q; end
-      6'd3: begin sd_mul = 1'b1; sd_an = p_q; sd_bn = p_q; end
-      6'd4: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
-      6'd5: begin sd_mul = 1'b1; sd_an = as_q; sd_bn = bd_q; end
-      6'd6: begin sd_mul = 1'b1; sd_an = p_q; sd_bn = bs_q; end
-      6'd7: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
-      6'd8: begin sd_mul = 1'b1; sd_an = as_q; sd_bn = as_q; end
-      6'd9: begin sd_mul = 1'b1; sd_an = ad_q; sd_bn = ad_q; end
-      6'd10: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
-      6'd11: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
-      6'd12: begin sd_mul = 1'b1; sd_an = bs_q; sd_bn = bs_q; end
-      6'd13: begin sd_mul = 1'b1; sd_an = bd_q; sd_bn = bd_q; end
-      6'd14: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
-      6'd15: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
-      6'd16: begin sd_mul = 1'b1; sd_an = q_q; sd_bn = q_q; end
-      6'd17: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
-      6'd18: begin sd_mul = 1'b1; sd_an = q_q; sd_bn = bs_q; end
-      6'd19: begin sd_mul = 1'b1; sd_an = ad_q; sd_bn = as_q; end
-      6'd20: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
-      6'd24: begin sd_mul = 1'b1; sd_an = sx_q; sd_bs = B_RDB; end
-      6'd25: begin sd_mul = 1'b1; sd_an = q_q; sd_bn = as_q; end
-      6'd26: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RHO; end
-      6'd27: begin sd_mul = 1'b1; sd_an = bd_q; sd_bn = bs_q; end
-      6'd29: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bn = ad_q; end
-      6'd32: begin sd_mul = 1'b1; sd_an = sy_q; sd_bs = B_RHO; end
-      6'd33: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RDB; end
-      6'd34: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RHO; end
-      6'd36: begin sd_mul = 1'b1; sd_as = A_RDB; sd_bn = bd_q; end
-      6'd37: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RHO; end
-      6'd40: begin sd_mul = 1'b1; sd_an = pp_q; sd_bn = pp_q; end
-      6'd41: begin sd_mul = 1'b1; sd_an = cu2_q; sd_bn = cu2_q; end
-      6'd42: begin sd_mul = 1'b1; sd_an = ya_q; sd_bn = ya_q; end
-      6'd43: begin sd_mul = 1'b1; sd_an = yb_q; sd_bn = yb_q; end
-      6'd44: begin sd_mul = 1'b1; sd_as = A_RDA; sd_bs = B_RHO; end
+      6'd0: begin sd_an = p_q; sd_bn = q_q; end
+      6'd1: begin sd_an = ad_q; sd_bn = bd_q; end
+      6'd3: begin sd_an = p_q; sd_bn = p_q; end
+      6'd4: begin sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd5: begin sd_an = as_q; sd_bn = bd_q; end
+      6'd6: begin sd_an = p_q; sd_bn = bs_q; end
+      6'd7: begin sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd8: begin sd_an = as_q; sd_bn = as_q; end
+      6'd9: begin sd_an = ad_q; sd_bn = ad_q; end
+      6'd10: begin sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd11: begin sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd12: begin sd_an = bs_q; sd_bn = bs_q; end
+      6'd13: begin sd_an = bd_q; sd_bn = bd_q; end
+      6'd14: begin sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd15: begin sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd16: begin sd_an = q_q; sd_bn = q_q; end
+      6'd17: begin sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd18: begin sd_an = q_q; sd_bn = bs_q; end
+      6'd19: begin sd_an = ad_q; sd_bn = as_q; end
+      6'd20: begin sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd24: begin sd_an = sx_q; sd_bs = B_RDB; end
+      6'd25: begin sd_an = q_q; sd_bn = as_q; end
+      6'd26: begin sd_as = A_RDA; sd_bs = B_RHO; end
+      6'd27: begin sd_an = bd_q; sd_bn = bs_q; end
+      6'd29: begin sd_as = A_RDA; sd_bn = ad_q; end
+      6'd32: begin sd_an = sy_q; sd_bs = B_RHO; end
+      6'd33: begin sd_as = A_RDA; sd_bs = B_RDB; end
+      6'd34: begin sd_as = A_RDA; sd_bs = B_RHO; end
+      6'd36: begin sd_as = A_RDB; sd_bn = bd_q; end
+      6'd37: begin sd_as = A_RDA; sd_bs = B_RHO; end
+      6'd40: begin sd_an = pp_q; sd_bn = pp_q; end
+      6'd41: begin sd_an = cu2_q; sd_bn = cu2_q; end
+      6'd42: begin sd_an = ya_q; sd_bn = ya_q; end
+      6'd43: begin sd_an = yb_q; sd_bn = yb_q; end
+      6'd44: begin sd_as = A_RDA; sd_bs = B_RHO; end
       default: ;
     endcase
   end
@@ -468,34 +408,32 @@ module solver #(
   // The anchor move's B.o - o of bridge 1 (S_DLT step 0) or 2 (step 1), one subtractor.
   wire signed [OffsetW:0] dlt_d = k_q[0] ? $signed(b_o2_i) - $signed(o2_o) : $signed(b_o1_i) - $signed(o1_o);
   always @(*) begin
-    mul_use = 1'b0;
     ma_ws = MA_N;
     ma_n = {MaNW{1'b0}};
     mb = {MulBW{1'b0}};
     case (st_q)
       S_EST: case (k_q)
-        6'd0: begin mul_use = 1'b1; ma_n = cu_q; mb = $signed({1'b0, wt_q}); end
-        6'd1: begin mul_use = 1'b1; ma_n = cv_q; mb = $signed({1'b0, wt1_q}); end
-        6'd2: begin mul_use = 1'b1; ma_n = $signed({1'b0, s1_q}); mb = $signed({1'b0, wt_q}); end
-        6'd3: begin mul_use = 1'b1; ma_ws = MA_ACC; mb = $signed({1'b0, wt_q}); end
-        6'd4: begin mul_use = 1'b1; ma_n = $signed({1'b0, s2_q}); mb = $signed({1'b0, wt1_q}); end
-        6'd5: begin mul_use = 1'b1; ma_ws = MA_ACC; mb = $signed({1'b0, wt1_q}); end
+        6'd0: begin ma_n = cu_q; mb = $signed({1'b0, wt_q}); end
+        6'd1: begin ma_n = cv_q; mb = $signed({1'b0, wt1_q}); end
+        6'd2: begin ma_n = $signed({1'b0, s1_q}); mb = $signed({1'b0, wt_q}); end
+        6'd3: begin ma_ws = MA_ACC; mb = $signed({1'b0, wt_q}); end
+        6'd4: begin ma_n = $signed({1'b0, s2_q}); mb = $signed({1'b0, wt1_q}); end
+        6'd5: begin ma_ws = MA_ACC; mb = $signed({1'b0, wt1_q}); end
         default: ;
       endcase
       // The seed's products, in its execute phase (ph_q).
       S_SEED: begin
-        mul_use = ph_q && sd_mul;
         ma_ws = (sd_as == A_RDA) ? MA_RDA : (sd_as == A_RDB) ? MA_RDB : MA_N;
         ma_n = sd_an;
         mb = (sd_bs == B_RDB) ? rdb : (sd_bs == B_RHO) ? $signed({1'b0, rho_q}) : sd_bn;
       end
       S_DLT: if (k_q[5:1] == 5'd0) begin
-        mul_use = 1'b1; ma_n = dlt_d; mb = $signed({1'b0, k_q[0] ? b_g2_i : b_g1_i});
+        ma_n = dlt_d; mb = $signed({1'b0, k_q[0] ? b_g2_i : b_g1_i});
       end
       S_LVL0: case (k_q)
-        6'd0: begin mul_use = 1'b1; ma_n = de1; mb = de1; end
-        6'd1: begin mul_use = 1'b1; ma_n = de2; mb = de2; end
-        6'd2: begin mul_use = 1'b1; ma_n = $signed({1'b0, wr_q}); mb = $signed({1'b0, ncnt_q}); end
+        6'd0: begin ma_n = de1; mb = de1; end
+        6'd1: begin ma_n = de2; mb = de2; end
+        6'd2: begin ma_n = $signed({1'b0, wr_q}); mb = $signed({1'b0, ncnt_q}); end
         default: ;
       endcase
       default: ;
@@ -775,36 +713,22 @@ module solver #(
     endcase
   end
   // |N1| (S_CHECK's call) or |N2| (S_CU's): N selected first, one (x ^ s) + s.
-  // Folded, the sums are the register file's words read for this state.
-  wire [AccTriNumW-1:0]  n_t;
-  wire [AccTriDenW-1:0]  dt_t;
-  wire [AccPairNumW-1:0] n78_t;
-  wire [AccPairDenW-1:0] d78_t;
-  generate
-    if (Folded != 0) begin : g_sums_rf
-      assign n_t = rfa[AccTriNumW-1:0];
-      assign n78_t = rfa[AccPairNumW-1:0];
-      assign dt_t = rfb[AccTriDenW-1:0];
-      assign d78_t = rfb[AccPairDenW-1:0];
-    end else begin : g_sums_q
-      reg signed [AccTriNumW-1:0] tn1_q, tn2_q;  // N1, N2: the triple sums
-      reg        [AccTriDenW-1:0] d_q;
-      reg signed [AccPairNumW-1:0] n7_q, n8_q;
-      reg        [AccPairDenW-1:0] d7_q, d8_q;
-      always @(posedge clk_i or negedge rst_ni) begin
-        if (!rst_ni) begin
-          {tn1_q, tn2_q, d_q, n7_q, n8_q, d7_q, d8_q} <= '0;
-        end else if (st_q == S_IDLE && start_i) begin
-          {tn1_q, tn2_q, d_q} <= {tri_num1_i, tri_num2_i, tri_den_i};
-          {n7_q, n8_q, d7_q, d8_q} <= {pair_num7_i, pair_num8_i, pair_den7_i, pair_den8_i};
-        end
-      end
-      assign n_t = (st_q == S_CU) ? tn2_q : tn1_q;
-      assign n78_t = (st_q == S_S1) ? n8_q : n7_q;
-      assign dt_t = d_q;
-      assign d78_t = (st_q == S_S1) ? d8_q : d7_q;
+  reg signed [AccTriNumW-1:0] tn1_q, tn2_q;  // N1, N2: the triple sums
+  reg        [AccTriDenW-1:0] d_q;
+  reg signed [AccPairNumW-1:0] n7_q, n8_q;
+  reg        [AccPairDenW-1:0] d7_q, d8_q;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      {tn1_q, tn2_q, d_q, n7_q, n8_q, d7_q, d8_q} <= '0;
+    end else if (st_q == S_IDLE && start_i) begin
+      {tn1_q, tn2_q, d_q} <= {tri_num1_i, tri_num2_i, tri_den_i};
+      {n7_q, n8_q, d7_q, d8_q} <= {pair_num7_i, pair_num8_i, pair_den7_i, pair_den8_i};
     end
-  endgenerate
+  end
+  wire [AccTriNumW-1:0]  n_t = (st_q == S_CU) ? tn2_q : tn1_q;
+  wire [AccPairNumW-1:0] n78_t = (st_q == S_S1) ? n8_q : n7_q;
+  wire [AccTriDenW-1:0]  dt_t = d_q;
+  wire [AccPairDenW-1:0] d78_t = (st_q == S_S1) ? d8_q : d7_q;
   wire [AccTriNumW-1:0]  an_t = (n_t ^ {AccTriNumW{n_t[AccTriNumW-1]}}) + {{(AccTriNumW - 1){1'b0}}, n_t[AccTriNumW-1]};
   wire [RW-1:0]          a12_t = (st_q == S_G1) ? a2_o : a1_o;
   reg  [DivDenW+DivQW:0] dc_split;  // {ovf, hi, lo} of the class's numerator
@@ -908,15 +832,11 @@ module solver #(
       done_o <= 1'b0;
       dv_start <= 1'b0;
       sq_start <= 1'b0;
-      if (!stall) case (st_q)
+      case (st_q)
         S_IDLE: if (start_i) begin
-          if (Folded == 0) begin
-            tn1s_q <= tri_num1_i[AccTriNumW-1]; tn2s_q <= tri_num2_i[AccTriNumW-1];
-            // The estimator's sums are unusable (tested here, off S_CHECK's path).
-            sbad_q <= tri_den_i == '0 || pair_den7_i == '0 || pair_den8_i == '0 || pair_num7_i[AccPairNumW-1] || pair_num7_i == '0 || pair_num8_i[AccPairNumW-1] || pair_num8_i == '0;
-          end else begin
-            sbad_q <= 1'b0;
-          end
+          tn1s_q <= tri_num1_i[AccTriNumW-1]; tn2s_q <= tri_num2_i[AccTriNumW-1];
+          // The estimator's sums are unusable (tested here, off S_CHECK's path).
+          sbad_q <= tri_den_i == '0 || pair_den7_i == '0 || pair_den8_i == '0 || pair_num7_i[AccPairNumW-1] || pair_num7_i == '0 || pair_num8_i[AccPairNumW-1] || pair_num8_i == '0;
           // The seed's base terms from the extremes (used only by gear Seed;
           // the extremes themselves are not kept: step 40's 2*ey1 - sy and
           // 2*ey3 - sy are as + ad and as - ad).
@@ -934,19 +854,7 @@ module solver #(
           wa1_q <= w_a1_i; wa2_q <= w_a2_i; wr_q <= w_r_i;
           n_q <= n_i;
           gear_q <= gear_i; cov_q <= covered_i; fail_q <= 1'b0;
-          st_q <= (Folded == 0) ? S_CHECK : S_COPY;
-        end
-        // Folded: the sums from the copy port, one word a clock, into the
-        // register file (g_rf_sums); here the same tests as S_IDLE's on each
-        // (a zero denominator, a pair numerator <= 0) and N1's and N2's signs.
-        S_COPY: begin
-          if (sum_vld_i) begin
-            if (sum_idx_i == 3'd0) tn1s_q <= sum_data_i[AccTriNumW-1];
-            if (sum_idx_i == 3'd1) tn2s_q <= sum_data_i[AccTriNumW-1];
-            if ((sum_idx_i >= 3'd2) && (sum_zero || ((sum_idx_i == 3'd3 || sum_idx_i == 3'd4) && sum_data_i[SumW-1])))
-              sbad_q <= 1'b1;
-          end
-          if (sum_last_i) st_q <= S_CHECK;
+          st_q <= S_CHECK;
         end
         S_WAIT: if (dv_done) st_q <= S_RND;
         S_RND: begin

@@ -1,14 +1,19 @@
 // solver_ucode: the folded schedule's solver (model: fxp::solver::solve and
 // the swap's anchor move), as the program fxp::ucode::program writes for the
-// configuration, run by ucode_cpu. The ports are solver.v's (Folded = 1): at
-// start_i it takes the window (coverage, gear, ticks, extremes, noise sums)
-// and W, and then the sums from accumulate_fold's copy port; the machine
-// starts with the last word, reads every input through its input ports
-// (fxp::ucode::ports::inp, one 16-bit limb a clock, each value sign-extended)
-// and B from the factor registers (constant through a solve), and writes
-// the new state through its output ports (fxp::ucode::ports::out) into the
-// output registers; done_o pulses with update_o, reject_o (nocov_o) or
-// neither (re-acquisition) from the ending kind.
+// configuration, run by ucode_cpu. At start_i it takes the window
+// (coverage, gear, ticks, extremes, noise sums) and W; after the clear that
+// follows (sum_new_i) its loader copies the closed window's sums from
+// accumulate_fold's memory into the machine's register file, one limb a
+// clock in the clocks the memory's read port is free (sum_free_i): limb l of
+// sum i (sign-extended) into register SumAt[i] + l, SumN[i] limbs
+// (fxp::ucode::program::Program::preloads; PipelineConfig::fold_load_edges
+// counts the clocks). The machine starts with the last limb, reads the
+// other inputs through its input ports (fxp::ucode::ports::inp, one 16-bit
+// limb a clock, each value sign-extended) and B from the factor registers
+// (constant through a solve), and writes the new state through its output
+// ports (fxp::ucode::ports::out) into the output registers; done_o pulses
+// with update_o, reject_o (nocov_o) or neither (re-acquisition) from the
+// ending kind.
 `default_nettype none
 module solver_ucode #(
   parameter integer OffsetW = 24, parameter integer GainW = 22, parameter integer TW = 22, parameter integer RW = 34,
@@ -18,16 +23,19 @@ module solver_ucode #(
   parameter integer DetectW = 11, parameter integer SqrtW = 21,
   parameter integer Depth = 1024, parameter integer PcW = 10, parameter integer XL = 7,
   parameter integer YL = 7, parameter integer QW = 42,
-  parameter [Depth*48-1:0] Rom = {Depth{48'd0}}
+  parameter [Depth*48-1:0] Rom = {Depth{48'd0}},
+  parameter [55:0] SumAt = 56'd0,  // sum i's register at [8i +: 8]
+  parameter [27:0] SumN = 28'd0    // and its limbs at [4i +: 4]
 ) (
   input  wire                  clk_i,
   input  wire                  rst_ni,
   input  wire                  start_i,
   input  wire                  covered_i,
   input  wire [1:0]            gear_i,
-  input  wire                  sum_vld_i,
-  input  wire                  sum_last_i,
-  input  wire        [2:0]     sum_idx_i,
+  input  wire                  sum_new_i,   // accumulate_fold's copy port
+  input  wire                  sum_free_i,
+  output wire                  sum_rd_o,
+  output wire        [2:0]     sum_w_o,
   input  wire        [SumW-1:0] sum_data_i,
   input  wire signed [AdcBits-1:0]  ex1_i, input wire signed [AdcBits-1:0] ey1_i,
   input  wire signed [AdcBits-1:0]  ex2_i, input wire signed [AdcBits-1:0] ey2_i,
@@ -63,7 +71,7 @@ module solver_ucode #(
   output wire        [DetectW-1:0] det1_o, output wire     [DetectW-1:0] det2_o,
   output wire signed [PointW-1:0]  dx_o, output wire signed [PointW-1:0] dy_o
 );
-  // ---- the window and W, latched at start_i; the sums from the copy port ----
+  // ---- the window and W, latched at start_i ----
   reg                   cov_q;
   reg        [1:0]      gear_q;
   reg        [8:0]      n_q;
@@ -74,31 +82,65 @@ module solver_ucode #(
   reg signed [OffsetW-1:0] wo1_q, wo2_q;
   reg        [TW-1:0]   wt_q, wt1_q;
   reg        [RW-1:0]   wa1_q, wa2_q, wr_q;
-  reg        [SumW-1:0] sum_q [0:6];
-  reg                   go_q, wait_q;  // start the machine; a start waits for the sums
   integer e;
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      {cov_q, gear_q, n_q, evld_q, nsum_q, ncnt_q, go_q, wait_q} <= '0;
+      {cov_q, gear_q, n_q, evld_q, nsum_q, ncnt_q} <= '0;
       {wo1_q, wo2_q, wt_q, wt1_q, wa1_q, wa2_q, wr_q} <= '0;
       for (e = 0; e < 8; e = e + 1) ex_q[e] <= '0;
-      for (e = 0; e < 7; e = e + 1) sum_q[e] <= '0;
-    end else begin
-      // The copy port also runs after a clear without a solve (a restart):
-      // only a start's sums start the machine.
-      go_q <= wait_q && sum_vld_i && sum_last_i;
-      if (go_q) wait_q <= 1'b0;
-      if (start_i) begin
-        wait_q <= 1'b1;
-        {cov_q, gear_q, n_q, evld_q, nsum_q, ncnt_q} <= {covered_i, gear_i, n_i, evld_i, nsum_i, ncnt_i};
-        {ex_q[0], ex_q[1], ex_q[2], ex_q[3]} <= {ex1_i, ey1_i, ex2_i, ey2_i};
-        {ex_q[4], ex_q[5], ex_q[6], ex_q[7]} <= {ex3_i, ey3_i, ex4_i, ey4_i};
-        {wo1_q, wo2_q, wt_q, wt1_q, wa1_q, wa2_q, wr_q} <= {w_o1_i, w_o2_i, w_t_i, w_t1_i, w_a1_i, w_a2_i, w_r_i};
-      end
-      // The copy port's order is N1, N2, den, num7, num8, den7, den8 by index.
-      if (sum_vld_i) sum_q[sum_idx_i] <= sum_data_i;
+    end else if (start_i) begin
+      {cov_q, gear_q, n_q, evld_q, nsum_q, ncnt_q} <= {covered_i, gear_i, n_i, evld_i, nsum_i, ncnt_i};
+      {ex_q[0], ex_q[1], ex_q[2], ex_q[3]} <= {ex1_i, ey1_i, ex2_i, ey2_i};
+      {ex_q[4], ex_q[5], ex_q[6], ex_q[7]} <= {ex3_i, ey3_i, ex4_i, ey4_i};
+      {wo1_q, wo2_q, wt_q, wt1_q, wa1_q, wa2_q, wr_q} <= {w_o1_i, w_o2_i, w_t_i, w_t1_i, w_a1_i, w_a2_i, w_r_i};
     end
   end
+
+  // ---- the loader: the sums into the register file ----
+  // A start waits for the clear after it (the copy port also serves a clear
+  // without a solve, a restart: only a start's window is loaded). Each clock
+  // with the port free reads the next limb's word (li_q, ll_q); the clock
+  // after, the limb goes in (ld_*); the clock after the last, the machine
+  // starts (go_q).
+  reg        wait_q, ld_q, wv_q, fin_q, go_q;
+  reg  [2:0] li_q;
+  reg  [3:0] ll_q, wl_q;
+  reg  [7:0] wa_q;
+  wire [3:0] ln = SumN[li_q*4 +: 4];
+  wire       issue = ld_q && sum_free_i;
+  wire       last_limb = (ll_q == ln - 4'd1);
+  assign sum_rd_o = issue;
+  assign sum_w_o = li_q;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      {wait_q, ld_q, wv_q, fin_q, go_q} <= 5'd0;
+      {li_q, ll_q, wl_q, wa_q} <= '0;
+    end else begin
+      if (start_i) wait_q <= 1'b1;
+      if (wait_q && sum_new_i) begin
+        {wait_q, ld_q} <= 2'b01;
+        {li_q, ll_q} <= '0;
+      end
+      wv_q <= issue;
+      fin_q <= issue && last_limb && (li_q == 3'd6);
+      go_q <= fin_q;
+      if (issue) begin
+        wa_q <= SumAt[li_q*8 +: 8] + {4'd0, ll_q};
+        wl_q <= ll_q;
+        if (last_limb) begin
+          ll_q <= 4'd0;
+          li_q <= (li_q == 3'd6) ? 3'd0 : li_q + 3'd1;
+          if (li_q == 3'd6) ld_q <= 1'b0;
+        end else begin
+          ll_q <= ll_q + 4'd1;
+        end
+      end
+    end
+  end
+  // Limb wl_q of the word read, sign-extended to 128 bits.
+  wire [127:0] sum_x = {{(128 - SumW){sum_data_i[SumW-1]}}, sum_data_i};
+  wire [15:0]  ld_wd = sum_x[wl_q[2:0]*16 +: 16];
+  wire         unused_wl = wl_q[3];
 
   // ---- the machine ----
   wire [7:0]  in_port, out_port;
@@ -108,7 +150,8 @@ module solver_ucode #(
   reg  [15:0] in_data;
   ucode_cpu #(.Depth(Depth), .PcW(PcW), .Rom(Rom), .XL(XL), .YL(YL), .QW(QW), .SqrtW(SqrtW)) u_cpu (
     .clk_i, .rst_ni, .start_i(go_q), .done_o(cpu_done), .in_port_o(in_port), .in_limb_o(in_limb),
-    .in_data_i(in_data), .out_we_o(out_we), .out_port_o(out_port), .out_limb_o(out_limb), .out_data_o(out_data)
+    .in_data_i(in_data), .out_we_o(out_we), .out_port_o(out_port), .out_limb_o(out_limb), .out_data_o(out_data),
+    .ld_we_i(wv_q), .ld_wa_i(wa_q), .ld_wd_i(ld_wd)
   );
 
   // ---- input ports: each value sign-extended (unsigned ones with a 0) to
@@ -127,13 +170,7 @@ module solver_ucode #(
       8'd1: pv = {126'd0, gear_q};
       8'd2: pv = {119'd0, n_q};
       8'd3: pv = {124'd0, evld_q};
-      8'd4: pv = sx({{(128 - SumW){1'b0}}, sum_q[0]}, SumW, 1);
-      8'd5: pv = sx({{(128 - SumW){1'b0}}, sum_q[1]}, SumW, 1);
-      8'd6: pv = sx({{(128 - SumW){1'b0}}, sum_q[2]}, SumW, 1);
-      8'd7: pv = sx({{(128 - SumW){1'b0}}, sum_q[3]}, SumW, 1);
-      8'd8: pv = sx({{(128 - SumW){1'b0}}, sum_q[4]}, SumW, 1);
-      8'd9: pv = sx({{(128 - SumW){1'b0}}, sum_q[5]}, SumW, 1);
-      8'd10: pv = sx({{(128 - SumW){1'b0}}, sum_q[6]}, SumW, 1);
+      // 4..10: the sums, loaded into the register file.
       8'd11: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[0]}, AdcBits, 1);
       8'd12: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[1]}, AdcBits, 1);
       8'd13: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[2]}, AdcBits, 1);

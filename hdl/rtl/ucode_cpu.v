@@ -13,7 +13,9 @@
 // [44:29], a branch's target [40:29] and its condition d[2:0]; a port is b.
 // Ports: in_port_o / in_limb_o select the limb in_data_i the parent supplies
 // (combinationally, in the same clock); out_we_o writes out_data_o to limb
-// out_limb_o of output port out_port_o.
+// out_limb_o of output port out_port_o. While the machine is stopped,
+// ld_we_i writes ld_wd_i into register ld_wa_i (the parent's loader: the
+// program's preloaded registers, fxp::ucode::program::Program::preloads).
 `default_nettype none
 module ucode_cpu #(
   parameter integer Depth = 1024,  // program words (a power of two)
@@ -34,7 +36,10 @@ module ucode_cpu #(
   output reg         out_we_o,
   output reg  [7:0]  out_port_o,
   output reg  [3:0]  out_limb_o,
-  output reg  [15:0] out_data_o
+  output reg  [15:0] out_data_o,
+  input  wire        ld_we_i,
+  input  wire [7:0]  ld_wa_i,
+  input  wire [15:0] ld_wd_i
 );
   localparam [4:0] O_HALT = 5'd0, O_ADD = 5'd1, O_SUB = 5'd2, O_AND = 5'd3, O_OR = 5'd4, O_TST = 5'd5,
                    O_SHR = 5'd6, O_SHL = 5'd7, O_SHRV = 5'd8, O_SHLV = 5'd9, O_ADDB = 5'd10, O_MUL = 5'd11,
@@ -70,8 +75,13 @@ module ucode_cpu #(
   reg  [7:0] wa, ra, rb;
   reg  [15:0] wd;
   wire [15:0] rda, rdb;
+  // The machine writes only while it runs (its instruction register holds
+  // the last word, or none, when it is stopped); the loader only then.
+  wire        rf_we = run_q ? we : ld_we_i;
+  wire [7:0]  rf_wa = run_q ? wa : ld_wa_i;
+  wire [15:0] rf_wd = run_q ? wd : ld_wd_i;
   regfile #(.Width(16), .WidthB(16), .AddrW(8)) u_rf (
-    .clk_i, .we_i(we), .wa_i(wa), .wd_i(wd), .re_i(1'b1), .ra_i(ra), .rb_i(rb), .rda_o(rda), .rdb_o(rdb)
+    .clk_i, .we_i(rf_we), .wa_i(rf_wa), .wd_i(rf_wd), .re_i(1'b1), .ra_i(ra), .rb_i(rb), .rda_o(rda), .rdb_o(rdb)
   );
   // A read past a value's limbs reads its last limb and gives that limb's
   // sign; a read below limb 0 gives 0 (a left shift's low limbs). The kind of

@@ -222,13 +222,10 @@ pub const FOLD_SUM_EDGES: u32 = FOLD_STEP_EDGES + 24;
 /// or at least this.
 pub const FOLD_MIN_CLOCKS: u32 = FOLD_SUM_EDGES + 1;
 
-/// Folded: the clocks from the solver's start (the edge that takes the
-/// sample closing the window) to its first step past the window's sums,
-/// which `accumulate_fold`'s copy port hands over after the clear at that
-/// sample's step: [`FOLD_STEP_EDGES`] to the step, then ten clocks (the
-/// seven words read at clocks 1–3 and 6–9 after it, each arriving a clock
-/// after its read).
-pub const FOLD_COPY_CLOCKS: u32 = FOLD_STEP_EDGES + 10;
+/// Folded: the passes after a sample's step at which `accumulate_fold`
+/// reads its sum memory (the clock after the step is pass 1); the solver's
+/// loader reads the closed window's words in the other clocks.
+pub const FOLD_SUM_READ_PASSES: [u32; 7] = [4, 5, 12, 16, 17, 20, 23];
 
 /// The longest schedule, clocks a sample (the sample counter's range).
 pub const FOLD_MAX_CLOCKS: u32 = 64;
@@ -492,13 +489,38 @@ impl PipelineConfig {
     }
 
     /// The folded schedule's solver (`hdl/rtl/solver_ucode.v`, the machine
-    /// of [`super::ucode`] running this configuration's program): at most
-    /// [`FOLD_COPY_CLOCKS`] until the copy port's last word, one clock to
-    /// start the machine and one to take its first word, the program's
-    /// worst case (the longest path of its clocks, [`super::ucode::program::Program`]),
-    /// and the done register.
+    /// of [`super::ucode`] running this configuration's program):
+    /// [`FOLD_STEP_EDGES`] to the step of the sample whose clear closes the
+    /// window, [`PipelineConfig::fold_load_edges`] until the loader has
+    /// written the sums' last limb into the machine's register file, one
+    /// clock to start the machine and one to take its first word, the
+    /// program's worst case (the longest path of its clocks,
+    /// [`super::ucode::program::Program`]), and the done register.
     pub fn ucode_solver_cycles(&self) -> u64 {
-        u64::from(FOLD_COPY_CLOCKS) + 3 + super::ucode::program::solver_program(self).worst_clocks
+        let p = super::ucode::program::solver_program(self);
+        let limbs: u32 = p.preloads.iter().map(|&(_, v)| u32::from(v.n)).sum();
+        u64::from(FOLD_STEP_EDGES) + self.fold_load_edges(limbs) + 3 + p.worst_clocks
+    }
+
+    /// Folded: the edges from a clear's step to the one at which the loader
+    /// (`solver_ucode.v`) has written the last of `limbs` limbs, at the
+    /// worst: it reads one limb a clock from the clock after next, but not
+    /// in a clock where `accumulate_fold` reads (the passes
+    /// [`FOLD_SUM_READ_PASSES`] of the clear's sample and of each sample
+    /// after it, taken every `clocks_per_sample` clocks at the fastest, each
+    /// using the estimator: the most reads); each limb is written at the
+    /// edge after the clock of its read.
+    pub fn fold_load_edges(&self, limbs: u32) -> u64 {
+        let ii = self.clocks_per_sample.max(1);
+        let blocked = |c: u32| (0..=c / ii).any(|k| c > k * ii && FOLD_SUM_READ_PASSES.contains(&(c - k * ii)));
+        let (mut c, mut left) = (1u32, limbs);
+        while left > 0 {
+            c += 1;
+            if !blocked(c) {
+                left -= 1;
+            }
+        }
+        u64::from(c) + 1
     }
 
     /// The bound on the angle error the datapath adds to the f64 reference

@@ -48,6 +48,12 @@ pub struct Asm {
     pub peak: usize,
     pub zero: V,
     pub one: V,
+    /// The registers loaded before the start (input port, register), in
+    /// the order of [`Asm::preload`].
+    pub preloads: Vec<(u8, V)>,
+    /// The most limbs a product lacked in its destination (0: none): a
+    /// program written with wide values that many limbs wider fits.
+    pub short: u8,
 }
 
 impl Asm {
@@ -63,6 +69,8 @@ impl Asm {
             peak: 2,
             zero: V { at: 0, n: 1 },
             one: V { at: 1, n: 1 },
+            preloads: Vec::new(),
+            short: 0,
         };
         a.top = 2;
         a.emit(Instr::Ldi { d: 0, imm: 0 });
@@ -187,6 +195,16 @@ impl Asm {
         self.emit(Instr::In { d: d.at, p: port, n: d.n });
     }
 
+    /// `d` = input `port`, written into the register file before the
+    /// machine starts (the RTL's loader; no instruction, no clock of the
+    /// program). Sound only where no path from the start to `d`'s reads
+    /// writes `d`'s registers: the estimator's sums, allocated on top of
+    /// everything the path to them holds, on the path that writes nothing
+    /// else above it (the seed's path writes them, and never reads them).
+    pub fn preload(&mut self, d: V, port: u8) {
+        self.preloads.push((port, d));
+    }
+
     /// Output `port` = `a`.
     pub fn output(&mut self, port: u8, a: V) {
         self.emit(Instr::Out { p: port, a: a.at, n: a.n });
@@ -284,9 +302,11 @@ impl Asm {
     /// `d = a · b`, signed, `a` of `la` limbs and `b` of `lb` (their
     /// magnitudes below 2^(16·limbs − 1)); the product is written in
     /// `la + lb` limbs and sign-extended to `d`'s.
+    /// A destination narrower than that is recorded in [`Asm::short`] (the
+    /// program is then written again with wider values).
     pub fn mul(&mut self, d: V, a: V, la: u8, b: V, lb: u8) {
-        assert!(d.n >= la + lb);
         let n = la + lb;
+        self.short = self.short.max(n.saturating_sub(d.n));
         self.emit(Instr::Mul { d: d.at, n, a: a.at, na: a.n.min(la), b: b.at, nb: b.n.min(lb) });
         if d.n > n {
             self.emit(Instr::Ext { d: d.at, na: n, n: d.n });

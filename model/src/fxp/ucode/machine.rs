@@ -234,6 +234,15 @@ impl<'a> Machine<'a> {
         }
     }
 
+    /// Writes each preload's input port into its registers, sign-extended
+    /// (what the RTL's loader does before it starts the machine).
+    pub fn preload(&mut self, loads: &[(u8, super::asm::V)]) {
+        for &(port, v) in loads {
+            let x = self.inputs[port as usize];
+            self.put(v.at, v.n, x);
+        }
+    }
+
     /// Limb `i` of the `na`-limb value at `a`, sign-filled past its limbs
     /// (and 0 below limb 0). A read past the limbs reads the last limb (the
     /// RTL's address is clamped to it and its data replaced by the sign).

@@ -112,6 +112,7 @@ fn value(limbs: &[u16]) -> i128 {
 /// Runs `prog` on a solve's inputs (`cfg` for the anchor move's width).
 pub fn run(prog: &Program, cfg: &PipelineConfig, win: &FxWindow, w: &FxState, b: &FxState, gear: Gear) -> Run {
     let mut m = Machine::new(&prog.code, inputs(win, w, b, gear), out::COUNT);
+    m.preload(&prog.preloads);
     m.run(1_000_000);
     let o = |p: u8| value(&m.outputs[p as usize]);
     let k = o(out::KIND);

@@ -19,10 +19,16 @@ pub fn lim(bits: u32) -> u8 {
 pub struct Program {
     pub code: Vec<Instr>,
     pub worst_clocks: u64,
-    /// Limbs of a wide value.
+    /// Limbs of a wide value, and how many of them were added because a
+    /// product's operands rounded up to more limbs than the widest value.
     pub limbs: u8,
+    pub widened: u8,
     /// Registers the program uses.
     pub registers: usize,
+    /// The registers loaded from input ports before the start (port,
+    /// register): the window sums, which the RTL's loader takes from
+    /// `accumulate_fold`'s memory limb by limb.
+    pub preloads: Vec<(u8, V)>,
 }
 
 /// The inputs every path reads.
@@ -40,12 +46,29 @@ fn out_kind(m: &mut Asm, k: i128) {
     m.emit(Instr::Halt);
 }
 
-/// The program of `cfg`.
+/// The program of `cfg`. Its wide values hold the widest product,
+/// dividend and seed term (and 4 bits more); where a product's operands
+/// round up to more limbs than that, it is written again with values that
+/// much wider.
 pub fn solver_program(cfg: &PipelineConfig) -> Program {
-    let f = cfg.formats();
     let sw = solver_widths(cfg);
     let widest = sw.mul_p.max(sw.div_num).max(sw.seed_n + cfg.offset_frac_bits) + 4;
-    let l = widest.div_ceil(16) as u8;
+    let base = widest.div_ceil(16) as u8;
+    let mut l = base;
+    loop {
+        let (p, short) = written(cfg, l);
+        if short == 0 {
+            return Program { widened: l - base, ..p };
+        }
+        assert!(l < base + 4, "ucode: products still lack {short} limbs at {l}-limb values");
+        l += short;
+    }
+}
+
+/// The program of `cfg` with `l`-limb wide values, and the limbs its
+/// narrowest product destination lacked.
+fn written(cfg: &PipelineConfig, l: u8) -> (Program, u8) {
+    let f = cfg.formats();
     let mut m = Asm::new(l);
     let (mut nocov, mut singular) = (m.label(), m.label());
     let cov = m.alloc(1);
@@ -75,7 +98,8 @@ pub fn solver_program(cfg: &PipelineConfig) -> Program {
     m.place(singular);
     out_kind(&mut m, kind::SINGULAR);
     let (worst, registers) = (m.worst_halt, m.peak);
-    Program { code: m.prog, worst_clocks: worst, limbs: l, registers }
+    let short = m.short;
+    (Program { code: m.prog, worst_clocks: worst, limbs: l, widened: 0, registers, preloads: m.preloads }, short)
 }
 
 /// Step 2 from the sums (model: `solver::estimate`).
@@ -95,7 +119,7 @@ fn estimate(m: &mut Asm, est: [V; 4], w: &[V; 7], cfg: &PipelineConfig, f: &crat
             .enumerate()
             .map(|(i, &b)| {
                 let v = m.alloc(lim(b + 1));
-                m.input(v, inp::SUM + i as u8);
+                m.preload(v, inp::SUM + i as u8);
                 v
             })
             .collect();

@@ -3,7 +3,9 @@
 
 use std::fmt::Write as _;
 
+use super::asm::V;
 use super::machine::{encode, Instr};
+use super::ports::inp;
 use super::program::{solver_program, Program};
 use crate::fxp::config::PipelineConfig;
 
@@ -56,5 +58,20 @@ pub fn header(s: &mut String, cfg: &PipelineConfig) {
     q(s, "UcodeYL", z.y_limbs.into(), "limbs of its denominator register");
     q(s, "UcodeQW", z.q_bits.into(), "its quotient bits (the largest k + 1)");
     q(s, "UcodeClocks", p.worst_clocks, "the program's worst-case clocks");
+    // The loader's table: the window sums' registers and limbs, sum i (the
+    // order of fxp::ucode::ports::inp::SUM) at [8i +: 8] and [4i +: 4].
+    let sums: Vec<V> = (0..7u8)
+        .map(|i| {
+            p.preloads
+                .iter()
+                .find_map(|&(port, v)| (port == inp::SUM + i).then_some(v))
+                .unwrap_or_else(|| panic!("ucode: sum {i} is not preloaded"))
+        })
+        .collect();
+    assert_eq!(p.preloads.len(), 7, "ucode: the loader takes the seven sums only");
+    let (at, n) =
+        sums.iter().rev().fold((0u64, 0u64), |(a, n), v| ((a << 8) | u64::from(v.at), (n << 4) | u64::from(v.n)));
+    let _ = writeln!(s, "localparam [55:0] UcodeSumAt = 56'h{at:014x};  // the sums' registers (sum i at [8i +: 8])");
+    let _ = writeln!(s, "localparam [27:0] UcodeSumN = 28'h{n:07x};  // their limbs (sum i at [4i +: 4])");
     let _ = writeln!(s, "localparam [UcodeDepth*48-1:0] UcodeRom = {};", literal(&p, z.depth));
 }
