@@ -53,11 +53,12 @@ module ucode_div #(
   // The quotient bit's position is cnt - 1 (cnt steps to go, this one
   // included); above k it is an overflow.
   wire          high = ({1'b0, cnt_q} > {{(SW - 6){1'b0}}, k_q} + 1'b1);
-  // The rounding: q' = q[k:0]; all ones there is an overflow of q.
-  wire [QW-1:0] kmask = ~({QW{1'b1}} << (k_q + 1'b1));
-  wire [QW-1:0] qk = q_q & kmask;
-  wire          q_ones = (qk == kmask);
-  wire [QW:0]   qr = ({1'b0, qk} + 1'b1) >> 1;
+  // The rounding of q' = q[k:0]: without an overflow no quotient bit above
+  // k is set, so q' is q itself; q' all ones (an overflow of q) is q' + 1 =
+  // 2^(k+1), bit k of the rounded (q' + 1) >> 1 (with an overflow both are
+  // garbage, and the division fails anyway).
+  wire [QW:0]   qr = ({1'b0, q_q} + 1'b1) >> 1;
+  wire          q_ones = qr[k_q];
   wire          unused_qr = qr[QW];
   wire [QW-1:0] ones_k = ~({QW{1'b1}} << k_q);
   wire          y_zero = (y_q == {YW{1'b0}});
