@@ -156,13 +156,6 @@ module solver_ucode #(
 
   // ---- input ports: each value sign-extended (unsigned ones with a 0) to
   // 128 bits, limb in_limb of it ----
-  function automatic [127:0] sx(input [127:0] v, input integer w, input integer signed_);
-    integer b;
-    begin
-      sx = v;
-      for (b = 0; b < 128; b = b + 1) if (b >= w) sx[b] = (signed_ != 0) ? v[w-1] : 1'b0;
-    end
-  endfunction
   reg [127:0] pv;
   always @(*) begin
     case (in_port)
@@ -171,41 +164,41 @@ module solver_ucode #(
       8'd2: pv = {119'd0, n_q};
       8'd3: pv = {124'd0, evld_q};
       // 4..10: the sums, loaded into the register file.
-      8'd11: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[0]}, AdcBits, 1);
-      8'd12: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[1]}, AdcBits, 1);
-      8'd13: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[2]}, AdcBits, 1);
-      8'd14: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[3]}, AdcBits, 1);
-      8'd15: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[4]}, AdcBits, 1);
-      8'd16: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[5]}, AdcBits, 1);
-      8'd17: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[6]}, AdcBits, 1);
-      8'd18: pv = sx({{(128 - AdcBits){1'b0}}, ex_q[7]}, AdcBits, 1);
-      8'd19: pv = sx({{(128 - NoiseSumW){1'b0}}, nsum_q}, NoiseSumW, 0);
-      8'd20: pv = sx({{(128 - NoiseCountW){1'b0}}, ncnt_q}, NoiseCountW, 0);
-      8'd21: pv = sx({{(128 - OffsetW){1'b0}}, wo1_q}, OffsetW, 1);
-      8'd22: pv = sx({{(128 - OffsetW){1'b0}}, wo2_q}, OffsetW, 1);
-      8'd23: pv = sx({{(128 - TW){1'b0}}, wt_q}, TW, 0);
-      8'd24: pv = sx({{(128 - TW){1'b0}}, wt1_q}, TW, 0);
-      8'd25: pv = sx({{(128 - RW){1'b0}}, wa1_q}, RW, 0);
-      8'd26: pv = sx({{(128 - RW){1'b0}}, wa2_q}, RW, 0);
-      8'd27: pv = sx({{(128 - RW){1'b0}}, wr_q}, RW, 0);
-      8'd28: pv = sx({{(128 - OffsetW){1'b0}}, b_o1_i}, OffsetW, 1);
-      8'd29: pv = sx({{(128 - OffsetW){1'b0}}, b_o2_i}, OffsetW, 1);
-      8'd30: pv = sx({{(128 - RW){1'b0}}, b_a1_i}, RW, 0);
-      8'd31: pv = sx({{(128 - RW){1'b0}}, b_a2_i}, RW, 0);
-      8'd32: pv = sx({{(128 - DriftOW){1'b0}}, b_v1_i}, DriftOW, 1);
-      8'd33: pv = sx({{(128 - DriftOW){1'b0}}, b_v2_i}, DriftOW, 1);
-      8'd34: pv = sx({{(128 - DriftAW){1'b0}}, b_v3_i}, DriftAW, 1);
-      8'd35: pv = sx({{(128 - DriftAW){1'b0}}, b_v4_i}, DriftAW, 1);
+      8'd11: pv = {{(128 - AdcBits){ex_q[0][AdcBits-1]}}, ex_q[0]};
+      8'd12: pv = {{(128 - AdcBits){ex_q[1][AdcBits-1]}}, ex_q[1]};
+      8'd13: pv = {{(128 - AdcBits){ex_q[2][AdcBits-1]}}, ex_q[2]};
+      8'd14: pv = {{(128 - AdcBits){ex_q[3][AdcBits-1]}}, ex_q[3]};
+      8'd15: pv = {{(128 - AdcBits){ex_q[4][AdcBits-1]}}, ex_q[4]};
+      8'd16: pv = {{(128 - AdcBits){ex_q[5][AdcBits-1]}}, ex_q[5]};
+      8'd17: pv = {{(128 - AdcBits){ex_q[6][AdcBits-1]}}, ex_q[6]};
+      8'd18: pv = {{(128 - AdcBits){ex_q[7][AdcBits-1]}}, ex_q[7]};
+      8'd19: pv = {{(128 - NoiseSumW){1'b0}}, nsum_q};
+      8'd20: pv = {{(128 - NoiseCountW){1'b0}}, ncnt_q};
+      8'd21: pv = {{(128 - OffsetW){wo1_q[OffsetW-1]}}, wo1_q};
+      8'd22: pv = {{(128 - OffsetW){wo2_q[OffsetW-1]}}, wo2_q};
+      8'd23: pv = {{(128 - TW){1'b0}}, wt_q};
+      8'd24: pv = {{(128 - TW){1'b0}}, wt1_q};
+      8'd25: pv = {{(128 - RW){1'b0}}, wa1_q};
+      8'd26: pv = {{(128 - RW){1'b0}}, wa2_q};
+      8'd27: pv = {{(128 - RW){1'b0}}, wr_q};
+      8'd28: pv = {{(128 - OffsetW){b_o1_i[OffsetW-1]}}, b_o1_i};
+      8'd29: pv = {{(128 - OffsetW){b_o2_i[OffsetW-1]}}, b_o2_i};
+      8'd30: pv = {{(128 - RW){1'b0}}, b_a1_i};
+      8'd31: pv = {{(128 - RW){1'b0}}, b_a2_i};
+      8'd32: pv = {{(128 - DriftOW){b_v1_i[DriftOW-1]}}, b_v1_i};
+      8'd33: pv = {{(128 - DriftOW){b_v2_i[DriftOW-1]}}, b_v2_i};
+      8'd34: pv = {{(128 - DriftAW){b_v3_i[DriftAW-1]}}, b_v3_i};
+      8'd35: pv = {{(128 - DriftAW){b_v4_i[DriftAW-1]}}, b_v4_i};
       8'd36: pv = {123'd0, b_lvl_i};
       8'd37: pv = {120'd0, b_trk_i};
       8'd38: pv = {120'd0, b_mlv_i};
-      8'd39: pv = sx({{(128 - GainW){1'b0}}, b_g1_i}, GainW, 0);
-      8'd40: pv = sx({{(128 - GainW){1'b0}}, b_g2_i}, GainW, 0);
+      8'd39: pv = {{(128 - GainW){1'b0}}, b_g1_i};
+      8'd40: pv = {{(128 - GainW){1'b0}}, b_g2_i};
       // The detectors: {k [10:6], run [5:2], sign [1:0]}, the sign two's complement.
-      8'd41: pv = sx({126'd0, b_det1_i[1:0]}, 2, 1);
+      8'd41: pv = {{126{b_det1_i[1]}}, b_det1_i[1:0]};
       8'd42: pv = {124'd0, b_det1_i[5:2]};
       8'd43: pv = {123'd0, b_det1_i[10:6]};
-      8'd44: pv = sx({126'd0, b_det2_i[1:0]}, 2, 1);
+      8'd44: pv = {{126{b_det2_i[1]}}, b_det2_i[1:0]};
       8'd45: pv = {124'd0, b_det2_i[5:2]};
       8'd46: pv = {123'd0, b_det2_i[10:6]};
       default: pv = 128'd0;

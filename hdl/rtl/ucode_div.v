@@ -58,8 +58,9 @@ module ucode_div #(
   // 2^(k+1), bit k of the rounded (q' + 1) >> 1 (with an overflow both are
   // garbage, and the division fails anyway).
   wire [QW:0]   qr = ({1'b0, q_q} + 1'b1) >> 1;
-  wire          q_ones = qr[k_q];
-  wire          unused_qr = qr[QW];
+  wire [QW:0]   qr_k = qr >> k_q;  // bit k of qr at bit 0
+  wire          q_ones = qr_k[0];
+  wire          unused_qr = ^{qr[QW], qr_k[QW:1]};
   wire [QW-1:0] ones_k = ~({QW{1'b1}} << k_q);
   wire          y_zero = (y_q == {YW{1'b0}});
   wire [16:0]   xl_m = {1'b0, xl_i ^ {16{s_q}}} + {16'd0, c_q};
