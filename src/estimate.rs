@@ -1,6 +1,6 @@
 //! A fast area estimate of a configuration for the `--target-error` search:
 //! Yosys elaborates the RTL to word-level cells (`proc; flatten; opt;
-//! wreduce`, about a second, no technology mapping) and each cell is priced
+//! wreduce`, 7 s for the folded default, no technology mapping) and each cell is priced
 //! in iCE40 LUT4 equivalents from its port widths (docs/exploration.md has
 //! the price list). It ranks candidates; the result of a search is then
 //! costed by the real `synth_ice40` run of [`crate::cost`].
