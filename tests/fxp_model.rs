@@ -457,7 +457,7 @@ fn solver_budget_of_the_default() {
     assert_eq!(parallel.solver_cycles(), 511);
     let prog = amrcomp_model::fxp::ucode::program::solver_program(&folded);
     assert_eq!(prog.worst_clocks, 4872);
-    let limbs: u32 = prog.preloads.iter().map(|&(_, v)| u32::from(v.n)).sum();
+    let limbs = prog.preload_limbs();
     assert_eq!(limbs, 34);
     assert_eq!(folded.solver_cycles(), 5 + folded.fold_load_edges(limbs) + 3 + 4872);
     assert_eq!(folded.solver_cycles(), 4926);

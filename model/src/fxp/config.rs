@@ -498,7 +498,7 @@ impl PipelineConfig {
     /// [`super::ucode::program::Program`]), and the done register.
     pub fn ucode_solver_cycles(&self) -> u64 {
         let p = super::ucode::program::solver_program(self);
-        let limbs: u32 = p.preloads.iter().map(|&(_, v)| u32::from(v.n)).sum();
+        let limbs = p.preload_limbs();
         u64::from(FOLD_STEP_EDGES) + self.fold_load_edges(limbs) + 3 + p.worst_clocks
     }
 

@@ -31,6 +31,13 @@ pub struct Program {
     pub preloads: Vec<(u8, V)>,
 }
 
+impl Program {
+    /// The limbs the loader writes before the start (every preload's).
+    pub fn preload_limbs(&self) -> u32 {
+        self.preloads.iter().map(|&(_, v)| u32::from(v.n)).sum()
+    }
+}
+
 /// The inputs every path reads.
 pub struct Inputs {
     pub gear: V,
