@@ -31,12 +31,17 @@ module noise_meter #(
   wire [1:0] h = gap_i ? 2'b00 : h_q;
   wire signed [InW:0] dx = $signed({x_i[InW-1], x_i}) - $signed({px_q[InW-1], px_q});
   wire signed [InW:0] dy = $signed({y_i[InW-1], y_i}) - $signed({py_q[InW-1], py_q});
-  // |d| = (d ^ s) + s, s its sign: one incrementer, no negation and multiplexer.
-  wire [InW:0] adx = (dx ^ {(InW + 1){dx[InW]}}) + {{InW{1'b0}}, dx[InW]};
-  wire [InW:0] ady = (dy ^ {(InW + 1){dy[InW]}}) + {{InW{1'b0}}, dy[InW]};
-  wire [InW+1:0] l1 = {1'b0, adx} + {1'b0, ady};
+  // |dx| + |dy| = (dx ^ sx) + (dy ^ sy) + sx + sy, s the signs (as in
+  // step_gate): one adder takes sy as its carry-in, and sx moves to the
+  // compare: l1c + sx <= Step iff l1c <= Step, unless sx and l1c = Step (no
+  // incrementers for the absolute values).
+  wire [InW:0] xdx = dx ^ {(InW + 1){dx[InW]}};
+  wire [InW:0] xdy = dy ^ {(InW + 1){dy[InW]}};
+  wire [InW+2:0] l1_cin = {1'b0, xdx, 1'b1} + {1'b0, xdy, dy[InW]};
+  wire [InW+1:0] l1c = l1_cin[InW+2:1];
+  wire near = (l1c <= {1'b0, Step}) && !(dx[InW] && l1c == {1'b0, Step});
   wire signed [Rad2W+2:0] d2 = $signed({3'b000, r2_i}) - $signed({2'b00, r1_q, 1'b0}) + $signed({3'b000, r0_q});
-  wire term = usable_i && h[0] && h[1] && l1 <= {1'b0, Step};
+  wire term = usable_i && h[0] && h[1] && near;
   wire [SumW-1:0]   sum_b = clear_i ? {SumW{1'b0}} : sum_q;
   wire [CountW-1:0] cnt_b = clear_i ? {CountW{1'b0}} : count_q;
   // sum_b + |d2| on one adder with a carry-in: d2 or its complement plus

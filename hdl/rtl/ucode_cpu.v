@@ -92,11 +92,16 @@ module ucode_cpu #(
   endfunction
   wire [15:0] da = fill(rda, ka_q), db = fill(rdb, kb_q);
   // The address of limb idx (signed) of a cnt-limb value at base.
+  // The index is clamped to the value's last limb before one address adder.
   function automatic [9:0] limb_at(input [7:0] base, input signed [9:0] idx, input [3:0] cnt);
     // [9:8] kind, [7:0] address
-    if (idx < 0) limb_at = {2'd2, base};
-    else if (idx >= $signed({6'd0, cnt})) limb_at = {2'd1, base + {4'd0, cnt} - 8'd1};
-    else limb_at = {2'd0, base + idx[7:0]};
+    reg past;
+    reg [3:0] at;
+    begin
+      past = (idx >= $signed({6'd0, cnt}));
+      at = past ? cnt - 4'd1 : idx[3:0];
+      limb_at = {(idx < 0) ? 2'd2 : past ? 2'd1 : 2'd0, base + {4'd0, at}};
+    end
   endfunction
 
   // ---- flags ----
@@ -118,9 +123,12 @@ module ucode_cpu #(
   wire [7:0] skip = varsh ? 8'd1 : 8'd0;
   wire signed [9:0] li = $signed({2'b00, c_q}) - $signed({2'b00, skip});
   wire signed [9:0] pi = li - 10'sd1;
-  wire [31:0] fun_r = {db, da} >> shr_;
-  wire [31:0] fun_l = {da, db} << shr_;
-  wire        unused_fun = ^{fun_r[31:16], fun_l[15:0], tgt};
+  // One funnel for both directions: port b reads the upper limb and port a
+  // the lower one, so a right shift by r is {db, da} >> r and a left shift
+  // by r, the upper half of {db, da} << r, is {db, da} >> (16 - r).
+  wire [4:0]  fun_amt = right ? {1'b0, shr_} : 5'd16 - {1'b0, shr_};
+  wire [31:0] fun = {db, da} >> fun_amt;
+  wire        unused_fun = ^{fun[31:16], tgt};
   wire [15:0] bit_k = (pi[7:0] == {5'd0, fk[6:4]}) ? (16'd1 << fk[3:0]) : 16'd0;
   wire [15:0] opb = (op == O_ADDB) ? bit_k : (op == O_SUB) ? ~db : db;
   wire [16:0] sum = {1'b0, da} + {1'b0, opb} + {16'd0, (pi == 10'sd0) ? (op == O_SUB) : carry_q};
@@ -130,8 +138,7 @@ module ucode_cpu #(
       O_AND: vres = da & db;
       O_OR: vres = da | db;
       O_TST: vres = da;
-      O_SHR, O_SHRV: vres = fun_r[15:0];
-      O_SHL, O_SHLV: vres = fun_l[31:16];
+      O_SHR, O_SHRV, O_SHL, O_SHLV: vres = fun[15:0];
       default: vres = sum[15:0];
     endcase
   end
@@ -220,7 +227,7 @@ module ucode_cpu #(
         if (right) begin
           {ia, ib, bb, cb} = {li + shq, li + shq + 10'sd1, fa, fna};
         end else if (left) begin
-          {ia, ib, bb, cb} = {li - shq, li - shq - 10'sd1, fa, fna};
+          {ia, ib, bb, cb} = {li - shq - 10'sd1, li - shq, fa, fna};
         end else begin
           {ia, ib} = {li, li};
         end
