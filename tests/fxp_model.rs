@@ -456,11 +456,11 @@ fn solver_budget_of_the_default() {
     assert_eq!(folded.clocks_per_sample, 32);
     assert_eq!(parallel.solver_cycles(), 511);
     let prog = amrcomp_model::fxp::ucode::program::solver_program(&folded);
-    assert_eq!(prog.worst_clocks, 4872);
+    assert_eq!(prog.worst_clocks, 4925);
     let limbs = prog.preload_limbs();
     assert_eq!(limbs, 34);
-    assert_eq!(folded.solver_cycles(), 5 + folded.fold_load_edges(limbs) + 3 + 4872);
-    assert_eq!(folded.solver_cycles(), 4926);
+    assert_eq!(folded.solver_cycles(), 5 + folded.fold_load_edges(limbs) + 3 + 4925);
+    assert_eq!(folded.solver_cycles(), 4979);
     assert!(folded.solver_cycles() < u64::from(folded.window_len * folded.clocks_per_sample));
     assert!(folded.validate().is_ok() && parallel.validate().is_ok());
 }

@@ -4,7 +4,8 @@
 //! output port's limbs, the clock count from start to done, and the
 //! machine's own clock count equal, draw by draw, starts back to back. The
 //! test is the loader: before each start it writes the program's preloaded
-//! registers (the window sums) through the load port, a limb a clock.
+//! registers (the window sums) and its held registers (the draw's B, as the
+//! last update left them) through the load port, a limb a clock.
 
 mod solver_draws;
 
@@ -79,10 +80,11 @@ fn stream(draws: &[Draw]) -> Result<u64, TestCaseError> {
         let win =
             FxWindow { sums: &cs.sums, extremes: &cs.ext, noise: &cs.noise, covered: cs.covered, ticks: cs.ticks };
         let ins = inputs(&win, &cs.w, &cs.b, cs.gear);
+        let loads: Vec<(u8, V)> = prog.preloads.iter().chain(&prog.held).copied().collect();
         let mut m = Machine::new(&prog.code, ins.clone(), out::COUNT);
-        m.preload(&prog.preloads);
+        m.preload(&loads);
         m.run(1_000_000);
-        let (outs, clocks) = run_rtl(&mut blk, &ins, &prog.preloads)?;
+        let (outs, clocks) = run_rtl(&mut blk, &ins, &loads)?;
         for (k, want) in m.outputs.iter().enumerate() {
             prop_assert_eq!(&outs[k], want, "ucode_cpu: output port {} at draw {}: {:?}", k, i, d);
         }

@@ -1,8 +1,14 @@
 //! The microcoded solver (`fxp::ucode`) against `fxp::solver::solve` and
 //! the swap's anchor move, on the block test's draws (`solver_draws`):
 //! every outcome, every register of the new state, the anchor move, and
-//! the clocks within the program's worst case. No RTL: the machine is the
-//! model's; the widths come from the generated header.
+//! the clocks within the program's worst case; the held registers (B's
+//! parts the machine keeps from one solve to the next) hold the new state
+//! after an update and are left as they were otherwise, and the previous
+//! registers then hold what the held ones held; and each draw twice more:
+//! without a swap at its tick (W's A1², A2² B's), and as the first solve
+//! after a reset (FRESH, B and W's A1², A2² the initial state, the held
+//! registers holding the draw's B). No RTL: the machine is the model's; the
+//! widths come from the generated header.
 
 mod solver_draws;
 
@@ -10,9 +16,11 @@ use std::collections::HashMap;
 
 use amrcomp_cosim::{config, configs};
 use amrcomp_model::fxp::arith::{round_shr, wrap_s};
+use amrcomp_model::fxp::factors::{FxFactors, FxState};
 use amrcomp_model::fxp::hdl::header;
 use amrcomp_model::fxp::solver::{solve, FxWindow};
-use amrcomp_model::fxp::ucode::{program::solver_program, run};
+use amrcomp_model::fxp::ucode::ports::inp;
+use amrcomp_model::fxp::ucode::{b_ports, program::solver_program, run, run_from, Start};
 use amrcomp_model::fxp::PipelineConfig;
 use proptest::prelude::*;
 use solver_draws::{corpus, corpus_of, draw, make_at, Corpus, Draw};
@@ -56,6 +64,32 @@ fn check(draws: &[Draw], cfg: &PipelineConfig, c: &Corpus) -> Result<([u32; 6], 
         };
         prop_assert_eq!(&got.outcome, &want, "{}", ctx());
         prop_assert!(got.clocks <= prog.worst_clocks, "{} clocks, worst case {}", got.clocks, prog.worst_clocks);
+        let held = |s: &FxState| -> Vec<i128> {
+            b_ports(s).into_iter().filter(|(p, _)| inp::HELD.contains(p)).map(|(_, x)| x).collect()
+        };
+        let w_of = |s: &FxState| [s.f.a1sq, s.f.a2sq].map(i128::from).to_vec();
+        let (kept, prev) = match &want {
+            Ok(s) if s.update.is_some() => (held(s.update.as_ref().expect("an update")), w_of(&cs.b)),
+            _ => (held(&cs.b), w_of(&cs.w)),
+        };
+        prop_assert_eq!(&got.held, &kept, "held registers, {}", ctx());
+        prop_assert_eq!(&got.prev, &prev, "previous registers, {}", ctx());
+        // W's held parts those of `s`.
+        let w_with = |s: &FxState| {
+            let mut w = cs.w;
+            (w.f.a1sq, w.f.a2sq) = (s.f.a1sq, s.f.a2sq);
+            w
+        };
+        let wb = w_with(&cs.b);
+        let same = run_from(&prog, &cfg, &win, &wb, &cs.b, cs.gear, Start::Held);
+        prop_assert_eq!(&same.outcome, &solve(&win, &wb, &cs.b, cs.gear, &cfg, &f), "no swap at the tick, {}", ctx());
+        let init = FxState::initial(FxFactors::initial(&cfg));
+        let wi = w_with(&init);
+        let fresh = run_from(&prog, &cfg, &win, &wi, &init, cs.gear, Start::Fresh(&cs.b));
+        prop_assert_eq!(&fresh.outcome, &solve(&win, &wi, &init, cs.gear, &cfg, &f), "after a reset, {}", ctx());
+        for c in [same.clocks, fresh.clocks] {
+            prop_assert!(c <= prog.worst_clocks, "{} clocks, worst case {}", c, prog.worst_clocks);
+        }
         most = most.max(got.clocks);
         match want {
             Err(_) => seen[0] += 1,

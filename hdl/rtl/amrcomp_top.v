@@ -318,7 +318,7 @@ module amrcomp_top (
     if (Folded != 0) begin : g_solver_ucode
       solver_ucode #(
         .OffsetW(OffsetW), .GainW(GainW), .TW(TW), .RW(RW), .AdcBits(AdcBits), .SumW(SumW), .NoiseSumW(NoiseSumW),
-        .NoiseCountW(NoiseCountW), .DriftOW(DriftOW), .DriftAW(DriftAW), .PointW(PointW), .DetectW(DetectW),
+        .NoiseCountW(NoiseCountW), .DriftOW(DriftOW), .PointW(PointW),
         .SqrtW(SqrtW), .Depth(UcodeDepth), .PcW(UcodePcW), .XL(UcodeXL), .YL(UcodeYL), .QW(UcodeQW), .Rom(UcodeRom),
         .SumAt(UcodeSumAt), .SumN(UcodeSumN)
       ) u_solver (
@@ -326,17 +326,19 @@ module amrcomp_top (
         .sum_new_i(cp_new), .sum_free_i(cp_free), .sum_rd_o(cp_rd), .sum_w_o(cp_w), .sum_data_i(cp_data),
         .ex1_i(ex1), .ey1_i(ey1), .ex2_i(ex2), .ey2_i(ey2), .ex3_i(ex3), .ey3_i(ey3), .ex4_i(ex4), .ey4_i(ey4),
         .evld_i(evld), .nsum_i(nsum), .ncnt_i(ncnt),
-        .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1), .w_a1_i(q_a1), .w_a2_i(q_a2), .w_r_i(q_r),
-        .b_o1_i(q_o1), .b_o2_i(q_o2), .b_a1_i(q_a1), .b_a2_i(q_a2), .b_v1_i(q_v1), .b_v2_i(q_v2), .b_v3_i(q_v3),
-        .b_v4_i(q_v4), .b_lvl_i(q_lvl), .b_trk_i(q_trk), .b_mlv_i(q_mlv), .b_g1_i(q_g1), .b_g2_i(q_g2),
-        .b_det1_i(q_det1), .b_det2_i(q_det2), .n_i(win_ticks),
+        .w_o1_i(q_o1), .w_o2_i(q_o2), .w_t_i(q_t), .w_t1_i(q_t1), .w_r_i(q_r),
+        .b_o1_i(q_o1), .b_o2_i(q_o2), .swap_i(swap), .n_i(win_ticks),
         .done_o(sol_done), .update_o(sol_update), .reject_o(sol_reject), .nocov_o(sol_nocov), .next_o(sol_next),
         .conv_o(sol_conv),
         .o1_o(n_o1), .o2_o(n_o2), .g1_o(n_g1), .g2_o(n_g2), .t_o(n_t), .t1_o(n_t1), .a1_o(n_a1), .a2_o(n_a2),
-        .r_o(n_r), .v1_o(n_v1), .v2_o(n_v2), .v3_o(n_v3), .v4_o(n_v4), .lvl_o(n_lvl), .trk_o(n_trk), .mlv_o(n_mlv),
-        .det1_o(n_det1), .det2_o(n_det2), .dx_o(n_dx), .dy_o(n_dy)
+        .r_o(n_r), .v1_o(n_v1), .v2_o(n_v2), .dx_o(n_dx), .dy_o(n_dy)
       );
+      // The rest of the state (v3, v4, the levels, the detectors) stays in
+      // the machine's held registers (fxp::ucode::ports::inp::HELD): the
+      // factor registers' copies are never loaded (synthesis drops them).
+      assign {n_v3, n_v4, n_lvl, n_trk, n_mlv, n_det1, n_det2} = '0;
       wire unused_sums = ^{s_n1, s_n2, s_d, s_n7, s_n8, s_d7, s_d8};
+      wire unused_held = ^{q_a1, q_a2, q_v1, q_v2, q_v3, q_v4, q_lvl, q_trk, q_mlv, q_det1, q_det2};
     end else begin : g_solver
     assign {cp_rd, cp_w} = 4'd0;
     wire unused_cp = ^{cp_new, cp_free, cp_data};

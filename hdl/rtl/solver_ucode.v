@@ -9,18 +9,24 @@
 // (fxp::ucode::program::Program::preloads; PipelineConfig::fold_load_edges
 // counts the clocks). The machine starts with the last limb, reads the
 // other inputs through its input ports (fxp::ucode::ports::inp, one 16-bit
-// limb a clock, each value sign-extended) and B from the factor registers
-// (constant through a solve), and writes the new state through its output
-// ports (fxp::ucode::ports::out) into the output registers; done_o pulses
-// with update_o, reject_o (nocov_o) or neither (re-acquisition) from the
-// ending kind.
+// limb a clock, each value sign-extended), B's offsets from the factor
+// registers (constant through a solve) and the rest of B from its own held
+// registers (ports::inp::HELD: an update writes the new state there, and the
+// swap after it puts the same values in force; FRESH, high from a reset to
+// the first swap, has the program load the initial state into them first),
+// and W's A1², A2² from them too, or, where the start's tick swapped the last
+// update in (SWAP_NOW, swap_i at start_i), from the registers the update
+// copied the held values into before it wrote them (ports::inp::W_HELD);
+// it writes what the factor registers take through its output ports
+// (fxp::ucode::ports::out) into the output registers; done_o pulses with
+// update_o, reject_o (nocov_o) or neither (re-acquisition) from the ending
+// kind.
 `default_nettype none
 module solver_ucode #(
   parameter integer OffsetW = 24, parameter integer GainW = 22, parameter integer TW = 22, parameter integer RW = 34,
   parameter integer AdcBits = 16, parameter integer SumW = 89,
   parameter integer NoiseSumW = 64, parameter integer NoiseCountW = 15,
-  parameter integer DriftOW = 41, parameter integer DriftAW = 52, parameter integer PointW = 19,
-  parameter integer DetectW = 11, parameter integer SqrtW = 21,
+  parameter integer DriftOW = 41, parameter integer PointW = 19, parameter integer SqrtW = 21,
   parameter integer Depth = 1024, parameter integer PcW = 10, parameter integer XL = 7,
   parameter integer YL = 7, parameter integer QW = 42,
   parameter [Depth*48-1:0] Rom = {Depth{48'd0}},
@@ -46,14 +52,9 @@ module solver_ucode #(
   input  wire        [NoiseCountW-1:0] ncnt_i,
   input  wire signed [OffsetW-1:0] w_o1_i, input wire signed [OffsetW-1:0] w_o2_i,
   input  wire        [TW-1:0]  w_t_i,  input wire        [TW-1:0]  w_t1_i,
-  input  wire        [RW-1:0]  w_a1_i, input wire        [RW-1:0]  w_a2_i, input wire [RW-1:0] w_r_i,
+  input  wire        [RW-1:0]  w_r_i,
   input  wire signed [OffsetW-1:0] b_o1_i, input wire signed [OffsetW-1:0] b_o2_i,
-  input  wire        [RW-1:0]  b_a1_i, input wire        [RW-1:0]  b_a2_i,
-  input  wire signed [DriftOW-1:0] b_v1_i, input wire signed [DriftOW-1:0] b_v2_i,
-  input  wire signed [DriftAW-1:0] b_v3_i, input wire signed [DriftAW-1:0] b_v4_i,
-  input  wire        [4:0]     b_lvl_i, input wire [7:0] b_trk_i, input wire [7:0] b_mlv_i,
-  input  wire        [GainW-1:0]  b_g1_i, input wire        [GainW-1:0]  b_g2_i,
-  input  wire        [DetectW-1:0] b_det1_i, input wire     [DetectW-1:0] b_det2_i,
+  input  wire                  swap_i,   // the factor registers take the outputs
   input  wire        [8:0]     n_i,
   output reg                   done_o,
   output wire                  update_o,
@@ -66,9 +67,6 @@ module solver_ucode #(
   output wire        [TW-1:0]  t_o,  output wire        [TW-1:0]  t1_o,
   output wire        [RW-1:0]  a1_o, output wire        [RW-1:0]  a2_o, output wire [RW-1:0] r_o,
   output wire signed [DriftOW-1:0] v1_o, output wire signed [DriftOW-1:0] v2_o,
-  output wire signed [DriftAW-1:0] v3_o, output wire signed [DriftAW-1:0] v4_o,
-  output wire        [4:0]     lvl_o, output wire [7:0] trk_o, output wire [7:0] mlv_o,
-  output wire        [DetectW-1:0] det1_o, output wire     [DetectW-1:0] det2_o,
   output wire signed [PointW-1:0]  dx_o, output wire signed [PointW-1:0] dy_o
 );
   // ---- the window and W, latched at start_i ----
@@ -81,18 +79,19 @@ module solver_ucode #(
   reg        [NoiseCountW-1:0] ncnt_q;
   reg signed [OffsetW-1:0] wo1_q, wo2_q;
   reg        [TW-1:0]   wt_q, wt1_q;
-  reg        [RW-1:0]   wa1_q, wa2_q, wr_q;
+  reg        [RW-1:0]   wr_q;
+  reg                   sw_now_q;  // this start's tick swapped the last update in
   integer e;
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       {cov_q, gear_q, n_q, evld_q, nsum_q, ncnt_q} <= '0;
-      {wo1_q, wo2_q, wt_q, wt1_q, wa1_q, wa2_q, wr_q} <= '0;
+      {wo1_q, wo2_q, wt_q, wt1_q, wr_q, sw_now_q} <= '0;
       for (e = 0; e < 8; e = e + 1) ex_q[e] <= '0;
     end else if (start_i) begin
       {cov_q, gear_q, n_q, evld_q, nsum_q, ncnt_q} <= {covered_i, gear_i, n_i, evld_i, nsum_i, ncnt_i};
       {ex_q[0], ex_q[1], ex_q[2], ex_q[3]} <= {ex1_i, ey1_i, ex2_i, ey2_i};
       {ex_q[4], ex_q[5], ex_q[6], ex_q[7]} <= {ex3_i, ey3_i, ex4_i, ey4_i};
-      {wo1_q, wo2_q, wt_q, wt1_q, wa1_q, wa2_q, wr_q} <= {w_o1_i, w_o2_i, w_t_i, w_t1_i, w_a1_i, w_a2_i, w_r_i};
+      {wo1_q, wo2_q, wt_q, wt1_q, wr_q, sw_now_q} <= {w_o1_i, w_o2_i, w_t_i, w_t1_i, w_r_i, swap_i};
     end
   end
 
@@ -178,36 +177,29 @@ module solver_ucode #(
       8'd22: pv = {{(128 - OffsetW){wo2_q[OffsetW-1]}}, wo2_q};
       8'd23: pv = {{(128 - TW){1'b0}}, wt_q};
       8'd24: pv = {{(128 - TW){1'b0}}, wt1_q};
-      8'd25: pv = {{(128 - RW){1'b0}}, wa1_q};
-      8'd26: pv = {{(128 - RW){1'b0}}, wa2_q};
+      // 25, 26: W's A1², A2², in the held or the previous registers.
       8'd27: pv = {{(128 - RW){1'b0}}, wr_q};
       8'd28: pv = {{(128 - OffsetW){b_o1_i[OffsetW-1]}}, b_o1_i};
       8'd29: pv = {{(128 - OffsetW){b_o2_i[OffsetW-1]}}, b_o2_i};
-      8'd30: pv = {{(128 - RW){1'b0}}, b_a1_i};
-      8'd31: pv = {{(128 - RW){1'b0}}, b_a2_i};
-      8'd32: pv = {{(128 - DriftOW){b_v1_i[DriftOW-1]}}, b_v1_i};
-      8'd33: pv = {{(128 - DriftOW){b_v2_i[DriftOW-1]}}, b_v2_i};
-      8'd34: pv = {{(128 - DriftAW){b_v3_i[DriftAW-1]}}, b_v3_i};
-      8'd35: pv = {{(128 - DriftAW){b_v4_i[DriftAW-1]}}, b_v4_i};
-      8'd36: pv = {123'd0, b_lvl_i};
-      8'd37: pv = {120'd0, b_trk_i};
-      8'd38: pv = {120'd0, b_mlv_i};
-      8'd39: pv = {{(128 - GainW){1'b0}}, b_g1_i};
-      8'd40: pv = {{(128 - GainW){1'b0}}, b_g2_i};
-      // The detectors: {k [10:6], run [5:2], sign [1:0]}, the sign two's complement.
-      8'd41: pv = {{126{b_det1_i[1]}}, b_det1_i[1:0]};
-      8'd42: pv = {124'd0, b_det1_i[5:2]};
-      8'd43: pv = {123'd0, b_det1_i[10:6]};
-      8'd44: pv = {{126{b_det2_i[1]}}, b_det2_i[1:0]};
-      8'd45: pv = {124'd0, b_det2_i[5:2]};
-      8'd46: pv = {123'd0, b_det2_i[10:6]};
+      // 30..46: the rest of B, in the held registers.
+      8'd47: pv = {127'd0, fresh_q};
+      8'd48: pv = {127'd0, sw_now_q};
       default: pv = 128'd0;
     endcase
     in_data = in_limb[3] ? {16{pv[127]}} : pv[in_limb[2:0]*16 +: 16];
   end
 
+  // ---- FRESH: from a reset to the first swap (the held registers are not
+  // yet B: a reset leaves the register file as it was) ----
+  reg fresh_q;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) fresh_q <= 1'b1;
+    else if (swap_i) fresh_q <= 1'b0;
+  end
+
   // ---- output ports into the registers: port p's limb l at bits [16l +: 16]
-  // of oreg[p] (the bits no output takes are left to synthesis to drop) ----
+  // of oreg[p] (the bits no output takes, and ports 14..24, which the
+  // program no longer writes, are left to synthesis to drop) ----
   reg [1:0] kind_q, next_q;
   reg       conv_q;
   wire      unused_limb = out_limb[3];
@@ -243,10 +235,7 @@ module solver_ucode #(
   assign {o1_o, o2_o} = {oreg[3][OffsetW-1:0], oreg[4][OffsetW-1:0]};
   assign {g1_o, g2_o, t_o, t1_o} = {oreg[5][GainW-1:0], oreg[6][GainW-1:0], oreg[7][TW-1:0], oreg[8][TW-1:0]};
   assign {a1_o, a2_o, r_o} = {oreg[9][RW-1:0], oreg[10][RW-1:0], oreg[11][RW-1:0]};
-  assign {v1_o, v2_o, v3_o, v4_o} = {oreg[12][DriftOW-1:0], oreg[13][DriftOW-1:0], oreg[14][DriftAW-1:0], oreg[15][DriftAW-1:0]};
-  assign {lvl_o, trk_o, mlv_o} = {oreg[16][4:0], oreg[17][7:0], oreg[18][7:0]};
-  assign det1_o = {oreg[21][4:0], oreg[20][3:0], oreg[19][1:0]};
-  assign det2_o = {oreg[24][4:0], oreg[23][3:0], oreg[22][1:0]};
+  assign {v1_o, v2_o} = {oreg[12][DriftOW-1:0], oreg[13][DriftOW-1:0]};
   assign {dx_o, dy_o} = {oreg[25][PointW-1:0], oreg[26][PointW-1:0]};
 endmodule
 `default_nettype wire

@@ -23,17 +23,23 @@ use crate::fxp::factors::{FxFactors, FxState};
 use crate::fxp::solver::FxWindow;
 use crate::online::drift::Detector;
 use crate::online::sequencer::{Gear, Reject, Solution};
+use asm::V;
 use machine::Machine;
 use ports::{inp, kind, out};
 use program::Program;
 
 /// What a run of the program gives: the solve's outcome, the anchor move
-/// (dx, dy) of an update, and the clocks it took.
+/// (dx, dy) of an update, the clocks it took, and the held and previous
+/// registers' values after it (in the order of [`inp::HELD`] and
+/// [`inp::W_HELD`]: after an update the new state and the held values
+/// before it, else what they held before).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Run {
     pub outcome: Result<Solution<FxState>, Reject>,
     pub anchor_move: Option<(i64, i64)>,
     pub clocks: u64,
+    pub held: Vec<i128>,
+    pub prev: Vec<i128>,
 }
 
 fn gear_code(g: Gear) -> i128 {
@@ -71,6 +77,15 @@ pub fn inputs(win: &FxWindow, w: &FxState, b: &FxState, gear: Gear) -> Vec<i128>
     {
         v[inp::W as usize + i] = i128::from(x);
     }
+    for (port, x) in b_ports(b) {
+        v[port as usize] = x;
+    }
+    v
+}
+
+/// B's values by input port (`inp::B` .. and `inp::BDET` ..): what the
+/// ports offer, or the held registers hold ([`inp::HELD`]).
+pub fn b_ports(b: &FxState) -> Vec<(u8, i128)> {
     let bf = &b.f;
     let bs = [
         i128::from(bf.offset1),
@@ -87,13 +102,10 @@ pub fn inputs(win: &FxWindow, w: &FxState, b: &FxState, gear: Gear) -> Vec<i128>
         i128::from(bf.g1),
         i128::from(bf.g2),
     ];
-    for (i, x) in bs.into_iter().enumerate() {
-        v[inp::B as usize + i] = x;
-    }
+    let mut v: Vec<(u8, i128)> = bs.into_iter().enumerate().map(|(i, x)| (inp::B + i as u8, x)).collect();
     for (k, d) in b.detect.iter().enumerate() {
-        v[inp::BDET as usize + 3 * k] = i128::from(d.sign);
-        v[inp::BDET as usize + 3 * k + 1] = i128::from(d.run);
-        v[inp::BDET as usize + 3 * k + 2] = i128::from(d.k);
+        let p = inp::BDET + 3 * k as u8;
+        v.extend([(p, i128::from(d.sign)), (p + 1, i128::from(d.run)), (p + 2, i128::from(d.k))]);
     }
     v
 }
@@ -109,12 +121,70 @@ fn value(limbs: &[u16]) -> i128 {
     }
 }
 
-/// Runs `prog` on a solve's inputs (`cfg` for the anchor move's width).
+/// How a solve finds the machine's held and previous registers
+/// ([`inp::HELD`], [`inp::W_HELD`]).
+#[derive(Clone, Copy, Debug)]
+pub enum Start<'a> {
+    /// This solve's tick swapped the last update in: the held registers
+    /// hold B, the previous ones W (any W and B).
+    Swapped,
+    /// No swap with this tick: the held registers hold B, whose A1², A2²
+    /// are also W's (W's own are not read).
+    Held,
+    /// The first solve after a reset (FRESH): B is the initial state, and
+    /// so are W's A1², A2²; the registers hold whatever they held (this
+    /// state's values).
+    Fresh(&'a FxState),
+}
+
+/// Runs `prog` on a solve's inputs (`cfg` for the anchor move's width),
+/// its tick having swapped the last update in ([`Start::Swapped`]).
 pub fn run(prog: &Program, cfg: &PipelineConfig, win: &FxWindow, w: &FxState, b: &FxState, gear: Gear) -> Run {
-    let mut m = Machine::new(&prog.code, inputs(win, w, b, gear), out::COUNT);
+    run_from(prog, cfg, win, w, b, gear, Start::Swapped)
+}
+
+/// [`run`] from the registers `start` describes.
+pub fn run_from(
+    prog: &Program,
+    cfg: &PipelineConfig,
+    win: &FxWindow,
+    w: &FxState,
+    b: &FxState,
+    gear: Gear,
+    start: Start,
+) -> Run {
+    let mut ins = inputs(win, w, b, gear);
+    // Without a swap the previous registers are not W: they hold a value
+    // of their own (the program writes them before it reads them).
+    let stale = |ins: &mut Vec<i128>| {
+        for p in inp::W_HELD {
+            ins[p as usize] = !ins[p as usize];
+        }
+    };
+    match start {
+        Start::Swapped => ins[inp::SWAP_NOW as usize] = 1,
+        Start::Held => stale(&mut ins),
+        Start::Fresh(h) => {
+            stale(&mut ins);
+            for (port, x) in b_ports(h) {
+                if inp::HELD.contains(&port) {
+                    ins[port as usize] = x;
+                }
+            }
+            ins[inp::FRESH as usize] = 1;
+        }
+    }
+    let mut m = Machine::new(&prog.code, ins, out::COUNT);
     m.preload(&prog.preloads);
+    m.preload(&prog.held);
+    m.preload(&prog.prev);
     m.run(1_000_000);
     let o = |p: u8| value(&m.outputs[p as usize]);
+    // The held registers after the run, by port.
+    let h = |p: u8| {
+        let &(_, v) = prog.held.iter().find(|&&(q, _)| q == p).expect("ucode: a held port");
+        value(&m.r[v.at as usize..(v.at + v.n) as usize])
+    };
     let k = o(out::KIND);
     let outcome = match k {
         kind::NO_COVERAGE => Err(Reject::NoCoverage),
@@ -124,9 +194,9 @@ pub fn run(prog: &Program, cfg: &PipelineConfig, win: &FxWindow, w: &FxState, b:
             let update = (k == kind::UPDATE).then(|| {
                 let fv = |i: u8| o(out::F + i);
                 let det = |i: u8| Detector {
-                    sign: o(out::DET + 3 * i) as i8,
-                    run: o(out::DET + 3 * i + 1) as u32,
-                    k: o(out::DET + 3 * i + 2) as u32,
+                    sign: h(inp::BDET + 3 * i) as i8,
+                    run: h(inp::BDET + 3 * i + 1) as u32,
+                    k: h(inp::BDET + 3 * i + 2) as u32,
                 };
                 FxState {
                     f: FxFactors {
@@ -140,12 +210,12 @@ pub fn run(prog: &Program, cfg: &PipelineConfig, win: &FxWindow, w: &FxState, b:
                         a2sq: fv(7) as u64,
                         mean_r: fv(8) as u64,
                     },
-                    drift: [0, 1, 2, 3].map(|i| o(out::V + i) as i64),
+                    drift: [o(out::V) as i64, o(out::V + 1) as i64, h(inp::B + 6) as i64, h(inp::B + 7) as i64],
                     frac: [0; 2],
                     detect: [det(0), det(1)],
-                    level: o(out::LVL) as u32,
-                    tracked: o(out::TRK) as u32,
-                    mean_level: o(out::MLV) as u32,
+                    level: h(inp::B + 8) as u32,
+                    tracked: h(inp::B + 9) as u32,
+                    mean_level: h(inp::B + 10) as u32,
                 }
             });
             Ok(Solution { update, next, converged: o(out::CONV) != 0 })
@@ -153,5 +223,6 @@ pub fn run(prog: &Program, cfg: &PipelineConfig, win: &FxWindow, w: &FxState, b:
     };
     let pw = cfg.formats().point;
     let anchor_move = (k == kind::UPDATE).then(|| (wrap_s(o(out::DX), pw) as i64, wrap_s(o(out::DX + 1), pw) as i64));
-    Run { outcome, anchor_move, clocks: m.clocks }
+    let regs = |r: &[(u8, V)]| r.iter().map(|&(_, v)| value(&m.r[v.at as usize..(v.at + v.n) as usize])).collect();
+    Run { outcome, anchor_move, clocks: m.clocks, held: regs(&prog.held), prev: regs(&prog.prev) }
 }

@@ -27,10 +27,52 @@ pub mod inp {
     pub const B: u8 = 28;
     /// B's detectors: (sign, run, k) of offset 1, then offset 2.
     pub const BDET: u8 = 41;
-    pub const COUNT: usize = 47;
+    /// The parts of B the machine holds in its own registers rather than
+    /// reading them through a port: everything but the offsets, which the
+    /// ramps move between solves (A1², A2², v1..v4, level, tracked, mean
+    /// level, g1, g2, the detectors). An update writes them there at its
+    /// end, and the swap after it puts the same values in force, so they
+    /// are B at the next solve
+    /// ([`crate::fxp::ucode::program::Program::held`]).
+    pub const HELD: [u8; 17] = [
+        B + 2,
+        B + 3,
+        B + 4,
+        B + 5,
+        B + 6,
+        B + 7,
+        B + 8,
+        B + 9,
+        B + 10,
+        B + 11,
+        B + 12,
+        BDET,
+        BDET + 1,
+        BDET + 2,
+        BDET + 3,
+        BDET + 4,
+        BDET + 5,
+    ];
+    /// W's A1², A2², which the machine also holds: the held values where no
+    /// swap came with this solve's tick, else the values before the last
+    /// update (the previous registers, which an update copies from the
+    /// held ones before it writes them;
+    /// [`crate::fxp::ucode::program::Program::prev`]). W's t, t1 and
+    /// mean(R) come through their ports (held as well, they overflowed the
+    /// register file of the widest configuration).
+    pub const W_HELD: [u8; 2] = [W + 4, W + 5];
+    /// 1 until the first swap after a reset: the held registers are not yet
+    /// B (a reset does not clear the register file), and the program loads
+    /// the initial state's values into them first.
+    pub const FRESH: u8 = 47;
+    /// 1 when this solve's tick also swapped the last update in (W is then
+    /// the state before it).
+    pub const SWAP_NOW: u8 = 48;
+    pub const COUNT: usize = 49;
 }
 
-/// Output ports (`Out`).
+/// Output ports (`Out`): what the factor registers take at the swap (the
+/// rest of the new state stays in the held registers, [`inp::HELD`]).
 pub mod out {
     /// 0 NO_COVERAGE, 1 SINGULAR, 2 an update, 3 no update (re-acquire).
     pub const KIND: u8 = 0;
@@ -38,13 +80,8 @@ pub mod out {
     pub const CONV: u8 = 2;
     /// o1, o2, g1, g2, t, t1, A1², A2², mean(R).
     pub const F: u8 = 3;
-    /// The drift registers.
+    /// The offsets' ramps (v1, v2; ports 14..24 are no longer written).
     pub const V: u8 = 12;
-    pub const LVL: u8 = 16;
-    pub const TRK: u8 = 17;
-    pub const MLV: u8 = 18;
-    /// The detectors: (sign, run, k) of offset 1, then offset 2.
-    pub const DET: u8 = 19;
     /// The anchor move of each bridge (modulo 2^point).
     pub const DX: u8 = 25;
     pub const COUNT: usize = 27;

@@ -29,6 +29,14 @@ pub struct Program {
     /// register): the window sums, which the RTL's loader takes from
     /// `accumulate_fold`'s memory limb by limb.
     pub preloads: Vec<(u8, V)>,
+    /// The registers that hold B's parts from one solve to the next (input
+    /// port, register), in the order of [`inp::HELD`]: below everything
+    /// else, so that nothing else writes them; an update's last
+    /// instructions write the new state into them.
+    pub held: Vec<(u8, V)>,
+    /// The previous registers (input port, register), in the order of
+    /// [`inp::W_HELD`]: W where a solve's tick swapped the last update in.
+    pub prev: Vec<(u8, V)>,
 }
 
 impl Program {
@@ -43,6 +51,10 @@ pub struct Inputs {
     pub gear: V,
     /// W: o1, o2, t, t1, A1², A2², mean(R).
     pub w: [V; 7],
+    /// The held registers ([`Program::held`]) and the previous ones
+    /// ([`Program::prev`]).
+    pub held: Vec<(u8, V)>,
+    pub prev: Vec<(u8, V)>,
 }
 
 fn out_kind(m: &mut Asm, k: i128) {
@@ -77,6 +89,9 @@ pub fn solver_program(cfg: &PipelineConfig) -> Program {
 fn written(cfg: &PipelineConfig, l: u8) -> (Program, u8) {
     let f = cfg.formats();
     let mut m = Asm::new(l);
+    let held = track::held(&mut m, &f);
+    let prev = track::prev(&mut m, &f);
+    track::fresh_start(&mut m, &held, cfg);
     let (mut nocov, mut singular) = (m.label(), m.label());
     let cov = m.alloc(1);
     m.input(cov, inp::COV);
@@ -84,11 +99,26 @@ fn written(cfg: &PipelineConfig, l: u8) -> (Program, u8) {
     m.br(Cond::Zero, &mut nocov);
     let gear = m.alloc(1);
     m.input(gear, inp::GEAR);
-    let wl = [lim(f.offset), lim(f.offset), lim(f.t), lim(f.t), lim(f.r), lim(f.r), lim(f.r)];
-    let w = wl.map(|n| m.alloc(n));
-    for (i, &v) in w.iter().enumerate() {
-        m.input(v, inp::W + i as u8);
+    // W: o1, o2, t, t1, mean(R) through their ports; its A1², A2² are the
+    // previous registers, which hold them where this tick swapped the last
+    // update in, and which otherwise get the held values first.
+    let wl = [lim(f.offset), lim(f.offset), lim(f.t), lim(f.t), lim(f.r)];
+    let wp = wl.map(|n| m.alloc(n));
+    for (&v, p) in wp.iter().zip([inp::W, inp::W + 1, inp::W + 2, inp::W + 3, inp::W + 6]) {
+        m.input(v, p);
     }
+    m.scope(|m| {
+        let sw = m.alloc(1);
+        m.input(sw, inp::SWAP_NOW);
+        m.tst(sw);
+        let mut now = m.label();
+        m.br(Cond::NotZero, &mut now);
+        for (&(_, d), s) in prev.iter().zip(track::held_w(&held)) {
+            m.mov(d, s);
+        }
+        m.place(now);
+    });
+    let w = [wp[0], wp[1], wp[2], wp[3], prev[0].1, prev[1].1, wp[4]];
     let est = [m.wide(), m.wide(), m.wide(), m.wide()];
     let (mut by_sums, mut have) = (m.label(), m.label());
     m.tst(gear);
@@ -98,7 +128,7 @@ fn written(cfg: &PipelineConfig, l: u8) -> (Program, u8) {
     m.place(by_sums);
     estimate(&mut m, est, &w, cfg, &f, &mut singular);
     m.place(have);
-    let ins = Inputs { gear, w };
+    let ins = Inputs { gear, w, held, prev };
     track::rest(&mut m, &ins, est, cfg, &f, &mut singular);
     m.place(nocov);
     out_kind(&mut m, kind::NO_COVERAGE);
@@ -106,7 +136,20 @@ fn written(cfg: &PipelineConfig, l: u8) -> (Program, u8) {
     out_kind(&mut m, kind::SINGULAR);
     let (worst, registers) = (m.worst_halt, m.peak);
     let short = m.short;
-    (Program { code: m.prog, worst_clocks: worst, limbs: l, widened: 0, registers, preloads: m.preloads }, short)
+    let (held, prev) = (ins.held, ins.prev);
+    (
+        Program {
+            code: m.prog,
+            worst_clocks: worst,
+            limbs: l,
+            widened: 0,
+            registers,
+            preloads: m.preloads,
+            held,
+            prev,
+        },
+        short,
+    )
 }
 
 /// Step 2 from the sums (model: `solver::estimate`).

@@ -9,6 +9,7 @@ use super::ports::{inp, kind, out};
 use super::program::{lim, Inputs};
 use super::small::{addk, bit_len, k1, max1, min1};
 use crate::fxp::config::{Formats, PipelineConfig};
+use crate::fxp::factors::{FxFactors, FxState};
 use crate::online::drift::{ab_shifts, FLOOR, K0, MARGIN, MAX_K, MAX_RUN, RAMP_FRAC, RUN};
 use crate::online::gears::MAX_LEVEL;
 
@@ -63,6 +64,50 @@ fn dev_sq(m: &mut Asm, d: V, e: V, w: V, f: &Formats) {
     });
 }
 
+/// The held registers ([`inp::HELD`]): B's A1², A2², v1..v4, level,
+/// tracked, mean level, g1, g2 and the detectors' (sign, run, k), each of
+/// its register's limbs.
+pub fn held(m: &mut Asm, f: &Formats) -> Vec<(u8, V)> {
+    let n = [lim(f.r), lim(f.r), lim(f.drift_o), lim(f.drift_o), lim(f.drift_a), lim(f.drift_a), 1, 1, 1];
+    let n = n.into_iter().chain([lim(f.gain); 2]).chain([1; 6]);
+    inp::HELD.iter().zip(n).map(|(&p, n)| (p, m.alloc(n))).collect()
+}
+
+/// The previous registers ([`inp::W_HELD`]): W's A1², A2² where this
+/// solve's tick swapped the last update in.
+pub fn prev(m: &mut Asm, f: &Formats) -> Vec<(u8, V)> {
+    let n = [lim(f.r), lim(f.r)];
+    inp::W_HELD.iter().zip(n).map(|(&p, n)| (p, m.alloc(n))).collect()
+}
+
+/// The held registers of W's A1², A2² (B's).
+pub fn held_w(held: &[(u8, V)]) -> [V; 2] {
+    [held[0].1, held[1].1]
+}
+
+/// After a reset (FRESH) the held registers get the initial state's
+/// values: the factor registers' reset values (`FxState::initial`).
+pub fn fresh_start(m: &mut Asm, held: &[(u8, V)], cfg: &PipelineConfig) {
+    let init = super::b_ports(&FxState::initial(FxFactors::initial(cfg)));
+    m.scope(|m| {
+        let fr = m.alloc(1);
+        m.input(fr, inp::FRESH);
+        m.tst(fr);
+        let mut warm = m.label();
+        m.br(Cond::Zero, &mut warm);
+        for &(p, h) in held {
+            let x = init.iter().find(|&&(q, _)| q == p).map_or(0, |&(_, x)| x);
+            if x == 0 {
+                let z = m.zero;
+                m.mov(h, z);
+            } else {
+                m.ldi(h, x);
+            }
+        }
+        m.place(warm);
+    });
+}
+
 /// The offset level of `(e − w)` against `r` (model: `levels::offset_level`).
 fn offset_level(m: &mut Asm, lvl: V, e: V, w: V, r: V, cfg: &PipelineConfig, f: &Formats) {
     let lb = lim(f.r + 2 * cfg.offset_frac_bits + 1);
@@ -85,40 +130,22 @@ pub fn rest(m: &mut Asm, ins: &Inputs, est: [V; 4], cfg: &PipelineConfig, f: &Fo
     let w = ins.w;
     let (wo, wa, wr) = ([w[0], w[1]], [w[4], w[5]], w[6]);
     let of = cfg.offset_frac_bits;
-    // B: o1, o2, A1², A2², v1..v4, level, tracked, mean level, g1, g2; the detectors.
-    let bl = [
-        lim(f.offset),
-        lim(f.offset),
-        lim(f.r),
-        lim(f.r),
-        lim(f.drift_o),
-        lim(f.drift_o),
-        lim(f.drift_a),
-        lim(f.drift_a),
-        1,
-        1,
-        1,
-        lim(f.gain),
-        lim(f.gain),
-    ];
-    let b: Vec<V> = bl
-        .iter()
-        .enumerate()
-        .map(|(i, &n)| {
-            let v = m.alloc(n);
-            m.input(v, inp::B + i as u8);
-            v
-        })
-        .collect();
+    // B: o1, o2 through their ports (the ramps move them between solves);
+    // A1², A2², v1..v4, level, tracked, mean level, g1, g2 and the
+    // detectors are the held registers themselves, read only until the
+    // update's end (whatever path this solve takes: `Run::held`), after a
+    // reset first loaded with the initial state's values (the program's
+    // start).
+    let mut b: Vec<V> = Vec::new();
+    for i in 0..2 {
+        let v = m.alloc(lim(f.offset));
+        m.input(v, inp::B + i);
+        b.push(v);
+    }
+    b.extend(ins.held.iter().map(|&(_, h)| h));
     let (bx, bv, blvl, btrk, bmlv, bg) =
         ([b[0], b[1], b[2], b[3]], [b[4], b[5], b[6], b[7]], b[8], b[9], b[10], [b[11], b[12]]);
-    let bdet: Vec<V> = (0..6)
-        .map(|i| {
-            let v = m.alloc(1);
-            m.input(v, inp::BDET + i);
-            v
-        })
-        .collect();
+    let bdet: Vec<V> = b[13..19].to_vec();
     let xw = [wo[0], wo[1], wa[0], wa[1]];
     // 3. The deviation level.
     let dev = m.alloc(1);
@@ -607,17 +634,21 @@ fn tail(m: &mut Asm, ins: &Inputs, t: &Tail, cfg: &PipelineConfig, f: &Formats, 
     for (i, vv) in [o[0], o[1], g[0], g[1], tt[0], tt[1], a[0], a[1], r].into_iter().enumerate() {
         m.output(out::F + i as u8, vv);
     }
-    for (i, vv) in t.v.iter().enumerate() {
-        m.output(out::V + i as u8, *vv);
-    }
-    m.output(out::LVL, t.dev);
-    m.output(out::TRK, trk);
-    m.output(out::MLV, mlv);
-    for (i, d) in t.det.iter().enumerate() {
-        m.output(out::DET + i as u8, *d);
-    }
+    m.output(out::V, t.v[0]);
+    m.output(out::V + 1, t.v[1]);
     m.output(out::DX, dx[0]);
     m.output(out::DX + 1, dx[1]);
+    // The state in force's W parts into the previous registers, then the
+    // new state's held parts, in the order of inp::HELD (the swap after
+    // this update puts the same values in force).
+    for (&(_, p), h) in ins.prev.iter().zip(held_w(&ins.held)) {
+        m.mov(p, h);
+    }
+    let new = [a[0], a[1], t.v[0], t.v[1], t.v[2], t.v[3], t.dev, trk, mlv, g[0], g[1]];
+    let new = new.into_iter().chain(t.det.iter().copied());
+    for (&(_, h), v) in ins.held.iter().zip(new) {
+        m.mov(h, v);
+    }
     m.scope(|m| {
         let k = k1(m, kind::UPDATE as i64);
         m.output(out::KIND, k);
