@@ -5,7 +5,7 @@
 use super::asm::{Asm, Label, V};
 use super::machine::{Cond, Instr};
 use super::ports::{inp, kind, out};
-use super::small::k1;
+use super::small::{br_input, k1};
 use super::track;
 use crate::fxp::config::PipelineConfig;
 use crate::fxp::hdl::solver_widths;
@@ -107,17 +107,12 @@ fn written(cfg: &PipelineConfig, l: u8) -> (Program, u8) {
     for (&v, p) in wp.iter().zip([inp::W, inp::W + 1, inp::W + 2, inp::W + 3, inp::W + 6]) {
         m.input(v, p);
     }
-    m.scope(|m| {
-        let sw = m.alloc(1);
-        m.input(sw, inp::SWAP_NOW);
-        m.tst(sw);
-        let mut now = m.label();
-        m.br(Cond::NotZero, &mut now);
-        for (&(_, d), s) in prev.iter().zip(track::held_w(&held)) {
-            m.mov(d, s);
-        }
-        m.place(now);
-    });
+    let mut now = m.label();
+    br_input(&mut m, inp::SWAP_NOW, Cond::NotZero, &mut now);
+    for (&(_, d), s) in prev.iter().zip(track::held_w(&held)) {
+        m.mov(d, s);
+    }
+    m.place(now);
     let w = [wp[0], wp[1], wp[2], wp[3], prev[0].1, prev[1].1, wp[4]];
     let est = [m.wide(), m.wide(), m.wide(), m.wide()];
     let (mut by_sums, mut have) = (m.label(), m.label());

@@ -2,7 +2,7 @@
 //! thresholds a value reaches (a level scan's form: each test is monotone,
 //! so the count of passing tests is the largest passing index).
 
-use super::asm::{Asm, V};
+use super::asm::{Asm, Label, V};
 use super::machine::Cond;
 
 /// `d = min(a, b)` (1 limb each).
@@ -71,5 +71,16 @@ pub fn bit_len(m: &mut Asm, d: V, x: V, bits: u16) {
             m.place(no);
             m.add(c, c, c);
         });
+    });
+}
+
+/// Reads the one-limb input `port` and jumps to `l` when `c` holds of it
+/// (the program's flags: FRESH, SWAP_NOW).
+pub fn br_input(m: &mut Asm, port: u8, c: Cond, l: &mut Label) {
+    m.scope(|m| {
+        let v = m.alloc(1);
+        m.input(v, port);
+        m.tst(v);
+        m.br(c, l);
     });
 }

@@ -7,7 +7,7 @@ use super::asm::{Asm, Label, V};
 use super::machine::{Cond, Instr};
 use super::ports::{inp, kind, out};
 use super::program::{lim, Inputs};
-use super::small::{addk, bit_len, k1, max1, min1};
+use super::small::{addk, bit_len, br_input, k1, max1, min1};
 use crate::fxp::config::{Formats, PipelineConfig};
 use crate::fxp::factors::{FxFactors, FxState};
 use crate::online::drift::{ab_shifts, FLOOR, K0, MARGIN, MAX_K, MAX_RUN, RAMP_FRAC, RUN};
@@ -89,23 +89,18 @@ pub fn held_w(held: &[(u8, V)]) -> [V; 2] {
 /// values: the factor registers' reset values (`FxState::initial`).
 pub fn fresh_start(m: &mut Asm, held: &[(u8, V)], cfg: &PipelineConfig) {
     let init = super::b_ports(&FxState::initial(FxFactors::initial(cfg)));
-    m.scope(|m| {
-        let fr = m.alloc(1);
-        m.input(fr, inp::FRESH);
-        m.tst(fr);
-        let mut warm = m.label();
-        m.br(Cond::Zero, &mut warm);
-        for &(p, h) in held {
-            let x = init.iter().find(|&&(q, _)| q == p).map_or(0, |&(_, x)| x);
-            if x == 0 {
-                let z = m.zero;
-                m.mov(h, z);
-            } else {
-                m.ldi(h, x);
-            }
+    let mut warm = m.label();
+    br_input(m, inp::FRESH, Cond::Zero, &mut warm);
+    for &(p, h) in held {
+        let x = init.iter().find(|&&(q, _)| q == p).map_or(0, |&(_, x)| x);
+        if x == 0 {
+            let z = m.zero;
+            m.mov(h, z);
+        } else {
+            m.ldi(h, x);
         }
-        m.place(warm);
-    });
+    }
+    m.place(warm);
 }
 
 /// The offset level of `(e − w)` against `r` (model: `levels::offset_level`).
