@@ -180,11 +180,9 @@ pub fn run_from(
     m.preload(&prog.prev);
     m.run(1_000_000);
     let o = |p: u8| value(&m.outputs[p as usize]);
-    // The held registers after the run, by port.
-    let h = |p: u8| {
-        let &(_, v) = prog.held.iter().find(|&&(q, _)| q == p).expect("ucode: a held port");
-        value(&m.r[v.at as usize..(v.at + v.n) as usize])
-    };
+    // A register's value after the run, and a held one's by its port.
+    let reg = |v: V| value(&m.r[v.at as usize..(v.at + v.n) as usize]);
+    let h = |p: u8| reg(prog.held.iter().find(|&&(q, _)| q == p).expect("ucode: a held port").1);
     let k = o(out::KIND);
     let outcome = match k {
         kind::NO_COVERAGE => Err(Reject::NoCoverage),
@@ -223,6 +221,6 @@ pub fn run_from(
     };
     let pw = cfg.formats().point;
     let anchor_move = (k == kind::UPDATE).then(|| (wrap_s(o(out::DX), pw) as i64, wrap_s(o(out::DX + 1), pw) as i64));
-    let regs = |r: &[(u8, V)]| r.iter().map(|&(_, v)| value(&m.r[v.at as usize..(v.at + v.n) as usize])).collect();
+    let regs = |r: &[(u8, V)]| r.iter().map(|&(_, v)| reg(v)).collect();
     Run { outcome, anchor_move, clocks: m.clocks, held: regs(&prog.held), prev: regs(&prog.prev) }
 }
