@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use amrcomp_model::fxp::PipelineConfig;
 use clap::Args;
 
-use crate::load_pipeline_config;
+use crate::{load_pipeline_config, stdout};
 
 #[derive(Args)]
 pub struct ConfigArgs {
@@ -26,17 +26,19 @@ pub fn config(a: &ConfigArgs) -> anyhow::Result<()> {
         Some(p) => load_pipeline_config(Some(p))?,
         None => PipelineConfig::default(),
     };
-    println!("# amrcomp pipeline configuration (every field an integer; ranges in docs/fixed-point.md)");
-    print!("{}", toml::to_string(&cfg)?);
+    let mut s =
+        String::from("# amrcomp pipeline configuration (every field an integer; ranges in docs/fixed-point.md)\n");
+    s += &toml::to_string(&cfg)?;
     if a.check.is_some() || !a.default {
         let f = cfg.formats();
-        println!("\n# derived widths (bits), not read back:");
+        s += "\n# derived widths (bits), not read back:\n";
         for line in toml::to_string(&f)?.lines() {
-            println!("# {line}");
+            s += &format!("# {line}\n");
         }
-        println!("# solver_cycles = {}", cfg.solver_cycles());
-        println!("# cordic_per_clock = {}", cfg.cordic_per_clock());
-        println!("# latency_clocks = {}", cfg.latency_clocks());
+        s += &format!("# solver_cycles = {}\n", cfg.solver_cycles());
+        s += &format!("# cordic_per_clock = {}\n", cfg.cordic_per_clock());
+        s += &format!("# latency_clocks = {}\n", cfg.latency_clocks());
     }
+    stdout::put(&s)?;
     Ok(())
 }

@@ -78,7 +78,9 @@ impl HexFile {
         push_word(&mut self.line, layout, values);
         self.sha.update(self.line.as_bytes());
         self.lines += 1;
-        self.out.write_all(self.line.as_bytes()).map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", self.out.shown()))
+        self.out
+            .write_all(self.line.as_bytes())
+            .map_err(|e| anyhow::Error::new(e).context(format!("{}: cannot write", self.out.shown())))
     }
 }
 
@@ -169,7 +171,8 @@ pub fn write_vectors(
     };
     let json = serde_json::to_string_pretty(&m)? + "\n";
     let mut man = Output::create(&out.join("manifest.json"), inputs)?;
-    man.write_all(json.as_bytes()).map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", man.shown()))?;
+    man.write_all(json.as_bytes())
+        .map_err(|e| anyhow::Error::new(e).context(format!("{}: cannot write", man.shown())))?;
     for f in [stim, exp, fac] {
         f.out.commit()?;
     }
@@ -385,7 +388,7 @@ fn verify(dir: &Path) -> anyhow::Result<()> {
         }
         anyhow::bail!("{}: FAIL ({} problems)", dir.display(), problems.len());
     }
-    println!("PASS {n_exp}");
+    crate::stdout::line(&format!("PASS {n_exp}"))?;
     Ok(())
 }
 

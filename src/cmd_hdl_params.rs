@@ -46,7 +46,7 @@ pub fn hdl_params(a: &HdlParamsArgs) -> anyhow::Result<()> {
             let inputs: Vec<&std::path::Path> = a.config.iter().chain(&a.manifest).map(PathBuf::as_path).collect();
             out_path::write_with(p, &inputs, |w| w.write_all(h.as_bytes()))?
         }
-        None => print!("{h}"),
+        None => crate::stdout::put(&h)?,
     }
     Ok(())
 }

@@ -220,10 +220,9 @@ pub fn paper(out: &Path, json: bool) -> anyhow::Result<()> {
                 adc: "16-bit, ±0.1 V",
             },
         };
-        println!("{}", serde_json::to_string(&o)?);
+        crate::stdout::line(&serde_json::to_string(&o)?)?;
     } else {
-        println!("{tables}");
-        println!("report and figures in {}/", out.display());
+        crate::stdout::line(&format!("{tables}\nreport and figures in {}/", out.display()))?;
     }
     Ok(())
 }

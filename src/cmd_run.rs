@@ -171,7 +171,8 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     } else {
         None
     };
-    let write_err = |o: &Output, e: std::io::Error| anyhow::anyhow!("{}: cannot write: {e}", o.shown());
+    let write_err =
+        |o: &Output, e: std::io::Error| anyhow::Error::new(e).context(format!("{}: cannot write", o.shown()));
     let known_len = rdr.len_hint();
     if let Some(o) = out.as_mut() {
         if npy_out {

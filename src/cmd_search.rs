@@ -195,7 +195,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
     if let Some(Err(m)) = clock {
         anyhow::bail!("the result does not reach --clock-mhz: {m} (search.md, config.toml in {})", a.out.display());
     }
-    print!("{toml}");
+    crate::stdout::put(&toml)?;
     Ok(())
 }
 

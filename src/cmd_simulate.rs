@@ -174,7 +174,7 @@ pub fn simulate(a: &SimulateArgs) -> anyhow::Result<()> {
         Ok(())
     })();
     res.map_err(|e| match e.downcast::<std::io::Error>() {
-        Ok(io) => anyhow::anyhow!("{}: cannot write: {io}", out.shown()),
+        Ok(io) => anyhow::Error::new(io).context(format!("{}: cannot write", out.shown())),
         Err(e) => e,
     })?;
     out.commit()?;

@@ -1,7 +1,8 @@
 //! `amrcomp`: the command line of the AMR online-compensation project.
 //!
 //! Exit codes: 0 success, 2 bad input (file, line or field named), 1 any
-//! other failure.
+//! other failure, 141 (quietly) when standard output is a pipe whose reader
+//! has gone.
 
 mod cmd_config;
 mod cmd_explore;
@@ -24,6 +25,7 @@ mod run_cycles;
 mod run_score;
 mod run_score_thread;
 mod search;
+mod stdout;
 mod tb_run;
 mod toml_file;
 
@@ -88,14 +90,17 @@ fn synth(config: Option<&std::path::Path>, cache: &std::path::Path, estimate: bo
     let name = config.map_or("default".to_string(), |p| p.display().to_string());
     if estimate {
         let e = estimate::estimate(&cfg, cache)?;
-        println!("config {name}: estimate {} LUT4 equivalents (multipliers in LUTs), {} flip-flops", e.lut4, e.ff);
+        stdout::line(&format!(
+            "config {name}: estimate {} LUT4 equivalents (multipliers in LUTs), {} flip-flops",
+            e.lut4, e.ff
+        ))?;
         return Ok(());
     }
     let c = cost::cost(&cfg, cache)?;
-    println!(
+    stdout::line(&format!(
         "config {}: synth cells {}; synth_ice40 -dsp: LUT4 {}, carry {}, flip-flops {}, DSP {}, block RAM {}; ASIC: {} NAND2 equivalents ({} gate transistors)",
         name, c.cells, c.lut4, c.carry, c.ff, c.dsp, c.bram, c.asic_ge, c.transistors
-    );
+    ))?;
     Ok(())
 }
 
@@ -128,6 +133,9 @@ fn main() -> ExitCode {
     };
     match res {
         Ok(()) => ExitCode::SUCCESS,
+        // The reader of standard output has gone (`amrcomp config | head`):
+        // stop quietly, as a tool ended by SIGPIPE would.
+        Err(e) if stdout::is_broken_pipe(&e) => ExitCode::from(141),
         Err(e) => {
             eprintln!("amrcomp: error: {e:#}");
             if e.downcast_ref::<InputError>().is_some() {

@@ -149,7 +149,8 @@ impl Output {
         }
         let dir = target.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
         let name = target.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
-        let (file, tmp) = create_temporary(dir, &name).map_err(|e| anyhow::anyhow!("{shown}: cannot write: {e}"))?;
+        let (file, tmp) = create_temporary(dir, &name)
+            .map_err(|e| anyhow::Error::new(e).context(format!("{shown}: cannot write")))?;
         let slot = register_temporary(&tmp);
         Ok(Output {
             sink: Some(Sink::Replace { w: BufWriter::with_capacity(BUF_BYTES, file), tmp, target, old, slot }),
@@ -205,7 +206,7 @@ impl Output {
                 r
             }
         };
-        res.map_err(|e| anyhow::anyhow!("{shown}: cannot write: {e}"))
+        res.map_err(|e| anyhow::Error::new(e).context(format!("{shown}: cannot write")))
     }
 }
 
@@ -361,6 +362,6 @@ pub fn write_with(
     fill: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> anyhow::Result<()> {
     let mut o = Output::create(path, inputs)?;
-    fill(&mut o).map_err(|e| anyhow::anyhow!("{}: cannot write: {e}", o.shown()))?;
+    fill(&mut o).map_err(|e| anyhow::Error::new(e).context(format!("{}: cannot write", o.shown())))?;
     o.commit()
 }
