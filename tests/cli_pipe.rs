@@ -2,13 +2,18 @@
 //! every command stops quietly with exit code 141, as a tool ended by
 //! SIGPIPE does, and never panics (`print!` did: `amrcomp config | head`).
 
+use std::os::fd::{FromRawFd, OwnedFd};
 use std::process::{Command, Stdio};
 
 /// Runs `amrcomp args` with standard output a pipe whose reading end is
 /// closed before the command starts, so its first write fails
 /// deterministically; returns the exit code and standard error.
 fn closed_stdout(args: &[&str]) -> (Option<i32>, String) {
-    let (reader, writer) = std::io::pipe().expect("a pipe");
+    // libc's pipe (std::io::pipe is newer than the crate's rust-version).
+    let mut fds = [0 as libc::c_int; 2];
+    // SAFETY: pipe writes two new descriptors into fds; each is owned once.
+    assert_eq!(unsafe { libc::pipe(fds.as_mut_ptr()) }, 0, "a pipe");
+    let (reader, writer) = unsafe { (OwnedFd::from_raw_fd(fds[0]), OwnedFd::from_raw_fd(fds[1])) };
     drop(reader);
     let out = Command::new(env!("CARGO_BIN_EXE_amrcomp"))
         .args(args)
