@@ -52,17 +52,21 @@ module isqrt #(
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       {busy_q, done_q} <= 2'b00;
-      root_q <= {RootW{1'b0}};
-      x_q <= {(2 * RootW){1'b0}};
-      rem_q <= {(RootW + 3){1'b0}};
       cnt_q <= {CntW{1'b0}};
     end else begin
       {busy_q, done_q} <= {busy_d, done_d};
-      root_q <= root_d;
-      x_q <= x_d;
-      rem_q <= rem_d;
       cnt_q <= cnt_d;
     end
+  end
+  // The data registers have no reset: a start loads them before they are
+  // read (root_o is read at done_o, after one). Without it their start and
+  // step selects map onto the flip-flops' own synchronous reset and enable
+  // (an iCE40 flip-flop has one reset, asynchronous or synchronous, not
+  // both): 141 -> 96 LUT4 at the default.
+  always @(posedge clk_i) begin
+    root_q <= root_d;
+    x_q <= x_d;
+    rem_q <= rem_d;
   end
   assign {done_o, root_o} = {done_q, root_q};
 endmodule

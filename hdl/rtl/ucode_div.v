@@ -66,20 +66,37 @@ module ucode_div #(
   wire [16:0]   xl_m = {1'b0, xl_i ^ {16{s_q}}} + {16'd0, c_q};
   wire [16:0]   ql_m = {1'b0, q_q[15:0] ^ {16{s_q}}} + {16'd0, c_q};
 
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
+  // The data registers have no reset: every division clears and loads them
+  // before they are read (ql_o is read after done_o). Without it, the clears
+  // and loads map onto the flip-flops' own synchronous reset and enable
+  // (an iCE40 flip-flop has one reset, asynchronous or synchronous, not
+  // both) rather than a LUT a bit: 902 -> 740 LUT4 alone at the default.
+  always @(posedge clk_i) begin
+    if (clr_i) begin
       x_q <= {XW{1'b0}};
       y_q <= {YW{1'b0}};
+    end
+    if (xin_i) x_q <= {xl_m[15:0], x_q[XW-1:16]};
+    if (yin_i) y_q <= {y_q[YW-17:0], yl_i};
+    if (go_i) begin
       rem_q <= {YW{1'b0}};
       q_q <= {QW{1'b0}};
+    end else if (busy_q) begin
+      rem_q <= ge ? diff[YW-1:0] : rem2[YW-1:0];
+      q_q <= {q_q[QW-2:0], ge};
+      x_q <= x_q << 1;
+    end
+    if (rnd_q) q_q <= (y_zero || ovf_q || q_ones) ? ones_k : qr[QW-1:0];
+    if (qout_i) q_q <= q_q >> 16;
+  end
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
       {s_q, c_q, ovf_q, busy_q, rnd_q, done_q, fail_q} <= 7'd0;
       cnt_q <= {SW{1'b0}};
       k_q <= 7'd0;
     end else begin
       rnd_q <= 1'b0;
       if (clr_i) begin
-        x_q <= {XW{1'b0}};
-        y_q <= {YW{1'b0}};
         done_q <= 1'b0;
       end
       if (set_i) begin
@@ -87,21 +104,14 @@ module ucode_div #(
         c_q <= sgn_i;
       end
       if (xin_i) begin
-        x_q <= {xl_m[15:0], x_q[XW-1:16]};
         c_q <= xl_m[16];
       end
-      if (yin_i) y_q <= {y_q[YW-17:0], yl_i};
       if (go_i) begin
         busy_q <= 1'b1;
         cnt_q <= steps_i;
         k_q <= k_i;
-        rem_q <= {YW{1'b0}};
-        q_q <= {QW{1'b0}};
         ovf_q <= 1'b0;
       end else if (busy_q) begin
-        rem_q <= ge ? diff[YW-1:0] : rem2[YW-1:0];
-        q_q <= {q_q[QW-2:0], ge};
-        x_q <= x_q << 1;
         if (ge && high) ovf_q <= 1'b1;
         cnt_q <= cnt_q - 1'b1;
         if (cnt_q == {{(SW - 1){1'b0}}, 1'b1}) begin
@@ -111,12 +121,10 @@ module ucode_div #(
       end
       if (rnd_q) begin
         fail_q <= y_zero || ovf_q || q_ones;
-        q_q <= (y_zero || ovf_q || q_ones) ? ones_k : qr[QW-1:0];
         c_q <= s_q;
         done_q <= 1'b1;
       end
       if (qout_i) begin
-        q_q <= q_q >> 16;
         c_q <= ql_m[16];
       end
     end
