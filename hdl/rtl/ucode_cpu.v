@@ -148,15 +148,16 @@ module ucode_cpu #(
   wire [32:0] mt = {17'd0, (j_q == 4'd0) ? 16'd0 : db} + {1'b0, prod} + {16'd0, mcarry_q};
   wire [7:0]  row_n = {4'd0, fn} - {4'd0, j_q};  // limbs of this row
 
-  // ---- SAT: the bits of limb i at or above bit p of the value: d = p - 16i,
-  // all of them for d <= 0, none for d >= 16, else those from bit d up ----
+  // ---- SAT: the bits of limb i at or above bit p of the value: with p's
+  // limb L = p >> 4 and bit b = p & 15, all of them above limb L, none below
+  // it, and in limb L those from bit b up (the same as d = p - 16i: all for
+  // d <= 0, none for d >= 16, else from bit d up; a compare of 4-bit limb
+  // numbers rather than a 13-bit difference) ----
   function automatic [15:0] above(input [7:0] i, input [7:0] p);
-    reg signed [12:0] d;
     begin
-      d = $signed({5'd0, p}) - $signed({1'b0, i, 4'd0});
-      if (d <= 0) above = 16'hffff;
-      else if (d >= 16) above = 16'h0000;
-      else above = 16'hffff << d[3:0];
+      if (i[7:4] != 4'd0 || i[3:0] > p[7:4]) above = 16'hffff;
+      else if (i[3:0] == p[7:4]) above = 16'hffff << p[3:0];
+      else above = 16'h0000;
     end
   endfunction
   reg sat_z_q, sat_o_q, sat_s_q;  // the bits above all 0, all 1; the sign
