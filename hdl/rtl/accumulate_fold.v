@@ -117,11 +117,6 @@ module accumulate_fold #(
   function automatic signed [DiffW-1:0] dif(input signed [PointW-1:0] a, input signed [PointW-1:0] b);
     dif = $signed({a[PointW-1], a}) - $signed({b[PointW-1], b});
   endfunction
-  function automatic signed [DiffW-1:0] add(input signed [PointW-1:0] a, input signed [PointW-1:0] b);
-    add = $signed({a[PointW-1], a}) + $signed({b[PointW-1], b});
-  endfunction
-  wire signed [DiffW-1:0] e1 = dif(bx_q, px_q), s1 = add(bx_q, px_q), e2 = dif(by_q, py_q), s2 = add(by_q, py_q);
-  wire signed [DiffW-1:0] f = dif(cx_q, px_q), u = add(cx_q, px_q), g = dif(cy_q, py_q), v = add(cy_q, py_q);
   wire signed [SqW-1:0] ta = d8_q + q7_q;
   wire signed [PairProdW-1:0] pd = $signed({pp_q[2*PointW-1], pp_q}) - $signed({pq_q[2*PointW-1], pq_q});
   wire signed [PairProdW-1:0] ps = $signed({pp_q[2*PointW-1], pp_q}) + $signed({pq_q[2*PointW-1], pq_q});
@@ -151,31 +146,73 @@ module accumulate_fold #(
     end
   endfunction
   wire signed [SqW-1:0] pd_w = {{(SqW - PairProdW){pd[PairProdW-1]}}, pd}, ps_w = {{(SqW - PairProdW){ps[PairProdW-1]}}, ps};
+  // The operands: the differences and sums of points (e1, s1, ..., v) on
+  // one pre-adder per operand, whose inputs are selected from the points
+  // (pre_a = P - Q, pre_b = P +- Q, Q a point or 0), rather than eight
+  // adders and a wide selection among their results: a-side passes 3..10
+  // e1 e2 bx px f g g e2, b-side passes 3..10 s1 s2 py by u v e1 f and
+  // 15..22 g g e2 e2 e1 e1 f f. The split operands come after it. Outside
+  // the passes the operands are not read (the top's multiplier takes the
+  // front's then, or nothing), so they are left to the cheapest choice.
+  reg [2:0] ap, bp;     // P: 0 bx, 1 by, 2 cx, 3 cy, 4 px (a) / py (b)
+  reg [1:0] aq, bq;     // Q: 0 px, 1 py, 2 zero
+  reg       bsub;       // b: P - Q
+  reg [2:0] asel;       // a: 0 pre, 1 hi(pd), 2 lo(pd), 3 hi(ta), 4 lo(ta), 5 hi(tb), 6 lo(tb)
+  reg [1:0] bsel;       // b: 0 pre, 1 hi(ps), 2 lo(ps)
   always @(*) begin
-    mul_a_o = {MulW{1'b0}};
-    mul_b_o = {MulW{1'b0}};
+    {ap, aq, bp, bq, bsub, asel, bsel} = {3'd0, 2'd0, 3'd0, 2'd0, 1'b0, 3'd0, 2'd0};
     case (t_q)
-      5'd3:  begin mul_a_o = ext(e1); mul_b_o = ext(s1); end
-      5'd4:  begin mul_a_o = ext(e2); mul_b_o = ext(s2); end
-      5'd5:  begin mul_a_o = ext({bx_q[PointW-1], bx_q}); mul_b_o = ext({py_q[PointW-1], py_q}); end
-      5'd6:  begin mul_a_o = ext({px_q[PointW-1], px_q}); mul_b_o = ext({by_q[PointW-1], by_q}); end
-      5'd7:  begin mul_a_o = ext(f); mul_b_o = ext(u); end
-      5'd8:  begin mul_a_o = ext(g); mul_b_o = ext(v); end
-      5'd9:  begin mul_a_o = ext(g); mul_b_o = ext(e1); end
-      5'd10: begin mul_a_o = ext(e2); mul_b_o = ext(f); end
-      5'd11: begin mul_a_o = hi(pd_w); mul_b_o = hi(ps_w); end
-      5'd12: begin mul_a_o = hi(pd_w); mul_b_o = lo(ps_w); end
-      5'd13: begin mul_a_o = lo(pd_w); mul_b_o = hi(ps_w); end
-      5'd14: begin mul_a_o = lo(pd_w); mul_b_o = lo(ps_w); end
-      5'd15: begin mul_a_o = hi(ta); mul_b_o = ext(g); end
-      5'd16: begin mul_a_o = lo(ta); mul_b_o = ext(g); end
-      5'd17: begin mul_a_o = hi(tb_q); mul_b_o = ext(e2); end
-      5'd18: begin mul_a_o = lo(tb_q); mul_b_o = ext(e2); end
-      5'd19: begin mul_a_o = hi(tb_q); mul_b_o = ext(e1); end
-      5'd20: begin mul_a_o = lo(tb_q); mul_b_o = ext(e1); end
-      5'd21: begin mul_a_o = hi(ta); mul_b_o = ext(f); end
-      5'd22: begin mul_a_o = lo(ta); mul_b_o = ext(f); end
+      5'd3:  begin ap = 3'd0; aq = 2'd0; bp = 3'd0; bq = 2'd0; end           // e1, s1
+      5'd4:  begin ap = 3'd1; aq = 2'd1; bp = 3'd1; bq = 2'd1; end           // e2, s2
+      5'd5:  begin ap = 3'd0; aq = 2'd2; bp = 3'd4; bq = 2'd2; end           // bx, py
+      5'd6:  begin ap = 3'd4; aq = 2'd2; bp = 3'd1; bq = 2'd2; end           // px, by
+      5'd7:  begin ap = 3'd2; aq = 2'd0; bp = 3'd2; bq = 2'd0; end           // f, u
+      5'd8:  begin ap = 3'd3; aq = 2'd1; bp = 3'd3; bq = 2'd1; end           // g, v
+      5'd9:  begin ap = 3'd3; aq = 2'd1; bp = 3'd0; bq = 2'd0; bsub = 1'b1; end  // g, e1
+      5'd10: begin ap = 3'd1; aq = 2'd1; bp = 3'd2; bq = 2'd0; bsub = 1'b1; end  // e2, f
+      5'd11: begin asel = 3'd1; bsel = 2'd1; end
+      5'd12: begin asel = 3'd1; bsel = 2'd2; end
+      5'd13: begin asel = 3'd2; bsel = 2'd1; end
+      5'd14: begin asel = 3'd2; bsel = 2'd2; end
+      5'd15, 5'd16: begin asel = (t_q == 5'd15) ? 3'd3 : 3'd4; bp = 3'd3; bq = 2'd1; bsub = 1'b1; end  // ta, g
+      5'd17, 5'd18: begin asel = (t_q == 5'd17) ? 3'd5 : 3'd6; bp = 3'd1; bq = 2'd1; bsub = 1'b1; end  // tb, e2
+      5'd19, 5'd20: begin asel = (t_q == 5'd19) ? 3'd5 : 3'd6; bp = 3'd0; bq = 2'd0; bsub = 1'b1; end  // tb, e1
+      5'd21, 5'd22: begin asel = (t_q == 5'd21) ? 3'd3 : 3'd4; bp = 3'd2; bq = 2'd0; bsub = 1'b1; end  // ta, f
       default: ;
+    endcase
+  end
+  function automatic signed [PointW-1:0] pick(input [2:0] k, input signed [PointW-1:0] last);
+    case (k)
+      3'd0: pick = bx_q;
+      3'd1: pick = by_q;
+      3'd2: pick = cx_q;
+      3'd3: pick = cy_q;
+      default: pick = last;
+    endcase
+  endfunction
+  function automatic signed [PointW-1:0] pick_q(input [1:0] k);
+    pick_q = (k == 2'd0) ? px_q : (k == 2'd1) ? py_q : {PointW{1'b0}};
+  endfunction
+  wire signed [DiffW-1:0] pre_a = dif(pick(ap, px_q), pick_q(aq));
+  // pre_b = P + Q or P - Q on one adder: bit 0 of {P, 1} + {Q ^ sub, sub}
+  // carries sub in (P + ~Q + 1).
+  wire signed [PointW-1:0] pb = pick(bp, py_q), qb = pick_q(bq);
+  wire [DiffW:0] pre_b_cin = {pb[PointW-1], pb, 1'b1} + {{qb[PointW-1], qb} ^ {DiffW{bsub}}, bsub};
+  wire signed [DiffW-1:0] pre_b = pre_b_cin[DiffW:1];
+  always @(*) begin
+    case (asel)
+      3'd1: mul_a_o = hi(pd_w);
+      3'd2: mul_a_o = lo(pd_w);
+      3'd3: mul_a_o = hi(ta);
+      3'd4: mul_a_o = lo(ta);
+      3'd5: mul_a_o = hi(tb_q);
+      3'd6: mul_a_o = lo(tb_q);
+      default: mul_a_o = ext(pre_a);
+    endcase
+    case (bsel)
+      2'd1: mul_b_o = hi(ps_w);
+      2'd2: mul_b_o = lo(ps_w);
+      default: mul_b_o = ext(pre_b);
     endcase
   end
 
