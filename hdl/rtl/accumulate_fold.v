@@ -217,19 +217,23 @@ module accumulate_fold #(
   end
 
   // The pass accumulator: load, add or subtract p_i shifted by 0, LowW or
-  // 2 * LowW, on one adder: acc_d = base + (x ^ neg) + neg, base 0 (a load)
-  // or acc_q, the carry-in neg entering below the LSB (cin_add).
+  // 2 * LowW, on one adder: acc_d = acc_q + (x ^ neg) + neg, the carry-in
+  // neg entering below the LSB (cin_add). A load (passes 8, 10, 12, 16, 20)
+  // adds to 0: acc_q is cleared at the edge before it by the flip-flops'
+  // own synchronous reset (acc_clr), not by gating its adder input (an
+  // operand gated before an iCE40 carry chain costs a LUT a bit), and the
+  // value it held then is latched from acc_d at that edge.
   wire [2*MulW+PassW-1:0] p_ext = {{PassW{p_i[2*MulW-1]}}, p_i};
   wire signed [PassW-1:0] pw = p_ext[PassW-1:0];
   wire signed [PassW-1:0] p1 = pw <<< LowW, p2 = pw <<< (2 * LowW);
   reg  [1:0] px_sel;  // 0 none, 1 pw, 2 p1, 3 p2
-  reg        pbase, pneg;  // base acc_q; subtract
+  reg        pneg;  // subtract
   always @(*) begin
-    px_sel = 2'd0; pbase = 1'b1; pneg = 1'b0;
+    px_sel = 2'd0; pneg = 1'b0;
     case (t_q)
-      5'd8, 5'd10:  begin px_sel = 2'd1; pbase = 1'b0; end
-      5'd12:        begin px_sel = 2'd3; pbase = 1'b0; end
-      5'd16, 5'd20: begin px_sel = 2'd2; pbase = 1'b0; end
+      5'd8, 5'd10:  px_sel = 2'd1;
+      5'd12:        px_sel = 2'd3;
+      5'd16, 5'd20: px_sel = 2'd2;
       5'd9, 5'd15, 5'd17, 5'd21: px_sel = 2'd1;
       5'd13, 5'd14: px_sel = 2'd2;
       5'd11, 5'd19, 5'd23: begin px_sel = 2'd1; pneg = 1'b1; end
@@ -243,8 +247,11 @@ module accumulate_fold #(
   function automatic [PassW:0] cin_add(input [PassW-1:0] s, input [PassW-1:0] x, input neg);
     cin_add = {s, 1'b1} + {x ^ {PassW{neg}}, neg};
   endfunction
-  wire [PassW:0] acc_cin = cin_add(pbase ? acc_q : {PassW{1'b0}}, px_w, pneg);
+  wire [PassW:0] acc_cin = cin_add(acc_q, px_w, pneg);
   wire signed [PassW-1:0] acc_d = acc_cin[PassW:1];
+  wire acc_clr = (t_q == 5'd7) || (t_q == 5'd9) || (t_q == 5'd11) || (t_q == 5'd15) || (t_q == 5'd19);
+  // No reset: every pass adds to an acc_q cleared at pass 7 or later.
+  always @(posedge clk_i) acc_q <= acc_clr ? {PassW{1'b0}} : acc_d;
 
   // Sign folding and accumulation (terms fit their sums by construction):
   // the word read one pass before (0 if fresh) plus the term or minus it,
@@ -336,9 +343,7 @@ module accumulate_fold #(
       d8_q <= {SqW{1'b0}}; q7_q <= {SqW{1'b0}}; tb_q <= {SqW{1'b0}};
       pp_q <= {(2 * PointW){1'b0}}; pq_q <= {(2 * PointW){1'b0}};
       den_q <= {TriDenW{1'b0}}; pn_q <= {PairNumW{1'b0}}; n1_q <= {TriNumW{1'b0}};
-      acc_q <= {PassW{1'b0}};
     end else begin
-      acc_q <= acc_d;
       t_q <= (en_i && use_i) ? 5'd1 : ((t_q == 5'd0 || last) ? 5'd0 : t_q + 5'd1);
       // A write clears its word's fresh bit; a clear (at the step, before
       // the sample's own writes) makes every word fresh and starts the copy.
@@ -363,10 +368,11 @@ module accumulate_fold #(
       if (t_q == 5'd5) q7_q <= p_i[SqW-1:0];
       if (t_q == 5'd6) pp_q <= p_i[2*PointW-1:0];
       if (t_q == 5'd7) pq_q <= p_i[2*PointW-1:0];
-      if (t_q == 5'd10) tb_q <= acc_q[SqW-1:0];
-      if (t_q == 5'd12) den_q <= acc_q[TriDenW-1:0];
-      if (t_q == 5'd16) pn_q <= acc_q[PairNumW-1:0];
-      if (t_q == 5'd20) n1_q <= acc_q[TriNumW-1:0];
+      // The sums of passes 8-9, 10-11, 12-15, 16-19, at the clear after them.
+      if (t_q == 5'd9) tb_q <= acc_d[SqW-1:0];
+      if (t_q == 5'd11) den_q <= acc_d[TriDenW-1:0];
+      if (t_q == 5'd15) pn_q <= acc_d[PairNumW-1:0];
+      if (t_q == 5'd19) n1_q <= acc_d[TriNumW-1:0];
     end
   end
 endmodule
