@@ -149,9 +149,12 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path, header: &str) -> Vec<Variant>
         // step_gate at 5-bit points, and at the configured width and step.
         v("step_gate_small", "step_gate", vec![("InW", 5), ("MinStep", 4)]),
         v("step_gate_cfg", "step_gate", vec![("InW", p("CompW")), ("MinStep", p("MinStep"))]),
-        // noise_meter at 5-bit points and 8-bit r2 (a 16-bit sum), and at the
-        // configured widths and step.
-        v("noise_small", "noise_meter", vec![("InW", 5), ("Rad2W", 8), ("SumW", 16), ("CountW", 7), ("Step", 6)]),
+        // noise_meter at 5-bit points and 8-bit r2 (a 16-bit sum), in both
+        // forms (Split 0: the add at the sample's edge; 1: in the clock
+        // after, the folded schedule's), and at the configured widths and
+        // step in the folded form, the default top's.
+        v("noise_small", "noise_meter", vec![("InW", 5), ("Rad2W", 8), ("SumW", 16), ("CountW", 7), ("Step", 6), ("Split", 0)]),
+        v("noise_small_split", "noise_meter", vec![("InW", 5), ("Rad2W", 8), ("SumW", 16), ("CountW", 7), ("Step", 6), ("Split", 1)]),
         v(
             "noise_cfg",
             "noise_meter",
@@ -161,6 +164,7 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path, header: &str) -> Vec<Variant>
                 ("SumW", p("NoiseSumW")),
                 ("CountW", p("NoiseCountW")),
                 ("Step", p("NoiseStep")),
+                ("Split", 1),
             ],
         ),
         // anchor_ctl (the sector anchors' control both accumulators hold) at

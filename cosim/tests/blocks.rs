@@ -323,7 +323,10 @@ proptest! {
 
 /// One step of the noise meter on the RTL and on its twin: the RTL's
 /// order (a window restart, then a gap, then the sample: visited if usable,
-/// else the run breaks), the sum and the count compared after the edge.
+/// else the run breaks), the sum and the count compared after the edge;
+/// in the split form (Split 1) after the clock that follows it, in which
+/// en_i is low and the sample's inputs are scrambled (the folded top's r²
+/// changes then), so the add must use what the edge registered.
 /// `flags` are (en, clear, gap, usable).
 fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, flags: (bool, bool, bool, bool), p: (i64, i64), r2: i128) {
     let (en, clear, gap, usable) = flags;
@@ -336,6 +339,16 @@ fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, flags: (bool, bool, bool, boo
     b.set("y_i", i128::from(p.1), w);
     b.set("r2_i", r2, rw);
     b.clock();
+    if b.param("Split") == 1 {
+        b.set("en_i", 0, 1);
+        b.set("clear_i", i128::from(!clear), 1);
+        b.set("gap_i", i128::from(!gap), 1);
+        b.set("usable_i", i128::from(!usable), 1);
+        b.set("x_i", !i128::from(p.0), w);
+        b.set("y_i", !i128::from(p.1), w);
+        b.set("r2_i", !r2, rw);
+        b.clock();
+    }
     if en {
         if clear {
             m.restart();
@@ -805,6 +818,13 @@ proptest! {
     #[test]
     fn noise_meter_small_follows_the_model(steps in prop::collection::vec((0u8..8, 0u8..30, 0u8..12, 0u8..6, 0u8..4, any::<u64>(), any::<u64>(), any::<u128>()), 1..100)) {
         let mut b = Block::new("noise_small");
+        b.reset();
+        noise_stream(&mut b, &steps)?;
+    }
+
+    #[test]
+    fn noise_meter_small_split_follows_the_model(steps in prop::collection::vec((0u8..8, 0u8..30, 0u8..12, 0u8..6, 0u8..4, any::<u64>(), any::<u64>(), any::<u128>()), 1..100)) {
+        let mut b = Block::new("noise_small_split");
         b.reset();
         noise_stream(&mut b, &steps)?;
     }

@@ -249,7 +249,7 @@ module amrcomp_top (
   // The noise meter (every usable sample) and the step gate (what feeds the estimator).
   wire [NoiseSumW-1:0] nsum;
   wire [NoiseCountW-1:0] ncnt;
-  noise_meter #(.InW(CompW), .Rad2W(NoiseR2W), .SumW(NoiseSumW), .CountW(NoiseCountW), .Step(NoiseStep)) u_noise (
+  noise_meter #(.InW(CompW), .Rad2W(NoiseR2W), .SumW(NoiseSumW), .CountW(NoiseCountW), .Step(NoiseStep), .Split(Folded)) u_noise (
     .clk_i, .rst_ni, .en_i(step), .clear_i(c_clear), .gap_i(c_swap), .usable_i(usable), .x_i(xca), .y_i(yca),
     .r2_i(r2), .sum_o(nsum), .count_o(ncnt)
   );

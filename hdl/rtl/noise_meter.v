@@ -3,13 +3,24 @@
 // one before, and its count (model: fxp::noise::FxNoiseMeter). gap_i (a
 // factor swap) breaks the run before this sample, as an unusable sample does
 // after it; clear_i restarts the sums before this sample.
+//
+// Split = 0: the sums take the sample's term at its edge (a sample a clock
+// may come). Split = 1 (the folded schedule, samples at least two clocks
+// apart): the edge of en_i registers the term (|d2| with its select
+// applied) and zeroes the sums if clear_i; the clock after it adds the term.
+// So the clear is the flip-flops' own synchronous reset and the select is
+// before a register, not two LUT levels around the sum's carry chain.
+// sum_o/count_o hold the sums up to the sample before en_i's from its edge
+// until the clock after, then up to it; a reset zeroes them at the first
+// clock after it.
 `default_nettype none
 module noise_meter #(
   parameter integer InW = 23,      // compensated signal width
   parameter integer Rad2W = 47,    // r2 width, unsigned
   parameter integer SumW = 64,     // sum width
   parameter integer CountW = 15,     // count width
-  parameter [InW:0]   Step = 0
+  parameter [InW:0]   Step = 0,
+  parameter integer Split = 0      // 1: the sums' add in the clock after en_i
 ) (
   input  wire                clk_i,
   input  wire                rst_ni,
@@ -42,18 +53,53 @@ module noise_meter #(
   wire near = (l1c <= {1'b0, Step}) && !(dx[InW] && l1c == {1'b0, Step});
   wire signed [Rad2W+2:0] d2 = $signed({3'b000, r2_i}) - $signed({2'b00, r1_q, 1'b0}) + $signed({3'b000, r0_q});
   wire term = usable_i && h[0] && h[1] && near;
-  wire [SumW-1:0]   sum_b = clear_i ? {SumW{1'b0}} : sum_q;
-  wire [CountW-1:0] cnt_b = clear_i ? {CountW{1'b0}} : count_q;
-  // sum_b + |d2| on one adder with a carry-in: d2 or its complement plus
-  // the carry (bit 0 of {s, 1} + {x, c} carries c), no negation in front of
-  // the sum (r2 -> d2 -> -d2 -> sum was the design's longest path). term
-  // selects after the adder, off its carry chain (gating the adder's input
-  // with it made dx -> |dx| + |dy| -> term -> the 64-bit sum the longest).
+  // |d2| - neg, >= 0, and neg its carry: sum + |d2| on one adder with a
+  // carry-in (bit 0 of {s, 1} + {x, c} carries c), no negation in front of
+  // the sum (r2 -> d2 -> -d2 -> sum was the design's longest path).
   wire neg = d2[Rad2W+2];
-  wire [SumW-1:0] ad2_x = {{(SumW - Rad2W - 3){1'b0}}, d2 ^ {(Rad2W + 3){neg}}};  // |d2| - neg, >= 0
-  wire [SumW:0]   sum_cin = {sum_b, 1'b1} + {ad2_x, neg};
-  wire [SumW-1:0] sum_d = term ? sum_cin[SumW:1] : sum_b;
-  wire [CountW-1:0] count_d = term ? cnt_b + {{(CountW - 1){1'b0}}, 1'b1} : cnt_b;
+  wire [Rad2W+2:0] ad2 = d2 ^ {(Rad2W + 3){neg}};
+  generate
+    if (Split == 0) begin : g_one
+      wire [CountW-1:0] one = {{(CountW - 1){1'b0}}, 1'b1};
+      // term selects after the adder, off its carry chain (gating the
+      // adder's input with it made dx -> |dx| + |dy| -> term -> the 64-bit
+      // sum the longest path).
+      wire [SumW-1:0]   sum_b = clear_i ? {SumW{1'b0}} : sum_q;
+      wire [CountW-1:0] cnt_b = clear_i ? {CountW{1'b0}} : count_q;
+      wire [SumW:0]     sum_cin = {sum_b, 1'b1} + {{(SumW - Rad2W - 3){1'b0}}, ad2, neg};
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          sum_q <= {SumW{1'b0}};
+          count_q <= {CountW{1'b0}};
+        end else if (en_i) begin
+          sum_q <= term ? sum_cin[SumW:1] : sum_b;
+          count_q <= term ? cnt_b + one : cnt_b;
+        end
+      end
+    end else begin : g_split
+      // The term registered with its select (0 when it does not count),
+      // added in the clock after the edge (add_q); the sums without a reset
+      // of their own: init_q zeroes them at the first clock after a reset,
+      // and a clear at en_i's edge.
+      reg [Rad2W+2:0] a_q;
+      reg             c_q, t_q, add_q, init_q;
+      wire [SumW:0]   sum_cin = {sum_q, 1'b1} + {{(SumW - Rad2W - 3){1'b0}}, a_q, c_q};
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) {add_q, init_q} <= 2'b01;
+        else {add_q, init_q} <= {en_i, 1'b0};
+      end
+      always @(posedge clk_i) begin
+        if (en_i) {a_q, c_q, t_q} <= {ad2 & {(Rad2W + 3){term}}, neg && term, term};
+        if (init_q || (en_i && clear_i)) begin
+          sum_q <= {SumW{1'b0}};
+          count_q <= {CountW{1'b0}};
+        end else if (add_q) begin
+          sum_q <= sum_cin[SumW:1];
+          count_q <= count_q + {{(CountW - 1){1'b0}}, t_q};
+        end
+      end
+    end
+  endgenerate
   // The history: a usable sample shifts in, an unusable one empties it.
   wire [Rad2W-1:0]     r1_d = usable_i ? r2_i : r1_q;
   wire [Rad2W-1:0]     r0_d = usable_i ? r1_q : r0_q;
@@ -68,12 +114,8 @@ module noise_meter #(
       px_q <= {InW{1'b0}};
       py_q <= {InW{1'b0}};
       h_q <= 2'b00;
-      sum_q <= {SumW{1'b0}};
-      count_q <= {CountW{1'b0}};
     end else if (en_i) begin
       {r1_q, r0_q, px_q, py_q, h_q} <= {r1_d, r0_d, px_d, py_d, h_d};
-      sum_q <= sum_d;
-      count_q <= count_d;
     end
   end
   assign sum_o = sum_q;
