@@ -181,22 +181,31 @@ module accumulate_fold #(
       default: ;
     endcase
   end
-  function automatic signed [PointW-1:0] pick(input [2:0] k, input signed [PointW-1:0] last);
-    case (k)
-      3'd0: pick = bx_q;
-      3'd1: pick = by_q;
-      3'd2: pick = cx_q;
-      3'd3: pick = cy_q;
-      default: pick = last;
+  // The pre-adders' inputs (in an always block, not a function of the
+  // point registers: a continuous assignment is sensitive to a function's
+  // arguments only, so Icarus would not re-evaluate it when a point changes).
+  reg signed [PointW-1:0] pa, qa, pb, qb;
+  always @(*) begin
+    case (ap)
+      3'd0: pa = bx_q;
+      3'd1: pa = by_q;
+      3'd2: pa = cx_q;
+      3'd3: pa = cy_q;
+      default: pa = px_q;
     endcase
-  endfunction
-  function automatic signed [PointW-1:0] pick_q(input [1:0] k);
-    pick_q = (k == 2'd0) ? px_q : (k == 2'd1) ? py_q : {PointW{1'b0}};
-  endfunction
-  wire signed [DiffW-1:0] pre_a = dif(pick(ap, px_q), pick_q(aq));
+    case (bp)
+      3'd0: pb = bx_q;
+      3'd1: pb = by_q;
+      3'd2: pb = cx_q;
+      3'd3: pb = cy_q;
+      default: pb = py_q;
+    endcase
+    qa = (aq == 2'd0) ? px_q : (aq == 2'd1) ? py_q : {PointW{1'b0}};
+    qb = (bq == 2'd0) ? px_q : (bq == 2'd1) ? py_q : {PointW{1'b0}};
+  end
+  wire signed [DiffW-1:0] pre_a = dif(pa, qa);
   // pre_b = P + Q or P - Q on one adder: bit 0 of {P, 1} + {Q ^ sub, sub}
   // carries sub in (P + ~Q + 1).
-  wire signed [PointW-1:0] pb = pick(bp, py_q), qb = pick_q(bq);
   wire [DiffW:0] pre_b_cin = {pb[PointW-1], pb, 1'b1} + {{qb[PointW-1], qb} ^ {DiffW{bsub}}, bsub};
   wire signed [DiffW-1:0] pre_b = pre_b_cin[DiffW:1];
   always @(*) begin
