@@ -153,8 +153,16 @@ fn variants(h: &BTreeMap<String, i64>, rtl: &Path, header: &str) -> Vec<Variant>
         // forms (Split 0: the add at the sample's edge; 1: in the clock
         // after, the folded schedule's), and at the configured widths and
         // step in the folded form, the default top's.
-        v("noise_small", "noise_meter", vec![("InW", 5), ("Rad2W", 8), ("SumW", 16), ("CountW", 7), ("Step", 6), ("Split", 0)]),
-        v("noise_small_split", "noise_meter", vec![("InW", 5), ("Rad2W", 8), ("SumW", 16), ("CountW", 7), ("Step", 6), ("Split", 1)]),
+        v(
+            "noise_small",
+            "noise_meter",
+            vec![("InW", 5), ("Rad2W", 8), ("SumW", 16), ("CountW", 7), ("Step", 6), ("Split", 0)],
+        ),
+        v(
+            "noise_small_split",
+            "noise_meter",
+            vec![("InW", 5), ("Rad2W", 8), ("SumW", 16), ("CountW", 7), ("Step", 6), ("Split", 1)],
+        ),
         v(
             "noise_cfg",
             "noise_meter",
