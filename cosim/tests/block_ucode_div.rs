@@ -133,3 +133,38 @@ proptest! {
         prop_assert_eq!(got2, want(num >> 3, den | 1, k, signed));
     }
 }
+
+/// Quotients with one more bit, ⌊2·num / den⌋, all ones (q' = 2^(k+1) − 1:
+/// the rounding carries out of the k + 1 bits, and the divider reads bit k
+/// of the rounded value to fail the division), and one above and below it,
+/// at every k the register holds, at both ends of q''s range of numerators:
+/// a random draw lands there at one k in thousands.
+#[test]
+fn ucode_div_cfg_rounding_carry_out_at_every_k() {
+    let mut blk = Block::new("ucode_div_cfg");
+    blk.reset();
+    let (xw, qw) = (blk.param("XW") as u32, blk.param("QW") as u32);
+    let mut n = 0;
+    for k in 0..qw {
+        for qq in [(1i128 << (k + 1)) - 2, (1i128 << (k + 1)) - 1, 1i128 << (k + 1)] {
+            for den in [1u128, 3, 0x1234_5679] {
+                let d = den as i128;
+                // 2·mag in [qq·den, (qq + 1)·den): ⌊2·mag / den⌋ = qq.
+                for mag in [(qq * d + 1) / 2, (qq * d + d - 1) / 2] {
+                    if mag >= 1i128 << (xw - 2) || 2 * mag < qq * d || 2 * mag >= (qq + 1) * d {
+                        continue;
+                    }
+                    for (signed, neg) in [(false, false), (true, false), (true, true)] {
+                        let num = if neg { -mag } else { mag };
+                        let na = (128 - mag.leading_zeros() + 1).div_ceil(16).max(1);
+                        let nb = ((128 - den.leading_zeros()) + 1).div_ceil(16).max(1);
+                        let got = divide(&mut blk, &Div { num, na, den, nb, k, signed, n: (k + 2).div_ceil(16) });
+                        assert_eq!(got, want(num, den, k, signed), "{num} / {den}, k {k}, signed {signed}");
+                        n += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert!(n > 600, "{n} divisions");
+}

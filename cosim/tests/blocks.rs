@@ -326,10 +326,12 @@ proptest! {
 /// else the run breaks), the sum and the count compared after the edge;
 /// in the split form (Split 1) after the clock that follows it, in which
 /// en_i is low and the sample's inputs are scrambled (the folded top's r²
-/// changes then), so the add must use what the edge registered.
-/// `flags` are (en, clear, gap, usable).
-fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, flags: (bool, bool, bool, bool), p: (i64, i64), r2: i128) {
-    let (en, clear, gap, usable) = flags;
+/// changes then), so the add must use what the edge registered; `idle`
+/// adds a third such clock, so that samples come an odd number of clocks
+/// apart too (a hold path turned into a toggle, which an even count of
+/// clocks undoes, shows then). `flags` are (en, clear, gap, usable, idle).
+fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, flags: (bool, bool, bool, bool, bool), p: (i64, i64), r2: i128) {
+    let (en, clear, gap, usable, idle) = flags;
     let (w, rw, step) = (b.param("InW") as u32, b.param("Rad2W") as u32, b.param("Step"));
     b.set("en_i", i128::from(en), 1);
     b.set("clear_i", i128::from(clear), 1);
@@ -348,6 +350,10 @@ fn noise_step(b: &mut Block, m: &mut FxNoiseMeter, flags: (bool, bool, bool, boo
         b.set("y_i", !i128::from(p.1), w);
         b.set("r2_i", !r2, rw);
         b.clock();
+        if idle {
+            b.set("r2_i", r2 ^ 0x5555_5555_5555, rw);
+            b.clock();
+        }
     }
     if en {
         if clear {
@@ -706,7 +712,7 @@ fn noise_meter_configured_sum_reaches_its_top_bits() {
     let full = (1i128 << rw) - 1;
     let samples = (1u32 << cw) + 1; // 2^CountW - 1 terms
     for i in 0..samples {
-        noise_step(&mut b, &mut m, (true, i == 0, false, true), (0, 0), if i % 2 == 0 { 0 } else { full });
+        noise_step(&mut b, &mut m, (true, i == 0, false, true, false), (0, 0), if i % 2 == 0 { 0 } else { full });
         if i % 1024 == 0 || i + 1 == samples {
             assert_eq!(b.get("sum_o"), m.sum as u128 & ((1u128 << sw) - 1), "noise_meter: sum after sample {i}");
             assert_eq!(b.get("count_o"), u128::from(m.count), "noise_meter: count after sample {i}");
@@ -726,8 +732,10 @@ fn noise_stream(b: &mut Block, steps: &[NoiseDraw]) -> Result<(), TestCaseError>
     let mut p = (0i64, 0i64);
     for (i, &(en, clr, gap, use_, jump, rx, ry, r2)) in steps.iter().enumerate() {
         p = walk(p, lim, step, Move::of(jump), (rx, ry));
+        // The draw's low bit (below the r² it gives) picks a third clock.
+        let idle = r2 & 1 == 1;
         let r2 = (r2 >> (128 - rw)) as i128;
-        noise_step(b, &mut m, (en != 0, clr == 0, gap == 0, use_ != 0), p, r2);
+        noise_step(b, &mut m, (en != 0, clr == 0, gap == 0, use_ != 0, idle), p, r2);
         let sum = (m.sum as u128) & ((1u128 << sw) - 1);
         prop_assert_eq!(b.get("sum_o"), sum, "noise_meter: sum after step {}", i);
         prop_assert_eq!(b.get("count_o"), u128::from(m.count), "noise_meter: count after step {}", i);
