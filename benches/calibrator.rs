@@ -3,8 +3,9 @@
 //! the fixed-point model at least half as fast as the f64 one), and of the
 //! paper's batch method on one cycle.
 
+use amrcomp_eval::paper;
 use amrcomp_model::fxp::{FxCalibrator, PipelineConfig};
-use amrcomp_model::{batch, paper, Calibrator};
+use amrcomp_model::{batch, Calibrator};
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 
 fn calibrator(c: &mut Criterion) {

@@ -15,8 +15,9 @@ use std::process::{Command, Stdio};
 
 use amrcomp::trace_io::{self, Sample, TraceReader};
 use amrcomp::trace_npy;
+use amrcomp_eval::paper;
 use amrcomp_model::fxp::{FxCalibrator, PipelineConfig};
-use amrcomp_model::{paper, Calibrator};
+use amrcomp_model::Calibrator;
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 
 /// The trace, in memory and in both files.

@@ -14,7 +14,7 @@
 
 use std::fmt::Write as _;
 
-use amrcomp_model::explore::{self, default_knobs, Prepared};
+use amrcomp_explore::{self as explore, default_knobs, Prepared};
 use amrcomp_model::fxp::PipelineConfig;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use rayon::prelude::*;
@@ -25,17 +25,16 @@ fn samples() -> usize {
 
 /// The default configuration with `field` set to `value`, if valid.
 fn with(field: &str, value: u32) -> Option<PipelineConfig> {
-    let mut t = toml::Table::try_from(PipelineConfig::default()).ok()?;
-    t.insert(field.to_string(), toml::Value::Integer(i64::from(value)));
-    let c: PipelineConfig = t.try_into().ok()?;
+    let mut c = PipelineConfig::default();
+    c.set_field(field, value).ok()?;
     c.validate().ok().map(|_| c)
 }
 
 fn shrink_table(p: &Prepared) {
-    let def = toml::Table::try_from(PipelineConfig::default()).expect("the default serialises");
+    let def = PipelineConfig::default();
     let mut csv = String::from("field,value,max_deg,rms_deg,excess_max_deg,excess_rms_deg,settle_cycles,unsettled\n");
     for k in default_knobs() {
-        let now = def.get(&k.field).and_then(|v| v.as_integer()).expect("a knob is a config field") as u32;
+        let now = def.field(&k.field).expect("a knob is a config field");
         let narrower: Vec<u32> = k.values().into_iter().skip_while(|&v| v != now).collect();
         let rows: Vec<(u32, explore::Accuracy)> = narrower
             .par_iter()

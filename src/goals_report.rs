@@ -1,15 +1,15 @@
 //! The online-calibration goals in `amrcomp paper`'s report: the measured
-//! selections of `amrcomp_model::goalset` as Markdown, and the convergence
+//! selections of `amrcomp_eval::goalset` as Markdown, and the convergence
 //! figure (max error per electrical cycle from reset).
 
 use std::fmt::Write as _;
 use std::path::Path;
 
-use amrcomp_model::evalset::Score;
+use amrcomp_eval::evalset::Score;
+use amrcomp_eval::goals::Scored;
+use amrcomp_eval::goalset::Summary;
+use amrcomp_eval::paper::{CaseResult, Convergence};
 use amrcomp_model::fxp::PipelineConfig;
-use amrcomp_model::goals::Scored;
-use amrcomp_model::goalset::Summary;
-use amrcomp_model::paper::{CaseResult, Convergence};
 use plotters::prelude::*;
 
 fn opt(v: Option<usize>) -> String {
@@ -26,7 +26,7 @@ pub fn markdown(g: &Summary, cfg: &PipelineConfig) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "### Online calibration from reset: the goals (docs/online-calibrator.md)\n");
     let _ = writeln!(s, "Default configuration (window_len {}), 16-bit ±0.1 V ADC, 1 MHz, both engines; every trace scored per electrical cycle from reset against the oracle. *Settled*: every later cycle's max error within 1.25× the oracle's + 0.0005°.\n", cfg.window_len);
-    let both = |r: &amrcomp_model::goalset::Pair| [r.float.settled_cycle, r.fixed.settled_cycle];
+    let both = |r: &amrcomp_eval::goalset::Pair| [r.float.settled_cycle, r.fixed.settled_cycle];
     let mut worst_rel: f64 = 0.0;
     let mut fails = 0;
     for r in &g.clean {
@@ -89,7 +89,7 @@ pub fn markdown(g: &Summary, cfg: &PipelineConfig) -> String {
         || g.clean.iter().map(|r| &r.run).chain(g.noisy.iter().map(|r| &r.run)).flat_map(|p| [&p.float, &p.fixed]);
     let dishonest = steady().filter(|r| r.dishonest_samples > 0).count();
     let stale_of =
-        |r: &amrcomp_model::goalset::StepRow| r.run.float.dishonest_samples.max(r.run.fixed.dishonest_samples);
+        |r: &amrcomp_eval::goalset::StepRow| r.run.float.dishonest_samples.max(r.run.fixed.dishonest_samples);
     let stale = g.steps.iter().map(stale_of).max().unwrap_or(0);
     let stale_cycles = g.steps.iter().map(|r| stale_of(r) as f64 / r.samples_per_cycle).fold(0.0, f64::max);
     let conv: Vec<String> = g

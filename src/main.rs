@@ -4,16 +4,7 @@
 //! other failure, 141 (quietly) when standard output is a pipe whose reader
 //! has gone.
 
-mod cmd_config;
-mod cmd_explore;
-mod cmd_golden;
-mod cmd_hdl_params;
-mod cmd_paper;
-mod cmd_run;
-mod cmd_search;
-mod cmd_simulate;
-mod cost;
-mod estimate;
+mod cmd;
 mod goals_report;
 mod hexwords;
 mod out_path;
@@ -24,9 +15,7 @@ mod run_cause;
 mod run_cycles;
 mod run_score;
 mod run_score_thread;
-mod search;
 mod stdout;
-mod tb_run;
 mod toml_file;
 
 use std::path::PathBuf;
@@ -55,17 +44,17 @@ enum Cmd {
         json: bool,
     },
     /// Stream a trace through the online calibrator.
-    Run(cmd_run::RunArgs),
+    Run(cmd::run::RunArgs),
     /// Write a simulated sensor trace.
-    Simulate(cmd_simulate::SimulateArgs),
+    Simulate(cmd::simulate::SimulateArgs),
     /// Write golden test vectors of the fixed-point pipeline for an RTL testbench.
-    Golden(cmd_golden::GoldenArgs),
+    Golden(cmd::golden::GoldenArgs),
     /// Print the fixed-point pipeline configuration (TOML).
-    Config(cmd_config::ConfigArgs),
+    Config(cmd::config::ConfigArgs),
     /// Emit the Verilog header (widths, constants, CORDIC table) of a configuration.
-    HdlParams(cmd_hdl_params::HdlParamsArgs),
+    HdlParams(cmd::hdl_params::HdlParamsArgs),
     /// Sweep word lengths (accuracy and Yosys cost per point), or search for the cheapest configuration under a target error.
-    Explore(cmd_explore::ExploreArgs),
+    Explore(cmd::explore::ExploreArgs),
     /// Synthesise one configuration with Yosys and print its cell counts.
     Synth {
         /// Pipeline configuration TOML; the default if absent.
@@ -84,19 +73,19 @@ enum Cmd {
 /// `amrcomp synth`: the Yosys counts of one configuration.
 fn synth(config: Option<&std::path::Path>, cache: &std::path::Path, estimate: bool) -> anyhow::Result<()> {
     let cfg = load_pipeline_config(config)?;
-    if let Some(why) = cost::unavailable() {
+    if let Some(why) = amrcomp_explore::cost::unavailable() {
         anyhow::bail!("{why}");
     }
     let name = config.map_or("default".to_string(), |p| p.display().to_string());
     if estimate {
-        let e = estimate::estimate(&cfg, cache)?;
+        let e = amrcomp_explore::estimate::estimate(&cfg, cache)?;
         stdout::line(&format!(
             "config {name}: estimate {} LUT4 equivalents (multipliers in LUTs), {} flip-flops",
             e.lut4, e.ff
         ))?;
         return Ok(());
     }
-    let c = cost::cost(&cfg, cache)?;
+    let c = amrcomp_explore::cost::cost(&cfg, cache)?;
     stdout::line(&format!(
         "config {}: synth cells {}; synth_ice40 -dsp: LUT4 {}, carry {}, flip-flops {}, DSP {}, block RAM {}; ASIC: {} NAND2 equivalents ({} gate transistors)",
         name, c.cells, c.lut4, c.carry, c.ff, c.dsp, c.bram, c.asic_ge, c.transistors
@@ -122,13 +111,18 @@ pub fn load_pipeline_config(path: Option<&std::path::Path>) -> Result<amrcomp_mo
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let res = match cli.cmd {
-        Cmd::Paper { out, json } => cmd_paper::paper(&out, json),
-        Cmd::Run(a) => cmd_run::run(&a),
-        Cmd::Simulate(a) => cmd_simulate::simulate(&a),
-        Cmd::Golden(a) => cmd_golden::golden(&a),
-        Cmd::Config(a) => cmd_config::config(&a),
-        Cmd::HdlParams(a) => cmd_hdl_params::hdl_params(&a),
-        Cmd::Explore(a) => cmd_explore::explore(&a),
+        Cmd::Paper { out, json } => cmd::paper::paper(&out, json),
+        Cmd::Run(a) => cmd::run::run(&a),
+        Cmd::Simulate(a) => cmd::simulate::simulate(&a),
+        Cmd::Golden(a) => cmd::golden::golden(&a),
+        Cmd::Config(a) => cmd::config::config(&a),
+        Cmd::HdlParams(a) => cmd::hdl_params::hdl_params(&a),
+        // The search (`--target-error`) builds on the sweep's parts, not the
+        // other way round.
+        Cmd::Explore(a) => match a.target_error {
+            Some(t) => cmd::search::target_search(&a, t),
+            None => cmd::explore::explore(&a),
+        },
         Cmd::Synth { config, cache, estimate } => synth(config.as_deref(), &cache, estimate),
     };
     match res {

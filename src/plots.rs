@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use amrcomp_model::paper::{Lissajous, Spectra, SpectrumLineOut};
+use amrcomp_eval::paper::{Lissajous, Spectra, SpectrumLineOut};
 use plotters::prelude::*;
 
 fn err(e: impl std::fmt::Display, path: &Path) -> anyhow::Error {

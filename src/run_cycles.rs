@@ -1,5 +1,5 @@
 //! The per-cycle maxima of `amrcomp run`'s scoring in bounded memory: the
-//! settle time of [`amrcomp_model::settle::CycleErrors`] without holding a
+//! settle time of [`amrcomp_eval::settle::CycleErrors`] without holding a
 //! number per cycle in memory (docs/io.md, "Streaming").
 //!
 //! Each closed electrical cycle is one 24-byte record (first sample, max
@@ -19,7 +19,7 @@
 use std::fs::File;
 use std::io::{self, BufReader, BufWriter, Read, Seek, Write};
 
-use amrcomp_model::settle::{SETTLE_MARGIN_DEG, SETTLE_RATIO};
+use amrcomp_eval::settle::{SETTLE_MARGIN_DEG, SETTLE_RATIO};
 
 /// Spool buffer, bytes.
 const BUF_BYTES: usize = 1 << 16;
@@ -209,7 +209,7 @@ impl Cycles {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use amrcomp_model::settle::CycleErrors;
+    use amrcomp_eval::settle::CycleErrors;
 
     /// A deterministic stream of values with ties and a spread of scales.
     fn values(seed: u64, n: usize) -> Vec<f64> {

@@ -1,5 +1,5 @@
 //! The scoring of `amrcomp run` in bounded memory: the same numbers as
-//! [`amrcomp_model::eval::errors`] on the whole trace, bit for bit, from
+//! [`amrcomp_eval::eval::errors`] on the whole trace, bit for bit, from
 //! one sample at a time (docs/io.md, "Streaming").
 //!
 //! While the trace streams, [`Scorer::push`] keeps what needs no knowledge
@@ -18,7 +18,7 @@
 use std::fs::File;
 use std::io::{self, BufReader, BufWriter, Read, Seek, Write};
 
-use amrcomp_model::eval::{Errors, RangeErrors};
+use amrcomp_eval::eval::{Errors, RangeErrors};
 use amrcomp_model::metrics::{theta_deg, wrap_err_deg};
 use amrcomp_model::Output;
 
@@ -128,7 +128,7 @@ impl Scorer {
         Ok(())
     }
 
-    /// The scores, as [`amrcomp_model::eval::errors`] gives them, after the
+    /// The scores, as [`amrcomp_eval::eval::errors`] gives them, after the
     /// second pass over the spool. `None` for a run of no sample.
     ///
     /// # Errors

@@ -130,7 +130,7 @@ fn is_config_toml(text: &str) -> bool {
 
 #[test]
 fn target_search_prints_only_a_verified_config_that_meets_the_target() {
-    use amrcomp_model::explore;
+    use amrcomp_explore as explore;
     let dir = tempfile::tempdir().unwrap();
     let s = sweep(
         dir.path(),

@@ -1,14 +1,15 @@
 //! `amrcomp run` streams the trace and scores it in bounded memory
 //! (src/run_score.rs); its summary must be the in-memory scoring's,
-//! `amrcomp_model::eval`, bit for bit, for both engines and every kind of
+//! `amrcomp_eval::eval`, bit for bit, for both engines and every kind of
 //! trace (with the truth, with the true angle only, with neither).
 
 use std::fmt::Write as _;
 use std::path::Path;
 use std::process::Command;
 
+use amrcomp_eval::eval;
 use amrcomp_model::sensor::{Segment, Simulated};
-use amrcomp_model::{eval, CalibratorConfig, SensorSpec};
+use amrcomp_model::{CalibratorConfig, SensorSpec};
 use serde_json::Value;
 
 /// Writes `sim` as a trace CSV with the columns asked for, in the
@@ -69,7 +70,7 @@ fn uneven() -> SensorSpec {
 fn streamed_scores_are_the_in_memory_scores() {
     let dir = tempfile::tempdir().unwrap();
     let cases = [
-        ("paper case 2", amrcomp_model::paper::case_sensor(&amrcomp_model::paper::cases()[1], 2000.0, 40_000)),
+        ("paper case 2", amrcomp_eval::paper::case_sensor(&amrcomp_eval::paper::cases()[1], 2000.0, 40_000)),
         ("uneven", uneven()),
     ];
     for (name, spec) in cases {

@@ -3,11 +3,12 @@
 //! and no panic for any input stream and any valid configuration (this
 //! file runs with overflow checks on, in the test profile).
 
+use amrcomp_eval::eval;
 use amrcomp_model::fxp::compensate::{gain_mul, offset_sub};
 use amrcomp_model::fxp::cordic::CordicTable;
 use amrcomp_model::fxp::{FxCalibrator, FxFactors, PipelineConfig};
 use amrcomp_model::metrics::theta_deg;
-use amrcomp_model::{eval, status, SensorSpec};
+use amrcomp_model::{status, SensorSpec};
 use proptest::prelude::*;
 
 fn cfg(cases: u32) -> ProptestConfig {
@@ -316,8 +317,8 @@ fn sums_one_past_their_width_do_not_fit() {
 #[test]
 fn paper_cases_within_target() {
     let c = PipelineConfig::default();
-    for case in amrcomp_model::paper::cases() {
-        let sim = amrcomp_model::paper::case_sensor(&case, 2000.0, 300_000).simulate().unwrap();
+    for case in amrcomp_eval::paper::cases() {
+        let sim = amrcomp_eval::paper::case_sensor(&case, 2000.0, 300_000).simulate().unwrap();
         let fx = eval::run_fixed(&sim.trace, &c).unwrap();
         let e = eval::errors(&sim.trace, &fx.run, Some(&sim.truth)).unwrap();
         let h = e.second_half.expect("the second half is never empty");

@@ -1,12 +1,12 @@
 //! The online-calibration goals of `docs/online-calibrator.md` as
 //! properties, scored from reset per electrical cycle against the oracle
-//! (`amrcomp_model::goals`), for the f64 calibrator and the bit-accurate
+//! (`amrcomp_eval::goals`), for the f64 calibrator and the bit-accurate
 //! model alike, on sensors drawn at random (not timed: every bound is in
 //! cycles or in multiples of the oracle's error).
 
+use amrcomp_eval::goals::{self, Engine};
+use amrcomp_eval::paper;
 use amrcomp_model::fxp::PipelineConfig;
-use amrcomp_model::goals::{self, Engine};
-use amrcomp_model::paper;
 use proptest::prelude::*;
 
 fn cfg(cases: u32) -> ProptestConfig {
@@ -174,7 +174,7 @@ fn steady_state_accuracy() {
             assert!(s.half_max_deg <= 0.0015, "case {} {e:?}: {}", case.case, s.half_max_deg);
         }
     }
-    for (name, spec) in amrcomp_model::evalset::stress_set() {
+    for (name, spec) in amrcomp_eval::evalset::stress_set() {
         for e in [Engine::Float, Engine::Fixed] {
             let s = goals::run_and_score(&spec, &c, e).unwrap();
             assert!(s.half_ratio() <= 1.05, "{name} {e:?}: {:.3}× the oracle", s.half_ratio());

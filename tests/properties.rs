@@ -1,9 +1,10 @@
 //! Property tests of the f64 reference: recovery on noise-free data, angle
 //! wrapping, and factors that never move without a full rotation.
 
+use amrcomp_eval::eval;
 use amrcomp_model::metrics::{theta_deg, wrap_err_deg};
 use amrcomp_model::sensor::Segment;
-use amrcomp_model::{batch, eval, status, Adc, Calibrator, CalibratorConfig, Factors, SensorSpec};
+use amrcomp_model::{batch, status, Adc, Calibrator, CalibratorConfig, Factors, SensorSpec};
 use proptest::prelude::*;
 
 /// Noise-free, unquantised sensor with random offsets (up to 10% of A1),

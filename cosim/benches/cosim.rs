@@ -7,8 +7,8 @@
 //! samples/s for the folded default (issue 10).
 
 use amrcomp_cosim::Hdl;
+use amrcomp_eval::paper;
 use amrcomp_model::fxp::FxCalibrator;
-use amrcomp_model::paper;
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 
 fn cosim(c: &mut Criterion) {

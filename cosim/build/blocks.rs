@@ -233,7 +233,7 @@ fn rom_literal(header: &str) -> String {
 
 /// The solver at the default configuration's widths: every integer
 /// parameter of its declaration from the header; the alpha-beta table from
-/// the model (`online::drift::ab_shifts`), packed as the top packs it.
+/// the model (`control::drift::ab_shifts`), packed as the top packs it.
 fn solver(h: &BTreeMap<String, i64>, rtl: &Path, name: &'static str) -> Variant {
     let file = rtl.join("solver.v");
     let src = std::fs::read_to_string(&file).unwrap_or_else(|e| fail(&format!("{}: {e}", file.display())));
@@ -244,11 +244,11 @@ fn solver(h: &BTreeMap<String, i64>, rtl: &Path, name: &'static str) -> Variant 
         let v = *h.get(n).unwrap_or_else(|| fail(&format!("header: no localparam {n} (solver)")));
         params.push((&*Box::leak(n.to_string().into_boxed_str()), v));
     }
-    let max_k = amrcomp_model::online::drift::MAX_K;
+    let max_k = amrcomp_model::control::drift::MAX_K;
     // Entry k at bits [k*10 +: 10], k = 1..=MAX_K + 1 (0 at k = 0): {a, b}.
     let mut bits = String::new();
     for k in (0..=max_k + 1).rev() {
-        let (a, b) = if k == 0 { (0, 0) } else { amrcomp_model::online::drift::ab_shifts(k) };
+        let (a, b) = if k == 0 { (0, 0) } else { amrcomp_model::control::drift::ab_shifts(k) };
         let _ = write!(bits, "{a:05b}{b:05b}");
     }
     Variant { name, module: "solver", params, literals: vec![("AbTable", format!("{}'b{bits}", (max_k + 2) * 10))] }

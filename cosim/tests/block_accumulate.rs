@@ -1,5 +1,5 @@
 //! Block tests of the window accumulators against their model twin:
-//! `online::accumulate::SectorRegs` (anchors, LFSR, store rule, the anchor
+//! `control::anchors::SectorRegs` (anchors, LFSR, store rule, the anchor
 //! move, in `anchor_ctl`) and `fxp::accumulate::accumulate` (the exact
 //! triple and pair terms, sign-folded into the seven sums), for both
 //! schedules' modules: `accumulate_fold` (the folded one, its terms on the
@@ -26,10 +26,10 @@
 //! scale, 0, ±1) overweighted.
 
 use amrcomp_cosim::block::Block;
+use amrcomp_model::control::anchors::SectorRegs;
 use amrcomp_model::fxp::accumulate::{accumulate, FxSums};
 use amrcomp_model::fxp::arith::wrap_s;
 use amrcomp_model::fxp::config::FOLD_MIN_CLOCKS;
-use amrcomp_model::online::accumulate::SectorRegs;
 use proptest::prelude::*;
 
 /// What the top does at one sample's step.

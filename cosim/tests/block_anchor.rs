@@ -2,7 +2,7 @@
 //! accumulators hold (the LFSR and the slot it picks, the indices of the
 //! sample's sector and the next two, the valid bits and their emptying, the
 //! store rule, the move register), against its model twin
-//! `online::accumulate::SectorRegs`, on its own: at small widths (two
+//! `control::anchors::SectorRegs`, on its own: at small widths (two
 //! slots a sector, every second LFSR state replacing a valid anchor) and at
 //! the configured ones.
 //!
@@ -14,8 +14,8 @@
 //! seen as a change of its registers.
 
 use amrcomp_cosim::block::Block;
+use amrcomp_model::control::anchors::SectorRegs;
 use amrcomp_model::fxp::arith::wrap_s;
-use amrcomp_model::online::accumulate::SectorRegs;
 use proptest::prelude::*;
 
 /// One step: (en, empty, use, move, sector) selectors and the move.

@@ -27,10 +27,10 @@
 mod solver_draws;
 
 use amrcomp_cosim::block::Block;
+use amrcomp_model::control::sequencer::{Reject, Solution};
 use amrcomp_model::fxp::arith::{round_shr, wrap_s};
 use amrcomp_model::fxp::solver::{solve, FxWindow};
 use amrcomp_model::fxp::{FxState, PipelineConfig};
-use amrcomp_model::online::sequencer::{Reject, Solution};
 use proptest::prelude::*;
 use solver_draws::{det_bits, draw, gear_code, make, Case, Draw};
 

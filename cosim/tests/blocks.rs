@@ -5,6 +5,9 @@
 //! both results.
 
 use amrcomp_cosim::block::Block;
+use amrcomp_model::control::extremes::Extremes;
+use amrcomp_model::control::sector::{sector, Coverage};
+use amrcomp_model::control::sequencer::{Gear, Reject, Sequencer, Solution, Tick};
 use amrcomp_model::fxp::arith::{round_sat_shr, round_shr, sat_u};
 use amrcomp_model::fxp::compensate::{gain_mul, offset_sub};
 use amrcomp_model::fxp::divider::{div_u, DivOut};
@@ -12,9 +15,6 @@ use amrcomp_model::fxp::gate::StepGate;
 use amrcomp_model::fxp::noise::FxNoiseMeter;
 use amrcomp_model::fxp::sqrt::isqrt;
 use amrcomp_model::fxp::{FxFactors, FxState, PipelineConfig};
-use amrcomp_model::online::extremes::Extremes;
-use amrcomp_model::online::sector::{sector, Coverage};
-use amrcomp_model::online::sequencer::{Gear, Reject, Sequencer, Solution, Tick};
 use proptest::prelude::*;
 
 fn clog2(n: i64) -> u32 {

@@ -1,5 +1,5 @@
 // coverage: unwrapped sector position of the open window (model:
-// online::sector::Coverage). A move to a neighbouring sector steps the
+// control::sector::Coverage). A move to a neighbouring sector steps the
 // position by +-1; a jump across two sectors breaks the window. The window
 // covers a full electrical cycle when not broken and max - min >= 5.
 // restart_i clears the span (the last sector is kept) before visit_i applies.

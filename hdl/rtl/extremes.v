@@ -1,6 +1,6 @@
 // extremes: the raw samples with the largest and smallest bridge-1 code and
 // the largest and smallest bridge-2 code of the open window, the first on
-// ties (model: online::extremes::Extremes). clear_i empties them before
+// ties (model: control::extremes::Extremes). clear_i empties them before
 // this sample (a window closed or restarted); visit_i takes it in.
 `default_nettype none
 module extremes #(

@@ -1,5 +1,5 @@
 // sector_sel: quadrant centred on 0, 90, 180, 270 deg electrical from signs
-// and |x| >= |y| (model: online::sector::sector):
+// and |x| >= |y| (model: control::sector::sector):
 // 0: x > 0 and |x| >= |y|; 1: y > 0 and |y| > |x|; 2: x <= 0 and |x| >= |y|; 3: otherwise.
 `default_nettype none
 module sector_sel #(

@@ -1,5 +1,5 @@
 // sequencer: ticks, windows, gears, the pending outcome and the status word
-// (model: online::sequencer::Sequencer). On a consumed sample at a tick
+// (model: control::sequencer::Sequencer). On a consumed sample at a tick
 // boundary (pos == WindowLen): the window closes if covered or at its last
 // tick; the outcome solved since the last hand-over takes effect: an update
 // swaps the factors in (swap_o), and if it was solved in gear Seed it is an
@@ -17,7 +17,7 @@ module sequencer #(
   parameter integer MaxWindowTicks = 32,
   parameter integer StatusW = 10,        // status width
   parameter [0:0]   Coarse = 1'b0,       // the configuration never sets CONVERGED
-  // Status bit positions (the generated header's StatusBit*, from online::status).
+  // Status bit positions (the generated header's StatusBit*, from control::status).
   parameter integer BitConverged = 0, parameter integer BitUpdated = 1, parameter integer BitHold = 2,
   parameter integer BitNoCoverage = 3, parameter integer BitSingular = 4, parameter integer BitInitial = 7,
   parameter integer BitAcquiring = 8, parameter integer BitCoarse = 9

@@ -1,5 +1,5 @@
 // solver: the solver FSM (model: fxp::solver::solve, fxp::extremes::seed,
-// fxp::levels, online::gears), in the model's order, on one shared signed
+// fxp::levels, control::gears), in the model's order, on one shared signed
 // multiplier (one product a clock), the sequential divider and the
 // bit-serial square root:
 //   coverage check; the estimate (gear Seed: the conic through the window's

@@ -5,14 +5,14 @@
 //! Verilated block or the generated header can supply them.
 #![allow(dead_code)]
 
+use amrcomp_eval::paper;
+use amrcomp_model::control::drift::Detector;
+use amrcomp_model::control::extremes::Extremes;
+use amrcomp_model::control::sequencer::Gear;
 use amrcomp_model::fxp::accumulate::FxSums;
 use amrcomp_model::fxp::arith::wrap_s;
 use amrcomp_model::fxp::noise::FxNoiseMeter;
 use amrcomp_model::fxp::{FxCalibrator, FxState, PipelineConfig};
-use amrcomp_model::online::drift::Detector;
-use amrcomp_model::online::extremes::Extremes;
-use amrcomp_model::online::sequencer::Gear;
-use amrcomp_model::paper;
 use proptest::prelude::*;
 use std::sync::OnceLock;
 

@@ -19,7 +19,7 @@
 
 use std::ops::{Add, Mul, Sub};
 
-use crate::online::accumulate::SectorRegs;
+use crate::control::anchors::SectorRegs;
 
 /// The sums of one window (signed sums and unsigned magnitudes, i128).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -549,8 +549,8 @@ impl PipelineConfig {
     }
 
     /// The thresholds of the gears.
-    pub fn gear_params(&self) -> crate::online::gears::GearParams {
-        crate::online::gears::GearParams {
+    pub fn gear_params(&self) -> crate::control::gears::GearParams {
+        crate::control::gears::GearParams {
             refine_tol_log2: self.refine_tol_log2,
             reacquire_tol_log2: self.reacquire_tol_log2,
             conv_tol_log2: self.conv_tol_log2,

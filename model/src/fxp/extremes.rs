@@ -1,5 +1,5 @@
 //! The seed estimate on integers: the conic through the four extreme
-//! samples of a window ([`crate::online::extremes`] derives it), on ADC
+//! samples of a window ([`crate::control::extremes`] derives it), on ADC
 //! codes, exact but for the four rounded divisions named below.
 //!
 //! With `x₁,y₁` the sample of largest bridge-1 code, `x₃,y₃` the smallest,
@@ -27,7 +27,7 @@
 use super::arith::{round_shr, sat_s, sat_u};
 use super::config::{Formats, PipelineConfig, SEED_RHO_FRAC};
 use super::divider::{div_round_s, div_round_u};
-use crate::online::extremes::Extremes;
+use crate::control::extremes::Extremes;
 
 /// The seed `(o1, o2, A1², A2²)` in the factor registers' formats.
 pub fn seed(e: &Extremes<i64>, cfg: &PipelineConfig, f: &Formats) -> Option<(i128, i128, i128, i128)> {
@@ -108,7 +108,7 @@ mod tests {
                 y_min: e.y_min.map(|p| (p.0 as f64, p.1 as f64)),
             };
             let (o1, o2, a1, a2) = seed(&e, &cfg, &f).unwrap();
-            let (fo1, fo2, fa1, fa2) = crate::online::extremes::seed(&fe).unwrap();
+            let (fo1, fo2, fa1, fa2) = crate::control::extremes::seed(&fe).unwrap();
             let sc = (1u64 << cfg.offset_frac_bits) as f64;
             let sr = (1u64 << cfg.r_frac_bits) as f64;
             assert!((o1 as f64 / sc - fo1).abs() <= 1.0 / sc, "{o1} {fo1}");

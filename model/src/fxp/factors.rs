@@ -7,8 +7,8 @@ use serde::Serialize;
 
 use super::arith::{sat_s, smax, smin, umax};
 use super::config::PipelineConfig;
+use crate::control::drift::{Detector, RAMP_FRAC};
 use crate::error::ModelError;
-use crate::online::drift::{Detector, RAMP_FRAC};
 use crate::Factors;
 
 /// Raw factor registers. Formats: offsets signed LSB·2^−OF; gains g = 1/t
@@ -34,7 +34,7 @@ pub struct FxFactors {
 pub struct FxState {
     pub f: FxFactors,
     /// The offsets' ramps per tick, signed `Formats::drift_o` bits in
-    /// offset LSB·2^−16 ([`crate::online::drift::RAMP_FRAC`]), and the squared amplitudes' drift-loop
+    /// offset LSB·2^−16 ([`crate::control::drift::RAMP_FRAC`]), and the squared amplitudes' drift-loop
     /// accumulators (the sums of `x_E − W.x` since the acquisition, signed
     /// `Formats::drift_a` bits in register units, applied per window as
     /// `round_shr(v, drift_shift)`): o1, o2, A1², A2².
@@ -42,7 +42,7 @@ pub struct FxState {
     /// The offsets' fraction registers below the offset LSB, unsigned
     /// `RAMP_FRAC` bits (0 after a swap).
     pub frac: [u32; 2],
-    /// The offsets' drift detectors ([`crate::online::drift`]).
+    /// The offsets' drift detectors ([`crate::control::drift`]).
     pub detect: [Detector; 2],
     /// Deviation level of the estimate the factors came from (5 bits).
     pub level: u32,

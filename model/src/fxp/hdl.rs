@@ -8,7 +8,7 @@ use super::arith::bit_len;
 use super::config::PipelineConfig;
 use super::cordic::CordicTable;
 use super::factors::FxFactors;
-use crate::online::drift::RAMP_FRAC;
+use crate::control::drift::RAMP_FRAC;
 
 /// The widths of the RTL solver's internal words (`hdl/rtl/solver.v`),
 /// from the bounds of `fxp::extremes` and `fxp::solver`: the seed's base
@@ -174,7 +174,7 @@ pub fn header(cfg: &PipelineConfig) -> String {
     p(&mut s, "NoiseCountW", f.noise_count as i64, "noise meter count");
     p(&mut s, "StatusW", f.status as i64, "status word");
     {
-        use crate::online::status as st;
+        use crate::control::status as st;
         for (name, bit, what) in [
             ("StatusBitConverged", st::CONVERGED, "CONVERGED"),
             ("StatusBitUpdated", st::UPDATED, "UPDATED"),
@@ -187,7 +187,7 @@ pub fn header(cfg: &PipelineConfig) -> String {
             ("StatusBitAcquiring", st::ACQUIRING, "ACQUIRING"),
             ("StatusBitCoarse", st::COARSE, "COARSE"),
         ] {
-            p(&mut s, name, bit.trailing_zeros() as i64, &format!("status bit of {what} (online::status)"));
+            p(&mut s, name, bit.trailing_zeros() as i64, &format!("status bit of {what} (control::status)"));
         }
     }
     p(&mut s, "Coarse", cfg.coarse() as i64, "1: the angle output is too coarse for CONVERGED");
@@ -222,9 +222,9 @@ pub fn header(cfg: &PipelineConfig) -> String {
 }
 
 /// The drift detector's constants and the α-β shift table
-/// ([`crate::online::drift`]).
+/// ([`crate::control::drift`]).
 fn drift_rules(s: &mut String) {
-    use crate::online::drift::{ab_shifts, FLOOR, K0, MARGIN, MAX_K, RUN};
+    use crate::control::drift::{ab_shifts, FLOOR, K0, MARGIN, MAX_K, RUN};
     let p = |s: &mut String, name: &str, v: u32, what: &str| {
         let _ = writeln!(s, "localparam integer {name} = {v};  // {what}");
     };

@@ -1,4 +1,4 @@
-//! Deviation and noise levels on integers ([`crate::online::gears`] defines
+//! Deviation and noise levels on integers ([`crate::control::gears`] defines
 //! them): the largest `n` in `1..=31` whose test passes, else 0; each test
 //! is monotone in `n`, so the RTL may search in any order.
 //!
@@ -10,7 +10,7 @@
 //!   `S ≤ (c·R·2^(2 + 2·CF)) >> (n + RF)`; no count reads as level 31.
 
 use super::config::PipelineConfig;
-use crate::online::gears::MAX_LEVEL;
+use crate::control::gears::MAX_LEVEL;
 
 fn level(ok: impl Fn(u32) -> bool) -> u32 {
     (1..=MAX_LEVEL).take_while(|&n| ok(n)).last().unwrap_or(0)

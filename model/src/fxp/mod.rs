@@ -29,6 +29,7 @@ pub mod accumulate;
 pub mod arith;
 pub mod compensate;
 pub mod config;
+mod config_field;
 pub mod cordic;
 pub mod divider;
 pub mod extremes;
@@ -51,11 +52,11 @@ pub use factors::{FxFactors, FxState};
 use noise::FxNoiseMeter;
 use solver::FxWindow;
 
+use crate::control::anchors::SectorRegs;
+use crate::control::extremes::Extremes;
+use crate::control::sector::sector;
+use crate::control::sequencer::Sequencer;
 use crate::error::ModelError;
-use crate::online::accumulate::SectorRegs;
-use crate::online::extremes::Extremes;
-use crate::online::sector::sector;
-use crate::online::sequencer::Sequencer;
 use crate::status;
 
 /// Every output of the pipeline for one sample.

@@ -52,10 +52,10 @@ use super::factors::{FxFactors, FxState};
 use super::levels::{deviation_level, noise_level, offset_level};
 use super::noise::FxNoiseMeter;
 use super::sqrt::isqrt;
-use crate::online::drift::{Detector, Shifts, RAMP_FRAC};
-use crate::online::extremes::Extremes;
-use crate::online::gears::{self, Use};
-use crate::online::sequencer::{Gear, Reject, Solution};
+use crate::control::drift::{Detector, Shifts, RAMP_FRAC};
+use crate::control::extremes::Extremes;
+use crate::control::gears::{self, Use};
+use crate::control::sequencer::{Gear, Reject, Solution};
 
 /// What a window holds for the solver.
 pub struct FxWindow<'a> {

@@ -9,7 +9,7 @@
 //!    electrical cycle.
 //! 2. The estimate `E = (o1, o2, a1², a2²)`:
 //!    * gear [`Gear::Seed`]: from the window's extreme points
-//!      ([`super::extremes::seed`]); reject when they are degenerate;
+//!      ([`crate::control::extremes::seed`]); reject when they are degenerate;
 //!    * otherwise from the sums (the paper's estimator): reject when
 //!      `Σ|den|`, `Σ|den7|` or `Σ|den8|` is zero; residual centre
 //!      `cu = Σ sign·num1 / Σ|den|`, `cv = Σ sign·num2 / Σ|den|`, squared
@@ -17,7 +17,7 @@
 //!      (reject unless both are > 0), mapped back through `W`:
 //!      `o1 = W.o1 + cu·W.t`, `o2 = W.o2 + cv·W.t1`, `a1² = s1·W.t²`,
 //!      `a2² = s2·W.t1²`.
-//! 3. The levels ([`super::gears`]): `dev` of `E` against `W`, `scatter` of
+//! 3. The levels ([`crate::control::gears`]): `dev` of `E` against `W`, `scatter` of
 //!    `E` against the estimate `B.est` the factors in force came from, both
 //!    relative to `W.R`; then the use of the window ([`gears::use_of`]).
 //! 4. The new state:
@@ -43,15 +43,15 @@
 //! factors, and a relative correction would be applied twice.
 
 use super::accumulate::Sums;
-use super::drift::{Detector, Shifts};
-use super::extremes::{seed, Extremes};
 use super::factors::Factors;
-use super::gears::{self, GearParams, Use};
-use super::sequencer::Gear;
+use crate::control::drift::{Detector, Shifts};
+use crate::control::extremes::{seed, Extremes};
+use crate::control::gears::{self, GearParams, Use};
+use crate::control::sequencer::Gear;
 
 /// A solved window of the f64 calibrator.
-pub type Solution = super::sequencer::Solution<FactorState>;
-pub use super::sequencer::Reject;
+pub type Solution = crate::control::sequencer::Solution<FactorState>;
+pub use crate::control::sequencer::Reject;
 
 /// The state the solver hands to the swap: the factors, the drift loop and
 /// what the gears need of the last estimate.
@@ -97,7 +97,7 @@ impl SolverParams {
 pub struct Window<'a> {
     pub sums: &'a Sums,
     pub extremes: &'a Extremes<f64>,
-    pub noise: &'a super::noise::NoiseMeter<f64, f64>,
+    pub noise: &'a crate::control::noise::NoiseMeter<f64, f64>,
     pub covered: bool,
     /// Ticks the window spans.
     pub ticks: u32,

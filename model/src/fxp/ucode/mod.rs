@@ -17,12 +17,12 @@ mod seed;
 mod small;
 mod track;
 
+use crate::control::drift::Detector;
+use crate::control::sequencer::{Gear, Reject, Solution};
 use crate::fxp::arith::wrap_s;
 use crate::fxp::config::PipelineConfig;
 use crate::fxp::factors::{FxFactors, FxState};
 use crate::fxp::solver::FxWindow;
-use crate::online::drift::Detector;
-use crate::online::sequencer::{Gear, Reject, Solution};
 use asm::V;
 use machine::Machine;
 use ports::{inp, kind, out};

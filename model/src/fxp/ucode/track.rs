@@ -8,10 +8,10 @@ use super::machine::{Cond, Instr};
 use super::ports::{inp, kind, out};
 use super::program::{lim, Inputs};
 use super::small::{addk, bit_len, br_input, k1, max1, min1};
+use crate::control::drift::{ab_shifts, FLOOR, K0, MARGIN, MAX_K, MAX_RUN, RAMP_FRAC, RUN};
+use crate::control::gears::MAX_LEVEL;
 use crate::fxp::config::{Formats, PipelineConfig};
 use crate::fxp::factors::{FxFactors, FxState};
-use crate::online::drift::{ab_shifts, FLOOR, K0, MARGIN, MAX_K, MAX_RUN, RAMP_FRAC, RUN};
-use crate::online::gears::MAX_LEVEL;
 
 /// `lvl` = the largest `n` in 1..=31 for which `probe(n)` passes, else 0
 /// (model: `levels::level`): each test is monotone in `n`, so a binary
@@ -426,7 +426,7 @@ struct DetIn {
     tab: V,
 }
 
-/// `Detector::step` (online::drift) into (sign, run, k).
+/// `Detector::step` (control::drift) into (sign, run, k).
 fn detector_step(m: &mut Asm, d: &DetIn, sign: V, run: V, k: V, has_j: bool) {
     m.scope(|m| {
         let t = m.alloc(1);

@@ -9,7 +9,7 @@
 //! electrical; it is the largest such `n` in `0..=31` (0 also for anything
 //! farther). Each window's `dev` is the level of its estimate against the
 //! factors `W` the window was compensated with: how far the window's own
-//! plane was off. The noise meter ([`super::noise`]) gives the window's
+//! plane was off. The noise meter ([`crate::control::noise`]) gives the window's
 //! noise level on the same scale.
 //!
 //! Per solved window, in this order:
@@ -36,7 +36,7 @@
 //!    samples' own noise when that is larger (a noisy signal cannot be
 //!    judged more finely, and its oracle error is larger in proportion).
 
-use super::sequencer::Gear;
+use crate::control::sequencer::Gear;
 
 /// Largest deviation level.
 pub const MAX_LEVEL: u32 = 31;

@@ -16,7 +16,7 @@
 
 use serde::Serialize;
 
-use crate::metrics::wrap_err_deg;
+use amrcomp_model::metrics::wrap_err_deg;
 
 /// Default settle ratio against the oracle's max error per cycle.
 pub const SETTLE_RATIO: f64 = 1.25;

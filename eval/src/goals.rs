@@ -13,11 +13,11 @@
 use serde::Serialize;
 
 use crate::eval;
-use crate::fxp::PipelineConfig;
-use crate::metrics::wrap_err_deg;
-use crate::sensor::{Bridge, Drift, DriftModel, Segment, SensorSpec, Simulated};
 use crate::settle::{cycle_errors, CycleErrors};
-use crate::{status, Adc, Calibrator, ModelError};
+use amrcomp_model::fxp::PipelineConfig;
+use amrcomp_model::metrics::wrap_err_deg;
+use amrcomp_model::sensor::{Bridge, Drift, DriftModel, Segment, SensorSpec, Simulated};
+use amrcomp_model::{status, Adc, Calibrator, ModelError};
 
 /// Sample rate of every family, Hz.
 pub const FS_HZ: f64 = 1.0e6;
@@ -97,14 +97,14 @@ pub fn run(sim: &Simulated, cfg: &PipelineConfig, engine: Engine) -> Result<(Vec
             (th, st, cal.acquisitions())
         }
         Engine::Fixed => {
-            let mut cal = crate::fxp::FxCalibrator::new(cfg.clone())?;
+            let mut cal = amrcomp_model::fxp::FxCalibrator::new(cfg.clone())?;
             let adc = cfg.adc();
             let (th, st) = tr
                 .vout1
                 .iter()
                 .zip(&tr.vout2)
                 .map(|(&a, &b)| cal.step(adc.code(a), adc.code(b)))
-                .map(|o| (crate::fxp::factors::theta_code_deg(cfg, o.theta), o.status))
+                .map(|o| (amrcomp_model::fxp::factors::theta_code_deg(cfg, o.theta), o.status))
                 .unzip();
             (th, st, cal.acquisitions())
         }

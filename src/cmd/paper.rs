@@ -3,9 +3,9 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use amrcomp_model::evalset::{self, BiasRow, Score};
+use amrcomp_eval::evalset::{self, BiasRow, Score};
+use amrcomp_eval::paper::{self, CaseResult, Table6, Table6Row};
 use amrcomp_model::fxp::PipelineConfig;
-use amrcomp_model::paper::{self, CaseResult, Table6, Table6Row};
 use anyhow::Context;
 use serde::Serialize;
 
@@ -17,7 +17,7 @@ struct PaperOut<'a> {
     table6: &'a Table6,
     stress: &'a [Score],
     bias: &'a [BiasRow],
-    goals: &'a amrcomp_model::goalset::Summary,
+    goals: &'a amrcomp_eval::goalset::Summary,
     setup: Setup,
 }
 
@@ -191,7 +191,7 @@ pub fn paper(out: &Path, json: bool) -> anyhow::Result<()> {
     std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create folder", out.display()))?;
     plots::spectra_svg(&out.join("fig5_spectrum.svg"), &spectra)?;
     plots::lissajous_svg(&out.join("fig6_lissajous.svg"), &liss)?;
-    let goals = amrcomp_model::goalset::measure(&cfg)?;
+    let goals = amrcomp_eval::goalset::measure(&cfg)?;
     goals_report::convergence_figure(&out.join("fig_convergence.svg"), &cases, &stress)?;
     let tables =
         format!("{}\n{}\n{}", tables(&cases, &t6), beyond(&stress, &bias), goals_report::markdown(&goals, &cfg));

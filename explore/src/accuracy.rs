@@ -5,23 +5,23 @@
 //! are taken over the second half of each trace (a fixed range, whatever
 //! the model reports), and each trace's settle cycle (the first electrical
 //! cycle from which every cycle's max error stays within 1.25× the
-//! oracle's + 0.0005°, [`crate::settle`]) is reported beside them.
+//! oracle's + 0.0005°, [`amrcomp_eval::settle`]) is reported beside them.
 //!
 //! The traces are not held: each configuration streams each trace from its
 //! sensor description ([`SensorSpec::stream`], the same samples bit for bit
 //! as [`SensorSpec::simulate`]) through the model and scores it in constant
-//! memory ([`crate::settle::SettleTracker`]; the second half starts at a
+//! memory ([`amrcomp_eval::settle::SettleTracker`]; the second half starts at a
 //! sample known from the description's length), so a sweep's memory does
 //! not grow with `evaluation.samples`. The price is one simulation per
 //! configuration and trace instead of one per trace.
 
 use serde::Serialize;
 
-use crate::error::ModelError;
-use crate::eval;
-use crate::fxp::PipelineConfig;
-use crate::metrics::{theta_deg, wrap_err_deg};
-use crate::sensor::SensorSpec;
+use amrcomp_eval::eval;
+use amrcomp_model::error::ModelError;
+use amrcomp_model::fxp::PipelineConfig;
+use amrcomp_model::metrics::{theta_deg, wrap_err_deg};
+use amrcomp_model::sensor::SensorSpec;
 
 /// One trace of the evaluation set.
 #[derive(Clone, Debug)]
@@ -33,14 +33,14 @@ pub struct EvalTrace {
 /// The default evaluation set: the paper's five cases (no noise, 2 kHz)
 /// and the stress set, each cut to `samples` samples.
 pub fn default_set(samples: usize) -> Vec<EvalTrace> {
-    let mut v: Vec<EvalTrace> = crate::paper::cases()
+    let mut v: Vec<EvalTrace> = amrcomp_eval::paper::cases()
         .iter()
         .map(|c| EvalTrace {
             name: format!("paper-case-{}", c.case),
-            spec: crate::paper::case_sensor(c, crate::paper::F_ONLINE_HZ, samples),
+            spec: amrcomp_eval::paper::case_sensor(c, amrcomp_eval::paper::F_ONLINE_HZ, samples),
         })
         .collect();
-    for (n, mut s) in crate::evalset::stress_set() {
+    for (n, mut s) in amrcomp_eval::evalset::stress_set() {
         let total: f64 = samples as f64 / s.sample_rate_hz;
         // Keep the profile's shape, compressed to the requested length.
         let full = s.sample_count() as f64 / s.sample_rate_hz;
@@ -53,8 +53,8 @@ pub fn default_set(samples: usize) -> Vec<EvalTrace> {
     v
 }
 
-fn scale_segment(seg: &mut crate::sensor::Segment, k: f64) {
-    use crate::sensor::Segment::*;
+fn scale_segment(seg: &mut amrcomp_model::sensor::Segment, k: f64) {
+    use amrcomp_model::sensor::Segment::*;
     match seg {
         Constant { duration_s, .. } | Ramp { duration_s, .. } | Hold { duration_s } | Wobble { duration_s, .. } => {
             *duration_s *= k
@@ -224,8 +224,8 @@ pub fn trace_accuracy(cfg: &PipelineConfig, p: &Prepared, i: usize) -> Result<Pa
     let stream = spec.stream()?;
     let from = stream.len() / 2;
     let (lsb, adc) = (cfg.lsb_v(), cfg.adc());
-    let mut cal = crate::fxp::FxCalibrator::new(cfg.clone())?;
-    let mut settle = crate::settle::SettleTracker::default();
+    let mut cal = amrcomp_model::fxp::FxCalibrator::new(cfg.clone())?;
+    let mut settle = amrcomp_eval::settle::SettleTracker::default();
     let mut a = Partial::default();
     let mut last = None;
     for (k, s) in stream.enumerate() {

@@ -35,7 +35,7 @@ pub const FULL_CYCLE_SPAN: i32 = 5;
 /// Sector (0..=3) of a point of the compensated plane.
 ///
 /// ```
-/// use amrcomp_model::online::sector::sector;
+/// use amrcomp_model::control::sector::sector;
 /// assert_eq!(sector(1.0, 0.2), 0);
 /// assert_eq!(sector(0.2, 1.0), 1);
 /// assert_eq!(sector(-1.0, 0.2), 2);

@@ -7,14 +7,14 @@
 
 use serde::Serialize;
 
-use crate::error::ModelError;
 use crate::eval;
-use crate::fxp::PipelineConfig;
 use crate::goals::{self, Engine, Scored};
-use crate::metrics::max_abs_err_deg;
-use crate::online::CalibratorConfig;
-use crate::sensor::{Bridge, Drift, DriftModel, Segment, SensorSpec};
-use crate::Adc;
+use amrcomp_model::error::ModelError;
+use amrcomp_model::fxp::PipelineConfig;
+use amrcomp_model::metrics::max_abs_err_deg;
+use amrcomp_model::online::CalibratorConfig;
+use amrcomp_model::sensor::{Bridge, Drift, DriftModel, Segment, SensorSpec};
+use amrcomp_model::Adc;
 
 fn sensor(o: [f64; 2], a: [f64; 2], noise: f64, seed: u64, drift: Option<Drift>, rotation: Vec<Segment>) -> SensorSpec {
     SensorSpec {
@@ -192,7 +192,7 @@ pub struct BiasRow {
 /// # Errors
 /// Invalid sensor (none here).
 pub fn bias_study(cfg: &CalibratorConfig) -> Result<Vec<BiasRow>, ModelError> {
-    use crate::sensor::Harmonic;
+    use amrcomp_model::sensor::Harmonic;
     let c5 = crate::paper::cases()[4];
     let base = crate::paper::case_sensor(&c5, crate::paper::F_ONLINE_HZ, 300_000);
     let harm = |order, rel_amplitude, p2: f64| {

@@ -42,9 +42,15 @@ pub fn tool(name: &str) -> String {
     std::env::var(format!("AMRCOMP_{}", name.to_uppercase().replace('-', "_"))).unwrap_or_else(|_| name.to_string())
 }
 
+/// The repository's root: this crate is one folder below it.
+pub fn repo_dir() -> PathBuf {
+    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
+    here.parent().map_or_else(|| here.join(".."), Path::to_path_buf)
+}
+
 /// The RTL folder (`hdl/rtl` of this repository).
 pub fn rtl_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("hdl/rtl")
+    repo_dir().join("hdl/rtl")
 }
 
 /// Every RTL source (`hdl/rtl/*.v`), sorted.

@@ -1,6 +1,6 @@
 //! The tracking loop's rules for the offsets: shared by the f64 solver and
 //! the fixed-point solver (and followed by the RTL's), like
-//! [`super::gears`].
+//! [`crate::control::gears`].
 //!
 //! A linear offset drift is followed by a per-tick *ramp* `r`: at every tick
 //! (after a swap, if any) each offset moves by its `r`, so the factors in
@@ -19,14 +19,14 @@
 //! `n` is the window's ticks: `r` is per tick, the deviations per window.
 //! The shifts are per tick too: a window of `n` ticks has `l = round(log2 n)`
 //! ([`round_log2`]), `sh = max(1, shift − l)` (`shift` from
-//! [`super::gears::tracking_shift`], applied to the amplitudes too) and
+//! [`crate::control::gears::tracking_shift`], applied to the amplitudes too) and
 //! `j = max(drift_shift − l, max(1, smoothing_shift − l) + 2)` ([`Shifts`]),
 //! so that the loop's bandwidth per second does not fall when a window
 //! spans many ticks (slow rotation, long windows).
 //!
 //! **The detector** ([`Detector::step`]): a window is *above the noise* for
 //! an offset when the level of `e` (on the deviation scale of
-//! [`super::gears`]) is at most [`FLOOR`] and at least [`MARGIN`] levels
+//! [`crate::control::gears`]) is at most [`FLOOR`] and at least [`MARGIN`] levels
 //! below the window's noise level. [`RUN`] tracked windows in a row above
 //! the noise with the same sign of `e` engage the α-β schedule at
 //! `k = K0`; it then counts `k` up by one a window and returns to slow once
@@ -100,10 +100,10 @@ pub struct Shifts {
 }
 
 impl Shifts {
-    /// `tracked` earlier tracking updates (for [`super::gears::tracking_shift`]).
+    /// `tracked` earlier tracking updates (for [`crate::control::gears::tracking_shift`]).
     pub fn of(smoothing_shift: u32, drift_shift: u32, tracked: u32, n: u32) -> Self {
         let l = round_log2(n);
-        let sh = super::gears::tracking_shift(smoothing_shift, tracked).saturating_sub(l).max(1);
+        let sh = crate::control::gears::tracking_shift(smoothing_shift, tracked).saturating_sub(l).max(1);
         let floor = smoothing_shift.saturating_sub(l).max(1) + 2;
         let j = (drift_shift > 0).then(|| drift_shift.saturating_sub(l).max(floor));
         Shifts { l, sh, j }

@@ -2,11 +2,11 @@
 
 use serde::Serialize;
 
-use crate::error::ModelError;
-use crate::metrics::{max_abs_err_deg, rms_err_deg, theta_deg};
-use crate::online::{Calibrator, CalibratorConfig, Output};
-use crate::sensor::{Trace, TrueParams};
-use crate::Factors;
+use amrcomp_model::error::ModelError;
+use amrcomp_model::metrics::{max_abs_err_deg, rms_err_deg, theta_deg};
+use amrcomp_model::online::{Calibrator, CalibratorConfig, Output};
+use amrcomp_model::sensor::{Trace, TrueParams};
+use amrcomp_model::Factors;
 
 /// Everything a run of the calibrator over a trace gives.
 #[derive(Clone, Debug, PartialEq)]
@@ -128,15 +128,15 @@ pub fn oracle_theta(trace: &Trace, truth: &TrueParams) -> Vec<f64> {
 #[derive(Clone, Debug, PartialEq)]
 pub struct FxRun {
     pub run: Run,
-    pub raw: Vec<crate::fxp::FxOutput>,
-    pub raw_factors: crate::fxp::FxFactors,
+    pub raw: Vec<amrcomp_model::fxp::FxOutput>,
+    pub raw_factors: amrcomp_model::fxp::FxFactors,
     /// Factor registers after each accepted update, with the index of the
     /// first sample that uses them (the reset values at sample 0 first).
-    pub updates: Vec<(u64, crate::fxp::FxFactors)>,
+    pub updates: Vec<(u64, amrcomp_model::fxp::FxFactors)>,
 }
 
 /// Converts one raw output to volts and degrees.
-pub fn fx_output_volts(cfg: &crate::fxp::PipelineConfig, o: &crate::fxp::FxOutput) -> Output {
+pub fn fx_output_volts(cfg: &amrcomp_model::fxp::PipelineConfig, o: &amrcomp_model::fxp::FxOutput) -> Output {
     let lsb = cfg.lsb_v();
     let c = lsb * (-(cfg.comp_frac_bits as f64)).exp2();
     let x = lsb * (-(cfg.offset_frac_bits as f64)).exp2();
@@ -145,7 +145,7 @@ pub fn fx_output_volts(cfg: &crate::fxp::PipelineConfig, o: &crate::fxp::FxOutpu
         vout2ca: o.yca as f64 * c,
         vout1c: o.xc as f64 * x,
         vout2c: o.yc as f64 * x,
-        theta_deg: crate::fxp::factors::theta_code_deg(cfg, o.theta),
+        theta_deg: amrcomp_model::fxp::factors::theta_code_deg(cfg, o.theta),
         status: o.status,
     }
 }
@@ -155,7 +155,7 @@ pub fn fx_output_volts(cfg: &crate::fxp::PipelineConfig, o: &crate::fxp::FxOutpu
 ///
 /// # Errors
 /// The first invalid field of `cfg`.
-pub fn run_fixed(trace: &Trace, cfg: &crate::fxp::PipelineConfig) -> Result<FxRun, ModelError> {
+pub fn run_fixed(trace: &Trace, cfg: &amrcomp_model::fxp::PipelineConfig) -> Result<FxRun, ModelError> {
     let codes: Vec<(i64, i64)> = {
         let adc = cfg.adc();
         trace.vout1.iter().zip(&trace.vout2).map(|(&a, &b)| (adc.code(a), adc.code(b))).collect()
@@ -167,13 +167,13 @@ pub fn run_fixed(trace: &Trace, cfg: &crate::fxp::PipelineConfig) -> Result<FxRu
 ///
 /// # Errors
 /// The first invalid field of `cfg`.
-pub fn run_codes(codes: &[(i64, i64)], cfg: &crate::fxp::PipelineConfig) -> Result<FxRun, ModelError> {
-    let mut cal = crate::fxp::FxCalibrator::new(cfg.clone())?;
+pub fn run_codes(codes: &[(i64, i64)], cfg: &amrcomp_model::fxp::PipelineConfig) -> Result<FxRun, ModelError> {
+    let mut cal = amrcomp_model::fxp::FxCalibrator::new(cfg.clone())?;
     let mut raw = Vec::with_capacity(codes.len());
     let mut updates = vec![(0, cal.factors())];
     for (i, &(x, y)) in codes.iter().enumerate() {
         let o = cal.step(x, y);
-        if o.status & crate::status::UPDATED != 0 {
+        if o.status & amrcomp_model::status::UPDATED != 0 {
             updates.push((i as u64, cal.factors()));
         }
         raw.push(o);

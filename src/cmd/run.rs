@@ -3,8 +3,9 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use amrcomp_eval::eval;
 use amrcomp_model::fxp::{FxCalibrator, FxOutput, PipelineConfig};
-use amrcomp_model::{eval, status, Adc, Calibrator, CalibratorConfig};
+use amrcomp_model::{status, Adc, Calibrator, CalibratorConfig};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use serde::Serialize;

@@ -10,7 +10,7 @@ use anyhow::Context;
 use sha2::Digest;
 
 fn hdl_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("hdl")
+    crate::cost::repo_dir().join("hdl")
 }
 
 /// Why the check cannot run on this machine, if it cannot.

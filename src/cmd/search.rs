@@ -1,5 +1,5 @@
 //! `amrcomp explore --target-error DEG --out DIR [--sweep SWEEP.toml]`: runs
-//! the search of [`crate::search`], verifies its result, prints the
+//! the search of [`amrcomp_explore::search`], verifies its result, prints the
 //! configuration as TOML on standard output (and nothing else there) and
 //! leaves the trail in DIR (config.toml, trail.csv, search.md, vectors/;
 //! the Verilated testbench is cached beside the synthesis results).
@@ -8,13 +8,14 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
-use amrcomp_model::explore;
+use amrcomp_explore as explore;
 use anyhow::Context;
 
-use crate::cmd_explore::{eval_set, load_sweep, values, Evaluation, ExploreArgs};
-use crate::search::{trail_csv, Found, Search};
-use crate::{cost, estimate, out_path, tb_run, InputError};
-use amrcomp_model::explore::{default_knobs, Knob};
+use crate::cmd::explore::{eval_set, load_sweep, values, Evaluation, ExploreArgs};
+use crate::{out_path, InputError};
+use amrcomp_explore::search::{trail_csv, Found, Search};
+use amrcomp_explore::{cost, estimate, tb_run};
+use amrcomp_explore::{default_knobs, Knob};
 use amrcomp_model::fxp::config::clocks_per_sample_for;
 use amrcomp_model::fxp::PipelineConfig;
 
@@ -30,7 +31,7 @@ const COSIM_TRACE: &str = "varying-reversing-25pct";
 /// The search space: the default one, or the sweep's `[vary]` fields, each
 /// over its listed values' span, in the default's direction.
 fn knobs(
-    vary: &BTreeMap<String, crate::cmd_explore::Values>,
+    vary: &BTreeMap<String, crate::cmd::explore::Values>,
     sweep: &Path,
     max_points: u64,
 ) -> Result<Vec<Knob>, InputError> {
@@ -165,7 +166,7 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
         let adc = found.config.adc();
         let codes = stream.map(|s| Ok((adc.code(s.vout1), adc.code(s.vout2))));
         let vectors = a.out.join("vectors");
-        let (samples, updates) = crate::cmd_golden::write_vectors(codes, &found.config, &vectors, &[])?;
+        let (samples, updates) = crate::cmd::golden::write_vectors(codes, &found.config, &vectors, &[])?;
         eprintln!("search: co-simulating {samples} samples of {COSIM_TRACE} under Verilator");
         let n = tb_run::check(&found.config, &vectors, samples, updates + 1, &a.cache)
             .with_context(|| format!("co-simulation of the result ({}/config.toml)", a.out.display()))?;
@@ -235,12 +236,12 @@ fn clock_check(cfg: &PipelineConfig, cache: &Path, clock: f64) -> anyhow::Result
 }
 
 fn search_config(point: &BTreeMap<String, u32>) -> anyhow::Result<amrcomp_model::fxp::PipelineConfig> {
-    crate::cmd_explore::with_fields(point).map_err(anyhow::Error::msg)
+    amrcomp_explore::point_config(point).map_err(anyhow::Error::msg)
 }
 
 fn report(
     target: f64,
-    metric: crate::search::Metric,
+    metric: amrcomp_explore::search::Metric,
     f: &Found,
     est_start: Option<estimate::Estimate>,
     est: Option<estimate::Estimate>,

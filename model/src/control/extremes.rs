@@ -4,7 +4,7 @@
 //! bridge 1 was largest and smallest and bridge 2 largest and smallest:
 //! four points near 0°, 180°, 90° and 270° electrical of the Lissajous
 //! ellipse. The seed estimate, used by the first window of an acquisition
-//! ([`super::sequencer::Gear::Seed`]), takes
+//! ([`crate::control::sequencer::Gear::Seed`]), takes
 //!
 //! 1. the centre from the midpoints of the extremes:
 //!    `o1 = (x_max.x + x_min.x) / 2`, `o2 = (y_max.y + y_min.y) / 2`;

@@ -6,16 +6,16 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use crate::progress::Steps;
-use amrcomp_model::explore::{self, Accuracy, EvalTrace};
+use amrcomp_explore::{self as explore, point_config as with_fields, Accuracy, EvalTrace};
 use amrcomp_model::fxp::PipelineConfig;
 use anyhow::Context;
 use clap::Args;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::cost::{self, Cost};
-use crate::search::Metric;
 use crate::{out_path, toml_file, InputError};
+use amrcomp_explore::cost::{self, Cost};
+use amrcomp_explore::search::Metric;
 
 #[derive(Args)]
 pub struct ExploreArgs {
@@ -203,19 +203,6 @@ struct Row {
     cost_note: Option<String>,
 }
 
-/// A config with `fields` set over the defaults, through serde so that an
-/// unknown name is an error naming it.
-pub(crate) fn with_fields(fields: &BTreeMap<String, u32>) -> Result<PipelineConfig, String> {
-    let mut t = toml::Table::try_from(PipelineConfig::default()).map_err(|e| e.to_string())?;
-    for (k, v) in fields {
-        if !t.contains_key(k) {
-            return Err(format!("unknown field `{k}`"));
-        }
-        t.insert(k.clone(), toml::Value::Integer(*v as i64));
-    }
-    t.try_into().map_err(|e: toml::de::Error| e.to_string())
-}
-
 /// The values of `vary.NAME`, refused when there are more than `max`
 /// (counted before any is made).
 pub(crate) fn values(name: &str, v: &Values, max: u64) -> Result<Vec<u32>, String> {
@@ -242,9 +229,6 @@ pub(crate) fn values(name: &str, v: &Values, max: u64) -> Result<Vec<u32>, Strin
 /// # Errors
 /// A bad sweep file ([`InputError`]) or a failed write.
 pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
-    if let Some(t) = a.target_error {
-        return crate::cmd_search::target_search(a, t);
-    }
     let Some(path) = &a.sweep else {
         return Err(InputError("explore: --sweep or --target-error is required".into()).into());
     };
@@ -437,7 +421,7 @@ pub(crate) fn eval_set(ev: &Evaluation, sweep: &Path, samples: usize, reseed: u6
 }
 
 /// An area measure of a cost (LUT4, transistors).
-type Area = fn(&crate::cost::Cost) -> u64;
+type Area = fn(&amrcomp_explore::cost::Cost) -> u64;
 
 /// Points not dominated in (error, area): indices into `rows`; `area` is
 /// LUT4 for the iCE40 front, transistors for the ASIC one.

@@ -12,14 +12,14 @@
 
 use serde::Serialize;
 
-use crate::batch::{self, BatchFactors};
-use crate::error::ModelError;
 use crate::eval;
-use crate::fxp::PipelineConfig;
-use crate::maxmin;
-use crate::metrics::{error_spectrum, max_abs_err_deg, theta_deg, wrap_err_deg, SpectrumLine};
+use amrcomp_model::batch::{self, BatchFactors};
+use amrcomp_model::error::ModelError;
+use amrcomp_model::fxp::PipelineConfig;
+use amrcomp_model::maxmin;
+use amrcomp_model::metrics::{error_spectrum, max_abs_err_deg, theta_deg, wrap_err_deg, SpectrumLine};
 
-use crate::sensor::{Bridge, Harmonic, SensorSpec, Trace};
+use amrcomp_model::sensor::{Bridge, Harmonic, SensorSpec, Trace};
 
 /// Electrical frequency of the paper's simulations, Hz.
 pub const F_ELEC_HZ: f64 = 2000.0;

@@ -11,14 +11,14 @@
 //! and hands the outcome back with [`Sequencer::set_pending`]; the outcome
 //! takes effect at the next tick.
 
-use super::sector::Coverage;
-use super::status;
+use crate::control::sector::Coverage;
+use crate::control::status;
 
 /// How the next solved window is used.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Gear {
     /// Acquisition, first window: the factors are taken whole from the
-    /// window's extreme points ([`super::extremes`]).
+    /// window's extreme points ([`crate::control::extremes`]).
     Seed,
     /// Acquisition: the factors are taken whole from the window's triple and
     /// pair estimate, while each estimate still moves them by more than

@@ -2,8 +2,9 @@
 
 use std::path::PathBuf;
 
+use amrcomp_eval::paper;
 use amrcomp_model::sensor::Segment;
-use amrcomp_model::{paper, Adc, SensorSpec};
+use amrcomp_model::{Adc, SensorSpec};
 use clap::Args;
 
 use std::io::Write;

@@ -12,7 +12,7 @@
 //! counts only samples that moved less than `min_amplitude / 4` (|Δx| + |Δy|)
 //! from the one before (an angle of at most a quarter radian, where a
 //! factor error leaks at most an eighth of itself into the reading), and
-//! the window's noise level ([`super::gears`]) is the largest `m` with
+//! the window's noise level ([`crate::control::gears`]) is the largest `m` with
 //! `Σ|Δ²r²| · 2^m ≤ 4·count·R`: relative noise `σ/√R ≤ 2^−m`, about.
 //! No qualifying sample (very fast rotation) reads as no noise: the
 //! strictest tolerance.
@@ -69,9 +69,9 @@ impl NoiseMeter<f64, f64> {
     /// The window's noise level relative to radius² `r`.
     pub fn level(&self, r: f64) -> u32 {
         if self.count == 0 {
-            return super::gears::MAX_LEVEL;
+            return crate::control::gears::MAX_LEVEL;
         }
-        super::gears::level_of(self.sum / (4.0 * self.count as f64 * r))
+        crate::control::gears::level_of(self.sum / (4.0 * self.count as f64 * r))
     }
 }
 

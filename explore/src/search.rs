@@ -20,11 +20,11 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::sync::Mutex;
 
-use amrcomp_model::explore::{self, Accuracy, Knob, Partial, Prepared};
+use crate::accuracy::{self as explore, Accuracy, Knob, Partial, Prepared};
 use amrcomp_model::fxp::PipelineConfig;
 use rayon::prelude::*;
 
-use crate::cmd_explore::with_fields;
+use crate::point_config;
 
 /// The error a target or a Pareto front is taken on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -142,7 +142,7 @@ impl Search<'_> {
     }
 
     fn config(&self, point: &BTreeMap<String, u32>) -> Result<PipelineConfig, String> {
-        let c = with_fields(point)?;
+        let c = point_config(point)?;
         c.validate().map_err(|e| e.to_string())?;
         Ok(c)
     }

@@ -5,11 +5,11 @@
 
 use serde::Serialize;
 
-use crate::error::ModelError;
-use crate::fxp::PipelineConfig;
 use crate::goals::{self, Draw, Engine, Scored};
 use crate::paper;
-use crate::sensor::SensorSpec;
+use amrcomp_model::error::ModelError;
+use amrcomp_model::fxp::PipelineConfig;
+use amrcomp_model::sensor::SensorSpec;
 
 /// Both engines on one trace.
 #[derive(Clone, Debug, PartialEq, Serialize)]
