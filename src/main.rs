@@ -6,7 +6,6 @@
 
 mod cmd;
 mod goals_report;
-mod hexwords;
 mod out_path;
 mod out_room;
 mod plots;

@@ -81,6 +81,7 @@ fn amrcomp_env(args: &[&str], env: (&str, &str)) -> Output {
 }
 
 #[test]
+#[cfg_attr(not(feature = "hdl-tests"), ignore = "runs Yosys and Verilator: cargo test --features hdl-tests")]
 fn missing_tools_leave_the_accuracy_sweep_running_and_say_why() {
     let dir = tempfile::tempdir().unwrap();
     let s = sweep(dir.path(), "[vary]\nest_drop_bits = [2, 4]\n[evaluation]\nsamples = 120000\nstress = false\n");
@@ -129,6 +130,7 @@ fn is_config_toml(text: &str) -> bool {
 }
 
 #[test]
+#[cfg_attr(not(feature = "hdl-tests"), ignore = "runs Yosys and Verilator: cargo test --features hdl-tests")]
 fn target_search_prints_only_a_verified_config_that_meets_the_target() {
     use amrcomp_explore as explore;
     let dir = tempfile::tempdir().unwrap();
@@ -177,6 +179,7 @@ fn target_search_prints_only_a_verified_config_that_meets_the_target() {
 }
 
 #[test]
+#[cfg_attr(not(feature = "hdl-tests"), ignore = "runs Yosys and Verilator: cargo test --features hdl-tests")]
 fn target_search_rejects_bad_input_and_says_when_no_config_exists() {
     let dir = tempfile::tempdir().unwrap();
     let o_dir = dir.path().join("z");
@@ -236,6 +239,7 @@ fn target_search_without_yosys_still_finds_a_config_and_says_what_is_missing() {
 }
 
 #[test]
+#[cfg_attr(not(feature = "hdl-tests"), ignore = "runs Yosys and Verilator: cargo test --features hdl-tests")]
 fn the_example_sweep_files_run() {
     let root = env!("CARGO_MANIFEST_DIR");
     let dir = tempfile::tempdir().unwrap();

@@ -2,11 +2,11 @@
 
 use serde::Serialize;
 
-use amrcomp_model::error::ModelError;
 use amrcomp_model::metrics::{max_abs_err_deg, rms_err_deg, theta_deg};
-use amrcomp_model::online::{Calibrator, CalibratorConfig, Output};
 use amrcomp_model::sensor::{Trace, TrueParams};
 use amrcomp_model::Factors;
+use amrcomp_model::ModelError;
+use amrcomp_model::{Calibrator, CalibratorConfig, Output};
 
 /// Everything a run of the calibrator over a trace gives.
 #[derive(Clone, Debug, PartialEq)]

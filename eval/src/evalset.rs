@@ -9,12 +9,12 @@ use serde::Serialize;
 
 use crate::eval;
 use crate::goals::{self, Engine, Scored};
-use amrcomp_model::error::ModelError;
 use amrcomp_model::fxp::PipelineConfig;
 use amrcomp_model::metrics::max_abs_err_deg;
-use amrcomp_model::online::CalibratorConfig;
 use amrcomp_model::sensor::{Bridge, Drift, DriftModel, Segment, SensorSpec};
 use amrcomp_model::Adc;
+use amrcomp_model::CalibratorConfig;
+use amrcomp_model::ModelError;
 
 fn sensor(o: [f64; 2], a: [f64; 2], noise: f64, seed: u64, drift: Option<Drift>, rotation: Vec<Segment>) -> SensorSpec {
     SensorSpec {

@@ -7,9 +7,9 @@ use serde::Serialize;
 
 use crate::goals::{self, Draw, Engine, Scored};
 use crate::paper;
-use amrcomp_model::error::ModelError;
 use amrcomp_model::fxp::PipelineConfig;
 use amrcomp_model::sensor::SensorSpec;
+use amrcomp_model::ModelError;
 
 /// Both engines on one trace.
 #[derive(Clone, Debug, PartialEq, Serialize)]

@@ -14,10 +14,10 @@ use serde::Serialize;
 
 use crate::eval;
 use amrcomp_model::batch::{self, BatchFactors};
-use amrcomp_model::error::ModelError;
 use amrcomp_model::fxp::PipelineConfig;
 use amrcomp_model::maxmin;
 use amrcomp_model::metrics::{error_spectrum, max_abs_err_deg, theta_deg, wrap_err_deg, SpectrumLine};
+use amrcomp_model::ModelError;
 
 use amrcomp_model::sensor::{Bridge, Harmonic, SensorSpec, Trace};
 

@@ -18,10 +18,10 @@
 use serde::Serialize;
 
 use amrcomp_eval::eval;
-use amrcomp_model::error::ModelError;
 use amrcomp_model::fxp::PipelineConfig;
 use amrcomp_model::metrics::{theta_deg, wrap_err_deg};
 use amrcomp_model::sensor::SensorSpec;
+use amrcomp_model::ModelError;
 
 /// One trace of the evaluation set.
 #[derive(Clone, Debug)]

@@ -1,6 +1,6 @@
 //! The word-length exploration of amrcomp's fixed-point pipeline, above
 //! the model ([`amrcomp_model`]) and its scoring ([`amrcomp_eval`]): the
-//! accuracy of a configuration over an evaluation set ([`accuracy`]), its
+//! accuracy of a configuration over an evaluation set ([`accuracy`](mod@accuracy)), its
 //! silicon cost from Yosys and nextpnr, cached by content hash ([`cost`]),
 //! a quick area estimate for the search ([`estimate`]), the golden
 //! testbench run that checks a result ([`tb_run`]) and the cheapest

@@ -1,16 +1,45 @@
 //! Numerics of amrcomp: the AMR sensor model, the paper's batch method and
-//! the max/min baseline, the online calibrator (f64) and the bit-accurate fixed-point
-//! model of the pipeline ([`fxp`]), angle metrics. Scoring and the paper's
-//! reproduction are in `amrcomp-eval`, the word-length exploration in
-//! `amrcomp-explore`.
+//! the max/min baseline, the online calibrator (f64) and the bit-accurate
+//! fixed-point model of the pipeline, angle metrics. No I/O. Scoring and the
+//! paper's reproduction are in `amrcomp-eval`, the word-length exploration
+//! in `amrcomp-explore`.
+//!
+//! # The API
+//!
+//! At the crate root:
+//! * **sensor simulation**: [`SensorSpec`] (a sensor and its rotation, from
+//!   TOML or built) → [`SensorSpec::simulate`] → [`Simulated`] (the
+//!   [`Trace`] of bridge voltages with the true angle and parameters), and
+//!   the [`Adc`] that turns volts into codes;
+//! * **the f64 calibrator**: [`Calibrator`] with its [`CalibratorConfig`],
+//!   one [`Output`] a sample, the [`Factors`] in force, the [`status`] bits;
+//! * **the fixed-point calibrator**, the golden reference of the RTL:
+//!   [`FxCalibrator`] on ADC codes, configured by a [`PipelineConfig`]
+//!   (every word length; [`PipelineConfig::set_field`] sets one by name,
+//!   [`PipelineConfig::formats`] derives the rest as [`Formats`]), one
+//!   [`FxOutput`] a sample, its [`FxFactors`] and [`FxState`];
+//! * **golden vectors**: the word layouts of the vector files
+//!   ([`fxp::layout`]), their `$readmemh` words ([`fxp::hexwords`]) and
+//!   the Verilog header of a configuration ([`fxp::hdl::header`]);
+//!   `amrcomp golden` writes the files;
+//! * [`ModelError`], every error, naming the field at fault.
+//!
+//! The modules below the root that stay public are the twins the RTL's
+//! block tests check one module at a time ([`fxp`]'s blocks: divider, square
+//! root, CORDIC, accumulation, solver, …; [`control`]: the sequencer,
+//! coverage, sector, anchors, extremes, noise meter, drift detectors that
+//! both calibrators share), the paper's methods ([`batch`], [`maxmin`]),
+//! the paper's equations ([`geometry`]), the angle [`metrics`], the sensor's parts ([`sensor`]) and the f64
+//! calibrator's module ([`online`]); the f64 calibrator's own blocks, the
+//! ADC, the error type and the geometry are private.
 //!
 //! Reference: A. Zambrano, H. G. Kerkhoff, "Online Digital Compensation
 //! Method for AMR Sensors".
 
-pub mod adc;
+mod adc;
 pub mod batch;
 pub mod control;
-pub mod error;
+mod error;
 pub mod fxp;
 pub mod geometry;
 pub mod maxmin;
@@ -21,6 +50,7 @@ pub mod sensor;
 pub use adc::Adc;
 pub use control::status;
 pub use error::ModelError;
+pub use fxp::{Formats, FxCalibrator, FxFactors, FxOutput, FxState, PipelineConfig};
 pub use online::factors::Factors;
 pub use online::{Calibrator, CalibratorConfig, Output};
 pub use sensor::{SensorSpec, Simulated, Trace};

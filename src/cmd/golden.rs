@@ -12,11 +12,11 @@ use clap::Args;
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
-use crate::hexwords::{parse_word, push_word};
 use crate::load_pipeline_config;
 use crate::out_path::Output;
 use crate::progress::Progress;
 use crate::trace_io::TraceReader;
+use amrcomp_model::fxp::hexwords::{parse_word, push_word};
 
 #[derive(Args)]
 pub struct GoldenArgs {

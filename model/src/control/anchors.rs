@@ -1,6 +1,6 @@
 //! The anchor registers: recent usable samples of each sector, which a new
 //! sample forms its triples and pairs with (the sums they feed are
-//! [`crate::online::accumulate`] and `fxp::accumulate`).
+//! `online::accumulate` and `fxp::accumulate`).
 
 /// The anchors of a new sample: the registers of the next two sectors.
 pub type Anchors<T> = (Option<(T, T)>, Option<(T, T)>);

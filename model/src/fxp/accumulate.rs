@@ -1,5 +1,5 @@
 //! The window accumulators of the fixed-point pipeline: the same triple
-//! and pair terms as the f64 calibrator ([`crate::online::accumulate`]),
+//! and pair terms as the f64 calibrator (`online::accumulate`),
 //! exact on integers.
 //!
 //! Points `p` are signed `Formats::point`-bit words (|p| ≤ 2^(P−1)). Term

@@ -29,7 +29,7 @@ pub struct FxFactors {
 
 /// Everything the solver hands to the swap: the factor registers, the
 /// drift loop and what the gears keep (the fixed-point twin of
-/// [`crate::online::solver::FactorState`]).
+/// `online::solver::FactorState`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub struct FxState {
     pub f: FxFactors,

@@ -36,6 +36,7 @@ pub mod extremes;
 pub mod factors;
 pub mod gate;
 pub mod hdl;
+pub mod hexwords;
 pub mod layout;
 pub mod levels;
 pub mod noise;

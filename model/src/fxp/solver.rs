@@ -1,5 +1,5 @@
 //! The fixed-point solver: the f64 solver's steps
-//! ([`crate::online::solver`]) on integers, with one sequential divider, one
+//! (`online::solver`) on integers, with one sequential divider, one
 //! bit-serial square root and exact products.
 //!
 //! In order, with `W` the state the window used and `B` the state in force

@@ -44,10 +44,10 @@
 //! are updated every tick; at slower speeds windows stretch over several
 //! ticks, so the estimate never rests on less than a full cycle.
 
-pub mod accumulate;
-pub mod compensate;
-pub mod factors;
-pub mod solver;
+pub(crate) mod accumulate;
+pub(crate) mod compensate;
+pub(crate) mod factors;
+pub(crate) mod solver;
 
 use serde::{Deserialize, Serialize};
 

@@ -1,7 +1,7 @@
 //! `$readmemh` words: fields concatenated MSB first, each in two's
 //! complement of its width, written as fixed-width lower-case hex.
 
-use amrcomp_model::fxp::layout::Layout;
+use super::layout::Layout;
 
 /// Appends one word (and a newline) to `out`.
 pub fn push_word(out: &mut String, layout: &Layout, values: &[i128]) {
@@ -51,7 +51,7 @@ pub fn parse_word(line: &str, layout: &Layout) -> Option<Vec<i128>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use amrcomp_model::fxp::layout::Field;
+    use crate::fxp::layout::Field;
 
     #[test]
     fn round_trip_with_negative_fields() {
