@@ -1,5 +1,5 @@
 //! The window accumulators of the fixed-point pipeline: the same triple
-//! and pair terms as the f64 calibrator ([`crate::online::accumulate`]),
+//! and pair terms as the f64 calibrator (`online::accumulate`),
 //! exact on integers.
 //!
 //! Points `p` are signed `Formats::point`-bit words (|p| ≤ 2^(P−1)). Term
@@ -19,7 +19,7 @@
 
 use std::ops::{Add, Mul, Sub};
 
-use crate::online::accumulate::SectorRegs;
+use crate::control::anchors::SectorRegs;
 
 /// The sums of one window (signed sums and unsigned magnitudes, i128).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -1,5 +1,5 @@
 //! The fixed-point solver: the f64 solver's steps
-//! ([`crate::online::solver`]) on integers, with one sequential divider, one
+//! (`online::solver`) on integers, with one sequential divider, one
 //! bit-serial square root and exact products.
 //!
 //! In order, with `W` the state the window used and `B` the state in force
@@ -52,10 +52,10 @@ use super::factors::{FxFactors, FxState};
 use super::levels::{deviation_level, noise_level, offset_level};
 use super::noise::FxNoiseMeter;
 use super::sqrt::isqrt;
-use crate::online::drift::{Detector, Shifts, RAMP_FRAC};
-use crate::online::extremes::Extremes;
-use crate::online::gears::{self, Use};
-use crate::online::sequencer::{Gear, Reject, Solution};
+use crate::control::drift::{Detector, Shifts, RAMP_FRAC};
+use crate::control::extremes::Extremes;
+use crate::control::gears::{self, Use};
+use crate::control::sequencer::{Gear, Reject, Solution};
 
 /// What a window holds for the solver.
 pub struct FxWindow<'a> {

@@ -1,0 +1,581 @@
+//! `amrcomp explore --sweep SWEEP.toml --out DIR`: accuracy and silicon cost
+//! over a sweep of pipeline configurations (docs/exploration.md).
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use crate::progress::Steps;
+use amrcomp_explore::{self as explore, point_config as with_fields, Accuracy, EvalTrace};
+use amrcomp_model::fxp::PipelineConfig;
+use anyhow::Context;
+use clap::Args;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::{out_path, toml_file, InputError};
+use amrcomp_explore::cost::{self, Cost};
+use amrcomp_explore::search::Metric;
+
+#[derive(Args)]
+pub struct ExploreArgs {
+    /// Sweep description TOML (see examples/sweep.toml). With --target-error,
+    /// optional: its [evaluation] is the set, [base] the fixed fields and
+    /// [vary] the fields to narrow and their ranges.
+    #[arg(long, required_unless_present = "target_error")]
+    pub(crate) sweep: Option<PathBuf>,
+    /// Output folder: results.csv, results.json, pareto.csv, pareto.svg,
+    /// report.md; with --target-error config.toml, trail.csv, search.md.
+    #[arg(long)]
+    pub(crate) out: PathBuf,
+    /// Search for the cheapest configuration whose worst-case error over the
+    /// evaluation set stays under DEG degrees; prints it as TOML on stdout.
+    #[arg(long, value_name = "DEG")]
+    pub(crate) target_error: Option<f64>,
+    /// Skip synthesis: the cost columns stay empty and say so.
+    #[arg(long)]
+    pub(crate) no_synth: bool,
+    /// Also place and route each point with nextpnr-ice40 and report its
+    /// Fmax, and bound it from above by Yosys `sta` (cell delays only).
+    #[arg(long, conflicts_with = "no_synth")]
+    pub(crate) fmax: bool,
+    /// With --target-error: also require every trace to have settled (every
+    /// cycle within 1.25× the oracle + 0.0005°) by electrical cycle N.
+    #[arg(long, value_name = "N", requires = "target_error")]
+    pub(crate) max_settle_cycles: Option<usize>,
+    /// With --target-error: the sample rate the result must take, samples
+    /// a second, at the clock of --clock-mhz. Fixes `clocks_per_sample` to
+    /// the most folded schedule that reaches it (⌊clock / rate⌋ up to 64;
+    /// below 30, one sample a clock); with --fmax the result's clock is
+    /// checked against --clock-mhz.
+    #[arg(long, value_name = "HZ", requires_all = ["target_error", "clock_mhz"])]
+    pub(crate) sample_rate: Option<f64>,
+    /// With --sample-rate: the clock the design runs at, MHz.
+    #[arg(long, value_name = "MHZ", requires = "sample_rate")]
+    pub(crate) clock_mhz: Option<f64>,
+    /// With --target-error: skip the co-simulation check of the result.
+    #[arg(long, requires = "target_error")]
+    pub(crate) no_cosim: bool,
+    /// The error the target and the Pareto front are taken on: `max` against
+    /// the true angle, or `excess` against the oracle (what the pipeline
+    /// adds; noise and harmonics drop out).
+    #[arg(long, value_enum, default_value = "max")]
+    pub(crate) metric: Metric,
+    /// Synthesis cache folder.
+    #[arg(long, default_value = "target/explore-cache")]
+    pub(crate) cache: PathBuf,
+    /// Refuse a sweep of more points than this (counted before anything
+    /// is made).
+    #[arg(long, default_value_t = 10_000)]
+    pub(crate) max_points: u64,
+}
+
+/// Largest `evaluation.samples` (per trace; each trace is held in memory
+/// for the sweep): the sensor model's own limit.
+const MAX_EVAL_SAMPLES: usize = 200_000_000;
+
+/// A field's values: a list, or an inclusive range with a step.
+#[derive(Clone, Debug)]
+pub(crate) enum Values {
+    List(Vec<u32>),
+    Range { from: u32, to: u32, step: u32 },
+}
+
+/// What a `[vary]` value must look like, for the messages.
+const VALUES_SHAPE: &str =
+    "a list of integers (`[10, 15, 20]`) or a range `{ from = 10, to = 20, step = 5 }` (step optional, 1 by default)";
+
+impl<'de> Deserialize<'de> for Values {
+    /// By hand rather than `untagged`, so that a wrong shape says what was
+    /// expected and an unknown key of a range table is an error.
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Values, D::Error> {
+        use serde::de::Error;
+        let int = |v: &toml::Value, what: &str| -> Result<u32, D::Error> {
+            match v {
+                toml::Value::Integer(i) => {
+                    u32::try_from(*i).map_err(|_| D::Error::custom(format!("{what}: {i} is not in 0..={}", u32::MAX)))
+                }
+                other => Err(D::Error::custom(format!("{what}: expected an integer, found `{other}`"))),
+            }
+        };
+        match toml::Value::deserialize(d)? {
+            toml::Value::Array(a) => a
+                .iter()
+                .enumerate()
+                .map(|(i, v)| int(v, &format!("element {i}")))
+                .collect::<Result<_, _>>()
+                .map(Values::List),
+            toml::Value::Table(t) => {
+                if let Some(k) = t.keys().find(|k| !["from", "to", "step"].contains(&k.as_str())) {
+                    return Err(D::Error::custom(format!("unknown key `{k}` in a range: expected {VALUES_SHAPE}")));
+                }
+                let need = |k: &str| {
+                    t.get(k).ok_or_else(|| D::Error::custom(format!("a range needs `{k}`: expected {VALUES_SHAPE}")))
+                };
+                let step = match t.get("step") {
+                    Some(v) => int(v, "step")?,
+                    None => 1,
+                };
+                Ok(Values::Range { from: int(need("from")?, "from")?, to: int(need("to")?, "to")?, step })
+            }
+            other => Err(D::Error::custom(format!("found `{other}`: expected {VALUES_SHAPE}"))),
+        }
+    }
+}
+
+impl Values {
+    /// How many values, without making them.
+    pub(crate) fn count(&self) -> u64 {
+        match *self {
+            Values::List(ref l) => l.len() as u64,
+            Values::Range { from, to, step } if step > 0 && to >= from => u64::from((to - from) / step) + 1,
+            Values::Range { .. } => 0,
+        }
+    }
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TraceRef {
+    name: String,
+    /// A sensor description as for `amrcomp simulate`, relative to the sweep file.
+    sensor: PathBuf,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct Evaluation {
+    #[serde(default = "default_samples")]
+    pub samples: usize,
+    #[serde(default = "yes")]
+    paper_cases: bool,
+    #[serde(default = "yes")]
+    stress: bool,
+    #[serde(default)]
+    trace: Vec<TraceRef>,
+}
+
+pub(crate) fn default_samples() -> usize {
+    400_000
+}
+fn yes() -> bool {
+    true
+}
+
+impl Default for Evaluation {
+    fn default() -> Self {
+        Evaluation { samples: default_samples(), paper_cases: true, stress: true, trace: vec![] }
+    }
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct Sweep {
+    /// Fields to vary.
+    #[serde(default)]
+    pub vary: BTreeMap<String, Values>,
+    /// Fields fixed for every point (over the defaults).
+    #[serde(default)]
+    pub base: BTreeMap<String, u32>,
+    #[serde(default)]
+    pub evaluation: Evaluation,
+}
+
+#[derive(Serialize)]
+struct Row {
+    point: usize,
+    fields: BTreeMap<String, u32>,
+    #[serde(flatten)]
+    acc: Accuracy,
+    /// The synthesis cache key (folder `--cache`/KEY holds the Yosys output).
+    config_hash: String,
+    cost: Option<Cost>,
+    /// nextpnr-ice40's Fmax (with `--fmax`, where the design fits).
+    fmax_mhz: Option<f64>,
+    /// The Yosys `sta` bound on Fmax: cell delays only (with `--fmax`).
+    sta_bound_mhz: Option<f64>,
+    /// The schedule (initiation interval) of the point.
+    clocks_per_sample: u32,
+    /// Throughput at the routed Fmax, M samples/s: `fmax_mhz / clocks_per_sample`.
+    msps: Option<f64>,
+    /// Throughput at the `sta` bound, M samples/s (an upper bound).
+    sta_bound_msps: Option<f64>,
+    cost_note: Option<String>,
+}
+
+/// The values of `vary.NAME`, refused when there are more than `max`
+/// (counted before any is made).
+pub(crate) fn values(name: &str, v: &Values, max: u64) -> Result<Vec<u32>, String> {
+    if v.count() > max {
+        return Err(format!("vary.{name}: {} values, more than --max-points {max}", v.count()));
+    }
+    let out: Vec<u32> = match v {
+        Values::List(l) => l.clone(),
+        Values::Range { from, to, step } => {
+            if *step == 0 {
+                return Err(format!("vary.{name}: step must be > 0"));
+            }
+            (*from..=*to).step_by(*step as usize).collect()
+        }
+    };
+    if out.is_empty() {
+        return Err(format!("vary.{name}: empty range"));
+    }
+    Ok(out)
+}
+
+/// Runs the command.
+///
+/// # Errors
+/// A bad sweep file ([`InputError`]) or a failed write.
+pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
+    let Some(path) = &a.sweep else {
+        return Err(InputError("explore: --sweep or --target-error is required".into()).into());
+    };
+    let sweep = load_sweep(path, a.max_points)?;
+    let shown = path.display().to_string();
+    let bad = |m: String| InputError(format!("{shown}: {m}"));
+    if sweep.vary.is_empty() {
+        return Err(bad("vary: names no field".into()).into());
+    }
+    // The size first: nothing is made for a sweep above the limit.
+    let sizes: Vec<String> = sweep.vary.iter().map(|(k, v)| format!("{} {k}", v.count())).collect();
+    let total = sweep.vary.values().try_fold(1u64, |n, v| n.checked_mul(v.count()));
+    match total {
+        Some(n) if n <= a.max_points => {}
+        _ => {
+            let n = total.map_or("more than 2^64".to_string(), |n| n.to_string());
+            return Err(bad(format!(
+                "vary: {n} points ({}), more than --max-points {}: narrow [vary] or raise --max-points",
+                sizes.join(" × "),
+                a.max_points
+            ))
+            .into());
+        }
+    }
+    let mut axes: Vec<(String, Vec<u32>)> = Vec::new();
+    for (k, v) in &sweep.vary {
+        axes.push((k.clone(), values(k, v, a.max_points).map_err(bad)?));
+    }
+    // Cartesian product of the axes.
+    let mut points: Vec<BTreeMap<String, u32>> = vec![sweep.base.clone()];
+    for (k, vs) in &axes {
+        points = points
+            .iter()
+            .flat_map(|p| {
+                vs.iter().map(move |v| {
+                    let mut q = p.clone();
+                    q.insert(k.clone(), *v);
+                    q
+                })
+            })
+            .collect();
+    }
+    let set = eval_set(&sweep.evaluation, path, sweep.evaluation.samples, 0)?;
+    let prepared = explore::prepare(&set).map_err(|e| bad(format!("evaluation: {e}")))?;
+    let mut rejected: Vec<(BTreeMap<String, u32>, String)> = Vec::new();
+    let mut valid: Vec<(usize, BTreeMap<String, u32>, PipelineConfig)> = Vec::new();
+    for (i, p) in points.into_iter().enumerate() {
+        match with_fields(&p)
+            .map_err(|e| e.to_string())
+            .and_then(|c| c.validate().map(|_| c).map_err(|e| e.to_string()))
+        {
+            Ok(c) => valid.push((i, p, c)),
+            Err(e) => rejected.push((p, e)),
+        }
+    }
+    let bar1 = Steps::new(valid.len(), "points");
+    let accs: Vec<Result<Accuracy, String>> = valid
+        .par_iter()
+        .map(|(_, _, c)| {
+            let r = explore::accuracy(c, &prepared).map_err(|e| e.to_string());
+            bar1.inc();
+            r
+        })
+        .collect();
+    bar1.finish();
+    let synth_note = if a.no_synth { Some("skipped (--no-synth)".to_string()) } else { cost::unavailable() };
+    let fmax_note = if a.fmax { cost::fmax_unavailable() } else { None };
+    if synth_note.is_none() {
+        eprintln!("synthesising up to {} points (cached in {}/)", valid.len(), a.cache.display());
+    }
+    // One synthesis per distinct configuration (two equal points would
+    // otherwise race on the same cache folder).
+    let keys: Vec<String> = valid.iter().map(|(_, _, c)| cost::key(c)).collect::<anyhow::Result<_>>()?;
+    let mut unique: BTreeMap<&str, &PipelineConfig> = BTreeMap::new();
+    for (k, (_, _, c)) in keys.iter().zip(&valid) {
+        unique.entry(k.as_str()).or_insert(c);
+    }
+    let bar = Steps::new(if synth_note.is_none() { unique.len() } else { 0 }, "synthesised");
+    let costs: BTreeMap<&str, PointCost> = unique
+        .par_iter()
+        .map(|(&k, &c)| {
+            let mut r = PointCost::default();
+            let mut notes: Vec<String> = Vec::new();
+            match &synth_note {
+                Some(n) => notes.push(n.clone()),
+                None => match cost::cost(c, &a.cache) {
+                    Ok(counts) => {
+                        r.cost = Some(counts);
+                        if a.fmax {
+                            match &fmax_note {
+                                Some(n) => notes.push(format!("fmax: {n}")),
+                                None => match cost::fmax(c, &a.cache) {
+                                    Ok(Ok(f)) => r.fmax_mhz = Some(f),
+                                    Ok(Err(why)) => notes.push(format!("fmax: {why}")),
+                                    Err(e) => notes.push(format!("fmax: {e:#}")),
+                                },
+                            }
+                            match cost::sta_bound(c, &a.cache) {
+                                Ok(f) => r.sta_bound_mhz = Some(f),
+                                Err(e) => notes.push(format!("sta: {e:#}")),
+                            }
+                        }
+                    }
+                    Err(e) => notes.push(format!("{e:#}")),
+                },
+            }
+            r.note = (!notes.is_empty()).then(|| notes.join("; "));
+            bar.inc();
+            (k, r)
+        })
+        .collect();
+    bar.finish();
+    let mut rows = Vec::new();
+    for (((i, p, c), acc), key) in valid.iter().zip(accs).zip(&keys) {
+        let acc = acc.map_err(|e| anyhow::anyhow!("point {i}: {e}"))?;
+        let pc = costs.get(key.as_str()).cloned().unwrap_or_default();
+        rows.push(Row {
+            point: *i,
+            fields: p.clone(),
+            acc,
+            config_hash: key.clone(),
+            cost: pc.cost,
+            fmax_mhz: pc.fmax_mhz,
+            sta_bound_mhz: pc.sta_bound_mhz,
+            clocks_per_sample: c.clocks_per_sample,
+            msps: pc.fmax_mhz.map(|f| f / c.clocks_per_sample as f64),
+            sta_bound_msps: pc.sta_bound_mhz.map(|f| f / c.clocks_per_sample as f64),
+            cost_note: pc.note,
+        });
+    }
+    std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create folder", a.out.display()))?;
+    write_outputs(&a.out, &axes, &rows, &rejected, set.len(), a.metric)?;
+    eprintln!("{} points evaluated, {} rejected; results in {}/", rows.len(), rejected.len(), a.out.display());
+    Ok(())
+}
+
+/// A point's synthesis counts, clock figures (MHz) and what is missing.
+#[derive(Clone, Default)]
+struct PointCost {
+    cost: Option<Cost>,
+    fmax_mhz: Option<f64>,
+    sta_bound_mhz: Option<f64>,
+    note: Option<String>,
+}
+
+/// Loads a sweep file and checks every field name in it.
+///
+/// # Errors
+/// [`InputError`] naming the file and the field.
+pub(crate) fn load_sweep(path: &Path, max_points: u64) -> anyhow::Result<Sweep> {
+    let sweep: Sweep = toml_file::load(path)?;
+    let bad = |m: String| InputError(format!("{}: {m}", path.display()));
+    with_fields(&sweep.base).map_err(|e| bad(format!("base: {e}")))?;
+    for (k, v) in &sweep.vary {
+        with_fields(&BTreeMap::from([(k.clone(), 0)])).map_err(|e| bad(format!("vary: {e}")))?;
+        values(k, v, max_points).map_err(bad)?;
+    }
+    let n = sweep.evaluation.samples;
+    if !(1..=MAX_EVAL_SAMPLES).contains(&n) {
+        return Err(bad(format!("evaluation.samples: {n} is not in 1..={MAX_EVAL_SAMPLES} (samples per trace)")).into());
+    }
+    Ok(sweep)
+}
+
+/// The evaluation set of `ev` (traces cut to `samples`), sensor files
+/// relative to the sweep file `sweep`; `reseed` is added to every noise seed.
+///
+/// # Errors
+/// A sensor file that does not load ([`InputError`]).
+pub(crate) fn eval_set(ev: &Evaluation, sweep: &Path, samples: usize, reseed: u64) -> anyhow::Result<Vec<EvalTrace>> {
+    let mut set: Vec<EvalTrace> = explore::default_set(samples);
+    if !ev.paper_cases {
+        set.retain(|t| !t.name.starts_with("paper-case"));
+    }
+    if !ev.stress {
+        set.retain(|t| t.name.starts_with("paper-case"));
+    }
+    let dir = sweep.parent().unwrap_or(Path::new("."));
+    for t in &ev.trace {
+        let spec: amrcomp_model::SensorSpec = toml_file::load(&dir.join(&t.sensor))?;
+        set.push(EvalTrace { name: t.name.clone(), spec });
+    }
+    if set.is_empty() {
+        return Err(InputError(format!("{}: evaluation: the set is empty", sweep.display())).into());
+    }
+    for t in &mut set {
+        t.spec.seed = t.spec.seed.wrapping_add(reseed);
+    }
+    Ok(set)
+}
+
+/// An area measure of a cost (LUT4, transistors).
+type Area = fn(&amrcomp_explore::cost::Cost) -> u64;
+
+/// Points not dominated in (error, area): indices into `rows`; `area` is
+/// LUT4 for the iCE40 front, transistors for the ASIC one.
+fn pareto(rows: &[Row], metric: Metric, area: Area) -> Vec<usize> {
+    let key = |r: &Row| r.cost.map(|c| (metric.of(&r.acc), area(&c)));
+    (0..rows.len())
+        .filter(|&i| {
+            let Some((e, l)) = key(&rows[i]) else { return false };
+            !rows
+                .iter()
+                .enumerate()
+                .any(|(j, r)| j != i && key(r).is_some_and(|(e2, l2)| e2 <= e && l2 <= l && (e2 < e || l2 < l)))
+        })
+        .collect()
+}
+
+fn write_outputs(
+    out: &Path,
+    axes: &[(String, Vec<u32>)],
+    rows: &[Row],
+    rejected: &[(BTreeMap<String, u32>, String)],
+    traces: usize,
+    metric: Metric,
+) -> anyhow::Result<()> {
+    let names: Vec<&str> = axes.iter().map(|(k, _)| k.as_str()).collect();
+    // The schedule's own column, unless the sweep varies it (then it is an axis).
+    let ii_col = !names.contains(&"clocks_per_sample");
+    let line = |r: &Row| {
+        let mut s = String::new();
+        let _ = write!(s, "{}", r.point);
+        for n in &names {
+            let _ = write!(s, ",{}", r.fields.get(*n).copied().unwrap_or(0));
+        }
+        let _ = write!(
+            s,
+            ",{:.6},{:.6},{:.6},{:.6},{:.4},{:.3e},{},{}",
+            r.acc.max_deg,
+            r.acc.rms_deg,
+            r.acc.excess_max_deg,
+            r.acc.excess_rms_deg,
+            r.acc.offset_err_lsb,
+            r.acc.gain_err,
+            r.acc.settle_cycles,
+            r.acc.unsettled
+        );
+        let _ = write!(s, ",{}", r.config_hash);
+        match r.cost {
+            Some(c) => {
+                let _ = write!(
+                    s,
+                    ",{},{},{},{},{},{},{},{},",
+                    c.cells, c.lut4, c.carry, c.ff, c.dsp, c.bram, c.transistors, c.asic_ge
+                );
+                if let Some(f) = r.fmax_mhz {
+                    let _ = write!(s, "{f:.2}");
+                }
+                let _ = write!(s, ",");
+                if let Some(f) = r.sta_bound_mhz {
+                    let _ = write!(s, "{f:.2}");
+                }
+                if ii_col {
+                    let _ = write!(s, ",{}", r.clocks_per_sample);
+                }
+                let _ = write!(s, ",");
+                if let Some(f) = r.msps {
+                    let _ = write!(s, "{f:.3}");
+                }
+                let _ = write!(s, ",");
+                if let Some(f) = r.sta_bound_msps {
+                    let _ = write!(s, "{f:.3}");
+                }
+                let _ = write!(s, ",{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
+            }
+            None => {
+                let _ = write!(s, ",,,,,,,,,,,");
+                if ii_col {
+                    let _ = write!(s, "{},", r.clocks_per_sample);
+                }
+                let _ = write!(s, ",,{}", r.cost_note.clone().unwrap_or_default().replace(',', ";"));
+            }
+        }
+        s
+    };
+    let header = format!(
+        "point,{},max_deg,rms_deg,excess_max_deg,excess_rms_deg,offset_err_lsb,gain_err,settle_cycles,unsettled,config_hash,cells,lut4,carry,ff,dsp,bram,transistors,asic_ge,fmax_mhz,sta_bound_mhz,{}msps,sta_bound_msps,cost_note",
+        names.join(","),
+        if ii_col { "clocks_per_sample," } else { "" }
+    );
+    let csv = std::iter::once(header.clone()).chain(rows.iter().map(line)).collect::<Vec<_>>().join("\n") + "\n";
+    out_path::write_with(&out.join("results.csv"), &[], |w| w.write_all(csv.as_bytes()))?;
+    let json = serde_json::to_string_pretty(
+        &serde_json::json!({ "points": rows, "rejected": rejected.iter().map(|(p, e)| serde_json::json!({"fields": p, "reason": e})).collect::<Vec<_>>() }),
+    )?;
+    out_path::write_with(&out.join("results.json"), &[], |w| w.write_all(json.as_bytes()))?;
+    let front = pareto(rows, metric, |c| c.lut4);
+    let fronts: [(&str, &str, Area, &[usize]); 2] = [
+        ("pareto", "iCE40 LUT4 (synth_ice40 -dsp)", |c| c.lut4, &front),
+        (
+            "pareto_asic",
+            "NAND2 equivalents (generic synth, stat -tech cmos)",
+            |c| c.asic_ge,
+            &pareto(rows, metric, |c| c.asic_ge),
+        ),
+    ];
+    for (name, axis, area, front) in fronts {
+        let pcsv =
+            std::iter::once(header.clone()).chain(front.iter().map(|&i| line(&rows[i]))).collect::<Vec<_>>().join("\n")
+                + "\n";
+        out_path::write_with(&out.join(format!("{name}.csv")), &[], |w| w.write_all(pcsv.as_bytes()))?;
+        let point = |r: &Row| r.cost.map(|c| (area(&c) as f64, metric.of(&r.acc)));
+        crate::plots::pareto_svg(
+            &out.join(format!("{name}.svg")),
+            axis,
+            &rows.iter().filter_map(point).collect::<Vec<_>>(),
+            &front.iter().filter_map(|&i| point(&rows[i])).collect::<Vec<_>>(),
+            0.0017,
+            metric == Metric::Excess,
+        )?;
+    }
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "# Word-length exploration\n\n{} points evaluated over {traces} traces, {} rejected.\n",
+        rows.len(),
+        rejected.len()
+    );
+    let best = rows.iter().min_by(|a, b| metric.of(&a.acc).total_cmp(&metric.of(&b.acc)));
+    if let Some(b) = best {
+        let _ = writeln!(
+            md,
+            "Lowest {}: point {} ({:?}), {:.5}°.\n",
+            metric.column(),
+            b.point,
+            b.fields,
+            metric.of(&b.acc)
+        );
+    }
+    let _ = writeln!(
+        md,
+        "Pareto front ({} against LUT4): {} points, in pareto.csv and pareto.svg.\n",
+        metric.column(),
+        front.len()
+    );
+    if let Some(n) = rows.iter().filter(|r| r.cost.is_none()).find_map(|r| r.cost_note.clone()) {
+        let _ = writeln!(md, "Cost columns empty: {n}.\n");
+    } else if let Some(n) = rows.iter().find_map(|r| r.cost_note.clone()) {
+        let _ = writeln!(md, "Clock columns (fmax_mhz, sta_bound_mhz): {n}.\n");
+    }
+    if !rejected.is_empty() {
+        let _ = writeln!(md, "## Rejected points\n");
+        for (p, e) in rejected {
+            let _ = writeln!(md, "- {p:?}: {e}");
+        }
+    }
+    out_path::write_with(&out.join("report.md"), &[], |w| w.write_all(md.as_bytes()))?;
+    Ok(())
+}
