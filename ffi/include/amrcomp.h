@@ -23,6 +23,9 @@ typedef enum AmrcompStatus {
   AMRCOMP_ERR_PANIC = 3,
   // A sample is not a finite number (the f64 calibrator's volts).
   AMRCOMP_ERR_INPUT = 4,
+  // A trace cannot be opened or has a bad line (the message names the
+  // file and line).
+  AMRCOMP_ERR_TRACE = 5,
 } AmrcompStatus;
 
 // An f64 calibrator and the settings it was made with.
@@ -30,6 +33,9 @@ typedef struct AmrcompF64 AmrcompF64;
 
 // A fixed-point calibrator and the configuration it was made with.
 typedef struct AmrcompFx AmrcompFx;
+
+// A trace being read, and the ADC that turns its volts into codes.
+typedef struct AmrcompTrace AmrcompTrace;
 
 // One sample's outputs (the RTL's `theta_o`, `xca_o`, `yca_o`, `status_o`,
 // and the offset-compensated signals), as `expected.hex` holds them.
@@ -85,6 +91,66 @@ typedef struct AmrcompF64Factors {
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
+
+// [`crate::amrcomp_fx_step`] with each output through a pointer: θ code,
+// xca, yca (the RTL's `out_theta_o`, `out_xca_o`, `out_yca_o`, signed) and
+// the status bits.
+//
+// # Safety
+// `h` is NULL or a live calibrator; the outputs are NULL or writable.
+enum AmrcompStatus amrcomp_fx_step_dpi(struct AmrcompFx *h,
+                                       int64_t x,
+                                       int64_t y,
+                                       int64_t *theta,
+                                       int64_t *xca,
+                                       int64_t *yca,
+                                       int64_t *status);
+
+// [`crate::amrcomp_fx_factors`] with each register through a pointer, in
+// the RTL's order: offset1, offset2, g1, g2, t, t1, mean(R) (then A1², A2²,
+// which the RTL does not output).
+//
+// # Safety
+// `h` is NULL or a live calibrator; the outputs are NULL or writable.
+enum AmrcompStatus amrcomp_fx_factors_dpi(struct AmrcompFx *h,
+                                          int64_t *offset1,
+                                          int64_t *offset2,
+                                          int64_t *g1,
+                                          int64_t *g2,
+                                          int64_t *t,
+                                          int64_t *t1,
+                                          int64_t *mean_r,
+                                          int64_t *a1sq,
+                                          int64_t *a2sq);
+
+// Opens the trace at `path` (CSV or `.npy`, as `amrcomp run --input`
+// takes; `-` is standard input) for the ADC of `config_toml` (a pipeline
+// configuration; NULL or empty: the default) and stores the reader at
+// `*out` (NULL there on failure).
+//
+// # Safety
+// `path` is a NUL-terminated string; `config_toml` is NULL or one; `out`
+// points to a writable pointer.
+enum AmrcompStatus amrcomp_trace_open(const char *path,
+                                      const char *config_toml,
+                                      struct AmrcompTrace **out);
+
+// The next sample's ADC codes into `*x`, `*y` and 1 into `*more`, or 0
+// into `*more` at the end of the trace; a bad line is `AMRCOMP_ERR_TRACE`
+// with its file and line in the message.
+//
+// # Safety
+// `h` is NULL or a live reader; the outputs are NULL or writable.
+enum AmrcompStatus amrcomp_trace_next(struct AmrcompTrace *h,
+                                      int64_t *x,
+                                      int64_t *y,
+                                      int64_t *more);
+
+// Closes a trace (NULL is ignored).
+//
+// # Safety
+// `h` is NULL or a pointer from [`amrcomp_trace_open`] not yet freed.
+void amrcomp_trace_free(struct AmrcompTrace *h);
 
 // The message of this thread's last failed call, or an empty string. The
 // pointer stays valid until this thread's next call into the library.

@@ -21,6 +21,9 @@ pub enum AmrcompStatus {
     AmrcompErrPanic = 3,
     /// A sample is not a finite number (the f64 calibrator's volts).
     AmrcompErrInput = 4,
+    /// A trace cannot be opened or has a bad line (the message names the
+    /// file and line).
+    AmrcompErrTrace = 5,
 }
 
 thread_local! {

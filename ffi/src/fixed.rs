@@ -9,7 +9,7 @@ use crate::error::{config_text, guard, null, AmrcompStatus, Fail};
 
 /// A fixed-point calibrator and the configuration it was made with.
 pub struct AmrcompFx {
-    cal: FxCalibrator,
+    pub(crate) cal: FxCalibrator,
     cfg: PipelineConfig,
 }
 
@@ -67,7 +67,7 @@ impl From<FxFactors> for AmrcompFxFactors {
     }
 }
 
-fn config(text: Option<&str>) -> Result<PipelineConfig, Fail> {
+pub(crate) fn config(text: Option<&str>) -> Result<PipelineConfig, Fail> {
     let bad = |m: String| Fail(AmrcompStatus::AmrcompErrConfig, m);
     let cfg: PipelineConfig = match text {
         Some(t) => toml::from_str(t).map_err(|e| bad(format!("pipeline configuration: {}", e.message())))?,
@@ -116,7 +116,7 @@ pub unsafe extern "C" fn amrcomp_fx_free(h: *mut AmrcompFx) {
 
 /// # Safety
 /// `h` is NULL or a live calibrator.
-unsafe fn cal<'a>(h: *mut AmrcompFx) -> Result<&'a mut AmrcompFx, Fail> {
+pub(crate) unsafe fn cal<'a>(h: *mut AmrcompFx) -> Result<&'a mut AmrcompFx, Fail> {
     // SAFETY: the caller's contract.
     unsafe { h.as_mut() }.ok_or_else(|| null("calibrator"))
 }

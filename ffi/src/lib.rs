@@ -18,13 +18,24 @@
 //!   `AMRCOMP_ERR_PANIC` with its message, and the calibrator it happened in
 //!   must then be freed.
 //!
+//! For SystemVerilog's DPI-C, whose arguments are scalars, `…_dpi`
+//! forms of the fixed-point step and factors return every field through a
+//! `longint` (`int64_t *`), and `amrcomp_trace_*` read a trace (CSV or
+//! `.npy`, as `amrcomp run --input` takes) as the configuration's ADC
+//! codes, so a testbench needs no vector files.
+//!
 //! The model code is the one the command line runs; nothing is
 //! reimplemented here.
 
+mod dpi;
 mod error;
 mod fixed;
 mod float;
 
+pub use dpi::{
+    amrcomp_fx_factors_dpi, amrcomp_fx_step_dpi, amrcomp_trace_free, amrcomp_trace_next, amrcomp_trace_open,
+    AmrcompTrace,
+};
 pub use error::{amrcomp_last_error, AmrcompStatus};
 pub use fixed::{
     amrcomp_fx_factors, amrcomp_fx_free, amrcomp_fx_new, amrcomp_fx_reset, amrcomp_fx_step, amrcomp_fx_step_block,

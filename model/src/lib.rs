@@ -24,6 +24,27 @@
 //!   `amrcomp golden` writes the files;
 //! * [`ModelError`], every error, naming the field at fault.
 //!
+//! ```
+//! use amrcomp_model::{status, FxCalibrator, PipelineConfig};
+//!
+//! // A narrower angle output, set by name as the exploration does.
+//! let mut cfg = PipelineConfig::default();
+//! cfg.set_field("angle_bits", 16)?;
+//! let mut cal = FxCalibrator::new(cfg)?;
+//! // ADC codes of an offset, imbalanced bridge pair turning at 97 samples a cycle.
+//! let mut updates = 0;
+//! for i in 0..20_000 {
+//!     let p = i as f64 * std::f64::consts::TAU / 97.3;
+//!     let (x, y) = ((20_000.0 * p.cos() + 310.0) as i64, (16_500.0 * p.sin() - 215.0) as i64);
+//!     let o = cal.step(x, y); // o.theta, o.xca, o.yca, o.status: the RTL's outputs
+//!     updates += usize::from(o.status & status::UPDATED != 0);
+//! }
+//! assert!(updates > 0);
+//! // The offset found, in LSB·2^−offset_frac_bits (8): about 310 LSB.
+//! assert!((cal.factors().offset1 - 310 * 256).abs() < 256);
+//! # Ok::<(), amrcomp_model::ModelError>(())
+//! ```
+//!
 //! The modules below the root that stay public are the twins the RTL's
 //! block tests check one module at a time ([`fxp`]'s blocks: divider, square
 //! root, CORDIC, accumulation, solver, …; [`control`]: the sequencer,
