@@ -1,0 +1,327 @@
+//! The Python module `amrcomp._amrcomp` (re-exported by the package
+//! `amrcomp`): the fixed-point and f64 calibrators on numpy arrays, the
+//! sensor simulator, and a configuration's Verilog header. Every value is
+//! computed by the model crates the command line runs; a whole-array
+//! `process` runs with the GIL released.
+
+// pyo3 0.22's #[pymethods] expansion converts each PyResult's error into PyErr
+// again, which clippy 1.95 reports as a useless conversion in our code.
+#![allow(clippy::useless_conversion)]
+
+use numpy::{IntoPyArray, PyReadonlyArray1};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use amrcomp_eval::eval::fx_output_volts;
+use amrcomp_model::{Calibrator, CalibratorConfig, FxCalibrator, FxOutput, PipelineConfig, SensorSpec};
+
+/// A TOML text as `T`, the error naming the kind of settings and the line.
+fn parse<T: serde::de::DeserializeOwned + Default>(text: Option<&str>, kind: &str) -> PyResult<T> {
+    match text {
+        None => Ok(T::default()),
+        Some(t) => toml::from_str(t).map_err(|e| {
+            let line =
+                e.span().map(|s| t.as_bytes()[..s.start.min(t.len())].iter().filter(|&&b| b == b'\n').count() + 1);
+            PyValueError::new_err(match line {
+                Some(l) => format!("{kind}: line {l}: {}", e.message()),
+                None => format!("{kind}: {}", e.message()),
+            })
+        }),
+    }
+}
+
+fn value_err(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// The two arrays of one call, as slices of the same length.
+fn pair<'a, T: numpy::Element>(
+    a: &'a PyReadonlyArray1<T>,
+    b: &'a PyReadonlyArray1<T>,
+    names: (&str, &str),
+) -> PyResult<(&'a [T], &'a [T])> {
+    let (a, b) = (a.as_slice().map_err(value_err)?, b.as_slice().map_err(value_err)?);
+    if a.len() != b.len() {
+        return Err(PyValueError::new_err(format!("{} has {} samples, {} has {}", names.0, a.len(), names.1, b.len())));
+    }
+    Ok((a, b))
+}
+
+fn finite(v1: &[f64], v2: &[f64]) -> PyResult<()> {
+    match v1.iter().zip(v2).position(|(a, b)| !a.is_finite() || !b.is_finite()) {
+        Some(i) => Err(PyValueError::new_err(format!("sample {i}: vout1 {}, vout2 {}: not finite", v1[i], v2[i]))),
+        None => Ok(()),
+    }
+}
+
+/// The bit-accurate fixed-point calibrator (the RTL's golden reference).
+#[pyclass(module = "amrcomp")]
+struct FixedCalibrator {
+    cal: FxCalibrator,
+    cfg: PipelineConfig,
+}
+
+impl FixedCalibrator {
+    /// The samples (`n` of them, the codes of sample `i` from `code(i)`)
+    /// through the calibrator, a block of 4 096 at a time (the block's
+    /// codes and outputs stay in cache), their outputs into the dict's seven
+    /// arrays, with the GIL released.
+    fn run<'py>(
+        &mut self,
+        py: Python<'py>,
+        n: usize,
+        code: impl Fn(usize) -> (i64, i64) + Send + Sync,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        const BLOCK: usize = 4096;
+        let (cal, cfg) = (&mut self.cal, &self.cfg);
+        let cols = py.allow_threads(|| {
+            let mut c = Columns::with_capacity(n);
+            let mut codes = Vec::with_capacity(BLOCK);
+            let mut fx: Vec<FxOutput> = Vec::with_capacity(BLOCK);
+            for start in (0..n).step_by(BLOCK) {
+                codes.clear();
+                codes.extend((start..n.min(start + BLOCK)).map(&code));
+                cal.step_block(&codes, &mut fx);
+                for o in &fx {
+                    let v = fx_output_volts(cfg, o);
+                    c.theta_deg.push(v.theta_deg);
+                    c.vout1ca.push(v.vout1ca);
+                    c.vout2ca.push(v.vout2ca);
+                    c.status.push(o.status);
+                    c.theta.push(i64::from(o.theta));
+                    c.xca.push(o.xca);
+                    c.yca.push(o.yca);
+                }
+            }
+            c
+        });
+        let d = PyDict::new_bound(py);
+        d.set_item("theta_deg", cols.theta_deg.into_pyarray_bound(py))?;
+        d.set_item("vout1ca", cols.vout1ca.into_pyarray_bound(py))?;
+        d.set_item("vout2ca", cols.vout2ca.into_pyarray_bound(py))?;
+        d.set_item("status", cols.status.into_pyarray_bound(py))?;
+        d.set_item("theta", cols.theta.into_pyarray_bound(py))?;
+        d.set_item("xca", cols.xca.into_pyarray_bound(py))?;
+        d.set_item("yca", cols.yca.into_pyarray_bound(py))?;
+        Ok(d)
+    }
+}
+
+/// The fixed calibrator's outputs, a column each.
+struct Columns {
+    theta_deg: Vec<f64>,
+    vout1ca: Vec<f64>,
+    vout2ca: Vec<f64>,
+    status: Vec<u16>,
+    theta: Vec<i64>,
+    xca: Vec<i64>,
+    yca: Vec<i64>,
+}
+
+impl Columns {
+    fn with_capacity(n: usize) -> Self {
+        Columns {
+            theta_deg: Vec::with_capacity(n),
+            vout1ca: Vec::with_capacity(n),
+            vout2ca: Vec::with_capacity(n),
+            status: Vec::with_capacity(n),
+            theta: Vec::with_capacity(n),
+            xca: Vec::with_capacity(n),
+            yca: Vec::with_capacity(n),
+        }
+    }
+}
+
+#[pymethods]
+impl FixedCalibrator {
+    /// A calibrator after reset; `config` is a pipeline configuration as TOML
+    /// text (what `amrcomp config --default` prints), None for the default.
+    #[new]
+    #[pyo3(signature = (config=None))]
+    fn new(config: Option<&str>) -> PyResult<Self> {
+        let cfg: PipelineConfig = parse(config, "pipeline configuration")?;
+        cfg.validate().map_err(|e| PyValueError::new_err(format!("pipeline configuration: {e}")))?;
+        let cal = FxCalibrator::new(cfg.clone()).map_err(value_err)?;
+        Ok(FixedCalibrator { cal, cfg })
+    }
+
+    /// One sample of ADC codes: (theta code, xca, yca, status), the RTL's
+    /// output word.
+    fn step(&mut self, x: i64, y: i64) -> (u32, i64, i64, u16) {
+        let o = self.cal.step(x, y);
+        (o.theta, o.xca, o.yca, o.status)
+    }
+
+    /// ADC codes (int64 arrays): a dict of numpy arrays, `theta_deg`,
+    /// `vout1ca`, `vout2ca`, `status` (what `amrcomp run --engine fixed
+    /// --out` writes) and the integer codes of `expected.hex`, `theta`,
+    /// `xca`, `yca`.
+    fn process_codes<'py>(
+        &mut self,
+        py: Python<'py>,
+        x: PyReadonlyArray1<'py, i64>,
+        y: PyReadonlyArray1<'py, i64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let (x, y) = pair(&x, &y, ("x", "y"))?;
+        self.run(py, x.len(), |i| (x[i], y[i]))
+    }
+
+    /// Bridge voltages (float64 arrays), turned into codes by the
+    /// configuration's ADC as `amrcomp run --engine fixed` does; the same
+    /// dict as `process_codes`.
+    fn process<'py>(
+        &mut self,
+        py: Python<'py>,
+        vout1: PyReadonlyArray1<'py, f64>,
+        vout2: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let (v1, v2) = pair(&vout1, &vout2, ("vout1", "vout2"))?;
+        finite(v1, v2)?;
+        let adc = self.cfg.adc();
+        self.run(py, v1.len(), |i| (adc.code(v1[i]), adc.code(v2[i])))
+    }
+
+    /// The factor registers in force, as a dict of integers.
+    fn factors<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let f = self.cal.factors();
+        let d = PyDict::new_bound(py);
+        for (k, v) in [("offset1", f.offset1), ("offset2", f.offset2)] {
+            d.set_item(k, v)?;
+        }
+        for (k, v) in [
+            ("g1", f.g1),
+            ("g2", f.g2),
+            ("t", f.t),
+            ("t1", f.t1),
+            ("a1sq", f.a1sq),
+            ("a2sq", f.a2sq),
+            ("mean_r", f.mean_r),
+        ] {
+            d.set_item(k, v)?;
+        }
+        Ok(d)
+    }
+
+    /// Back to the state after reset, the configuration kept.
+    fn reset(&mut self) -> PyResult<()> {
+        self.cal = FxCalibrator::new(self.cfg.clone()).map_err(value_err)?;
+        Ok(())
+    }
+}
+
+/// The f64 reference calibrator.
+#[pyclass(module = "amrcomp")]
+struct FloatCalibrator {
+    cal: Calibrator,
+    cfg: CalibratorConfig,
+}
+
+#[pymethods]
+impl FloatCalibrator {
+    /// `config`: calibrator settings as TOML text (as examples/calibrator.toml),
+    /// None for the defaults.
+    #[new]
+    #[pyo3(signature = (config=None))]
+    fn new(config: Option<&str>) -> PyResult<Self> {
+        let cfg: CalibratorConfig = parse(config, "calibrator settings")?;
+        let cal =
+            Calibrator::new(cfg.clone()).map_err(|e| PyValueError::new_err(format!("calibrator settings: {e}")))?;
+        Ok(FloatCalibrator { cal, cfg })
+    }
+
+    /// One sample (volts): (theta_deg, vout1ca, vout2ca, status).
+    fn step(&mut self, vout1: f64, vout2: f64) -> PyResult<(f64, f64, f64, u16)> {
+        finite(&[vout1], &[vout2])?;
+        let o = self.cal.step(vout1, vout2);
+        Ok((o.theta_deg, o.vout1ca, o.vout2ca, o.status))
+    }
+
+    /// Bridge voltages (float64 arrays): `theta_deg`, `vout1ca`, `vout2ca`,
+    /// `status`, what `amrcomp run --out` writes.
+    fn process<'py>(
+        &mut self,
+        py: Python<'py>,
+        vout1: PyReadonlyArray1<'py, f64>,
+        vout2: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let (v1, v2) = pair(&vout1, &vout2, ("vout1", "vout2"))?;
+        finite(v1, v2)?;
+        let cal = &mut self.cal;
+        let n = v1.len();
+        let c = py.allow_threads(|| {
+            let mut c = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
+            for (&a, &b) in v1.iter().zip(v2) {
+                let o = cal.step(a, b);
+                c.0.push(o.theta_deg);
+                c.1.push(o.vout1ca);
+                c.2.push(o.vout2ca);
+                c.3.push(o.status);
+            }
+            c
+        });
+        let d = PyDict::new_bound(py);
+        d.set_item("theta_deg", c.0.into_pyarray_bound(py))?;
+        d.set_item("vout1ca", c.1.into_pyarray_bound(py))?;
+        d.set_item("vout2ca", c.2.into_pyarray_bound(py))?;
+        d.set_item("status", c.3.into_pyarray_bound(py))?;
+        Ok(d)
+    }
+
+    /// The factors in force: offsets (V), t, t1, mean(R) (V²).
+    fn factors<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let f = self.cal.factors();
+        let d = PyDict::new_bound(py);
+        for (k, v) in [
+            ("offset1_v", f.offset1_v),
+            ("offset2_v", f.offset2_v),
+            ("t", f.t),
+            ("t1", f.t1),
+            ("mean_r_v2", f.mean_r_v2),
+        ] {
+            d.set_item(k, v)?;
+        }
+        Ok(d)
+    }
+
+    /// Back to the state after construction, the settings kept.
+    fn reset(&mut self) -> PyResult<()> {
+        self.cal = Calibrator::new(self.cfg.clone()).map_err(value_err)?;
+        Ok(())
+    }
+}
+
+/// A simulated sensor trace from a sensor description (TOML text, as
+/// examples/sensor.toml): a dict of float64 arrays `vout1`, `vout2` and
+/// `theta_deg` (the true angle), what `amrcomp simulate` writes.
+#[pyfunction]
+fn simulate<'py>(py: Python<'py>, sensor: &str) -> PyResult<Bound<'py, PyDict>> {
+    let spec: SensorSpec =
+        toml::from_str(sensor).map_err(|e| PyValueError::new_err(format!("sensor description: {}", e.message())))?;
+    let sim = py.allow_threads(|| spec.simulate()).map_err(value_err)?;
+    let d = PyDict::new_bound(py);
+    let t = sim.trace;
+    d.set_item("theta_deg", t.theta_deg.unwrap_or_default().into_pyarray_bound(py))?;
+    d.set_item("vout1", t.vout1.into_pyarray_bound(py))?;
+    d.set_item("vout2", t.vout2.into_pyarray_bound(py))?;
+    Ok(d)
+}
+
+/// The Verilog header (amrcomp_cfg.vh) of a pipeline configuration (TOML
+/// text, None for the default): what `amrcomp hdl-params` writes.
+#[pyfunction]
+#[pyo3(signature = (config=None))]
+fn pipeline_header(config: Option<&str>) -> PyResult<String> {
+    let cfg: PipelineConfig = parse(config, "pipeline configuration")?;
+    cfg.validate().map_err(|e| PyValueError::new_err(format!("pipeline configuration: {e}")))?;
+    Ok(amrcomp_model::fxp::hdl::header(&cfg))
+}
+
+#[pymodule]
+fn _amrcomp(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<FixedCalibrator>()?;
+    m.add_class::<FloatCalibrator>()?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(pipeline_header, m)?)?;
+    Ok(())
+}
