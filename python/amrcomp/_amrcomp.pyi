@@ -30,6 +30,8 @@ class FixedCalibrator:
         integer codes of `expected.hex` (theta, xca, yca)."""
     def process(self, vout1: npt.NDArray[np.float64], vout2: npt.NDArray[np.float64]) -> FixedOutputs:
         """Bridge voltages, turned into codes by the configuration's ADC."""
+    def codes(self, vout1: npt.NDArray[np.float64], vout2: npt.NDArray[np.float64]) -> tuple[npt.NDArray[np.int64], npt.NDArray[np.int64]]:
+        """Bridge voltages as the configuration's ADC codes (x, y)."""
     def factors(self) -> dict[str, int]:
         """The factor registers in force."""
     def reset(self) -> None:

@@ -55,6 +55,9 @@ fn finite(v1: &[f64], v2: &[f64]) -> PyResult<()> {
     }
 }
 
+/// An int64 numpy array of ADC codes.
+type Codes<'py> = Bound<'py, numpy::PyArray1<i64>>;
+
 /// The bit-accurate fixed-point calibrator (the RTL's golden reference).
 #[pyclass(module = "amrcomp")]
 struct FixedCalibrator {
@@ -180,6 +183,22 @@ impl FixedCalibrator {
         finite(v1, v2)?;
         let adc = self.cfg.adc();
         self.run(py, v1.len(), |i| (adc.code(v1[i]), adc.code(v2[i])))
+    }
+
+    /// Bridge voltages as the configuration's ADC codes (x, y), int64
+    /// arrays: what `process` steps, for a testbench that drives the RTL.
+    fn codes<'py>(
+        &self,
+        py: Python<'py>,
+        vout1: PyReadonlyArray1<'py, f64>,
+        vout2: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<(Codes<'py>, Codes<'py>)> {
+        let (v1, v2) = pair(&vout1, &vout2, ("vout1", "vout2"))?;
+        finite(v1, v2)?;
+        let adc = self.cfg.adc();
+        let x: Vec<i64> = v1.iter().map(|&v| adc.code(v)).collect();
+        let y: Vec<i64> = v2.iter().map(|&v| adc.code(v)).collect();
+        Ok((x.into_pyarray_bound(py), y.into_pyarray_bound(py)))
     }
 
     /// The factor registers in force, as a dict of integers.

@@ -55,8 +55,12 @@ class AgainstTheCommandLine(unittest.TestCase):
             self.assertTrue(np.array_equal(got[k].astype(np.float64), want[:, i]), k)
 
     def test_fixed_process_is_run_engine_fixed(self):
-        got = amrcomp.FixedCalibrator().process(self.v1, self.v2)
+        c = amrcomp.FixedCalibrator()
+        got = c.process(self.v1, self.v2)
         self.same(got, self.run_out("--engine", "fixed"))
+        # process is codes, then process_codes.
+        again = amrcomp.FixedCalibrator().process_codes(*c.codes(self.v1, self.v2))
+        self.assertTrue(all(np.array_equal(got[k], again[k]) for k in got))
         self.assertGreater(int(np.count_nonzero(got["status"] & 2)), 3, "the trace updates the factors")
 
     def test_float_process_is_run(self):
