@@ -10,7 +10,10 @@ import os
 import sys
 from pathlib import Path
 
-from cocotb.runner import get_runner
+try:  # cocotb 2.x
+    from cocotb_tools.runner import get_results, get_runner
+except ImportError:  # cocotb 1.9
+    from cocotb.runner import get_results, get_runner
 
 
 def main():
@@ -44,8 +47,6 @@ def main():
         },
     )
     # The results file lists failures; get_results counts them.
-    from cocotb.runner import get_results
-
     tests, fails = get_results(results)
     if tests == 0 or fails != 0:
         print(f"cocotb ({sim}): {fails} of {tests} tests failed", file=sys.stderr)

@@ -45,7 +45,10 @@ async def live_scoreboard(dut):
               ("g1_o", "g1", p["GainW"], False), ("g2_o", "g2", p["GainW"], False), ("t_o", "t", p["TW"], False),
               ("t1_o", "t1", p["TW"], False), ("mean_r_o", "mean_r", p["RW"], False)]
 
-    cocotb.start_soon(Clock(dut.clk_i, 10, units="ns").start())
+    # cocotb 2 names the period's unit `unit`, cocotb 1.9 `units`.
+    two = int(cocotb.__version__.split(".")[0]) >= 2
+    clock = Clock(dut.clk_i, 10, unit="ns") if two else Clock(dut.clk_i, 10, units="ns")
+    cocotb.start_soon(clock.start())
     dut.rst_ni.value = 0
     dut.in_valid_i.value = 0
     dut.out_ready_i.value = 1
