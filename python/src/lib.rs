@@ -8,13 +8,16 @@
 // again, which clippy 1.95 reports as a useless conversion in our code.
 #![allow(clippy::useless_conversion)]
 
-use numpy::{IntoPyArray, PyReadonlyArray1};
+use numpy::{IntoPyArray, PyArrayMethods, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+mod stages;
+
 use amrcomp_eval::eval::fx_output_volts;
 use amrcomp_model::{Calibrator, CalibratorConfig, FxCalibrator, FxOutput, PipelineConfig, SensorSpec};
+use stages::{two_stage, Recycle, BLOCK};
 
 /// A TOML text as `T`, the error naming the kind of settings and the line.
 fn parse<T: serde::de::DeserializeOwned + Default>(text: Option<&str>, kind: &str) -> PyResult<T> {
@@ -68,72 +71,99 @@ struct FixedCalibrator {
 impl FixedCalibrator {
     /// The samples (`n` of them, the codes of sample `i` from `code(i)`)
     /// through the calibrator, a block of 4 096 at a time (the block's
-    /// codes and outputs stay in cache), their outputs into the dict's seven
-    /// arrays, with the GIL released.
+    /// codes and outputs stay in cache), their outputs written straight into
+    /// the dict's seven numpy arrays, with the GIL released.
     fn run<'py>(
         &mut self,
         py: Python<'py>,
         n: usize,
         code: impl Fn(usize) -> (i64, i64) + Send + Sync,
     ) -> PyResult<Bound<'py, PyDict>> {
-        const BLOCK: usize = 4096;
-        let (cal, cfg) = (&mut self.cal, &self.cfg);
-        let cols = py.allow_threads(|| {
-            let mut c = Columns::with_capacity(n);
+        let (theta_deg, vout1ca, vout2ca) = (fresh::<f64>(py, n), fresh::<f64>(py, n), fresh::<f64>(py, n));
+        let (status, theta, xca, yca) =
+            (fresh::<u16>(py, n), fresh::<i64>(py, n), fresh::<i64>(py, n), fresh::<i64>(py, n));
+        {
+            // SAFETY: the seven arrays were made by `fresh` just above.
+            let c = unsafe {
+                (
+                    slice(&theta_deg)?,
+                    slice(&vout1ca)?,
+                    slice(&vout2ca)?,
+                    slice(&status)?,
+                    slice(&theta)?,
+                    slice(&xca)?,
+                    slice(&yca)?,
+                )
+            };
+            let (cal, cfg) = (&mut self.cal, &self.cfg);
             let mut codes = Vec::with_capacity(BLOCK);
-            let mut fx: Vec<FxOutput> = Vec::with_capacity(BLOCK);
-            for start in (0..n).step_by(BLOCK) {
-                codes.clear();
-                codes.extend((start..n.min(start + BLOCK)).map(&code));
-                cal.step_block(&codes, &mut fx);
-                for o in &fx {
-                    let v = fx_output_volts(cfg, o);
-                    c.theta_deg.push(v.theta_deg);
-                    c.vout1ca.push(v.vout1ca);
-                    c.vout2ca.push(v.vout2ca);
-                    c.status.push(o.status);
-                    c.theta.push(i64::from(o.theta));
-                    c.xca.push(o.xca);
-                    c.yca.push(o.yca);
-                }
-            }
-            c
-        });
+            py.allow_threads(|| {
+                let pool = Recycle::new();
+                let give = pool.giver();
+                two_stage(
+                    n,
+                    |r| {
+                        let mut fx: Vec<FxOutput> = pool.take();
+                        codes.clear();
+                        codes.extend(r.map(&code));
+                        cal.step_block(&codes, &mut fx);
+                        fx
+                    },
+                    |r, fx| {
+                        let cols = c.0[r.clone()]
+                            .iter_mut()
+                            .zip(&mut c.1[r.clone()])
+                            .zip(&mut c.2[r.clone()])
+                            .zip(&mut c.3[r.clone()])
+                            .zip(&mut c.4[r.clone()])
+                            .zip(&mut c.5[r.clone()])
+                            .zip(&mut c.6[r]);
+                        for (((((((td, v1), v2), st), th), x), y), o) in cols.zip(&fx) {
+                            let v = fx_output_volts(cfg, o);
+                            (*td, *v1, *v2, *st) = (v.theta_deg, v.vout1ca, v.vout2ca, o.status);
+                            (*th, *x, *y) = (i64::from(o.theta), o.xca, o.yca);
+                        }
+                        // The first stage has stopped only at the end.
+                        let _ = give.send(fx);
+                    },
+                )
+            });
+        }
         let d = PyDict::new_bound(py);
-        d.set_item("theta_deg", cols.theta_deg.into_pyarray_bound(py))?;
-        d.set_item("vout1ca", cols.vout1ca.into_pyarray_bound(py))?;
-        d.set_item("vout2ca", cols.vout2ca.into_pyarray_bound(py))?;
-        d.set_item("status", cols.status.into_pyarray_bound(py))?;
-        d.set_item("theta", cols.theta.into_pyarray_bound(py))?;
-        d.set_item("xca", cols.xca.into_pyarray_bound(py))?;
-        d.set_item("yca", cols.yca.into_pyarray_bound(py))?;
+        d.set_item("theta_deg", theta_deg)?;
+        d.set_item("vout1ca", vout1ca)?;
+        d.set_item("vout2ca", vout2ca)?;
+        d.set_item("status", status)?;
+        d.set_item("theta", theta)?;
+        d.set_item("xca", xca)?;
+        d.set_item("yca", yca)?;
         Ok(d)
     }
 }
 
-/// The fixed calibrator's outputs, a column each.
-struct Columns {
-    theta_deg: Vec<f64>,
-    vout1ca: Vec<f64>,
-    vout2ca: Vec<f64>,
-    status: Vec<u16>,
-    theta: Vec<i64>,
-    xca: Vec<i64>,
-    yca: Vec<i64>,
+/// A new numpy array of `n` elements, not yet written: every caller writes
+/// all of them before the array reaches Python. numpy's own allocator
+/// gives a large array transparent huge pages (`madvise`), so a whole
+/// trace's columns cost a few hundred page faults rather than one a 4 KiB
+/// page (measured: a third of `process`'s time went to those faults when
+/// the columns were Rust vectors).
+fn fresh<T: numpy::Element>(py: Python<'_>, n: usize) -> Bound<'_, numpy::PyArray1<T>> {
+    // SAFETY: the array's elements are plain numbers (no drop, every bit
+    // pattern valid), and each caller writes all `n` of them before the
+    // array is returned to Python.
+    unsafe { numpy::PyArray1::new_bound(py, n, false) }
 }
 
-impl Columns {
-    fn with_capacity(n: usize) -> Self {
-        Columns {
-            theta_deg: Vec::with_capacity(n),
-            vout1ca: Vec::with_capacity(n),
-            vout2ca: Vec::with_capacity(n),
-            status: Vec::with_capacity(n),
-            theta: Vec::with_capacity(n),
-            xca: Vec::with_capacity(n),
-            yca: Vec::with_capacity(n),
-        }
-    }
+/// A fresh array's elements, to be written with the GIL released.
+///
+/// # Safety
+/// `a` comes from [`fresh`] in the same call and no Python code has seen
+/// it yet, so nothing else reads or writes it while the slice lives.
+// numpy's own `as_slice_mut` has this shape: a `&mut` from a shared
+// handle, sound only under the contract above.
+#[allow(clippy::mut_from_ref)]
+unsafe fn slice<'a, T: numpy::Element>(a: &'a Bound<'_, numpy::PyArray1<T>>) -> PyResult<&'a mut [T]> {
+    a.as_slice_mut().map_err(value_err)
 }
 
 #[pymethods]
@@ -266,24 +296,44 @@ impl FloatCalibrator {
     ) -> PyResult<Bound<'py, PyDict>> {
         let (v1, v2) = pair(&vout1, &vout2, ("vout1", "vout2"))?;
         finite(v1, v2)?;
-        let cal = &mut self.cal;
         let n = v1.len();
-        let c = py.allow_threads(|| {
-            let mut c = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
-            for (&a, &b) in v1.iter().zip(v2) {
-                let o = cal.step(a, b);
-                c.0.push(o.theta_deg);
-                c.1.push(o.vout1ca);
-                c.2.push(o.vout2ca);
-                c.3.push(o.status);
-            }
-            c
-        });
+        let (theta_deg, vout1ca, vout2ca, status) =
+            (fresh::<f64>(py, n), fresh::<f64>(py, n), fresh::<f64>(py, n), fresh::<u16>(py, n));
+        {
+            // SAFETY: the four arrays were made by `fresh` just above.
+            let (a, b, c, d) = unsafe { (slice(&theta_deg)?, slice(&vout1ca)?, slice(&vout2ca)?, slice(&status)?) };
+            let mut chunks =
+                a.chunks_mut(BLOCK).zip(b.chunks_mut(BLOCK)).zip(c.chunks_mut(BLOCK)).zip(d.chunks_mut(BLOCK));
+            let cal = &mut self.cal;
+            py.allow_threads(|| {
+                // The first stage takes the page faults of a block's columns
+                // (it writes them once), the second steps the calibrator
+                // into them.
+                two_stage(
+                    n,
+                    |_| {
+                        let (((a, b), c), d) = chunks.next().expect("a chunk of each column a block");
+                        a.fill(0.0);
+                        b.fill(0.0);
+                        c.fill(0.0);
+                        d.fill(0);
+                        (a, b, c, d)
+                    },
+                    |r, (a, b, c, d)| {
+                        let cols = a.iter_mut().zip(b.iter_mut()).zip(c.iter_mut()).zip(d.iter_mut());
+                        for ((((td, o1), o2), st), (&x, &y)) in cols.zip(v1[r.clone()].iter().zip(&v2[r])) {
+                            let o = cal.step(x, y);
+                            (*td, *o1, *o2, *st) = (o.theta_deg, o.vout1ca, o.vout2ca, o.status);
+                        }
+                    },
+                )
+            });
+        }
         let d = PyDict::new_bound(py);
-        d.set_item("theta_deg", c.0.into_pyarray_bound(py))?;
-        d.set_item("vout1ca", c.1.into_pyarray_bound(py))?;
-        d.set_item("vout2ca", c.2.into_pyarray_bound(py))?;
-        d.set_item("status", c.3.into_pyarray_bound(py))?;
+        d.set_item("theta_deg", theta_deg)?;
+        d.set_item("vout1ca", vout1ca)?;
+        d.set_item("vout2ca", vout2ca)?;
+        d.set_item("status", status)?;
         Ok(d)
     }
 

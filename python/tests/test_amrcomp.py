@@ -66,6 +66,20 @@ class AgainstTheCommandLine(unittest.TestCase):
     def test_float_process_is_run(self):
         self.same(amrcomp.FloatCalibrator().process(self.v1, self.v2), self.run_out())
 
+    def test_calls_of_any_length_continue_the_stream(self):
+        # Pieces of one and zero samples, one block (4 096, run on the
+        # calling thread), one past it and the rest (the two-thread path,
+        # its last block short): the same outputs as one call over the whole.
+        cuts = [0, 0, 1, 4097, 8193, 8194, 20000, len(self.v1)]
+        for make, args in [(amrcomp.FixedCalibrator, (self.v1, self.v2)),
+                           (amrcomp.FloatCalibrator, (self.v1, self.v2))]:
+            whole = make().process(*args)
+            c = make()
+            parts = [c.process(args[0][a:b], args[1][a:b]) for a, b in zip(cuts, cuts[1:])]
+            for k in whole:
+                self.assertTrue(np.array_equal(np.concatenate([p[k] for p in parts]), whole[k]), (make, k))
+                self.assertEqual(whole[k].dtype, parts[1][k].dtype)
+
     def test_codes_are_expected_hex(self):
         gold = os.path.join(self.dir.name, "gold")
         csv = os.path.join(self.dir.name, "t.csv")
