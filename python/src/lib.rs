@@ -34,6 +34,18 @@ fn parse<T: serde::de::DeserializeOwned + Default>(text: Option<&str>, kind: &st
     }
 }
 
+/// A dict of the named values, in order.
+fn dict<'py>(
+    py: Python<'py>,
+    items: impl IntoIterator<Item = (&'static str, PyObject)>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new_bound(py);
+    for (k, v) in items {
+        d.set_item(k, v)?;
+    }
+    Ok(d)
+}
+
 fn value_err(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
@@ -129,15 +141,18 @@ impl FixedCalibrator {
                 )
             });
         }
-        let d = PyDict::new_bound(py);
-        d.set_item("theta_deg", theta_deg)?;
-        d.set_item("vout1ca", vout1ca)?;
-        d.set_item("vout2ca", vout2ca)?;
-        d.set_item("status", status)?;
-        d.set_item("theta", theta)?;
-        d.set_item("xca", xca)?;
-        d.set_item("yca", yca)?;
-        Ok(d)
+        dict(
+            py,
+            [
+                ("theta_deg", theta_deg.into_any().unbind()),
+                ("vout1ca", vout1ca.into_any().unbind()),
+                ("vout2ca", vout2ca.into_any().unbind()),
+                ("status", status.into_any().unbind()),
+                ("theta", theta.into_any().unbind()),
+                ("xca", xca.into_any().unbind()),
+                ("yca", yca.into_any().unbind()),
+            ],
+        )
     }
 }
 
@@ -234,22 +249,20 @@ impl FixedCalibrator {
     /// The factor registers in force, as a dict of integers.
     fn factors<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let f = self.cal.factors();
-        let d = PyDict::new_bound(py);
-        for (k, v) in [("offset1", f.offset1), ("offset2", f.offset2)] {
-            d.set_item(k, v)?;
-        }
-        for (k, v) in [
-            ("g1", f.g1),
-            ("g2", f.g2),
-            ("t", f.t),
-            ("t1", f.t1),
-            ("a1sq", f.a1sq),
-            ("a2sq", f.a2sq),
-            ("mean_r", f.mean_r),
-        ] {
-            d.set_item(k, v)?;
-        }
-        Ok(d)
+        dict(
+            py,
+            [
+                ("offset1", f.offset1.into_py(py)),
+                ("offset2", f.offset2.into_py(py)),
+                ("g1", f.g1.into_py(py)),
+                ("g2", f.g2.into_py(py)),
+                ("t", f.t.into_py(py)),
+                ("t1", f.t1.into_py(py)),
+                ("a1sq", f.a1sq.into_py(py)),
+                ("a2sq", f.a2sq.into_py(py)),
+                ("mean_r", f.mean_r.into_py(py)),
+            ],
+        )
     }
 
     /// Back to the state after reset, the configuration kept.
@@ -329,28 +342,30 @@ impl FloatCalibrator {
                 )
             });
         }
-        let d = PyDict::new_bound(py);
-        d.set_item("theta_deg", theta_deg)?;
-        d.set_item("vout1ca", vout1ca)?;
-        d.set_item("vout2ca", vout2ca)?;
-        d.set_item("status", status)?;
-        Ok(d)
+        dict(
+            py,
+            [
+                ("theta_deg", theta_deg.into_any().unbind()),
+                ("vout1ca", vout1ca.into_any().unbind()),
+                ("vout2ca", vout2ca.into_any().unbind()),
+                ("status", status.into_any().unbind()),
+            ],
+        )
     }
 
     /// The factors in force: offsets (V), t, t1, mean(R) (V²).
     fn factors<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let f = self.cal.factors();
-        let d = PyDict::new_bound(py);
-        for (k, v) in [
-            ("offset1_v", f.offset1_v),
-            ("offset2_v", f.offset2_v),
-            ("t", f.t),
-            ("t1", f.t1),
-            ("mean_r_v2", f.mean_r_v2),
-        ] {
-            d.set_item(k, v)?;
-        }
-        Ok(d)
+        dict(
+            py,
+            [
+                ("offset1_v", f.offset1_v.into_py(py)),
+                ("offset2_v", f.offset2_v.into_py(py)),
+                ("t", f.t.into_py(py)),
+                ("t1", f.t1.into_py(py)),
+                ("mean_r_v2", f.mean_r_v2.into_py(py)),
+            ],
+        )
     }
 
     /// Back to the state after construction, the settings kept.
@@ -368,12 +383,15 @@ fn simulate<'py>(py: Python<'py>, sensor: &str) -> PyResult<Bound<'py, PyDict>> 
     let spec: SensorSpec =
         toml::from_str(sensor).map_err(|e| PyValueError::new_err(format!("sensor description: {}", e.message())))?;
     let sim = py.allow_threads(|| spec.simulate()).map_err(value_err)?;
-    let d = PyDict::new_bound(py);
     let t = sim.trace;
-    d.set_item("theta_deg", t.theta_deg.unwrap_or_default().into_pyarray_bound(py))?;
-    d.set_item("vout1", t.vout1.into_pyarray_bound(py))?;
-    d.set_item("vout2", t.vout2.into_pyarray_bound(py))?;
-    Ok(d)
+    dict(
+        py,
+        [
+            ("theta_deg", t.theta_deg.unwrap_or_default().into_pyarray_bound(py).into_any().unbind()),
+            ("vout1", t.vout1.into_pyarray_bound(py).into_any().unbind()),
+            ("vout2", t.vout2.into_pyarray_bound(py).into_any().unbind()),
+        ],
+    )
 }
 
 /// The Verilog header (amrcomp_cfg.vh) of a pipeline configuration (TOML
