@@ -49,10 +49,14 @@
 //! block tests check one module at a time ([`fxp`]'s blocks: divider, square
 //! root, CORDIC, accumulation, solver, …; [`control`]: the sequencer,
 //! coverage, sector, anchors, extremes, noise meter, drift detectors that
-//! both calibrators share), the paper's methods ([`batch`], [`maxmin`]),
-//! the paper's equations ([`geometry`]), the angle [`metrics`], the sensor's parts ([`sensor`]) and the f64
-//! calibrator's module ([`online`]); the f64 calibrator's own blocks, the
-//! ADC, the error type and the geometry are private.
+//! both calibrators share; [`geometry`]: the paper's circumcentre and pair
+//! terms), public because the co-simulation crate drives each twin beside
+//! its Verilog module, and documented as such, not as the API; the paper's
+//! methods ([`batch`], [`maxmin`]), the angle [`metrics`] and the sensor's
+//! parts ([`sensor`]: bridges, harmonics, drift, speed segments), which a
+//! user of the simulator and the scoring needs. The f64 calibrator's module
+//! (`online`: its blocks and factors), the ADC and the error type are
+//! private, their types re-exported above.
 //!
 //! Reference: A. Zambrano, H. G. Kerkhoff, "Online Digital Compensation
 //! Method for AMR Sensors".
@@ -65,7 +69,7 @@ pub mod fxp;
 pub mod geometry;
 pub mod maxmin;
 pub mod metrics;
-pub mod online;
+mod online;
 pub mod sensor;
 
 pub use adc::Adc;

@@ -1,4 +1,4 @@
-//! The control that the f64 calibrator ([`crate::online`]) and the
+//! The control that the f64 calibrator ([`crate::Calibrator`]) and the
 //! fixed-point model ([`crate::fxp`]) share, generic over the number type
 //! where it holds values: the sequencer and its gears, the sector and the
 //! coverage of a window, the anchor registers, the window's extremes, the

@@ -2,13 +2,13 @@
 //! golden reference for the Verilog.
 //!
 //! Same algorithm and the same order of events as the f64 calibrator
-//! ([`crate::online`], whose [`Sequencer`] and gear rules both use), on
+//! ([`Calibrator`](crate::Calibrator), whose [`Sequencer`] and gear rules both use), on
 //! integers whose every width comes from one [`PipelineConfig`]. Per sample:
 //!
 //! 1. tick boundary (if any): close, swap (and on a swap the noise meter's
 //!    run breaks; on an acquisition swap the anchors are emptied and the
 //!    step gate forgets its last point), solve, clear — exactly as
-//!    [`crate::online`] documents;
+//!    [`Calibrator`](crate::Calibrator) documents;
 //! 2. [`compensate::offset_sub`] then [`compensate::gain_mul`] with the
 //!    active factors;
 //! 3. usable test: not saturated (a code at the ADC's min or max) and
