@@ -15,7 +15,7 @@
 //! not grow with `evaluation.samples`. The price is one simulation per
 //! configuration and trace instead of one per trace.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use amrcomp_eval::eval;
 use amrcomp_model::fxp::PipelineConfig;
@@ -24,7 +24,7 @@ use amrcomp_model::sensor::SensorSpec;
 use amrcomp_model::ModelError;
 
 /// One trace of the evaluation set.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize)]
 pub struct EvalTrace {
     pub name: String,
     pub spec: SensorSpec,
@@ -109,7 +109,7 @@ pub fn default_knobs() -> Vec<Knob> {
 }
 
 /// Accuracy of one configuration over a set.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Accuracy {
     /// Largest |θ error| over the second half of every trace, degrees.
     pub max_deg: f64,

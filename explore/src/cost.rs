@@ -4,6 +4,15 @@
 //! transistor estimate of its gates, and NAND2 equivalents with the
 //! flip-flops, which that estimate leaves out), cached by the hash of the
 //! generated header and the RTL sources, so a rerun costs nothing.
+//!
+//! The cache may be shared by processes on many machines (a folder on a
+//! shared file system, the shards of `amrcomp explore --shard`): every file
+//! is written under a name of its own and renamed into place, and a
+//! configuration is synthesised in a folder of its own that is renamed to
+//! `KEY/` when complete, so a process killed at any point leaves no
+//! half-written result, and two processes synthesising the same key both
+//! finish with the same counts (the second rename finds the folder there
+//! and drops its own).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -123,10 +132,29 @@ pub fn cost(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Cost> {
             return Ok(c);
         }
     }
-    let dir = cache.join(&k);
+    let started = std::time::Instant::now();
+    std::fs::create_dir_all(cache).with_context(|| format!("{}: cannot create", cache.display()))?;
+    let dir = cache.join(format!("{k}.part-{}", unique_suffix()));
     std::fs::create_dir_all(&dir).with_context(|| format!("{}: cannot create", dir.display()))?;
+    let c = match synthesise(cfg, &dir) {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = std::fs::remove_dir_all(&dir);
+            return Err(e);
+        }
+    };
+    // The netlist folder first, then the counts that say it is there.
+    publish(&dir, &cache.join(&k));
+    write_atomic(&cache.join(format!("{k}.secs")), format!("{:.1}\n", started.elapsed().as_secs_f64()).as_bytes())?;
+    write_atomic(&file, serde_json::to_string(&c)?.as_bytes())?;
+    Ok(c)
+}
+
+/// Both syntheses of `cfg` in the folder `dir` (the header written there
+/// first), and the counts.
+fn synthesise(cfg: &PipelineConfig, dir: &Path) -> anyhow::Result<Cost> {
     std::fs::write(dir.join("amrcomp_cfg.vh"), amrcomp_model::fxp::hdl::header(cfg))?;
-    let read = read_command(&dir)?;
+    let read = read_command(dir)?;
     let run = |script: &str, stat: &str, opts: &str| -> anyhow::Result<String> {
         let out = Command::new(tool("yosys"))
             .args(["-q", "-p", &format!("{read}; {script}; tee -q -o {} stat {opts}", dir.join(stat).display())])
@@ -158,7 +186,7 @@ pub fn cost(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Cost> {
         .filter(|l| l.contains("Number of cells:"))
         .find_map(|l| l.split_whitespace().next_back().and_then(|n| n.parse().ok()))
         .unwrap_or(0);
-    let c = Cost {
+    Ok(Cost {
         cells,
         lut4: count(&ice, "SB_LUT4"),
         carry: count(&ice, "SB_CARRY"),
@@ -167,9 +195,57 @@ pub fn cost(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Cost> {
         bram: count(&ice, "SB_RAM40_4K"),
         transistors,
         asic_ge: transistors.div_ceil(4) + FF_GE * flops,
-    };
-    std::fs::write(&file, serde_json::to_string(&c)?)?;
-    Ok(c)
+    })
+}
+
+/// Renames the finished folder `part` to `done`. When `done` is there
+/// already without a netlist (made by the estimate or the testbench build,
+/// which keep their own files in it), the files of `part` move into it, the
+/// netlist last; when it has one, another process finished first, its
+/// folder stays and `part` goes.
+fn publish(part: &Path, done: &Path) {
+    if std::fs::rename(part, done).is_ok() {
+        return;
+    }
+    if !done.join("ice40.json").exists() {
+        let mut names: Vec<std::ffi::OsString> =
+            std::fs::read_dir(part).into_iter().flatten().flatten().map(|e| e.file_name()).collect();
+        names.sort_by_key(|n| n == "ice40.json");
+        for n in names {
+            let _ = std::fs::rename(part.join(&n), done.join(&n));
+        }
+    }
+    let _ = std::fs::remove_dir_all(part);
+}
+
+/// Seconds the synthesis of `cfg` took where it ran (Yosys, both netlists),
+/// if it is in `cache`: what `explore --emit-slurm` sizes a task's time by.
+pub fn synth_secs(cfg: &PipelineConfig, cache: &Path) -> Option<f64> {
+    let k = key(cfg).ok()?;
+    std::fs::read_to_string(cache.join(format!("{k}.secs"))).ok()?.trim().parse().ok()
+}
+
+/// A name no other process or thread uses now: the process id, the time
+/// and a counter.
+pub fn unique_suffix() -> String {
+    static N: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let t = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
+    format!("{}-{t}-{}", std::process::id(), N.fetch_add(1, std::sync::atomic::Ordering::Relaxed))
+}
+
+/// Writes `bytes` to `path` through a file of its own in the same folder,
+/// renamed over `path`: a reader sees the old file or the whole new one.
+///
+/// # Errors
+/// The write or the rename failing, naming the path.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+    let name = path.file_name().map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    let tmp = path.with_file_name(format!(".{name}.{}", unique_suffix()));
+    let r = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    if r.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    r.with_context(|| format!("{}: cannot write", path.display()))
 }
 
 /// The iCE40 part nextpnr places on: the largest with DSP blocks.
@@ -214,7 +290,7 @@ pub fn fmax(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<Result<f64, St
         Some(f) if out.status.success() => Ok(f),
         _ => Err(place_failure(&log).unwrap_or_else(|| format!("nextpnr-ice40 failed ({})", out.status))),
     };
-    std::fs::write(&file, serde_json::to_string(&r)?)?;
+    write_atomic(&file, serde_json::to_string(&r)?.as_bytes())?;
     Ok(r)
 }
 
@@ -234,7 +310,8 @@ pub fn sta_bound(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<f64> {
     }
     let netlist = cache.join(&k).join("ice40.json");
     anyhow::ensure!(netlist.exists(), "no iCE40 netlist in {}", cache.join(&k).display());
-    let report = cache.join(&k).join("sta.txt");
+    // A report of this process's own (two processes may time the same key).
+    let report = cache.join(&k).join(format!("sta.{}.txt", unique_suffix()));
     let script = format!(
         "read_json {}; read_verilog -lib -specify -overwrite -D ICE40_U +/ice40/cells_sim.v; \
          hierarchy -top amrcomp_top; tee -q -o {} sta",
@@ -244,9 +321,10 @@ pub fn sta_bound(cfg: &PipelineConfig, cache: &Path) -> anyhow::Result<f64> {
     let out = Command::new(tool("yosys")).args(["-q", "-p", &script]).output().context("running yosys sta")?;
     anyhow::ensure!(out.status.success(), "yosys sta failed");
     let text = std::fs::read_to_string(&report)?;
+    let _ = std::fs::rename(&report, cache.join(&k).join("sta.txt"));
     let ps = parse_arrival(&text).context("yosys sta printed no latest arrival time")?;
     let mhz = 1e6 / ps;
-    std::fs::write(&file, serde_json::to_string(&mhz)?)?;
+    write_atomic(&file, serde_json::to_string(&mhz)?.as_bytes())?;
     Ok(mhz)
 }
 

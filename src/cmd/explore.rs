@@ -13,6 +13,7 @@ use clap::Args;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use super::shard;
 use crate::{out_path, toml_file, InputError};
 use amrcomp_explore::cost::{self, Cost};
 use amrcomp_explore::search::Metric;
@@ -68,6 +69,27 @@ pub struct ExploreArgs {
     /// is made).
     #[arg(long, default_value_t = 10_000)]
     pub(crate) max_points: u64,
+    /// Evaluate (and synthesise) only shard I of N of the sweep's points,
+    /// leaving each point's result in OUT/points/ for `--merge`; a rerun
+    /// evaluates only what is missing. For job arrays (Slurm's
+    /// `$SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT`, a Kubernetes Indexed
+    /// Job's `$JOB_COMPLETION_INDEX`, a CI matrix).
+    #[arg(long, value_name = "I/N", conflicts_with_all = ["merge", "target_error", "emit_slurm"])]
+    pub(crate) shard: Option<super::shard::Shard>,
+    /// Write OUT's results from the per-point results the shards left in
+    /// these folders (their --out; one shared folder will do): the same
+    /// files, byte for byte, as one unsharded run. Fails naming the points
+    /// no folder holds.
+    #[arg(long, value_name = "DIR", num_args = 1.., conflicts_with_all = ["target_error", "emit_slurm"])]
+    pub(crate) merge: Vec<PathBuf>,
+    /// Write a Slurm job array of --shards tasks (one shard each) and a merge
+    /// job that depends on it into DIR (shards.sbatch, merge.sbatch,
+    /// submit.sh), sized from the synthesis times in the cache.
+    #[arg(long, value_name = "DIR", conflicts_with = "target_error")]
+    pub(crate) emit_slurm: Option<PathBuf>,
+    /// With --emit-slurm: how many shards.
+    #[arg(long, value_name = "N", default_value_t = 4, requires = "emit_slurm", value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    pub(crate) shards: u32,
 }
 
 /// Largest `evaluation.samples` (per trace; each trace is held in memory
@@ -272,7 +294,6 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
             .collect();
     }
     let set = eval_set(&sweep.evaluation, path, sweep.evaluation.samples, 0)?;
-    let prepared = explore::prepare(&set).map_err(|e| bad(format!("evaluation: {e}")))?;
     let mut rejected: Vec<(BTreeMap<String, u32>, String)> = Vec::new();
     let mut valid: Vec<(usize, BTreeMap<String, u32>, PipelineConfig)> = Vec::new();
     for (i, p) in points.into_iter().enumerate() {
@@ -284,11 +305,95 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
             Err(e) => rejected.push((p, e)),
         }
     }
-    let bar1 = Steps::new(valid.len(), "points");
-    let accs: Vec<Result<Accuracy, String>> = valid
+    let keys: Vec<String> = valid.iter().map(|(_, _, c)| cost::key(c)).collect::<anyhow::Result<_>>()?;
+    if let Some(dir) = &a.emit_slurm {
+        return super::slurm::emit(a, path, dir, &valid, &set);
+    }
+    let fp = shard::fingerprint(&set, a.no_synth, a.fmax)?;
+    let pkeys: Vec<String> = keys.iter().zip(&valid).map(|(k, (_, _, c))| shard::point_key(&fp, k, c)).collect();
+    let numbers: Vec<usize> = valid.iter().map(|v| v.0).collect();
+    let results = if a.merge.is_empty() {
+        let store = shard::store(&a.out);
+        let mine: Vec<usize> = match a.shard {
+            Some(s) => shard::select(&keys, s),
+            None => (0..valid.len()).collect(),
+        };
+        let todo: Vec<usize> = mine.iter().copied().filter(|&i| shard::load(&store, &pkeys[i]).is_none()).collect();
+        if todo.len() < mine.len() {
+            eprintln!(
+                "{} of {} points already evaluated in {}/ (kept)",
+                mine.len() - todo.len(),
+                mine.len(),
+                store.display()
+            );
+        }
+        if !todo.is_empty() {
+            let prepared = explore::prepare(&set).map_err(|e| bad(format!("evaluation: {e}")))?;
+            let sel: Vec<(usize, &PipelineConfig, &str)> =
+                todo.iter().map(|&i| (valid[i].0, &valid[i].2, keys[i].as_str())).collect();
+            for (j, r) in todo.iter().zip(evaluate(a, &prepared, &sel)?) {
+                let i = *j;
+                let r = shard::PointResult { fields: valid[i].1.clone(), config_hash: keys[i].clone(), ..r };
+                shard::save(&store, &pkeys[i], &r)?;
+            }
+        }
+        if let Some(s) = a.shard {
+            eprintln!(
+                "shard {}/{}: {} of {} points ({} evaluated now) in {}/; merge with --merge",
+                s.index,
+                s.count,
+                mine.len(),
+                valid.len(),
+                todo.len(),
+                store.display()
+            );
+            return Ok(());
+        }
+        shard::gather(std::slice::from_ref(&a.out), &pkeys, &numbers)?
+    } else {
+        shard::gather(&a.merge, &pkeys, &numbers)?
+    };
+    let rows: Vec<Row> = valid
+        .iter()
+        .zip(results)
+        .zip(&keys)
+        .map(|(((i, p, c), r), key)| Row {
+            point: *i,
+            fields: p.clone(),
+            acc: r.acc,
+            config_hash: key.clone(),
+            cost: r.cost,
+            fmax_mhz: r.fmax_mhz,
+            sta_bound_mhz: r.sta_bound_mhz,
+            clocks_per_sample: c.clocks_per_sample,
+            msps: r.fmax_mhz.map(|f| f / c.clocks_per_sample as f64),
+            sta_bound_msps: r.sta_bound_mhz.map(|f| f / c.clocks_per_sample as f64),
+            cost_note: r.note,
+        })
+        .collect();
+    std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create folder", a.out.display()))?;
+    write_outputs(&a.out, &axes, &rows, &rejected, set.len(), a.metric)?;
+    eprintln!("{} points evaluated, {} rejected; results in {}/", rows.len(), rejected.len(), a.out.display());
+    Ok(())
+}
+
+/// The accuracy and the cost columns of the points `sel` (point number,
+/// configuration, synthesis key): accuracy over `prepared` in parallel,
+/// then one synthesis (and with `--fmax` place and route) per distinct key.
+/// The results' `fields` and `config_hash` are left for the caller.
+///
+/// # Errors
+/// A point whose accuracy cannot be computed.
+fn evaluate(
+    a: &ExploreArgs,
+    prepared: &explore::Prepared,
+    sel: &[(usize, &PipelineConfig, &str)],
+) -> anyhow::Result<Vec<shard::PointResult>> {
+    let bar1 = Steps::new(sel.len(), "points");
+    let accs: Vec<Result<Accuracy, String>> = sel
         .par_iter()
-        .map(|(_, _, c)| {
-            let r = explore::accuracy(c, &prepared).map_err(|e| e.to_string());
+        .map(|(_, c, _)| {
+            let r = explore::accuracy(c, prepared).map_err(|e| e.to_string());
             bar1.inc();
             r
         })
@@ -297,14 +402,13 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
     let synth_note = if a.no_synth { Some("skipped (--no-synth)".to_string()) } else { cost::unavailable() };
     let fmax_note = if a.fmax { cost::fmax_unavailable() } else { None };
     if synth_note.is_none() {
-        eprintln!("synthesising up to {} points (cached in {}/)", valid.len(), a.cache.display());
+        eprintln!("synthesising up to {} points (cached in {}/)", sel.len(), a.cache.display());
     }
     // One synthesis per distinct configuration (two equal points would
     // otherwise race on the same cache folder).
-    let keys: Vec<String> = valid.iter().map(|(_, _, c)| cost::key(c)).collect::<anyhow::Result<_>>()?;
     let mut unique: BTreeMap<&str, &PipelineConfig> = BTreeMap::new();
-    for (k, (_, _, c)) in keys.iter().zip(&valid) {
-        unique.entry(k.as_str()).or_insert(c);
+    for (_, c, k) in sel {
+        unique.entry(k).or_insert(c);
     }
     let bar = Steps::new(if synth_note.is_none() { unique.len() } else { 0 }, "synthesised");
     let costs: BTreeMap<&str, PointCost> = unique
@@ -341,28 +445,22 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
         })
         .collect();
     bar.finish();
-    let mut rows = Vec::new();
-    for (((i, p, c), acc), key) in valid.iter().zip(accs).zip(&keys) {
-        let acc = acc.map_err(|e| anyhow::anyhow!("point {i}: {e}"))?;
-        let pc = costs.get(key.as_str()).cloned().unwrap_or_default();
-        rows.push(Row {
-            point: *i,
-            fields: p.clone(),
-            acc,
-            config_hash: key.clone(),
-            cost: pc.cost,
-            fmax_mhz: pc.fmax_mhz,
-            sta_bound_mhz: pc.sta_bound_mhz,
-            clocks_per_sample: c.clocks_per_sample,
-            msps: pc.fmax_mhz.map(|f| f / c.clocks_per_sample as f64),
-            sta_bound_msps: pc.sta_bound_mhz.map(|f| f / c.clocks_per_sample as f64),
-            cost_note: pc.note,
-        });
-    }
-    std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create folder", a.out.display()))?;
-    write_outputs(&a.out, &axes, &rows, &rejected, set.len(), a.metric)?;
-    eprintln!("{} points evaluated, {} rejected; results in {}/", rows.len(), rejected.len(), a.out.display());
-    Ok(())
+    sel.iter()
+        .zip(accs)
+        .map(|((i, _, key), acc)| {
+            let acc = acc.map_err(|e| anyhow::anyhow!("point {i}: {e}"))?;
+            let pc = costs.get(key).cloned().unwrap_or_default();
+            Ok(shard::PointResult {
+                fields: BTreeMap::new(),
+                config_hash: String::new(),
+                acc,
+                cost: pc.cost,
+                fmax_mhz: pc.fmax_mhz,
+                sta_bound_mhz: pc.sta_bound_mhz,
+                note: pc.note,
+            })
+        })
+        .collect()
 }
 
 /// A point's synthesis counts, clock figures (MHz) and what is missing.

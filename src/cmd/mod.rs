@@ -9,4 +9,6 @@ pub mod hdl_params;
 pub mod paper;
 pub mod run;
 pub mod search;
+pub mod shard;
 pub mod simulate;
+pub mod slurm;
