@@ -164,3 +164,54 @@ fn slurm_scripts_run_each_shard_and_the_merge_after_them() {
     run(&s, &whole, &[]);
     assert_eq!(std::fs::read(out.join("results.csv")).unwrap(), std::fs::read(whole.join("results.csv")).unwrap());
 }
+
+#[test]
+fn search_shards_leave_the_floors_and_the_search_then_gives_the_same_result() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = dir.path().join("q.toml");
+    std::fs::write(
+        &s,
+        "[vary]\nangle_bits = { from = 14, to = 20 }\ncordic_iterations = { from = 12, to = 20 }\n[evaluation]\nsamples = 40000\nstress = false\n",
+    )
+    .unwrap();
+    let search = |out: &Path, extra: &[&str]| {
+        let mut args = vec![
+            "explore",
+            "--target-error",
+            "0.02",
+            "--metric",
+            "excess",
+            "--sweep",
+            s.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--no-cosim",
+        ];
+        args.extend_from_slice(extra);
+        // Without Yosys: no area estimate, no synthesis (seconds, not minutes).
+        let o = Command::new(env!("CARGO_BIN_EXE_amrcomp"))
+            .args(&args)
+            .env("AMRCOMP_YOSYS", "/nonexistent/yosys")
+            .output()
+            .expect("run amrcomp");
+        let err = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert!(o.status.success(), "{err}");
+        (String::from_utf8_lossy(&o.stdout).into_owned(), err)
+    };
+    let (alone, shared) = (dir.path().join("alone"), dir.path().join("shared"));
+    let (want, _) = search(&alone, &[]);
+    let (out0, e0) = search(&shared, &["--shard", "0/2"]);
+    let (out1, e1) = search(&shared, &["--shard", "1/2"]);
+    assert!(out0.is_empty() && out1.is_empty(), "a shard prints no configuration");
+    assert!(e0.contains("search shard 0/2: the floors of angle_bits evaluated"), "{e0}");
+    assert!(e1.contains("search shard 1/2: the floors of cordic_iterations evaluated"), "{e1}");
+    assert!(!shared.join("trail.csv").exists());
+    let (got, _) = search(&shared, &[]);
+    assert_eq!(got, want);
+    for f in ["trail.csv", "search.md", "config.toml"] {
+        assert_eq!(std::fs::read(shared.join(f)).unwrap(), std::fs::read(alone.join(f)).unwrap(), "{f}");
+    }
+    // A second shard run finds its floors kept: nothing evaluated again.
+    let (_, e) = search(&shared, &["--shard", "0/2"]);
+    assert!(e.contains("(0 evaluations made)"), "{e}");
+}

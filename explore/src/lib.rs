@@ -11,6 +11,7 @@ pub mod accuracy;
 pub mod cost;
 pub mod estimate;
 pub mod search;
+pub mod store;
 pub mod tb_run;
 
 use std::collections::BTreeMap;

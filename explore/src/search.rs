@@ -71,7 +71,31 @@ pub struct Search<'a> {
     /// Whether Yosys is there to estimate area; without it the fields go in
     /// their given order and widenings are chosen by error alone.
     pub estimates: bool,
+    /// Where every evaluation is kept (keyed by the executable, the set and
+    /// the configuration), so that a rerun and the shards' floors are not
+    /// evaluated again; None keeps them in memory only.
+    pub store: Option<crate::store::Store>,
+    /// Shard (index, count): evaluate only the floors (step 2) of the fields
+    /// at positions ≡ index mod count of the order, into the store, and end
+    /// with [`ShardDone`].
+    pub floors_of: Option<(u32, u32)>,
 }
+
+/// How a search shard ends: the floors of its fields are in the store.
+#[derive(Debug)]
+pub struct ShardDone {
+    pub fields: Vec<String>,
+    /// Evaluations made (not found in the store).
+    pub evaluated: usize,
+}
+
+impl std::fmt::Display for ShardDone {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "the floors of {} evaluated ({} evaluations made)", self.fields.join(", "), self.evaluated)
+    }
+}
+
+impl std::error::Error for ShardDone {}
 
 /// One evaluation on the trail.
 #[derive(Clone, Debug)]
@@ -155,16 +179,34 @@ impl Search<'_> {
     pub fn run(&self) -> anyhow::Result<Found> {
         let memo: Mutex<HashMap<BTreeMap<String, u32>, Result<Accuracy, String>>> = Mutex::new(HashMap::new());
         let trail: Mutex<Vec<Step>> = Mutex::new(Vec::new());
-        // Scores a point (memoised) and puts it on the trail.
+        let made = std::sync::atomic::AtomicUsize::new(0);
+        // Scores a point (memoised, and kept in the store) and puts it on the trail.
         let eval = |phase: &'static str, field: &str, point: &BTreeMap<String, u32>, par: bool| -> bool {
             let known = memo.lock().map(|m| m.get(point).cloned()).unwrap_or(None);
             let r = known.unwrap_or_else(|| {
-                let r = self.config(point).and_then(|c| {
-                    if par {
-                        score(&c, self.set)
-                    } else {
-                        explore::accuracy(&c, self.set).map_err(|e| e.to_string())
+                let cfg = self.config(point);
+                let key = match (&self.store, &cfg) {
+                    (Some(st), Ok(c)) => crate::store::key(&st.fingerprint, c).ok(),
+                    _ => None,
+                };
+                let kept = self.store.as_ref().zip(key.as_deref()).and_then(|(st, k)| st.load(k));
+                let r = kept.unwrap_or_else(|| {
+                    let r = cfg.and_then(|c| {
+                        if par {
+                            score(&c, self.set)
+                        } else {
+                            explore::accuracy(&c, self.set).map_err(|e| e.to_string())
+                        }
+                    });
+                    made.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    if let (Some(st), Some(k)) = (&self.store, &key) {
+                        // A store that cannot be written costs a rerun the
+                        // evaluation again, nothing else.
+                        if let Err(e) = st.save(k, &r) {
+                            eprintln!("search: {e:#}");
+                        }
                     }
+                    r
                 });
                 if let Ok(mut m) = memo.lock() {
                     m.insert(point.clone(), r.clone());
@@ -242,10 +284,15 @@ impl Search<'_> {
             order.iter().map(|(k, s)| format!("{} ({s} LUT4)", k.field)).collect::<Vec<_>>().join(", ")
         );
 
-        // 2. Per-field floors, the fields in parallel.
+        // 2. Per-field floors, the fields in parallel (a shard: its own fields).
+        let mine = |j: usize| self.floors_of.is_none_or(|(i, n)| j % n as usize == i as usize);
         let floors: Vec<usize> = order
             .par_iter()
-            .map(|(k, _)| {
+            .enumerate()
+            .map(|(j, (k, _))| {
+                if !mine(j) {
+                    return 0;
+                }
                 let vals = k.values();
                 let at = |i: usize| {
                     let mut p = wide.clone();
@@ -268,6 +315,11 @@ impl Search<'_> {
             })
             .collect();
 
+        if self.floors_of.is_some() {
+            let fields =
+                order.iter().enumerate().filter(|&(j, _)| mine(j)).map(|(_, (k, _))| k.field.clone()).collect();
+            return Err(ShardDone { fields, evaluated: made.load(std::sync::atomic::Ordering::Relaxed) }.into());
+        }
         // The fields ran in parallel: their trail entries in field order
         // (a stable sort keeps each binary search's own order).
         if let Ok(mut t) = trail.lock() {

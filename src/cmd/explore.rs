@@ -71,10 +71,12 @@ pub struct ExploreArgs {
     pub(crate) max_points: u64,
     /// Evaluate (and synthesise) only shard I of N of the sweep's points,
     /// leaving each point's result in OUT/points/ for `--merge`; a rerun
-    /// evaluates only what is missing. For job arrays (Slurm's
+    /// evaluates only what is missing. With --target-error: only the floors
+    /// of the search's fields I, I + N, … into OUT/evals/, which the search
+    /// without --shard then reads. For job arrays (Slurm's
     /// `$SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT`, a Kubernetes Indexed
     /// Job's `$JOB_COMPLETION_INDEX`, a CI matrix).
-    #[arg(long, value_name = "I/N", conflicts_with_all = ["merge", "target_error", "emit_slurm"])]
+    #[arg(long, value_name = "I/N", conflicts_with_all = ["merge", "emit_slurm"])]
     pub(crate) shard: Option<super::shard::Shard>,
     /// Write OUT's results from the per-point results the shards left in
     /// these folders (their --out; one shared folder will do): the same
@@ -310,7 +312,8 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
         return super::slurm::emit(a, path, dir, &valid, &set);
     }
     let fp = shard::fingerprint(&set, a.no_synth, a.fmax)?;
-    let pkeys: Vec<String> = keys.iter().zip(&valid).map(|(k, (_, _, c))| shard::point_key(&fp, k, c)).collect();
+    let pkeys: Vec<String> =
+        valid.iter().map(|(_, _, c)| amrcomp_explore::store::key(&fp, c)).collect::<anyhow::Result<_>>()?;
     let numbers: Vec<usize> = valid.iter().map(|v| v.0).collect();
     let results = if a.merge.is_empty() {
         let store = shard::store(&a.out);

@@ -124,8 +124,30 @@ pub fn target_search(a: &ExploreArgs, target: f64) -> anyhow::Result<()> {
         verify_set: &vprepared,
         cache: &a.cache,
         estimates: no_yosys.is_none(),
+        store: Some(explore::store::Store {
+            dir: a.out.join("evals"),
+            fingerprint: explore::store::fingerprint(
+                "amrcomp explore search evaluation v1",
+                &[serde_json::to_string(&set)?.as_bytes(), a.max_settle_cycles.unwrap_or(0).to_string().as_bytes()],
+            )?,
+        }),
+        floors_of: a.shard.map(|s| (s.index, s.count)),
     };
-    let found = search.run()?;
+    let found = match search.run() {
+        Ok(f) => f,
+        Err(e) => match (e.downcast_ref::<explore::search::ShardDone>(), a.shard) {
+            (Some(done), Some(s)) => {
+                eprintln!(
+                    "search shard {}/{}: {done}, kept in {}/; the search without --shard uses them",
+                    s.index,
+                    s.count,
+                    a.out.join("evals").display()
+                );
+                return Ok(());
+            }
+            _ => return Err(e),
+        },
+    };
     out_path::write_with(&a.out.join("trail.csv"), &[], |w| w.write_all(trail_csv(&found.trail).as_bytes()))?;
     let toml = format!(
         "# amrcomp explore --target-error {target} --metric {}: {:.5}° (full evaluation {:.5}°)\n{}",

@@ -2,25 +2,22 @@
 //! shard evaluates, and the per-point results they leave for the merge
 //! (docs/exploration.md, "Sweeps on many machines").
 //!
-//! A point's result is a file `OUT/points/KEY.json`, KEY a SHA-256 of what
-//! the result depends on: the amrcomp executable itself (so results of two
-//! different builds never mix), the evaluation set (every trace's sensor
-//! description and length), the synthesis key of the configuration (its
-//! generated header and every RTL source) and the flags that change the
-//! columns (`--no-synth`, `--fmax`). Files are written under a name of their
-//! own and renamed into place, so a shard killed at any moment leaves whole
+//! A point's result is a file `OUT/points/KEY.json` ([`store`]), KEY a
+//! SHA-256 of what the result depends on: the amrcomp executable itself (so
+//! results of two different builds never mix), the evaluation set (every
+//! trace's sensor description and length), the configuration (its
+//! synthesis key and every field) and the flags that change the columns
+//! (`--no-synth`, `--fmax`). A shard killed at any moment leaves whole
 //! results or none, and a rerun of it (or of the whole sweep) evaluates only
 //! the points whose file is missing.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use amrcomp_explore::cost::{self, Cost};
+use amrcomp_explore::cost::Cost;
+use amrcomp_explore::store;
 use amrcomp_explore::{Accuracy, EvalTrace};
-use amrcomp_model::PipelineConfig;
-use anyhow::Context;
 use serde::{Deserialize, Serialize};
-use sha2::{Digest, Sha256};
 
 use crate::InputError;
 
@@ -76,29 +73,15 @@ pub struct PointResult {
 }
 
 /// What every point's key shares: the executable, the evaluation set and
-/// the flags.
+/// the flags ([`store::fingerprint`]).
 ///
 /// # Errors
 /// The executable unreadable.
 pub fn fingerprint(set: &[EvalTrace], no_synth: bool, fmax: bool) -> anyhow::Result<String> {
-    let exe = std::env::current_exe().context("locating the amrcomp executable")?;
-    let mut h = Sha256::new();
-    h.update(b"amrcomp explore point v1\n");
-    h.update(std::fs::read(&exe).with_context(|| format!("{}: cannot read", exe.display()))?);
-    h.update(serde_json::to_string(set)?.as_bytes());
-    h.update([u8::from(no_synth), u8::from(fmax)]);
-    Ok(format!("{:x}", h.finalize()))
-}
-
-/// The file name of a point's result: its synthesis key and its whole
-/// configuration (fields the header does not carry included) under
-/// `fingerprint`.
-pub fn point_key(fingerprint: &str, config_hash: &str, cfg: &PipelineConfig) -> String {
-    let mut h = Sha256::new();
-    h.update(fingerprint.as_bytes());
-    h.update(config_hash.as_bytes());
-    h.update(serde_json::to_string(cfg).unwrap_or_default().as_bytes());
-    format!("{:x}", h.finalize())[..32].to_string()
+    store::fingerprint(
+        "amrcomp explore point v1",
+        &[serde_json::to_string(set)?.as_bytes(), &[u8::from(no_synth), u8::from(fmax)]],
+    )
 }
 
 /// The folder of the per-point results below an output folder.
@@ -106,19 +89,17 @@ pub fn store(out: &Path) -> PathBuf {
     out.join("points")
 }
 
-/// The result stored under `key` in `store`, if it is there and whole.
-pub fn load(store: &Path, key: &str) -> Option<PointResult> {
-    let text = std::fs::read_to_string(store.join(format!("{key}.json"))).ok()?;
-    serde_json::from_str(&text).ok()
+/// The result stored under `key` in `dir`, if it is there and whole.
+pub fn load(dir: &Path, key: &str) -> Option<PointResult> {
+    store::load(dir, key)
 }
 
-/// Stores `r` under `key`, atomically.
+/// Stores `r` under `key` in `dir`, atomically.
 ///
 /// # Errors
 /// The folder or the file not writable.
-pub fn save(store: &Path, key: &str, r: &PointResult) -> anyhow::Result<()> {
-    std::fs::create_dir_all(store).with_context(|| format!("{}: cannot create", store.display()))?;
-    cost::write_atomic(&store.join(format!("{key}.json")), serde_json::to_string(r)?.as_bytes())
+pub fn save(dir: &Path, key: &str, r: &PointResult) -> anyhow::Result<()> {
+    store::save(dir, key, r)
 }
 
 /// Every point's result from the first of `dirs` (output folders of
