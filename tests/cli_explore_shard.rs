@@ -68,6 +68,18 @@ fn shards_merged_are_the_unsharded_run_byte_for_byte() {
         let (a, b) = (std::fs::read(whole.join(f)).unwrap(), std::fs::read(merged.join(f)).unwrap());
         assert!(a == b, "{f} differs between the unsharded run and the merge");
     }
+    // The merge's accounting: a row a shard, the totals, no failed point.
+    let md = std::fs::read_to_string(merged.join("shards.md")).unwrap();
+    for want in [
+        "| 0/3 | 2 | 2 | 0 |",
+        "| 1/3 | 2 | 2 | 0 |",
+        "| 2/3 | 2 | 2 | 0 |",
+        "Total CPU time",
+        "Points: 6 merged",
+        "No point failed.",
+    ] {
+        assert!(md.contains(want), "{want}: {md}");
+    }
     // The merge reads the shards' folders as given: two folders will do.
     let (left, right, merged2) = (dir.path().join("l"), dir.path().join("r"), dir.path().join("m2"));
     run(&s, &left, &["--shard", "0/2"]);
@@ -214,4 +226,25 @@ fn search_shards_leave_the_floors_and_the_search_then_gives_the_same_result() {
     // A second shard run finds its floors kept: nothing evaluated again.
     let (_, e) = search(&shared, &["--shard", "0/2"]);
     assert!(e.contains("(0 evaluations made)"), "{e}");
+}
+
+#[test]
+fn the_merge_reports_points_whose_synthesis_failed() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = sweep(dir.path());
+    let (sh, m) = (dir.path().join("sh"), dir.path().join("m"));
+    let with_missing_yosys = |args: &[&str]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_amrcomp"))
+            .args(["explore", "--sweep", &s])
+            .args(args)
+            .env("AMRCOMP_YOSYS", "/nonexistent/yosys")
+            .output()
+            .unwrap();
+        ok(o)
+    };
+    let e = with_missing_yosys(&["--out", sh.to_str().unwrap(), "--shard", "0/1"]);
+    assert!(e.contains("point 0: accuracy") && e.contains("point 5: accuracy"), "each point logged with its time: {e}");
+    let e = with_missing_yosys(&["--out", m.to_str().unwrap(), "--merge", sh.to_str().unwrap()]);
+    assert!(e.contains("Points with a failed or missing column (6)"), "{e}");
+    assert!(e.contains("- point 3 {\"angle_bits\": 24, \"est_drop_bits\": 2}: /nonexistent/yosys not found"), "{e}");
 }

@@ -218,6 +218,14 @@ fn publish(part: &Path, done: &Path) {
     let _ = std::fs::remove_dir_all(part);
 }
 
+/// Whether the counts of `cfg` are in `cache` (a [`cost`] call returns at
+/// once).
+pub fn is_cached(cfg: &PipelineConfig, cache: &Path) -> bool {
+    key(cfg).is_ok_and(|k| {
+        std::fs::read_to_string(cache.join(format!("{k}.json"))).is_ok_and(|t| serde_json::from_str::<Cost>(&t).is_ok())
+    })
+}
+
 /// Seconds the synthesis of `cfg` took where it ran (Yosys, both netlists),
 /// if it is in `cache`: what `explore --emit-slurm` sizes a task's time by.
 pub fn synth_secs(cfg: &PipelineConfig, cache: &Path) -> Option<f64> {

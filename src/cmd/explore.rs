@@ -253,6 +253,7 @@ pub(crate) fn values(name: &str, v: &Values, max: u64) -> Result<Vec<u32>, Strin
 /// # Errors
 /// A bad sweep file ([`InputError`]) or a failed write.
 pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
+    let started = std::time::Instant::now();
     let Some(path) = &a.sweep else {
         return Err(InputError("explore: --sweep or --target-error is required".into()).into());
     };
@@ -341,6 +342,21 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
             }
         }
         if let Some(s) = a.shard {
+            let now: Vec<shard::PointResult> = todo.iter().filter_map(|&i| shard::load(&store, &pkeys[i])).collect();
+            shard::save_log(
+                &a.out,
+                &shard::ShardLog {
+                    index: s.index,
+                    count: s.count,
+                    points: mine.iter().map(|&i| numbers[i]).collect(),
+                    evaluated: todo.len(),
+                    kept: mine.len() - todo.len(),
+                    synth_runs: now.iter().filter(|r| r.synth_secs.is_some() && !r.synth_cached).count(),
+                    synth_cached: now.iter().filter(|r| r.synth_cached).count(),
+                    wall_secs: started.elapsed().as_secs_f64(),
+                    cpu_secs: shard::cpu_secs(),
+                },
+            )?;
             eprintln!(
                 "shard {}/{}: {} of {} points ({} evaluated now) in {}/; merge with --merge",
                 s.index,
@@ -354,7 +370,12 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
         }
         shard::gather(std::slice::from_ref(&a.out), &pkeys, &numbers)?
     } else {
-        shard::gather(&a.merge, &pkeys, &numbers)?
+        let r = shard::gather(&a.merge, &pkeys, &numbers)?;
+        let md = shard::accounting(&a.merge, &numbers, &r);
+        eprint!("{md}");
+        std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create folder", a.out.display()))?;
+        out_path::write_with(&a.out.join("shards.md"), &[], |w| w.write_all(md.as_bytes()))?;
+        r
     };
     let rows: Vec<Row> = valid
         .iter()
@@ -393,12 +414,20 @@ fn evaluate(
     sel: &[(usize, &PipelineConfig, &str)],
 ) -> anyhow::Result<Vec<shard::PointResult>> {
     let bar1 = Steps::new(sel.len(), "points");
-    let accs: Vec<Result<Accuracy, String>> = sel
+    let accs: Vec<Result<(Accuracy, f64), String>> = sel
         .par_iter()
-        .map(|(_, c, _)| {
+        .map(|(i, c, _)| {
+            let t = std::time::Instant::now();
             let r = explore::accuracy(c, prepared).map_err(|e| e.to_string());
+            let secs = t.elapsed().as_secs_f64();
+            if a.shard.is_some() {
+                eprintln!(
+                    "point {i}: accuracy {secs:.2} s{}",
+                    r.as_ref().err().map_or(String::new(), |e| format!(": {e}"))
+                );
+            }
             bar1.inc();
-            r
+            r.map(|r| (r, secs))
         })
         .collect();
     bar1.finish();
@@ -421,7 +450,13 @@ fn evaluate(
             let mut notes: Vec<String> = Vec::new();
             match &synth_note {
                 Some(n) => notes.push(n.clone()),
-                None => match cost::cost(c, &a.cache) {
+                None => match {
+                    let t = std::time::Instant::now();
+                    r.synth_cached = cost::is_cached(c, &a.cache);
+                    let counts = cost::cost(c, &a.cache);
+                    r.synth_secs = Some(t.elapsed().as_secs_f64());
+                    counts
+                } {
                     Ok(counts) => {
                         r.cost = Some(counts);
                         if a.fmax {
@@ -443,6 +478,13 @@ fn evaluate(
                 },
             }
             r.note = (!notes.is_empty()).then(|| notes.join("; "));
+            if let (Some(_), Some(secs)) = (a.shard, r.synth_secs) {
+                let how = if r.synth_cached { "cached" } else { "synthesised" };
+                eprintln!(
+                    "config {k}: {how} in {secs:.1} s{}",
+                    r.note.as_ref().map_or(String::new(), |n| format!(" ({n})"))
+                );
+            }
             bar.inc();
             (k, r)
         })
@@ -451,7 +493,7 @@ fn evaluate(
     sel.iter()
         .zip(accs)
         .map(|((i, _, key), acc)| {
-            let acc = acc.map_err(|e| anyhow::anyhow!("point {i}: {e}"))?;
+            let (acc, eval_secs) = acc.map_err(|e| anyhow::anyhow!("point {i}: {e}"))?;
             let pc = costs.get(key).cloned().unwrap_or_default();
             Ok(shard::PointResult {
                 fields: BTreeMap::new(),
@@ -461,6 +503,9 @@ fn evaluate(
                 fmax_mhz: pc.fmax_mhz,
                 sta_bound_mhz: pc.sta_bound_mhz,
                 note: pc.note,
+                eval_secs,
+                synth_secs: pc.synth_secs,
+                synth_cached: pc.synth_cached,
             })
         })
         .collect()
@@ -473,6 +518,10 @@ struct PointCost {
     fmax_mhz: Option<f64>,
     sta_bound_mhz: Option<f64>,
     note: Option<String>,
+    /// Seconds `cost::cost` took (with the synthesis unless cached).
+    synth_secs: Option<f64>,
+    /// The counts were in the cache.
+    synth_cached: bool,
 }
 
 /// Loads a sweep file and checks every field name in it.

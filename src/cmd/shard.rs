@@ -70,6 +70,15 @@ pub struct PointResult {
     pub fmax_mhz: Option<f64>,
     pub sta_bound_mhz: Option<f64>,
     pub note: Option<String>,
+    /// Seconds the point's accuracy took where it was evaluated.
+    #[serde(default)]
+    pub eval_secs: f64,
+    /// Seconds its synthesis (or the cache's answer) took, when asked for.
+    #[serde(default)]
+    pub synth_secs: Option<f64>,
+    /// Its counts came from the synthesis cache.
+    #[serde(default)]
+    pub synth_cached: bool,
 }
 
 /// What every point's key shares: the executable, the evaluation set and
@@ -131,6 +140,114 @@ pub fn gather(dirs: &[PathBuf], keys: &[String], numbers: &[usize]) -> anyhow::R
         .into());
     }
     Ok(found)
+}
+
+/// What a shard did, left beside its points (`OUT/shards/I-of-N.json`)
+/// for the merge's accounting.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct ShardLog {
+    pub index: u32,
+    pub count: u32,
+    /// The sweep's point numbers of the shard.
+    pub points: Vec<usize>,
+    /// Points evaluated by this run, and kept from an earlier one.
+    pub evaluated: usize,
+    pub kept: usize,
+    /// Syntheses run, and counts found in the synthesis cache.
+    pub synth_runs: usize,
+    pub synth_cached: usize,
+    pub wall_secs: f64,
+    /// User and system time of the process and its children (Yosys,
+    /// nextpnr).
+    pub cpu_secs: f64,
+}
+
+/// The process's CPU seconds so far, its own and its waited-for children's.
+pub fn cpu_secs() -> f64 {
+    let secs = |who| {
+        // SAFETY: getrusage writes the struct it is given and nothing else.
+        let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+        if unsafe { libc::getrusage(who, &mut u) } != 0 {
+            return 0.0;
+        }
+        let tv = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+        tv(u.ru_utime) + tv(u.ru_stime)
+    };
+    secs(libc::RUSAGE_SELF) + secs(libc::RUSAGE_CHILDREN)
+}
+
+/// Keeps `log` in `out`'s `shards/`.
+///
+/// # Errors
+/// The folder or the file not writable.
+pub fn save_log(out: &Path, log: &ShardLog) -> anyhow::Result<()> {
+    store::save(&out.join("shards"), &format!("{}-of-{}", log.index, log.count), log)
+}
+
+/// The merge's account of the shards in `dirs` and of the points:
+/// markdown, also printed. `fields` and `results` are the sweep's valid
+/// points in order.
+pub fn accounting(dirs: &[PathBuf], numbers: &[usize], results: &[PointResult]) -> String {
+    use std::fmt::Write as _;
+    let mut logs: Vec<ShardLog> = dirs
+        .iter()
+        .filter_map(|d| std::fs::read_dir(d.join("shards")).ok())
+        .flat_map(|rd| rd.flatten())
+        .filter_map(|e| serde_json::from_str(&std::fs::read_to_string(e.path()).ok()?).ok())
+        .collect();
+    logs.sort_by_key(|l| (l.count, l.index));
+    logs.dedup_by_key(|l| (l.count, l.index));
+    let mut md = String::from("# Shards of the sweep\n\n");
+    if logs.is_empty() {
+        md.push_str("No shard logs in the merged folders (results written by unsharded runs).\n\n");
+    } else {
+        md.push_str("| shard | points | evaluated | kept | syntheses | synthesis cache hits | wall s | CPU s |\n|---|---|---|---|---|---|---|---|\n");
+        for l in &logs {
+            let _ = writeln!(
+                md,
+                "| {}/{} | {} | {} | {} | {} | {} | {:.1} | {:.1} |",
+                l.index,
+                l.count,
+                l.points.len(),
+                l.evaluated,
+                l.kept,
+                l.synth_runs,
+                l.synth_cached,
+                l.wall_secs,
+                l.cpu_secs
+            );
+        }
+        let cpu: f64 = logs.iter().map(|l| l.cpu_secs).sum();
+        let wall = logs.iter().map(|l| l.wall_secs).fold(0.0, f64::max);
+        let _ = writeln!(
+            md,
+            "\nTotal CPU time {cpu:.1} s; the longest shard {wall:.1} s of wall time (the sweep's wall time when every shard runs at once).\n"
+        );
+    }
+    let eval = results.iter().map(|r| r.eval_secs).fold(0.0, |a, b| a + b);
+    let synth = results.iter().filter(|r| !r.synth_cached).filter_map(|r| r.synth_secs).fold(0.0, |a, b| a + b);
+    let hits = results.iter().filter(|r| r.synth_cached).count();
+    let _ = writeln!(
+        md,
+        "Points: {} merged; accuracy {eval:.1} s in all, synthesis {synth:.1} s in all (points whose counts were synthesised), {hits} points' counts from the synthesis cache.\n",
+        results.len()
+    );
+    let failed: Vec<String> = numbers
+        .iter()
+        .zip(results)
+        .filter(|(_, r)| {
+            let skipped = r.note.as_deref() == Some("skipped (--no-synth)");
+            let clock = r.note.as_deref().is_some_and(|n| n.contains("fmax:") || n.contains("sta:"));
+            (r.cost.is_none() && !skipped) || clock
+        })
+        .map(|(n, r)| format!("- point {n} {:?}: {}", r.fields, r.note.as_deref().unwrap_or("no counts")))
+        .collect();
+    if failed.is_empty() {
+        md.push_str("No point failed.\n");
+    } else {
+        let _ = writeln!(md, "Points with a failed or missing column ({}):\n\n{}", failed.len(), failed.join("\n"));
+    }
+    md
 }
 
 #[cfg(test)]
