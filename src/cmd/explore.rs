@@ -450,13 +450,7 @@ fn evaluate(
             let mut notes: Vec<String> = Vec::new();
             match &synth_note {
                 Some(n) => notes.push(n.clone()),
-                None => match {
-                    let t = std::time::Instant::now();
-                    r.synth_cached = cost::is_cached(c, &a.cache);
-                    let counts = cost::cost(c, &a.cache);
-                    r.synth_secs = Some(t.elapsed().as_secs_f64());
-                    counts
-                } {
+                None => match timed_cost(c, &a.cache, &mut r) {
                     Ok(counts) => {
                         r.cost = Some(counts);
                         if a.fmax {
@@ -509,6 +503,15 @@ fn evaluate(
             })
         })
         .collect()
+}
+
+/// [`cost::cost`] of `c`, its seconds and whether the cache had it noted in `r`.
+fn timed_cost(c: &PipelineConfig, cache: &Path, r: &mut PointCost) -> anyhow::Result<Cost> {
+    let t = std::time::Instant::now();
+    r.synth_cached = cost::is_cached(c, cache);
+    let counts = cost::cost(c, cache);
+    r.synth_secs = Some(t.elapsed().as_secs_f64());
+    counts
 }
 
 /// A point's synthesis counts, clock figures (MHz) and what is missing.
