@@ -333,15 +333,17 @@ fn stand_still_stops_the_ramps() {
 /// fractions, four CORDIC iterations, one anchor slot) only sees a full
 /// cycle in a window above fs/64: at 50 samples a cycle it acquires and
 /// updates, and the RTL follows bit for bit (not vacuous: the model must
-/// have acquired).
+/// have acquired). The third case's bridges differ threefold (A2 = 3·A1,
+/// near the 8-bit ADC's full scale): the seed's ratio and the gains far
+/// from 1 at the range end.
 #[test]
 fn low_range_end_at_high_speed_matches() {
-    for (speed, gaps) in [(20_000.0, 0), (30_000.0, 3)] {
+    for (speed, gaps, a1, ratio) in [(20_000.0, 0, 0.066, 0.9), (30_000.0, 3, 0.066, 0.9), (20_000.0, 0, 0.03, 3.0)] {
         let c = Case {
             o1: 1.5e-3,
             o2: -2.5e-3,
-            a1: 0.066,
-            ratio: 0.9,
+            a1,
+            ratio,
             noise: 0.0,
             seed: 11,
             speed,
@@ -355,7 +357,10 @@ fn low_range_end_at_high_speed_matches() {
         };
         let (n, _, updates) = compare("ends_low", &c).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(n, c.len);
-        assert!(updates >= 10, "ends_low at {speed} Hz: {updates} factor updates, the solver was hardly compared");
+        assert!(
+            updates >= 10,
+            "ends_low at {speed} Hz, ratio {ratio}: {updates} factor updates, the solver was hardly compared"
+        );
     }
 }
 
