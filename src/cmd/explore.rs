@@ -310,7 +310,7 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
     }
     let keys: Vec<String> = valid.iter().map(|(_, _, c)| cost::key(c)).collect::<anyhow::Result<_>>()?;
     if let Some(dir) = &a.emit_slurm {
-        return super::slurm::emit(a, path, dir, &valid, &set);
+        return super::slurm::emit(a, path, dir, &valid, &keys, &set);
     }
     let fp = shard::fingerprint(&set, a.no_synth, a.fmax)?;
     let pkeys: Vec<String> =
@@ -331,6 +331,8 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
                 store.display()
             );
         }
+        // The points evaluated now, each kept in the store as it is.
+        let mut now: Vec<shard::PointResult> = Vec::with_capacity(todo.len());
         if !todo.is_empty() {
             let prepared = explore::prepare(&set).map_err(|e| bad(format!("evaluation: {e}")))?;
             let sel: Vec<(usize, &PipelineConfig, &str)> =
@@ -339,10 +341,10 @@ pub fn explore(a: &ExploreArgs) -> anyhow::Result<()> {
                 let i = *j;
                 let r = shard::PointResult { fields: valid[i].1.clone(), config_hash: keys[i].clone(), ..r };
                 shard::save(&store, &pkeys[i], &r)?;
+                now.push(r);
             }
         }
         if let Some(s) = a.shard {
-            let now: Vec<shard::PointResult> = todo.iter().filter_map(|&i| shard::load(&store, &pkeys[i])).collect();
             shard::save_log(
                 &a.out,
                 &shard::ShardLog {

@@ -30,7 +30,8 @@ const EVAL_SAMPLES_PER_S: f64 = 2.0e6;
 /// 1.5 GB; the evaluation holds its traces (56 bytes a sample).
 const SYNTH_MEM_MB: u64 = 3000;
 
-/// Writes the batch scripts.
+/// Writes the batch scripts for the sweep's valid points `valid` and their
+/// synthesis keys `keys`.
 ///
 /// # Errors
 /// A path that cannot be made absolute, or a script not written.
@@ -39,6 +40,7 @@ pub fn emit(
     sweep: &Path,
     dir: &Path,
     valid: &[(usize, std::collections::BTreeMap<String, u32>, PipelineConfig)],
+    keys: &[String],
     set: &[EvalTrace],
 ) -> anyhow::Result<()> {
     let abs = |p: &Path| -> anyhow::Result<PathBuf> {
@@ -46,7 +48,6 @@ pub fn emit(
     };
     let exe = std::env::current_exe().context("locating the amrcomp executable")?;
     let (sweep, out, cache) = (abs(sweep)?, abs(&a.out)?, abs(&a.cache)?);
-    let keys: Vec<String> = valid.iter().map(|(_, _, c)| cost::key(c)).collect::<anyhow::Result<_>>()?;
     // The longest shard, in seconds: its points' measured synthesis times
     // (or the unmeasured default), nextpnr with --fmax, and the evaluation.
     let samples: usize = set.iter().map(|t| t.spec.sample_count()).sum();
@@ -58,7 +59,7 @@ pub fn emit(
     };
     let mut longest = 0.0f64;
     for index in 0..a.shards {
-        let secs: f64 = shard::select(&keys, Shard { index, count: a.shards }).into_iter().map(point_secs).sum();
+        let secs: f64 = shard::select(keys, Shard { index, count: a.shards }).into_iter().map(point_secs).sum();
         longest = longest.max(secs);
     }
     // Twice the estimate and ten minutes of start-up and margin.
