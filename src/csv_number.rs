@@ -8,7 +8,7 @@
 //! refused.
 
 /// A field's number: the plain decimals a trace is made of by
-/// [`plain_decimal`], else `fast-float2` on the ASCII-trimmed bytes, else
+/// `plain_decimal`, else `fast-float2` on the ASCII-trimmed bytes, else
 /// std's parser on the Unicode-trimmed text.
 #[inline]
 pub fn parse_number(b: &[u8]) -> Option<f64> {

@@ -1,8 +1,8 @@
 //! Offset subtraction and gain multiplication, bit-true.
 //!
-//! Formats (defaults in brackets): input `x` signed `adc_bits` LSB [16];
-//! offset `o` signed LSB·2^−OF [24 bits, OF = 8]; gain `g` unsigned
-//! 2.GF [22 bits, GF = 20]; output `xca` signed LSB·2^−CF [21 bits, CF = 4].
+//! Formats (defaults in parentheses): input `x` signed `adc_bits` LSB (16);
+//! offset `o` signed LSB·2^−OF (24 bits, OF = 8); gain `g` unsigned
+//! 2.GF (22 bits, GF = 20); output `xca` signed LSB·2^−CF (21 bits, CF = 4).
 
 use super::arith::round_sat_shr;
 use super::config::Formats;

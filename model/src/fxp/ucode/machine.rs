@@ -68,9 +68,9 @@ pub fn clocks(i: &Instr) -> u64 {
 }
 
 /// The 48-bit word of an instruction (`hdl/rtl/ucode_cpu.v`'s fields): op
-/// [4:0], d [12:5], a [20:13], b [28:21], na [32:29], nb [36:33], n
-/// [40:37], k [47:41]; an immediate at [44:29], a branch's target at
-/// [40:29] and its condition in d; a port in b.
+/// `[4:0]`, d `[12:5]`, a `[20:13]`, b `[28:21]`, na `[32:29]`, nb `[36:33]`,
+/// n `[40:37]`, k `[47:41]`; an immediate at `[44:29]`, a branch's target at
+/// `[40:29]` and its condition in d; a port in b.
 pub fn encode(i: &Instr) -> u64 {
     let f = |op: u64, d: u8, a: u8, b: u8, na: u8, nb: u8, n: u8, k: u8| {
         assert!(na < 16 && nb < 16 && n < 16 && k < 128, "ucode: a field out of range in {i:?}");
@@ -173,7 +173,7 @@ pub enum Instr {
     In { d: u8, p: u8, n: u8 },
     /// Output port `p` = `a`, `n` limbs.
     Out { p: u8, a: u8, n: u8 },
-    /// `R[d] = R[a + R[b]]` (R[b]'s low 8 bits): a table read.
+    /// `R[d] = R[a + R[b]]` (the low 8 bits of `R[b]`): a table read.
     Ldt { d: u8, a: u8, b: u8 },
     /// `d = div_round_u(a, b, k)` ([`div_round_u`]: `a` non-negative) or,
     /// `signed`, `div_round_s(a, b, k)`; `F` = the division failed (then
