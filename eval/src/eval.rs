@@ -111,17 +111,31 @@ pub fn errors(trace: &Trace, run: &Run, truth: Option<&TrueParams>) -> Option<Er
     })
 }
 
-/// The oracle: each sample compensated with the true offsets and
-/// amplitudes of that instant. Returns θ in degrees per sample.
+/// The oracle: each sample compensated with the true offsets, amplitudes
+/// and phase shift α of that instant (`y' = (y − x·sin α) / cos α` on the
+/// normalised bridges; without α, exactly the offsets and amplitudes).
+/// Returns θ in degrees per sample.
 pub fn oracle_theta(trace: &Trace, truth: &TrueParams) -> Vec<f64> {
+    theta_with(trace, truth, truth.alpha_rad)
+}
+
+/// True offset-and-gain compensation only (the paper's oracle): what a
+/// calibrator without the phase term reaches at best.
+pub fn gain_oracle_theta(trace: &Trace, truth: &TrueParams) -> Vec<f64> {
+    theta_with(trace, truth, 0.0)
+}
+
+fn theta_with(trace: &Trace, truth: &TrueParams, alpha_rad: f64) -> Vec<f64> {
+    let (s, c) = alpha_rad.sin_cos();
     (0..trace.len())
         .map(|i| {
             let x = (trace.vout1[i] - truth.offset1_v[i]) / truth.amplitude1_v[i];
             let y = (trace.vout2[i] - truth.offset2_v[i]) / truth.amplitude2_v[i];
-            theta_deg(x, y)
+            theta_deg(x, (y - x * s) / c)
         })
         .collect()
 }
+
 
 /// A run of the fixed-point model: the same [`Run`] (outputs converted to
 /// volts and degrees, exactly) plus the raw integer outputs and factors.

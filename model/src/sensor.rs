@@ -200,6 +200,8 @@ pub struct TrueParams {
     pub offset2_v: Vec<f64>,
     pub amplitude1_v: Vec<f64>,
     pub amplitude2_v: Vec<f64>,
+    /// The phase shift α of bridge 2, radians (constant over a trace).
+    pub alpha_rad: f64,
 }
 
 /// A simulation result: the trace and the truth behind it.
@@ -377,6 +379,7 @@ impl SensorSpec {
         let mut sim = Simulated::default();
         let tr = &mut sim.trace;
         let truth = &mut sim.truth;
+        truth.alpha_rad = self.alpha_deg.to_radians();
         tr.vout1.reserve(n);
         tr.vout2.reserve(n);
         let mut th_out = Vec::with_capacity(n);

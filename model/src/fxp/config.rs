@@ -569,7 +569,7 @@ impl PipelineConfig {
     }
 
     /// The f64 calibrator with the same settings (window, smoothing,
-    /// convergence, thresholds, ADC, initial factors).
+    /// convergence, thresholds, ADC, initial factors, no phase term).
     pub fn calibrator_config(&self) -> crate::CalibratorConfig {
         let a = self.initial_amplitude_lsb as f64 * self.lsb_v();
         crate::CalibratorConfig {
@@ -585,7 +585,10 @@ impl PipelineConfig {
             min_amplitude_v: self.min_amplitude_lsb as f64 * self.lsb_v(),
             min_step_v: self.min_step_lsb as f64 * self.lsb_v(),
             adc: Some(self.adc()),
-            initial: crate::Factors { offset1_v: 0.0, offset2_v: 0.0, t: 1.0, t1: 1.0, mean_r_v2: a * a },
+            // The fixed-point pipeline has no phase term yet: its f64 twin
+            // is the paper's method.
+            phase_term: false,
+            initial: crate::Factors { offset1_v: 0.0, offset2_v: 0.0, t: 1.0, t1: 1.0, mean_r_v2: a * a, sin_alpha: 0.0 },
         }
     }
 }

@@ -134,6 +134,8 @@ impl FxFactors {
             t: p(self.t as i64, cfg.t_frac_bits),
             t1: p(self.t1 as i64, cfg.t_frac_bits),
             mean_r_v2: p(self.mean_r as i64, cfg.r_frac_bits) * lsb * lsb,
+            // The fixed-point pipeline has no phase term yet.
+            sin_alpha: 0.0,
         }
     }
 

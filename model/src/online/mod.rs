@@ -47,6 +47,7 @@
 pub(crate) mod accumulate;
 pub(crate) mod compensate;
 pub(crate) mod factors;
+pub(crate) mod phase;
 pub(crate) mod solver;
 
 use serde::{Deserialize, Serialize};
@@ -63,6 +64,7 @@ use crate::metrics::theta_deg;
 use accumulate::{accumulate, Sums};
 use compensate::compensate;
 use factors::{ActiveFactors, Factors};
+use phase::PhaseMoments;
 use solver::{solve, FactorState, SolverParams, Window};
 
 /// Settings of the online calibrator.
@@ -109,6 +111,9 @@ pub struct CalibratorConfig {
     pub min_step_v: f64,
     /// The ADC the samples came from: samples at its full scale are not used.
     pub adc: Option<Adc>,
+    /// Estimate and compensate the phase error α between the bridges
+    /// ([`phase`], beyond the paper); `false` is the paper's method exactly.
+    pub phase_term: bool,
     /// Factors in force after reset (for instance from factory calibration).
     pub initial: Factors,
 }
@@ -135,6 +140,7 @@ impl Default for CalibratorConfig {
             min_amplitude_v: 0.01,
             min_step_v: 0.2e-3,
             adc: Some(Adc::default()),
+            phase_term: true,
             initial: Factors::default(),
         }
     }
@@ -182,7 +188,10 @@ impl CalibratorConfig {
             adc.validate()?;
         }
         if !self.initial.is_valid() {
-            return Err(ModelError::field("initial", "factors must be finite, with t, t1, mean_r_v2 > 0"));
+            return Err(ModelError::field(
+                "initial",
+                &format!("factors must be finite, with t, t1, mean_r_v2 > 0 and |sin_alpha| <= {}", factors::SIN_ALPHA_MAX),
+            ));
         }
         // Ranges beyond any AMR bridge a front end can digitise: a factory
         // calibration outside them is a unit or typing mistake (1e300, mV
@@ -220,6 +229,7 @@ impl CalibratorConfig {
                 smoothing_shift: self.smoothing_shift,
             },
             drift_shift: (self.drift_shift > 0).then_some(self.drift_shift),
+            phase_term: self.phase_term,
         }
     }
 }
@@ -251,6 +261,7 @@ pub struct Calibrator {
     sums: Sums,
     extremes: Extremes<f64>,
     noise: noise::NoiseMeter<f64, f64>,
+    phase: PhaseMoments,
     last_used: Option<(f64, f64)>,
     seq: Sequencer<FactorState>,
 }
@@ -271,6 +282,7 @@ impl Calibrator {
             sums: Sums::default(),
             extremes: Extremes::default(),
             noise: noise::NoiseMeter::default(),
+            phase: PhaseMoments::default(),
             last_used: None,
             seq: Sequencer::new(cfg.window_len, cfg.max_window_ticks),
             cfg,
@@ -319,7 +331,7 @@ impl Calibrator {
                 self.active = ActiveFactors::new(s.f);
                 if !tick.restart {
                     let d1 = (old.f.offset1_v - s.f.offset1_v) * old.g1;
-                    let d2 = (old.f.offset2_v - s.f.offset2_v) * old.g2;
+                    let d2 = (old.f.offset2_v - s.f.offset2_v) * old.g2 - old.k * d1;
                     self.regs.map_all(|(x, y)| (x + d1, y + d2));
                 }
                 // The radius jumps with the factors: no second difference across.
@@ -327,6 +339,7 @@ impl Calibrator {
             }
             if tick.restart {
                 self.regs.clear();
+                self.phase.clear();
                 self.last_used = None;
             }
             // 1.3: the offsets' ramp, unless HOLD (a rejected window).
@@ -336,12 +349,19 @@ impl Calibrator {
                 self.state.f.offset2_v += ramp[1];
                 self.active = ActiveFactors::new(self.state.f);
             }
+            // The phase moments' last point, in the plane now in force.
+            let active = self.active;
+            self.phase.refactor(|a, b| {
+                let c = compensate(a, b, &active);
+                (c.vout1ca, c.vout2ca)
+            });
             // 1.4, 1.5: solve the handed-over window, open the next.
             if let Some(covered) = tick.solve {
                 let win = Window {
                     sums: &self.sums,
                     extremes: &self.extremes,
                     noise: &self.noise,
+                    phase: self.phase.take_window(),
                     covered,
                     ticks: tick.window_ticks,
                 };
@@ -371,6 +391,9 @@ impl Calibrator {
                 self.last_used = Some(p);
                 self.extremes.visit((v1, v2));
                 accumulate(&mut self.regs, s, p, &mut self.sums);
+                if self.cfg.phase_term {
+                    self.phase.visit((v1, v2), p);
+                }
             }
             0
         };
