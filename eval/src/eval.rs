@@ -136,7 +136,6 @@ fn theta_with(trace: &Trace, truth: &TrueParams, alpha_rad: f64) -> Vec<f64> {
         .collect()
 }
 
-
 /// A run of the fixed-point model: the same [`Run`] (outputs converted to
 /// volts and degrees, exactly) plus the raw integer outputs and factors.
 #[derive(Clone, Debug, PartialEq)]

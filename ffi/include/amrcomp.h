@@ -86,6 +86,8 @@ typedef struct AmrcompF64Factors {
   double t;
   double t1;
   double mean_r_v2;
+  // sin α of the phase term (0 with it off).
+  double sin_alpha;
 } AmrcompF64Factors;
 
 #ifdef __cplusplus

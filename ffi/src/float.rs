@@ -38,6 +38,8 @@ pub struct AmrcompF64Factors {
     pub t: f64,
     pub t1: f64,
     pub mean_r_v2: f64,
+    /// sin α of the phase term (0 with it off).
+    pub sin_alpha: f64,
 }
 
 impl From<Output> for AmrcompF64Output {
@@ -55,7 +57,14 @@ impl From<Output> for AmrcompF64Output {
 
 impl From<Factors> for AmrcompF64Factors {
     fn from(f: Factors) -> Self {
-        AmrcompF64Factors { offset1_v: f.offset1_v, offset2_v: f.offset2_v, t: f.t, t1: f.t1, mean_r_v2: f.mean_r_v2 }
+        AmrcompF64Factors {
+            offset1_v: f.offset1_v,
+            offset2_v: f.offset2_v,
+            t: f.t,
+            t1: f.t1,
+            mean_r_v2: f.mean_r_v2,
+            sin_alpha: f.sin_alpha,
+        }
     }
 }
 

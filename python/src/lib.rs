@@ -353,7 +353,7 @@ impl FloatCalibrator {
         )
     }
 
-    /// The factors in force: offsets (V), t, t1, mean(R) (V²).
+    /// The factors in force: offsets (V), t, t1, mean(R) (V²), sin α.
     fn factors<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let f = self.cal.factors();
         dict(
@@ -364,6 +364,7 @@ impl FloatCalibrator {
                 ("t", f.t.into_py(py)),
                 ("t1", f.t1.into_py(py)),
                 ("mean_r_v2", f.mean_r_v2.into_py(py)),
+                ("sin_alpha", f.sin_alpha.into_py(py)),
             ],
         )
     }

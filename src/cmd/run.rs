@@ -67,6 +67,10 @@ struct Summary {
     offset_v: [f64; 2],
     t: [f64; 2],
     mean_r_v2: f64,
+    /// The phase error α between the bridges, degrees (the float engine
+    /// with its phase term on; the fixed-point pipeline has none yet).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    alpha_deg: Option<f64>,
     converged_at_sample: Option<u64>,
     /// First sample of the electrical cycle from which the run stays settled
     /// (when the trace has theta_deg).
@@ -235,11 +239,11 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         o.rewrite_start(&trace_npy::header(samples as u64, 4)).map_err(|e| write_err(o, e))?;
     }
     progress.finish();
-    let (f, updates, converged_at, raw_factors) = match &engine {
-        Engine_::Float(c) => (c.factors(), c.updates(), c.first_converged(), None),
+    let (f, updates, converged_at, raw_factors, phase) = match &engine {
+        Engine_::Float(c) => (c.factors(), c.updates(), c.first_converged(), None, c.config().phase_term),
         Engine_::Fixed(c, cfg, _) => {
             let raw = c.factors();
-            (raw.to_volts(cfg), c.updates(), c.first_converged(), Some(raw))
+            (raw.to_volts(cfg), c.updates(), c.first_converged(), Some(raw), false)
         }
     };
     let error_deg = match scoring {
@@ -269,6 +273,7 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
         offset_v: [f.offset1_v, f.offset2_v],
         t: [f.t, f.t1],
         mean_r_v2: f.mean_r_v2,
+        alpha_deg: phase.then(|| f.sin_alpha.asin().to_degrees()),
         converged_at_sample: converged_at,
         settled_at_sample: error_deg.and_then(|e| e.settled_at_sample),
         error_deg,
@@ -296,6 +301,9 @@ pub fn run(a: &RunArgs) -> anyhow::Result<()> {
     writeln!(say, "offset_v      {:.4e} {:.4e}", s.offset_v[0], s.offset_v[1])?;
     writeln!(say, "t, t1         {:.6} {:.6}", s.t[0], s.t[1])?;
     writeln!(say, "mean_r_v2     {:.6e}", s.mean_r_v2)?;
+    if let Some(a) = s.alpha_deg {
+        writeln!(say, "alpha_deg     {a:.4}")?;
+    }
     if let Some(r) = &s.raw_factors {
         writeln!(
             say,

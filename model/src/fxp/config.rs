@@ -588,7 +588,14 @@ impl PipelineConfig {
             // The fixed-point pipeline has no phase term yet: its f64 twin
             // is the paper's method.
             phase_term: false,
-            initial: crate::Factors { offset1_v: 0.0, offset2_v: 0.0, t: 1.0, t1: 1.0, mean_r_v2: a * a, sin_alpha: 0.0 },
+            initial: crate::Factors {
+                offset1_v: 0.0,
+                offset2_v: 0.0,
+                t: 1.0,
+                t1: 1.0,
+                mean_r_v2: a * a,
+                sin_alpha: 0.0,
+            },
         }
     }
 }

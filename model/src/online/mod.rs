@@ -190,7 +190,10 @@ impl CalibratorConfig {
         if !self.initial.is_valid() {
             return Err(ModelError::field(
                 "initial",
-                &format!("factors must be finite, with t, t1, mean_r_v2 > 0 and |sin_alpha| <= {}", factors::SIN_ALPHA_MAX),
+                &format!(
+                    "factors must be finite, with t, t1, mean_r_v2 > 0 and |sin_alpha| <= {}",
+                    factors::SIN_ALPHA_MAX
+                ),
             ));
         }
         // Ranges beyond any AMR bridge a front end can digitise: a factory
@@ -287,6 +290,11 @@ impl Calibrator {
             seq: Sequencer::new(cfg.window_len, cfg.max_window_ticks),
             cfg,
         })
+    }
+
+    /// The settings it runs with.
+    pub fn config(&self) -> &CalibratorConfig {
+        &self.cfg
     }
 
     /// The factors in force.

@@ -7,21 +7,26 @@
 //! consecutive usable points, `dA = u₀·v₁ − v₀·u₁`, is `A·B·cos β·dψ` plus
 //! a term in the residual centre: a sum `Σ f·dA` is an integral over the
 //! angle ψ however the samples are spread over it (a crawl, a stand-still
-//! or a reversal changes the steps, not the integral). With each product
-//! taken at the segment's midpoint (`m = p₀ + p₁`, twice the midpoint, so
-//! that an uneven step costs only its square) the window keeps
+//! or a reversal changes the steps, not the integral). The window keeps
 //!
 //! ```text
-//! U = Σ m_u·m_v·dA,   V = Σ m_v²·dA,   D = Σ dA
+//! U = Σ (u₀·v₁ + u₁·v₀)·dA,   V = Σ 2·v₀·v₁·dA,   D = Σ dA
 //! ```
 //!
-//! and over whole cycles, with `K = A·B·cos β` (exactly, to all orders in
-//! the centre):
+//! and over whole cycles, with `K = A·B·cos β` (to all orders in the
+//! centre, in the limit of small steps):
 //!
 //! ```text
-//! U = 4πK·(A·B·sin β + 4·cu·cv),   V = 4πK·(B² + 4·cv²),   D = 2πK
-//! ρ = (U − 8·cu·cv·D) / (V − 8·cv²·D) = (A / B)·sin β
+//! U = 2πK·(A·B·sin β + 4·cu·cv),   V = 2πK·(B² + 4·cv²),   D = 2πK
+//! ρ = (U − 4·cu·cv·D) / (V − 4·cv²·D) = (A / B)·sin β
 //! ```
+//!
+//! Why the cross products `u₀·v₁ + u₁·v₀` and not the product at the
+//! midpoint: on a segment of angle Δ the part of either term that turns
+//! with 2ψ is weighed by exactly `sin Δ`, which telescopes to zero over a
+//! cycle whatever the steps, so uneven steps cancel (the midpoint product
+//! weighs it by `sin Δ·cos²(Δ/2)` and left 2·10⁻⁷ of `sin β` at steps of
+//! 0.2°–1°; these leave 10⁻¹⁰).
 //!
 //! so `m12 = A·B·sin β = ρ·B²` with `B²` from the pair terms or the seed
 //! ([`Moments::rho`]). The centre comes from the triples (or the seed); an
@@ -33,31 +38,42 @@
 //! *crossings*: segments where `v` changes sign at `u > 0` (in either
 //! direction of rotation). The window hands the solver the sums up to its
 //! last crossing; what follows is carried into the next window, which
-//! starts there. `U` and `V` vanish at a crossing (`v = 0`), so where
-//! between its two samples the crossing falls changes them only to second
-//! order in the step; `D` does not (it is off by up to a step in a cycle),
-//! which is why `ρ` uses `D` only in the centre's corrections. A
+//! starts there. The segment that crosses is cut at the crossing on its
+//! chord (one division a cycle), so a span runs from crossing point to
+//! crossing point: without the cut `ρ` was off by 1e-6 at 250 samples a
+//! cycle on a clean circle, with it by 1e-11. A
 //! span that went forward and came back counts nothing, as it should; a
 //! window with no crossing hands zeros (the phase is then kept).
 
 /// Sums of one window (or of the running span).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Moments {
-    /// `U = Σ m_u·m_v·dA`, `V = Σ m_v²·dA` (V⁴), `D = Σ dA` (V²).
+    /// `U = Σ (u₀·v₁ + u₁·v₀)·dA`, `V = Σ 2·v₀·v₁·dA` (V⁴), `D = Σ dA` (V²).
     pub uv: f64,
     pub vv: f64,
     pub da: f64,
 }
 
+/// The terms of the segment from `q` to `p`.
+#[inline]
+fn segment(q: (f64, f64), p: (f64, f64)) -> Moments {
+    let da = q.0 * p.1 - q.1 * p.0;
+    Moments { uv: (q.0 * p.1 + p.0 * q.1) * da, vv: 2.0 * q.1 * p.1 * da, da }
+}
+
 impl Moments {
+    fn plus(self, o: Moments) -> Moments {
+        Moments { uv: self.uv + o.uv, vv: self.vv + o.vv, da: self.da + o.da }
+    }
+
     fn minus(self, o: Moments) -> Moments {
         Moments { uv: self.uv - o.uv, vv: self.vv - o.vv, da: self.da - o.da }
     }
 
     /// True when the sums hold at least half a cycle in a plane of mean
-    /// square radius `r` (a whole cycle gives `|V| ≈ 4π·r²`).
+    /// square radius `r` (a whole cycle gives `|V| ≈ 2π·r²`).
     pub fn enough(&self, r: f64) -> bool {
-        self.vv.abs() >= 2.0 * std::f64::consts::PI * r * r && self.da != 0.0
+        self.vv.abs() >= std::f64::consts::PI * r * r && self.da != 0.0
     }
 
     /// `ρ = (A / B)·sin β` about the centre `(cu, cv)`; `None` when the
@@ -66,7 +82,7 @@ impl Moments {
         if !self.enough(r) {
             return None;
         }
-        let rho = (self.uv - 8.0 * cu * cv * self.da) / (self.vv - 8.0 * cv * cv * self.da);
+        let rho = (self.uv - 4.0 * cu * cv * self.da) / (self.vv - 4.0 * cv * cv * self.da);
         rho.is_finite().then_some(rho)
     }
 }
@@ -88,22 +104,27 @@ pub struct PhaseMoments {
 
 impl PhaseMoments {
     /// Adds the segment from the previous usable point to `p` (compensated;
-    /// `raw` its voltages).
+    /// `raw` its voltages). A segment that crosses `v = 0` at `u > 0` is
+    /// cut at the crossing `c` on its chord (`λ = v₀ / (v₀ − v₁)`), its
+    /// first part closing the span and its second opening the next, so
+    /// that every span runs from crossing point to crossing point.
     #[inline]
     pub fn visit(&mut self, raw: (f64, f64), p: (f64, f64)) {
         if let Some((_, q)) = self.prev {
-            let da = q.0 * p.1 - q.1 * p.0;
-            let m = (q.0 + p.0, q.1 + p.1);
-            self.run.uv += m.0 * m.1 * da;
-            self.run.vv += m.1 * m.1 * da;
-            self.run.da += da;
-            if m.0 > 0.0 && ((q.1 < 0.0) != (p.1 < 0.0)) {
+            let crossing = (q.1 < 0.0) != (p.1 < 0.0);
+            let cu = if crossing { q.0 + q.1 / (q.1 - p.1) * (p.0 - q.0) } else { 0.0 };
+            if crossing && cu > 0.0 {
+                let c = (cu, 0.0);
                 if self.started {
+                    self.run = self.run.plus(segment(q, c));
                     self.snap = self.run;
+                    self.run = self.run.plus(segment(c, p));
                 } else {
-                    self.run = Moments::default();
+                    self.run = segment(c, p);
                     self.started = true;
                 }
+            } else {
+                self.run = self.run.plus(segment(q, p));
             }
         }
         self.prev = Some((raw, p));
@@ -152,13 +173,13 @@ mod tests {
                 m.visit(p, p);
                 // Steps from 0.2° to 1° (360 to 1 800 samples a cycle), by
                 // a cheap hash of k. The error grows as the square of the
-                // step's spread: 2e-4 of sin β at 1.0° ± 0.5° steps.
+                // steps' spread (the midpoint rule on uneven steps).
                 k = k.wrapping_mul(1_103_515_245).wrapping_add(12_345);
                 psi += (0.2 + 0.8 * ((k >> 16) & 1023) as f64 / 1023.0).to_radians();
             }
             let w = m.take_window();
             let s = w.rho(0.0, 0.0, 1.0).unwrap() * b / a;
-            assert!((s - beta.sin()).abs() < 1e-5, "β {beta_deg}°: {s} against {}", beta.sin());
+            assert!((s - beta.sin()).abs() < 1e-9, "β {beta_deg}°: {s} against {}", beta.sin());
         }
     }
 
@@ -176,7 +197,7 @@ mod tests {
         }
         let w = m.take_window();
         let s = w.rho(cu, cv, 1.0).unwrap() * b / a;
-        assert!((s - beta.sin()).abs() < 1e-6, "{s} against {}", beta.sin());
+        assert!((s - beta.sin()).abs() < 1e-7, "{s} against {}", beta.sin());
         let uncentred = w.rho(0.0, 0.0, 1.0).unwrap() * b / a;
         assert!((uncentred - beta.sin()).abs() > 1e-3, "the correction matters: {uncentred}");
     }
@@ -214,7 +235,7 @@ mod tests {
             m.visit(pt(x), pt(x));
         }
         let s = m.take_window().rho(0.0, 0.0, 1.0).unwrap();
-        assert!((s - beta.sin()).abs() < 2e-5, "{s} against {}", beta.sin());
+        assert!((s - beta.sin()).abs() < 1e-9, "{s} against {}", beta.sin());
     }
 
     /// No crossing: nothing handed over; what follows the last crossing is
@@ -236,7 +257,7 @@ mod tests {
         }
         let w = m.take_window();
         // One whole cycle from the first crossing (ψ ≈ 2π) to the second (4π).
-        assert!((w.vv - 4.0 * std::f64::consts::PI).abs() < 0.02, "{w:?}");
+        assert!((w.vv - 2.0 * std::f64::consts::PI).abs() < 0.01, "{w:?}");
         assert!(w.uv.abs() < 1e-3, "{w:?}");
         assert_eq!(Moments { uv: 0.0, vv: 1.0, da: 1.0 }.rho(0.0, 0.0, 1.0), None);
     }

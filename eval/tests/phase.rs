@@ -1,0 +1,128 @@
+//! The f64 calibrator's phase term (docs/online-calibrator.md, "The phase
+//! term"): from reset, on paper case 5 with a phase error α between the
+//! bridges, scored against the oracle that knows the offsets, amplitudes
+//! and α of each sample.
+
+use amrcomp_eval::{eval, goals, paper};
+use amrcomp_model::metrics::max_abs_err_deg;
+use amrcomp_model::sensor::{Harmonic, Simulated};
+use amrcomp_model::{status, Calibrator, CalibratorConfig};
+
+fn case5(alpha_deg: f64) -> Simulated {
+    let mut spec = paper::case_sensor(&paper::cases()[4], paper::F_ONLINE_HZ, paper::ONLINE_SAMPLES);
+    spec.alpha_deg = alpha_deg;
+    spec.simulate().expect("a valid sensor")
+}
+
+fn run(sim: &Simulated, phase_term: bool) -> (Vec<f64>, Vec<u16>, Calibrator) {
+    let mut cal = Calibrator::new(CalibratorConfig { phase_term, ..CalibratorConfig::default() }).expect("defaults");
+    let (th, st) = sim
+        .trace
+        .vout1
+        .iter()
+        .zip(&sim.trace.vout2)
+        .map(|(&a, &b)| cal.step(a, b))
+        .map(|o| (o.theta_deg, o.status))
+        .unzip();
+    (th, st, cal)
+}
+
+/// α from −5° to +5°: settled and CONVERGED in the same cycle as without
+/// α, within 1.25× the oracle + 0.0005° over the second half, CONVERGED
+/// never dishonest, and α found to 0.001°.
+#[test]
+fn a_phase_error_settles_as_fast_as_none() {
+    let (th, st, cal) = run(&case5(0.0), true);
+    let none = goals::score(&case5(0.0), &th, &st, cal.acquisitions());
+    let (settled, converged) = (none.settled_cycle.expect("settles"), none.first_converged.expect("converges"));
+    let spc = none.samples_per_cycle;
+    for alpha in [-5.0, -2.0, -0.3, 1.0, 5.0] {
+        let sim = case5(alpha);
+        let (th, st, cal) = run(&sim, true);
+        let s = goals::score(&sim, &th, &st, cal.acquisitions());
+        assert!(
+            s.settled_cycle.is_some_and(|c| c <= settled),
+            "α {alpha}°: settled at {:?}, without α {settled}",
+            s.settled_cycle
+        );
+        let conv = s.first_converged.map(|i| (i as f64 / spc) as usize);
+        assert!(
+            conv.is_some_and(|c| c <= (converged as f64 / spc) as usize),
+            "α {alpha}°: CONVERGED at cycle {conv:?}"
+        );
+        assert!(
+            s.half_max_deg <= 1.25 * s.half_oracle_deg + 0.0005,
+            "α {alpha}°: {} against {}",
+            s.half_max_deg,
+            s.half_oracle_deg
+        );
+        assert_eq!(s.dishonest_samples, 0, "α {alpha}°");
+        let est = cal.factors().sin_alpha.asin().to_degrees();
+        assert!((est - alpha).abs() < 1e-3, "α {alpha}°: found {est}°");
+    }
+}
+
+/// Without the phase term the same sensor at α = 2° never settles (the
+/// paper's method reads α as an imbalance): the test above measures the
+/// phase term, not an easy case.
+#[test]
+fn without_the_phase_term_a_phase_error_never_settles() {
+    let sim = case5(2.0);
+    let (th, st, cal) = run(&sim, false);
+    let s = goals::score(&sim, &th, &st, cal.acquisitions());
+    assert_eq!(s.settled_cycle, None);
+    assert!(s.half_max_deg > 100.0 * s.half_oracle_deg, "{}", s.half_max_deg);
+    assert_eq!(cal.factors().sin_alpha, 0.0);
+}
+
+/// α = 0: the paper cases as accurate with the phase term as without (the
+/// paper reproduction's 0.0015°).
+#[test]
+fn no_phase_error_costs_nothing() {
+    for c in paper::cases() {
+        let sim = paper::case_sensor(&c, paper::F_ONLINE_HZ, paper::ONLINE_SAMPLES).simulate().expect("valid");
+        let half = sim.trace.len() / 2;
+        let truth = sim.trace.theta_deg.as_deref().expect("θ");
+        let m = |phase| {
+            let (th, _, _) = run(&sim, phase);
+            max_abs_err_deg(&th[half..], &truth[half..], 0).expect("samples")
+        };
+        let (on, off) = (m(true), m(false));
+        assert!(on <= 0.0015 && on <= 1.01 * off, "case {}: {on} with the phase term, {off} without", c.case);
+    }
+}
+
+/// Beyond the accepted range (|α| > 15°): never CONVERGED, the windows
+/// rejected as singular and the factors held.
+#[test]
+fn beyond_the_range_the_windows_are_singular() {
+    let sim = case5(20.0);
+    let (_, st, cal) = run(&sim, true);
+    assert!(st.iter().all(|s| s & status::CONVERGED == 0));
+    let last = *st.last().expect("samples");
+    assert_eq!(last & (status::HOLD | status::SINGULAR), status::HOLD | status::SINGULAR, "{last:#06x}");
+    assert_eq!(cal.updates(), 0);
+}
+
+/// A noisy trace at varying speed with reversals, α = 0.3° and a 0.2 %
+/// third harmonic: the phase term takes the max error well under what true
+/// offset-and-gain compensation gives (0.71–0.76× on seeds 1–5,
+/// docs/online-calibrator.md; 1.31–1.40× without it).
+#[test]
+fn a_noisy_varying_trace_beats_offset_and_gain_compensation() {
+    for seed in 1..=3 {
+        let mut spec = goals::noisy_varying(0.066, 0.85, [0.05, -0.03], 20e-6, 900.0, 40.0, seed);
+        spec.alpha_deg = 0.3;
+        for b in [&mut spec.bridge1, &mut spec.bridge2] {
+            b.harmonics = vec![Harmonic { order: 3, rel_amplitude: 0.002, phase_deg: 0.0 }];
+        }
+        let sim = spec.simulate().expect("valid");
+        let truth = sim.trace.theta_deg.as_deref().expect("θ");
+        let half = truth.len() / 2;
+        let gain = eval::gain_oracle_theta(&sim.trace, &sim.truth);
+        let g = max_abs_err_deg(&gain[half..], &truth[half..], 0).expect("samples");
+        let (th, _, _) = run(&sim, true);
+        let m = max_abs_err_deg(&th[half..], &truth[half..], 0).expect("samples");
+        assert!(m <= 0.8 * g, "seed {seed}: {m} against true offset-and-gain compensation's {g}");
+    }
+}
