@@ -126,3 +126,75 @@ fn a_noisy_varying_trace_beats_offset_and_gain_compensation() {
         assert!(m <= 0.8 * g, "seed {seed}: {m} against true offset-and-gain compensation's {g}");
     }
 }
+
+/// A clean tilted sensor without an ADC, at constant speeds whose samples
+/// fall anywhere in the cycle (and which the step gate thins unevenly):
+/// offsets, amplitudes and α come out to 1e-9, as the paper's factors do
+/// without a phase error (tests/properties.rs).
+#[test]
+fn a_clean_tilted_sensor_is_recovered_exactly() {
+    for (speed, alpha) in [(800.0, 2.0), (1234.5, -3.0), (3999.0, 0.5)] {
+        let (o1, o2, a1, a2) = (1.5e-3, -2.5e-3, 0.04, 0.03);
+        let mut s = amrcomp_model::sensor::SensorSpec::simple(o1, o2, a1, a2, speed, 1e6, 400_000);
+        s.adc = None;
+        s.alpha_deg = alpha;
+        let sim = s.simulate().expect("valid");
+        let (_, st, cal) = run(&sim, true);
+        let f = cal.factors();
+        let (e1, e2) = f.amplitudes_v();
+        let e = [
+            (f.offset1_v - o1).abs() / a1,
+            (f.offset2_v - o2).abs() / a1,
+            (e1 / a1 - 1.0).abs(),
+            (e2 / a2 - 1.0).abs(),
+            (f.sin_alpha - alpha.to_radians().sin()).abs(),
+        ];
+        assert!(e.iter().all(|&x| x <= 1e-9), "{speed} Hz, α {alpha}°: {e:?}");
+        assert!(st.last().is_some_and(|s| s & status::CONVERGED != 0));
+    }
+}
+
+/// The bridges' phase changes by 3° at once (the sensor replaced, say):
+/// the phase's deviation starts a new acquisition, CONVERGED is dropped
+/// within three ticks and is honest from then on, and the new α is found.
+#[test]
+fn a_phase_step_is_reacquired() {
+    let (a, b) = (case5(0.0), case5(3.0));
+    let n = 100_000;
+    let truth: Vec<f64> = a.trace.theta_deg.as_deref().expect("θ")[..n]
+        .iter()
+        .chain(&b.trace.theta_deg.as_deref().expect("θ")[n..])
+        .copied()
+        .collect();
+    let oracle: Vec<f64> = eval::oracle_theta(&a.trace, &a.truth)[..n]
+        .iter()
+        .chain(&eval::oracle_theta(&b.trace, &b.truth)[n..])
+        .copied()
+        .collect();
+    let mut cal = Calibrator::new(CalibratorConfig::default()).expect("defaults");
+    let v1 = a.trace.vout1[..n].iter().chain(&b.trace.vout1[n..]);
+    let v2 = a.trace.vout2[..n].iter().chain(&b.trace.vout2[n..]);
+    let out: Vec<_> = v1.zip(v2).map(|(&x, &y)| cal.step(x, y)).collect();
+    assert_eq!(cal.acquisitions(), 2, "one acquisition from reset, one after the step");
+    let cycles =
+        amrcomp_eval::settle::cycle_errors(&truth, &out.iter().map(|o| o.theta_deg).collect::<Vec<_>>(), &oracle);
+    // Until the first window after the step is solved CONVERGED stands on
+    // the old factors (docs/online-calibrator.md, CONVERGED): it must drop
+    // within three ticks, and be honest from then on (goal 5's bound).
+    let dropped = (n..out.len()).find(|&i| out[i].status & status::CONVERGED == 0).expect("dropped");
+    assert!(dropped - n <= 3 * 512, "CONVERGED dropped {} samples after the step", dropped - n);
+    let mut k = 0;
+    for (i, o) in out.iter().enumerate().skip(dropped) {
+        while k + 1 < cycles.len() && cycles.start[k + 1] <= i {
+            k += 1;
+        }
+        if o.status & status::CONVERGED != 0 {
+            let e = amrcomp_model::metrics::wrap_err_deg(o.theta_deg, truth[i]).abs();
+            let bound = goals::HONEST_RATIO * cycles.oracle_max_deg[k] + goals::HONEST_MARGIN_DEG;
+            assert!(e <= bound, "sample {i}: CONVERGED at {e}° (bound {bound}°)");
+        }
+    }
+    let est = cal.factors().sin_alpha.asin().to_degrees();
+    assert!((est - 3.0).abs() < 1e-3, "found {est}°");
+    assert!(out.last().is_some_and(|o| o.status & status::CONVERGED != 0));
+}
