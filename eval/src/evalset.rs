@@ -219,7 +219,9 @@ pub fn bias_study(cfg: &CalibratorConfig) -> Result<Vec<BiasRow>, ModelError> {
             let truth = sim.trace.theta_deg.as_deref().unwrap_or(&[]);
             let from = sim.trace.len() / 2;
             let th: Vec<f64> = run.outputs.iter().map(|o| o.theta_deg).collect();
-            let or = eval::oracle_theta(&sim.trace, &sim.truth);
+            // Offsets and amplitudes only: the oracle keeps the error the
+            // impairment (α too) causes.
+            let or = eval::gain_oracle_theta(&sim.trace, &sim.truth);
             let f = run.factors;
             let (a1, a2) = f.amplitudes_v();
             Ok(BiasRow {

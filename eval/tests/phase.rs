@@ -3,28 +3,18 @@
 //! bridges, scored against the oracle that knows the offsets, amplitudes
 //! and α of each sample.
 
+use amrcomp_eval::phase::{case5, half_max_deg, harmonic_trace};
 use amrcomp_eval::{eval, goals, paper};
 use amrcomp_model::metrics::max_abs_err_deg;
-use amrcomp_model::sensor::{Harmonic, Simulated};
+use amrcomp_model::sensor::Simulated;
 use amrcomp_model::{status, Calibrator, CalibratorConfig};
 
-fn case5(alpha_deg: f64) -> Simulated {
-    let mut spec = paper::case_sensor(&paper::cases()[4], paper::F_ONLINE_HZ, paper::ONLINE_SAMPLES);
-    spec.alpha_deg = alpha_deg;
-    spec.simulate().expect("a valid sensor")
+fn sim(alpha_deg: f64) -> Simulated {
+    case5(alpha_deg).simulate().expect("a valid sensor")
 }
 
 fn run(sim: &Simulated, phase_term: bool) -> (Vec<f64>, Vec<u16>, Calibrator) {
-    let mut cal = Calibrator::new(CalibratorConfig { phase_term, ..CalibratorConfig::default() }).expect("defaults");
-    let (th, st) = sim
-        .trace
-        .vout1
-        .iter()
-        .zip(&sim.trace.vout2)
-        .map(|(&a, &b)| cal.step(a, b))
-        .map(|o| (o.theta_deg, o.status))
-        .unzip();
-    (th, st, cal)
+    amrcomp_eval::phase::run(sim, phase_term).expect("defaults")
 }
 
 /// α from −5° to +5°: settled and CONVERGED in the same cycle as without
@@ -32,12 +22,12 @@ fn run(sim: &Simulated, phase_term: bool) -> (Vec<f64>, Vec<u16>, Calibrator) {
 /// never dishonest, and α found to 0.001°.
 #[test]
 fn a_phase_error_settles_as_fast_as_none() {
-    let (th, st, cal) = run(&case5(0.0), true);
-    let none = goals::score(&case5(0.0), &th, &st, cal.acquisitions());
+    let (th, st, cal) = run(&sim(0.0), true);
+    let none = goals::score(&sim(0.0), &th, &st, cal.acquisitions());
     let (settled, converged) = (none.settled_cycle.expect("settles"), none.first_converged.expect("converges"));
     let spc = none.samples_per_cycle;
     for alpha in [-5.0, -2.0, -0.3, 1.0, 5.0] {
-        let sim = case5(alpha);
+        let sim = sim(alpha);
         let (th, st, cal) = run(&sim, true);
         let s = goals::score(&sim, &th, &st, cal.acquisitions());
         assert!(
@@ -67,7 +57,7 @@ fn a_phase_error_settles_as_fast_as_none() {
 /// phase term, not an easy case.
 #[test]
 fn without_the_phase_term_a_phase_error_never_settles() {
-    let sim = case5(2.0);
+    let sim = sim(2.0);
     let (th, st, cal) = run(&sim, false);
     let s = goals::score(&sim, &th, &st, cal.acquisitions());
     assert_eq!(s.settled_cycle, None);
@@ -96,7 +86,7 @@ fn no_phase_error_costs_nothing() {
 /// rejected as singular and the factors held.
 #[test]
 fn beyond_the_range_the_windows_are_singular() {
-    let sim = case5(20.0);
+    let sim = sim(20.0);
     let (_, st, cal) = run(&sim, true);
     assert!(st.iter().all(|s| s & status::CONVERGED == 0));
     let last = *st.last().expect("samples");
@@ -111,18 +101,9 @@ fn beyond_the_range_the_windows_are_singular() {
 #[test]
 fn a_noisy_varying_trace_beats_offset_and_gain_compensation() {
     for seed in 1..=3 {
-        let mut spec = goals::noisy_varying(0.066, 0.85, [0.05, -0.03], 20e-6, 900.0, 40.0, seed);
-        spec.alpha_deg = 0.3;
-        for b in [&mut spec.bridge1, &mut spec.bridge2] {
-            b.harmonics = vec![Harmonic { order: 3, rel_amplitude: 0.002, phase_deg: 0.0 }];
-        }
-        let sim = spec.simulate().expect("valid");
-        let truth = sim.trace.theta_deg.as_deref().expect("θ");
-        let half = truth.len() / 2;
-        let gain = eval::gain_oracle_theta(&sim.trace, &sim.truth);
-        let g = max_abs_err_deg(&gain[half..], &truth[half..], 0).expect("samples");
-        let (th, _, _) = run(&sim, true);
-        let m = max_abs_err_deg(&th[half..], &truth[half..], 0).expect("samples");
+        let sim = harmonic_trace(seed).simulate().expect("valid");
+        let g = half_max_deg(&sim, &eval::gain_oracle_theta(&sim.trace, &sim.truth));
+        let m = half_max_deg(&sim, &run(&sim, true).0);
         assert!(m <= 0.8 * g, "seed {seed}: {m} against true offset-and-gain compensation's {g}");
     }
 }
@@ -159,7 +140,7 @@ fn a_clean_tilted_sensor_is_recovered_exactly() {
 /// within three ticks and is honest from then on, and the new α is found.
 #[test]
 fn a_phase_step_is_reacquired() {
-    let (a, b) = (case5(0.0), case5(3.0));
+    let (a, b) = (sim(0.0), sim(3.0));
     let n = 100_000;
     let truth: Vec<f64> = a.trace.theta_deg.as_deref().expect("θ")[..n]
         .iter()
