@@ -179,3 +179,19 @@ fn a_phase_step_is_reacquired() {
     assert!((est - 3.0).abs() < 1e-3, "found {est}°");
     assert!(out.last().is_some_and(|o| o.status & status::CONVERGED != 0));
 }
+
+/// Initial factors with a phase error: refused beyond the range, and
+/// refused with the term off (which is the paper's method, no phase).
+#[test]
+fn settings_name_a_phase_they_refuse() {
+    let with = |sin_alpha: f64, phase_term: bool| {
+        let mut c = CalibratorConfig { phase_term, ..CalibratorConfig::default() };
+        c.initial.sin_alpha = sin_alpha;
+        c.validate().map_err(|e| e.to_string())
+    };
+    assert!(with(0.05, true).is_ok());
+    assert!(with(0.3, true).unwrap_err().contains("sin_alpha"));
+    let e = with(0.05, false).unwrap_err();
+    assert!(e.contains("initial.sin_alpha") && e.contains("phase_term = false"), "{e}");
+    assert!(with(0.0, false).is_ok());
+}

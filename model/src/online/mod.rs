@@ -196,6 +196,12 @@ impl CalibratorConfig {
                 ),
             ));
         }
+        if !self.phase_term && self.initial.sin_alpha != 0.0 {
+            return Err(ModelError::field(
+                "initial.sin_alpha",
+                &format!("is {}, must be 0 with phase_term = false (the paper's method)", self.initial.sin_alpha),
+            ));
+        }
         // Ranges beyond any AMR bridge a front end can digitise: a factory
         // calibration outside them is a unit or typing mistake (1e300, mV
         // for V), not a sensor.
