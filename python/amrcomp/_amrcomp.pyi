@@ -47,7 +47,7 @@ class FloatCalibrator:
     def process(self, vout1: npt.NDArray[np.float64], vout2: npt.NDArray[np.float64]) -> FloatOutputs:
         """What `amrcomp run --out` writes."""
     def factors(self) -> dict[str, float]:
-        """The factors in force: offsets (V), t, t1, mean(R) (V²)."""
+        """The factors in force: offsets (V), t, t1, mean(R) (V²), sin α (the phase term)."""
     def reset(self) -> None:
         """Back to the state after construction, the settings kept."""
 
