@@ -39,7 +39,8 @@ proptest! {
     }
 
     /// The online calibrator, from its default initial factors, recovers the
-    /// same to 1e-9 at any constant speed in either direction.
+    /// same to 1e-9 at any constant speed in either direction: the paper's
+    /// method (the phase term off; with it, below).
     #[test]
     fn calibrator_recovers_clean_sensor((o1, o2, a1, a2, start) in clean_sensor(), speed in 800.0f64..4000.0, reverse: bool) {
         let speed = if reverse { -speed } else { speed };
@@ -47,11 +48,34 @@ proptest! {
         s.adc = None;
         s.start_deg = start;
         let tr = s.simulate().unwrap().trace;
-        let run = eval::run(&tr, &CalibratorConfig::default()).unwrap();
+        let run = eval::run(&tr, &CalibratorConfig { phase_term: false, ..CalibratorConfig::default() }).unwrap();
         let f = run.factors;
         let (e1, e2) = f.amplitudes_v();
         let e = rel_errors((f.offset1_v, f.offset2_v, e1, e2), o1, o2, a1, a2);
         prop_assert!(e <= 1e-9, "relative error {e:e} after {} updates", run.updates);
+        prop_assert!(run.converged_at.is_some());
+    }
+
+    /// The same with a phase error α between the bridges (the phase term,
+    /// on by default): offsets, amplitudes and sin α to 1e-8. Not 1e-9: the
+    /// moments' spans are cut at a crossing on the segment's chord, not on
+    /// the arc, which leaves up to 3.5e-9 of sin α (measured at 258 samples
+    /// a cycle; 1e-11 to 3e-10 at most speeds).
+    #[test]
+    fn calibrator_recovers_a_clean_tilted_sensor(
+        (o1, o2, a1, a2, start) in clean_sensor(), alpha in -5.0f64..5.0, speed in 800.0f64..4000.0, reverse: bool,
+    ) {
+        let speed = if reverse { -speed } else { speed };
+        let mut s = SensorSpec::simple(o1, o2, a1, a2, speed, 1e6, 400_000);
+        s.adc = None;
+        s.start_deg = start;
+        s.alpha_deg = alpha;
+        let tr = s.simulate().unwrap().trace;
+        let run = eval::run(&tr, &CalibratorConfig::default()).unwrap();
+        let f = run.factors;
+        let (e1, e2) = f.amplitudes_v();
+        let e = rel_errors((f.offset1_v, f.offset2_v, e1, e2), o1, o2, a1, a2).max((f.sin_alpha - alpha.to_radians().sin()).abs());
+        prop_assert!(e <= 1e-8, "error {e:e} after {} updates", run.updates);
         prop_assert!(run.converged_at.is_some());
     }
 
