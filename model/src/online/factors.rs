@@ -62,7 +62,7 @@ impl Factors {
     }
 
     /// True when every field is finite, the gains and radius positive and
-    /// `|sin_alpha| ≤` [`SIN_ALPHA_MAX`].
+    /// `|sin_alpha| ≤` `SIN_ALPHA_MAX` (sin 15°).
     pub fn is_valid(&self) -> bool {
         [self.offset1_v, self.offset2_v, self.t, self.t1, self.mean_r_v2].iter().all(|v| v.is_finite())
             && self.t > 0.0

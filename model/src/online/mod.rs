@@ -1,8 +1,11 @@
 //! The online calibrator: the streaming form of the paper's method that the
-//! fixed-point model and the Verilog implement.
+//! fixed-point model and the Verilog implement (all but the phase term,
+//! [`CalibratorConfig::phase_term`], which is this calibrator's alone so
+//! far).
 //!
 //! One sample in, one [`Output`] out. State is a few registers (four sector
-//! samples, seven sums, a coverage counter, three factor sets), independent
+//! samples, seven sums, the phase term's moment sums and last point, a
+//! coverage counter, three factor sets), independent
 //! of rotation speed and window length. See `docs/online-calibrator.md` for
 //! the design and the measurements behind it.
 //!
@@ -27,6 +30,8 @@
 //!       [`status::HOLD`] is set: the ramp extrapolates a drift only while
 //!       the windows are accepted, so a stand-still or degenerate input
 //!       freezes the offsets one window after the last accepted one;
+//!       with the phase term, the phase moments' last point is then
+//!       compensated again with the factors now in force ([`phase`]);
 //!    4. if a window closed in step 1.1, the solver starts on it (smoothing
 //!       towards its estimate from the factors just made active) and will
 //!       finish by the next tick: the solver always has one whole tick;
@@ -112,7 +117,8 @@ pub struct CalibratorConfig {
     /// The ADC the samples came from: samples at its full scale are not used.
     pub adc: Option<Adc>,
     /// Estimate and compensate the phase error α between the bridges
-    /// ([`phase`], beyond the paper); `false` is the paper's method exactly.
+    /// (beyond the paper: docs/online-calibrator.md, "The phase term");
+    /// `false` is the paper's method exactly.
     pub phase_term: bool,
     /// Factors in force after reset (for instance from factory calibration).
     pub initial: Factors,
