@@ -5,7 +5,6 @@
 
 use amrcomp_eval::phase::{case5, half_max_deg, harmonic_trace};
 use amrcomp_eval::{eval, goals, paper};
-use amrcomp_model::metrics::max_abs_err_deg;
 use amrcomp_model::sensor::Simulated;
 use amrcomp_model::{status, Calibrator, CalibratorConfig};
 
@@ -71,13 +70,7 @@ fn without_the_phase_term_a_phase_error_never_settles() {
 fn no_phase_error_costs_nothing() {
     for c in paper::cases() {
         let sim = paper::case_sensor(&c, paper::F_ONLINE_HZ, paper::ONLINE_SAMPLES).simulate().expect("valid");
-        let half = sim.trace.len() / 2;
-        let truth = sim.trace.theta_deg.as_deref().expect("θ");
-        let m = |phase| {
-            let (th, _, _) = run(&sim, phase);
-            max_abs_err_deg(&th[half..], &truth[half..], 0).expect("samples")
-        };
-        let (on, off) = (m(true), m(false));
+        let (on, off) = (half_max_deg(&sim, &run(&sim, true).0), half_max_deg(&sim, &run(&sim, false).0));
         assert!(on <= 0.0015 && on <= 1.01 * off, "case {}: {on} with the phase term, {off} without", c.case);
     }
 }

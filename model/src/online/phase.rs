@@ -172,8 +172,8 @@ mod tests {
                 let p = (a * psi.cos(), b * (psi + beta).sin());
                 m.visit(p, p);
                 // Steps from 0.2° to 1° (360 to 1 800 samples a cycle), by
-                // a cheap hash of k. The error grows as the square of the
-                // steps' spread (the midpoint rule on uneven steps).
+                // a cheap hash of k: the cross products cancel their
+                // unevenness (the midpoint product left 2e-7 here).
                 k = k.wrapping_mul(1_103_515_245).wrapping_add(12_345);
                 psi += (0.2 + 0.8 * ((k >> 16) & 1023) as f64 / 1023.0).to_radians();
             }
